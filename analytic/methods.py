@@ -31,6 +31,7 @@ EULER_DT_S = 0.05
 #: Integration horizon [s]; the excess-thrust check makes hitting it a bug, not a case.
 T_MAX_S = 3600.0
 _CHECK_POINTS = 513
+_CHECK_CHUNK = 64
 
 
 class GroundRoll(NamedTuple):
@@ -65,10 +66,16 @@ def check_reaches_lift_off(case, where="case"):
     Sampled on a fine grid that includes both ends.
     """
     frac = np.linspace(0.0, 1.0, _CHECK_POINTS).reshape((-1,) + (1,) * len(case.shape))
-    v_ground = frac * case.v_ground_lof_mps
-    excess = np.broadcast_to(case.forces(v_ground).excess_n, np.broadcast_shapes(v_ground.shape, (1,) + case.shape))
-    if np.any(excess <= 0.0):
-        _raise_no_lift_off(case, v_ground, excess, where)
+    # a few speeds at a time: 513 speeds x a grid of 10 000 cases would hold 40 MB per force
+    for first in range(0, _CHECK_POINTS, _CHECK_CHUNK):
+        v_ground = frac[first:first + _CHECK_CHUNK] * case.v_ground_lof_mps
+        excess = np.broadcast_to(case.forces(v_ground).excess_n,
+                                 np.broadcast_shapes(v_ground.shape, (1,) + case.shape))
+        if np.any(excess <= 0.0):
+            v_all = frac * case.v_ground_lof_mps
+            _raise_no_lift_off(case, v_all, np.broadcast_to(case.forces(v_all).excess_n,
+                                                            np.broadcast_shapes(v_all.shape, (1,) + case.shape)),
+                               where)
 
 
 def _mean_forces(case):

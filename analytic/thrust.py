@@ -73,6 +73,10 @@ class _PerCase:
     def check_airspeed_range(self, airspeed_low_mps, airspeed_high_mps):
         """Raise if the model is not valid over the airspeeds a take-off needs (default: always valid)."""
 
+    def breakpoints_mps(self):
+        """Airspeeds [m/s] where T(v) is not smooth, shape (..., k); quadratures split there."""
+        return np.zeros(self.shape + (0,))
+
 
 @dataclass(frozen=True)
 class MFilePropellerThrust(_PerCase):
@@ -127,6 +131,11 @@ class MFilePropellerThrust(_PerCase):
         eta = ((((-7.982 * j + 25.93) * j - 31.6) * j + 17.0) * j - 3.0) * j + 0.47
         return np.where(j < 0.2, 0.3361, eta)
 
+    def breakpoints_mps(self):
+        """The airspeed of the efficiency clamp, J_rel = 0.2: v = 0.2 v_c n / n_c."""
+        v = 0.2 * np.asarray(self.cruise_speed_mps) * np.asarray(self.prop_rps) / np.asarray(self.cruise_rps)
+        return np.broadcast_to(v, self.shape)[..., None]
+
     def __call__(self, v_ground_mps, headwind_mps, rho_kgm3):
         v_ground = _as_number(v_ground_mps)
         j = (v_ground + headwind_mps) / (self.prop_rps * self.prop_diameter_m)
@@ -160,6 +169,7 @@ class TabulatedThrust(_PerCase):
 
     airspeed_mps: tuple
     thrust_n: tuple
+    linear_between_breakpoints = True
 
     def __post_init__(self):
         v = require_finite("airspeed_mps", self.airspeed_mps)
@@ -170,6 +180,9 @@ class TabulatedThrust(_PerCase):
             raise ValueError("TabulatedThrust: airspeed_mps must increase strictly")
         object.__setattr__(self, "airspeed_mps", v)
         object.__setattr__(self, "thrust_n", t)
+
+    def breakpoints_mps(self):
+        return self.airspeed_mps
 
     def check_airspeed_range(self, airspeed_low_mps, airspeed_high_mps):
         lo, hi = self.airspeed_mps[0], self.airspeed_mps[-1]
@@ -184,3 +197,81 @@ class TabulatedThrust(_PerCase):
         v_air = np.asarray(v_ground_mps) + headwind_mps
         out = np.interp(v_air, self.airspeed_mps, self.thrust_n)
         return np.broadcast_to(out, np.broadcast(v_air, rho_kgm3).shape) * 1.0
+
+
+@dataclass(frozen=True, init=False)
+class TabulatedThrusts(_PerCase):
+    """One ``TabulatedThrust`` per case of a sweep (shape ``(N,)``), interpolated row by row.
+
+    A grid of JSBSim runs gives every case its own thrust table, of its own length; the
+    vectorised methods (``analytic.sweep``) need them as one model. Shorter tables are padded
+    past their last airspeed with their last thrust, which is what linear interpolation with
+    end clamping gives anyway, so each row interpolates exactly as its ``TabulatedThrust``.
+    """
+
+    tables: tuple
+    airspeed_mps: np.ndarray
+    thrust_n: np.ndarray
+    linear_between_breakpoints = True
+
+    def __init__(self, tables):
+        tables = tuple(tables)
+        if not tables or not all(isinstance(t, TabulatedThrust) for t in tables):
+            raise ValueError("TabulatedThrusts: give one or more TabulatedThrust tables")
+        width = max(t.airspeed_mps.size for t in tables)
+        v = np.empty((len(tables), width))
+        f = np.empty((len(tables), width))
+        for row, t in enumerate(tables):
+            k = t.airspeed_mps.size
+            v[row, :k], f[row, :k] = t.airspeed_mps, t.thrust_n
+            v[row, k:] = t.airspeed_mps[-1] + np.arange(1, width - k + 1)
+            f[row, k:] = t.thrust_n[-1]
+        object.__setattr__(self, "tables", tables)
+        object.__setattr__(self, "airspeed_mps", v)
+        object.__setattr__(self, "thrust_n", f)
+
+    @property
+    def shape(self):
+        return (len(self.tables),)
+
+    def at(self, index, shape):
+        return self.tables[int(index[-1])]   # broadcasting aligns the cases on the last axis
+
+    def breakpoints_mps(self):
+        return self.airspeed_mps
+
+    def check_airspeed_range(self, airspeed_low_mps, airspeed_high_mps):
+        low = np.broadcast_to(airspeed_low_mps, self.shape)
+        high = np.broadcast_to(airspeed_high_mps, self.shape)
+        for row, table in enumerate(self.tables):
+            try:
+                table.check_airspeed_range(low[row], high[row])
+            except ValueError as exc:
+                raise ValueError(f"{exc} (case index {row})") from None
+
+    def __call__(self, v_ground_mps, headwind_mps, rho_kgm3):
+        n, width = self.airspeed_mps.shape
+        v_air = np.asarray(v_ground_mps, dtype=float) + headwind_mps
+        shape = np.broadcast_shapes(v_air.shape, np.shape(rho_kgm3), (n,))
+        query = np.broadcast_to(v_air, shape).reshape(-1, n)
+        if query.shape[0] >= 8:
+            # many speeds per case (a quadrature, the lift-off check): numpy's interp, row by row
+            out = np.empty(query.shape)
+            for row in range(n):
+                out[:, row] = np.interp(query[:, row], self.airspeed_mps[row], self.thrust_n[row])
+            return out.reshape(shape)
+        # one speed per case (an ODE step): a binary search in every row at once
+        start = np.arange(n) * width
+        knots, values = self.airspeed_mps.ravel(), self.thrust_n.ravel()
+        lo = np.broadcast_to(start, query.shape).copy()
+        hi = lo + (width - 1)
+        open_ = hi - lo > 1
+        while np.any(open_):
+            mid = (lo + hi) // 2
+            right = knots.take(mid) <= query
+            lo, hi = np.where(open_ & right, mid, lo), np.where(open_ & ~right, mid, hi)
+            open_ = hi - lo > 1
+        x0, x1 = knots.take(lo), knots.take(hi)
+        w = np.clip((query - x0) / (x1 - x0), 0.0, 1.0)
+        out = (1.0 - w) * values.take(lo) + w * values.take(hi)
+        return out.reshape(shape)

@@ -1,17 +1,26 @@
 """Time per case of the hand methods (printed, not asserted: this machine is shared and noisy).
 
-Eq. (5), Eq. (23) and Euler run over 100 000 broadcast cases in one call; the ODEs
-integrate case by case. Ratios are taken within this one run.
+Eq. (5), Eq. (23) and Euler run over 100 000 broadcast cases in one call; the scalar ODEs
+integrate case by case. Then the ODEs of a what-if grid (``analytic.sweep``): 2000 cases, each
+with its own 400-knot thrust table as a JSBSim run gives it, integrated all at once, against
+the scalar ODEs on the first 40 of them (goal: at most 0.2 ms per case with the same answers
+to 1e-6, issue 8). Ratios are taken within this one run.
 """
+from dataclasses import replace
 import time
 
 import numpy as np
 
 import analytic
 from analytic.inputs import build_case
+from analytic.sweep import ode23_many, ode_reference_many, stack_cases
+from analytic.thrust import TabulatedThrust
 
 N_VECTOR = 100_000
 N_ODE = 200
+N_GRID = 10_000
+N_SCALAR = 40
+KNOTS = 400
 
 
 def per_case(fn, case, n, repeat=3):
@@ -41,6 +50,33 @@ def main():
     print(f"{'method':<38}{'time per case':>16}{'x eq23':>10}")
     for name, t in rows:
         print(f"{name:<38}{t * 1e6:>13.3f} us{t / base:>10.0f}")
+    grid_odes(rng)
+
+
+def _tabulated(case):
+    v = np.linspace(case.headwind_mps, case.v_lof_tas_mps + 3.0, KNOTS)
+    return replace(case, thrust=TabulatedThrust(v, case.thrust(v - case.headwind_mps, case.headwind_mps,
+                                                                 case.rho_kgm3)))
+
+
+def grid_odes(rng):
+    cases = [_tabulated(build_case(mass_kg=m, headwind_mps=w, oat_c=t).case)
+             for m, w, t in zip(rng.uniform(850, 1100, N_GRID), rng.uniform(-3, 6, N_GRID), rng.uniform(-10, 35, N_GRID))]
+    sweep = stack_cases(cases)
+    print(f"\nwhat-if grid: {N_GRID} cases with {KNOTS}-knot thrust tables")
+    print(f"{'method':<38}{'all at once':>14}{'one by one':>14}{'ratio':>8}{'max rel diff':>14}")
+    for name, many, one in (("ode23 (RK23)", ode23_many, analytic.ode),
+                            ("ode reference", ode_reference_many, analytic.ode_reference)):
+        start = time.perf_counter()
+        got = many(sweep)
+        t_many = (time.perf_counter() - start) / N_GRID
+        start = time.perf_counter()
+        want = [one(c) for c in cases[:N_SCALAR]]
+        t_one = (time.perf_counter() - start) / N_SCALAR
+        diff = max(np.max(np.abs(got.s_m[:N_SCALAR] / [w.s_m for w in want] - 1.0)),
+                   np.max(np.abs(got.t_s[:N_SCALAR] / [w.t_s for w in want] - 1.0)))
+        print(f"{name:<38}{t_many * 1e3:>11.3f} ms{t_one * 1e3:>11.3f} ms{t_one / t_many:>8.0f}{diff:>14.1e}")
+    print("goal: at most 0.2 ms per case all at once, the same answers to 1e-6")
 
 
 if __name__ == "__main__":

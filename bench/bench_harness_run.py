@@ -2,18 +2,29 @@
 
 Both fly c172_roll on scripts/takeoff.xml at 120 Hz from a loaded model; the harness run
 includes applying the case, the atmosphere iteration, recording every channel each step,
-the conversion to SI and the event detection. Target (issue 3): ratio <= 1.25. Printed,
-not asserted: this machine is shared and noisy; best of several repeats, interleaved.
+the conversion to SI and the event detection. Target (issue 3): ratio <= 1.25.
+
+Then the same take-off as a batch case (issue 8: at most 1.3x the bare steps): cases through
+``executor_for(...).map`` on one worker process, the per-case time taken between the first
+and the last case's return to the parent, so that it holds everything a batch pays per case
+(the case set-up, the run, the time history and events, and their way back through the pipe)
+but not the one model load. The speed of this shared machine drifts by 20 % within a minute,
+so each repeat sets the mean of 8 batch cases against the mean of 8 bare loops flown just
+before, and the median ratio of the repeats is printed. Printed, not asserted: this machine
+is shared and noisy; best of several repeats, interleaved.
 """
 import time
 
 import jsbsim
 
+from harness.reconcile.batch import executor_for
 from harness.sim.aircraft import JSBSIM_ROOT, script_path
 from harness.sim.quiet import quiet_stdout
 from harness.sim.session import Session
 
 REPEATS = 7
+BATCH = 9          # cases per batch repeat: 8 intervals between returns
+BATCH_REPEATS = 5
 
 
 def bare_loop(n_steps):
@@ -46,6 +57,22 @@ def main():
     print(f"bare JSBSim step loop     {b * 1e3:8.1f} ms  ({b / n_steps * 1e6:.1f} us/step)")
     print(f"harness Session.run       {h * 1e3:8.1f} ms  ({h / n_steps * 1e6:.1f} us/step)")
     print(f"ratio harness / bare      {h / b:8.3f}   (target <= 1.25)")
+    ratios, cases = [], []
+    for _ in range(BATCH_REPEATS):
+        bare_mean = sum(bare_loop(n_steps) for _ in range(BATCH - 1)) / (BATCH - 1)
+        cases.append(batch_case_s())
+        ratios.append(cases[-1] / bare_mean)
+    ratios.sort()
+    print(f"batch case, 1 worker      {sorted(cases)[len(cases) // 2] * 1e3:8.1f} ms  (median of {BATCH_REPEATS})")
+    print(f"ratio batch case / bare   {ratios[len(ratios) // 2]:8.3f}   (target <= 1.3; "
+          f"repeats {ratios[0]:.3f}..{ratios[-1]:.3f})")
+
+
+def batch_case_s():
+    done = []
+    executor = executor_for("c172_roll", BATCH, processes=1)
+    executor.map([({}, False)] * BATCH, progress=lambda n=1: done.append(time.perf_counter()))
+    return (done[-1] - done[0]) / (len(done) - 1)
 
 
 if __name__ == "__main__":

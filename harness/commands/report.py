@@ -8,11 +8,9 @@ import base64
 import datetime as dt
 import html
 import platform
-import subprocess
 import sys
 import time
 from dataclasses import dataclass, field, replace
-from importlib import metadata
 from pathlib import Path
 
 import numpy as np
@@ -20,7 +18,7 @@ import pandas as pd
 
 from analytic import METHODS, euler_table, ode_reference
 from analytic.wind import eq12_wind_ratio, regulatory_wind_mps
-from harness.io import figures, output
+from harness.io import figures, output, provenance
 from harness.io.render import CSS, html_table, markdown_table
 from harness.reconcile import manual
 from harness.sim import units
@@ -70,27 +68,6 @@ class Report:
     failed: list = field(default_factory=list)
     regression: str = ""
     manual: list = field(default_factory=list)      # the flight-manual section in sentences
-
-
-def _git_commit():
-    try:
-        commit = subprocess.run(["git", "rev-parse", "HEAD"], cwd=REPO_ROOT, capture_output=True, text=True,
-                                check=True).stdout.strip()
-        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=REPO_ROOT,
-                               capture_output=True, text=True, check=True).stdout.strip()
-        return commit + (" (with uncommitted changes)" if dirty else "")
-    except (OSError, subprocess.CalledProcessError):
-        return "unknown (not a git checkout)"
-
-
-def _versions():
-    out = {"python": platform.python_version()}
-    for package in ("jsbsim", "numpy", "scipy", "pandas", "matplotlib"):
-        try:
-            out[package] = metadata.version(package)
-        except metadata.PackageNotFoundError:
-            out[package] = "not installed"
-    return out
 
 
 def _find(results, aircraft, surface, headwind_kt):
@@ -355,17 +332,17 @@ DA_ISA_OFFSETS_K = (0.0, 20.0)
 def _density_altitude_section(rep, processes, case_timeout_s, aircraft_root):
     """c172m (the real aeroplane) over pressure altitude at ISA and ISA+20 K: the trend, in the main report."""
     from analytic import atmosphere
-    from harness.reconcile.whatif import run_grid
-    frames = []
-    for offset in DA_ISA_OFFSETS_K:
-        for pa_ft in DA_PRESSURE_ALTITUDES_FT:
-            pa = pa_ft * units.FT_M
-            frame = run_grid("c172m", {"pressure_altitude_m": [pa]},
-                             {"oat_c": float(atmosphere.isa_temperature_c(pa)) + offset},
-                             processes=1, case_timeout_s=case_timeout_s, aircraft_root=aircraft_root)
-            rep.failed += [(f"c172m PA {pa_ft} ft ISA{offset:+g}", s) for s in frame[frame.method == "failed"].status]
-            frames.append(frame.assign(isa_offset_k=offset, pressure_altitude_ft=pa_ft))
-    frame = pd.concat(frames, ignore_index=True)
+    from harness.reconcile.whatif import run_cases
+    points = [(offset, pa_ft) for offset in DA_ISA_OFFSETS_K for pa_ft in DA_PRESSURE_ALTITUDES_FT]
+    cases = []
+    for offset, pa_ft in points:
+        pa = pa_ft * units.FT_M
+        keys = {"pressure_altitude_m": pa, "oat_c": float(atmosphere.isa_temperature_c(pa)) + offset}
+        cases.append(({"isa_offset_k": offset, "pressure_altitude_ft": pa_ft}, keys))
+    frame = run_cases("c172m", cases, processes=processes, case_timeout_s=case_timeout_s,
+                      aircraft_root=aircraft_root)
+    for _, row in frame[frame.method == "failed"].iterrows():
+        rep.failed.append((f"c172m PA {row.pressure_altitude_ft} ft ISA{row.isa_offset_k:+g}", row.status))
     keep = frame[frame.method.isin(["jsbsim_liftoff", "jsbsim_v_lof_crossing", "jsbsim_screen_50ft", "eq5", "eq23", "ode"])]
     keep = keep.assign(column=np.where(keep.method.str.startswith("jsbsim"), keep.method,
                                        keep.method + np.where(keep.thrust_model == "jsbsim", " (b)", " (a)")))
@@ -457,8 +434,8 @@ def build_report(cases=None, processes=None, baseline=BASELINE, with_manual=True
         rep.explanation = ["The built-in case failed; see the failed cases."]
     rep.provenance = {
         "date (UTC)": started.isoformat(timespec="seconds"),
-        "git commit": _git_commit(),
-        **{f"version {k}": v for k, v in _versions().items()},
+        "git commit": provenance.git_commit(),
+        **{f"version {k}": v for k, v in provenance.versions().items()},
         "machine": f"{platform.system()} {platform.machine()}",
         "cases": len(cases), "failed": len(rep.failed),
         "run time [s]": round(time.perf_counter() - t0, 1),

@@ -6,6 +6,7 @@ result of its own beyond what it plots.
 import io
 
 import matplotlib
+import matplotlib.ticker
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
@@ -113,8 +114,12 @@ def ground_roll_bars(labels, values_m, colors, poh_m, title):
     fig, ax = plt.subplots(figsize=(9, 4.5))
     x = np.arange(len(labels))
     ax.bar(x, values_m, color=colors)
+    top = max(np.nanmax(values_m), poh_m)
+    # headroom for the value labels: without it the tallest bar's label is cut at the frame
+    ax.set_ylim(0.0, 1.12 * top)
     for xi, v in zip(x, values_m):
-        ax.text(xi, v + 3, f"{v:.0f}", ha="center", fontsize=7)
+        ax.annotate(f"{v:.0f}", (xi, v), xytext=(0, 2), textcoords="offset points", ha="center", va="bottom",
+                    fontsize=7)
     ax.axhline(poh_m, color="black", ls="--", label=f"POH {poh_m:.0f} m")
     ax.set_xticks(x, labels, rotation=35, ha="right", fontsize=7)
     ax.set_ylabel("ground roll s_G [m]")
@@ -131,6 +136,10 @@ def euler_convergence(case, steps_s):
     fig, ax = plt.subplots(figsize=(6, 4.5))
     ax.loglog(steps_s, errors, "o-", label="Euler (Table 3), interpolated end")
     ax.loglog(steps_s, errors[0] * np.asarray(steps_s) / steps_s[0], "k--", lw=0.8, label="first order: error ~ dt")
+    # one plain label per step flown; matplotlib's minor log labels (2x10^-2, 3x10^-2, ...) ran into each other
+    ax.set_xticks(list(steps_s), [f"{dt:g}" for dt in steps_s])
+    ax.xaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
+    ax.yaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
     ax.set_xlabel("time step dt [s]")
     ax.set_ylabel("|s_G(Euler) - s_G(ODE)| [m]")
     ax.set_title("Euler error against the step, built-in case (a)")
@@ -217,4 +226,20 @@ def whatif_error_map(frame, axes, labels, methods=(("ode", "jsbsim"), ("eq23", "
             ax.set_ylabel("error [%]")
         ax.set_title(f"{labels.get(m, m)} ({'b' if tm == 'jsbsim' else 'a'})", fontsize=9)
     fig.tight_layout()
+    return _png(fig)
+
+
+def nightly_trends(series, title):
+    """Each headline figure over the nightly history: one panel per figure, a line per case."""
+    names = list(dict.fromkeys(series["figure"]))
+    fig, axes = plt.subplots(len(names), 1, figsize=(9, 2.4 * len(names)), squeeze=False, sharex=True)
+    for ax, name in zip(axes[:, 0], names):
+        for case, part in series[series.figure == name].groupby("case_id", sort=False):
+            ax.plot(part["run_id"], part["value"], "o-", ms=3, label=case)
+        ax.set_ylabel(name, fontsize=8)
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=6, loc="best")
+    axes[-1, 0].set_xlabel("nightly run (history id)")
+    axes[-1, 0].xaxis.set_major_locator(matplotlib.ticker.MaxNLocator(integer=True))
+    axes[0, 0].set_title(title)
     return _png(fig)

@@ -86,12 +86,11 @@ def effective_gravity_mps2(window, mass_kg):
     return float(np.mean(window["lift_n"] + window["thrust_up_n"] + window["gear_fz_n"]) / mass_kg)
 
 
-def matched_case(result, v_lof_cas_mps=None):
-    """The hand-method case (b): thrust, aero, mu, mass, g and rho as JSBSim had them.
+def matched_inputs(result, v_lof_cas_mps=None):
+    """What case (b) is made of, as plain numbers: ``build_case`` keys, the thrust table, g.
 
-    ``v_lof_cas_mps``: the methods' lift-off speed, if not the run's v_LOF (= its v_R). The
-    thrust is then tabulated up to that speed; the polar stays the one of the ground roll
-    before rotation, as the hand methods assume one attitude.
+    A what-if worker sends this back instead of the time history (issue 8); ``matched_case``
+    turns it into the case.
     """
     c, model = result.conditions, result.model
     v_lof = c.v_lof_cas_mps if v_lof_cas_mps is None else v_lof_cas_mps
@@ -110,9 +109,9 @@ def matched_case(result, v_lof_cas_mps=None):
     airspeed, thrust = _increasing(airspeed_signed, effective_thrust(w0, c.mu))
     airspeed[0] = min(airspeed[0], c.headwind_mps)   # the row at rest: v_G = 0, v = v_W
     keys = dict(mass_kg=c.mass_kg, wing_area_m2=model.wing_area_m2, span_m=model.span_m, mu=c.mu,
-                slope_deg=np.degrees(c.slope_rad), headwind_mps=c.headwind_mps,
+                slope_deg=float(np.degrees(c.slope_rad)), headwind_mps=c.headwind_mps,
                 rho_kgm3=float(np.mean(w["rho_kgm3"])), v_lof_mps=v_lof,
-                thrust_n=1.0)   # a placeholder: the tabulated thrust of this run replaces it below
+                thrust_n=1.0)   # a placeholder: the tabulated thrust of this run replaces it
     if model.cl0 is not None:
         # the model's own polar at the attitude and wing height it rolled at (dynamic-pressure mean)
         alpha_wing_deg = float(np.sum(weight * w["alpha_wing_deg"]))
@@ -129,17 +128,36 @@ def matched_case(result, v_lof_cas_mps=None):
         phi = ground_effect_factor(float(doc.wing_height_m), model.span_m)
         induced = float(phi) * cl ** 2 / (np.pi * float(doc.oswald_e) * aspect_ratio(model.span_m, model.wing_area_m2))
         keys.update(cl0=cl, alpha_deg=0.0, cd0=cd - induced)
-    base = build_case(**keys).case
-    return replace(base, thrust=TabulatedThrust(airspeed, thrust), g_mps2=gravity_mps2)
+    # arrays, not lists: 3 kB per table instead of 20 kB of Python floats, for 10 000 cases at once
+    return {"keys": {k: float(v) for k, v in keys.items()}, "airspeed_mps": np.asarray(airspeed, dtype=float),
+            "thrust_n": np.asarray(thrust, dtype=float), "g_mps2": gravity_mps2}
+
+
+def matched_case(result_or_inputs, v_lof_cas_mps=None):
+    """The hand-method case (b): thrust, aero, mu, mass, g and rho as JSBSim had them.
+
+    Takes a run, or its ``matched_inputs``. ``v_lof_cas_mps``: the methods' lift-off speed,
+    if not the run's v_LOF (= its v_R). The thrust is then tabulated up to that speed; the
+    polar stays the one of the ground roll before rotation, as the hand methods assume one
+    attitude.
+    """
+    d = result_or_inputs if isinstance(result_or_inputs, dict) else matched_inputs(result_or_inputs, v_lof_cas_mps)
+    base = build_case(**d["keys"]).case
+    return replace(base, thrust=TabulatedThrust(d["airspeed_mps"], d["thrust_n"]), g_mps2=d["g_mps2"])
+
+
+def document_inputs(result, v_lof_cas_mps=None):
+    """The ``build_case`` keys of case (a): the document's aircraft under this run's conditions."""
+    c = result.conditions
+    return dict(mass_kg=c.mass_kg, mu=c.mu, headwind_mps=c.headwind_mps,
+                pressure_altitude_m=c.pressure_altitude_m, oat_c=c.oat_c,
+                slope_deg=float(np.degrees(c.slope_rad)),
+                v_lof_mps=c.v_lof_cas_mps if v_lof_cas_mps is None else v_lof_cas_mps)
 
 
 def document_case(result, v_lof_cas_mps=None):
     """The hand-method case (a): the document's aircraft under this run's conditions."""
-    c = result.conditions
-    return build_case(mass_kg=c.mass_kg, mu=c.mu, headwind_mps=c.headwind_mps,
-                      pressure_altitude_m=c.pressure_altitude_m, oat_c=c.oat_c,
-                      slope_deg=float(np.degrees(c.slope_rad)),
-                      v_lof_mps=c.v_lof_cas_mps if v_lof_cas_mps is None else v_lof_cas_mps)
+    return build_case(**document_inputs(result, v_lof_cas_mps))
 
 
 def gap_budget(result, matched):

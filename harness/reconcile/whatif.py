@@ -1,10 +1,14 @@
 """A what-if grid flown and reconciled: one row per case x method, failed cases kept with their reason.
 
-Each case flies in a worker (``run_batch``: a dead or hung worker costs only its case) and is
-compared with every hand method, (a) the document's thrust and (b) the run's (``compare``).
+Each case flies in a worker (``run_batch``: a dead or hung worker costs only its case), which
+sends back JSBSim's events and the inputs of the hand methods (a), the document's thrust, and
+(b), the run's (``compare``). The parent then runs every hand method on all cases at once
+(``analytic.sweep``), with the answers ``compare`` gives one by one.
 The rows carry the grid keys as given, the resolved ``pressure_altitude_m, oat_c,
 density_altitude_m, mass_kg``, and ``method, thrust_model, s_m, t_s, status``, where the JSBSim
-rows are ``jsbsim_v_lof_crossing``, ``jsbsim_liftoff`` and ``jsbsim_screen_50ft``.
+rows are the run's events ``jsbsim_v_lof_crossing``, ``jsbsim_rotation``, ``jsbsim_nose_off``,
+``jsbsim_liftoff`` and ``jsbsim_screen_50ft``; every row of a flown case also carries the static
+run-up on the brakes, ``static_rpm`` and ``static_thrust_n``.
 """
 import sys
 from pathlib import Path
@@ -13,17 +17,19 @@ import numpy as np
 import pandas as pd
 from tqdm import tqdm
 
-from analytic import atmosphere
+from analytic import atmosphere, build_case
+from analytic.sweep import run_many, stack_cases
 from harness.io import cache, output
 from harness.reconcile.batch import executor_for
-from harness.reconcile.compare import compare
+from harness.reconcile.compare import document_inputs, matched_case, matched_inputs
 from harness.reconcile.executor import CASE_TIMEOUT_S
 from harness.reconcile.grid import grid_cases
 from harness.sim.aircraft import JSBSIM_ROOT, get_profile
 
 PROGRESS_AFTER_S = 3.0   # the bar shows only once a grid has run this long
-JSBSIM_EVENTS = {"jsbsim_v_lof_crossing": "v_lof_crossing", "jsbsim_liftoff": "liftoff",
-                 "jsbsim_screen_50ft": "screen_50ft"}
+RECONCILE_CHUNK = 2000   # cases reconciled at once: vectorised enough, and their rows stay small
+JSBSIM_EVENTS = {"jsbsim_v_lof_crossing": "v_lof_crossing", "jsbsim_rotation": "rotation",
+                 "jsbsim_nose_off": "nose_off", "jsbsim_liftoff": "liftoff", "jsbsim_screen_50ft": "screen_50ft"}
 
 
 def _resolved(result, keys):
@@ -48,59 +54,129 @@ def failed_rows(given, keys, error):
                  status=error)]
 
 
-def result_rows(given, keys, result):
-    """The rows of one flown case: JSBSim's events and every hand method (a), (b)."""
+def flown_payload(given, keys, result):
+    """What a worker sends back for one flown case: JSBSim's rows and the inputs of (a) and (b).
+
+    A few kB (the matched thrust table is most of it), JSON as it is, so the cache stores it
+    as it comes; the hand methods run on all cases at once in the parent (``reconcile``).
+    """
     base = dict(given, **_resolved(result, keys))
     df = result.timehistory
-    base["rho_kgm3"] = float(df["rho_kgm3"].iloc[int(np.searchsorted(df["t_s"].to_numpy(), 0.0))])
-    rows = []
-    for method, event in JSBSIM_EVENTS.items():
-        e = result.events.get(event)
-        rows.append(dict(base, method=method, thrust_model="jsbsim", s_m=e["s_m"] if e else np.nan,
-                         t_s=e["t_s"] if e else np.nan, status=result.status if e else f"not reached; {result.status}"))
+    release = int(np.searchsorted(df["t_s"].to_numpy(), 0.0))     # the row at brake release
+    base["rho_kgm3"] = float(df["rho_kgm3"].iloc[release])
+    # the static run-up on the brakes: what a pilot reads before releasing them
+    base["static_rpm"] = float(df["rpm"].iloc[release])
+    base["static_thrust_n"] = float(df["thrust_n"].iloc[release])
+    events = {method: result.events.get(event) for method, event in JSBSIM_EVENTS.items()}
+    payload = {"base": base, "status": result.status, "events": events, "inputs": None, "error": ""}
     if result.status != "ok" or result.events.get("v_lof_crossing") is None:
-        return rows
+        return payload
     try:
-        table, _ = compare(result)
+        payload["inputs"] = {"document": {k: float(v) for k, v in document_inputs(result).items()},
+                             "jsbsim": matched_inputs(result)}
     except ValueError as exc:
-        return rows + [dict(base, method="compare", thrust_model="", s_m=np.nan, t_s=np.nan,
-                            status=f"comparison failed: {exc}")]
-    for r in table.itertuples():
-        rows.append(dict(base, method=r.method, thrust_model=r.thrust_model, s_m=r.s_m, t_s=r.t_s,
-                         status="ok" if not r.note else f"no lift-off: {r.note}"))
+        payload["error"] = f"comparison failed: {exc}"
+    return payload
+
+
+def _jsbsim_rows(p):
+    rows = []
+    for method, e in p["events"].items():
+        rows.append(dict(p["base"], method=method, thrust_model="jsbsim", s_m=e["s_m"] if e else np.nan,
+                         t_s=e["t_s"] if e else np.nan, status=p["status"] if e else f"not reached; {p['status']}"))
     return rows
 
 
-def fly_and_reconcile(session, payload):
-    """A worker's case: fly, compare, and send back only the rows (and write the run if asked).
+def _method_rows(payloads, thrust_model, cases):
+    """Every hand method on the stacked cases of one thrust model: rows per payload index."""
+    results = run_many(stack_cases(cases))
+    rows = [[] for _ in payloads]
+    for i, p in enumerate(payloads):
+        for method, (s, t, errors) in results.items():
+            rows[i].append(dict(p["base"], method=method, thrust_model=thrust_model, s_m=float(s[i]),
+                                t_s=float(t[i]), status="ok" if not errors[i] else f"no lift-off: {errors[i]}"))
+    return rows
 
-    The time history stays in the worker: what crosses back is a few hundred bytes per case,
-    so memory does not grow with the grid (issue 8).
+
+def reconcile(payloads):
+    """The rows of flown cases: JSBSim's, then each hand method (a) and (b), vectorised over all.
+
+    A case whose inputs cannot be built keeps JSBSim's rows and a ``compare`` row with the reason,
+    as ``compare`` would fail for it alone.
+    """
+    out = [_jsbsim_rows(p) for p in payloads]
+    ready = []
+    for i, p in enumerate(payloads):
+        if p["error"]:
+            out[i].append(dict(p["base"], method="compare", thrust_model="", s_m=np.nan, t_s=np.nan,
+                               status=p["error"]))
+            continue
+        if p["inputs"] is None:
+            continue
+        try:
+            cases = (build_case(**p["inputs"]["document"]).case, matched_case(p["inputs"]["jsbsim"]))
+        except ValueError as exc:
+            out[i].append(dict(p["base"], method="compare", thrust_model="", s_m=np.nan, t_s=np.nan,
+                               status=f"comparison failed: {exc}"))
+            continue
+        ready.append((i, cases))
+    if ready:
+        chosen = [payloads[i] for i, _ in ready]
+        per_model = [_method_rows(chosen, model, [c[k] for _, c in ready])
+                     for k, model in enumerate(("document", "jsbsim"))]
+        for j, (i, _) in enumerate(ready):
+            out[i] += per_model[0][j] + per_model[1][j]
+    return out
+
+
+def fly_and_reconcile(session, payload):
+    """A worker's case: fly, and send back only what the tables need (and write the run if asked).
+
+    The time history stays in the worker: what crosses back is a few kB per case, so memory
+    does not grow with the grid by more than that (issue 8).
     """
     given, keys, regulatory_wind, keep_dir, cache_key, cache_folder = payload
     result = session.run(keys, regulatory_wind=regulatory_wind)
     if keep_dir is not None:
         output.write_run(result, keep_dir)
-    rows = result_rows(given, keys, result)
+    flown = flown_payload(given, keys, result)
     if cache_key is not None:      # at once, by the worker: an interrupted grid keeps what it flew
-        cache.store(cache_key, rows, cache_folder)
-    return rows
+        cache.store(cache_key, flown, cache_folder)
+    return flown
 
 
-def run_grid(aircraft, axes, fixed, regulatory_wind=False, processes=None, case_timeout_s=CASE_TIMEOUT_S,
-             aircraft_root=None, keep_timehistories=None, use_cache=False, cache_folder=None):
+def _compact(flown):
+    """A cached case with its thrust table as arrays again (JSON gives lists of Python floats)."""
+    matched = flown and flown.get("inputs") and flown["inputs"]["jsbsim"]
+    if matched:
+        for name in ("airspeed_mps", "thrust_n"):
+            matched[name] = np.asarray(matched[name], dtype=float)
+    return flown
+
+
+def run_grid(aircraft, axes, fixed, **options):
     """Fly the grid; the DataFrame of every case's rows in grid order, failed cases included.
+
+    ``options`` are those of ``run_cases``.
+    """
+    frame = run_cases(aircraft, grid_cases(axes, fixed), **options)
+    frame.attrs.update(axes=list(axes))
+    return frame
+
+
+def run_cases(aircraft, cases, regulatory_wind=False, processes=None, case_timeout_s=CASE_TIMEOUT_S,
+              aircraft_root=None, keep_timehistories=None, use_cache=False, cache_folder=None):
+    """Fly a list of ``(given, run_keys)`` cases (``grid_cases``) and reconcile them: the rows.
 
     ``keep_timehistories``: a folder; each case's run is written to ``caseNNNNN/`` in it (those
     cases are flown, not taken from the cache). ``use_cache``: take the cases the cache holds
     (``harness.io.cache``) and store the others as they finish. ``frame.attrs["n_flown"]`` says
     how many were flown.
     """
-    cases = grid_cases(axes, fixed)
     profile = get_profile(aircraft)
     keep = Path(keep_timehistories) if keep_timehistories else None
     keys_of = [None] * len(cases)
-    rows_of = [None] * len(cases)
+    flown_of = [None] * len(cases)
     if use_cache and keep is None:
         context = {"aircraft": aircraft, "rate_hz": 120.0, "regulatory_wind": bool(regulatory_wind),
                    "model": cache.model_hash(JSBSIM_ROOT, profile.aircraft_dir.parent if profile.from_package
@@ -108,8 +184,8 @@ def run_grid(aircraft, axes, fixed, regulatory_wind=False, processes=None, case_
                    "code": cache.code_hash(), "versions": cache.versions()}
         for i, (given, keys) in enumerate(cases):
             keys_of[i] = cache.case_key(context, {"given": given, "keys": keys})
-            rows_of[i] = cache.load(keys_of[i], cache_folder)
-    todo = [i for i in range(len(cases)) if rows_of[i] is None]
+            flown_of[i] = _compact(cache.load(keys_of[i], cache_folder))
+    todo = [i for i in range(len(cases)) if flown_of[i] is None]
     if todo:
         executor = executor_for(aircraft, len(todo), fly_and_reconcile, processes, aircraft_root=aircraft_root,
                                 case_timeout_s=case_timeout_s)
@@ -120,7 +196,15 @@ def run_grid(aircraft, axes, fixed, regulatory_wind=False, processes=None, case_
                                       keep / f"case{i:05d}" if keep else None, keys_of[i], cache_folder)
                                      for i in todo], progress=bar.update)
         for i, outcome in zip(todo, outcomes):
-            rows_of[i] = outcome.value if outcome.ok else failed_rows(*cases[i], outcome.error)
-    frame = pd.DataFrame([row for rows in rows_of for row in rows])
-    frame.attrs.update(axes=list(axes), n_cases=len(cases), n_flown=len(todo))
+            flown_of[i] = outcome.value if outcome.ok else outcome.error
+    frames = []
+    for first in range(0, len(cases), RECONCILE_CHUNK):   # rows as dicts for a chunk at a time, not all
+        chunk = range(first, min(first + RECONCILE_CHUNK, len(cases)))
+        ok = [i for i in chunk if isinstance(flown_of[i], dict)]
+        rows_of = dict(zip(ok, reconcile([flown_of[i] for i in ok])))
+        frames.append(pd.DataFrame([row for i in chunk for row in
+                                    (rows_of[i] if i in rows_of else failed_rows(*cases[i], flown_of[i]))]))
+    frame = pd.concat(frames, ignore_index=True) if frames else pd.DataFrame()
+    frame.attrs.update(axes=sorted({k for given, _ in cases for k in given}), n_cases=len(cases),
+                       n_flown=len(todo))
     return frame

@@ -1,0 +1,125 @@
+"""The hand methods over a whole grid at once (``analytic.sweep``, issue 8) against the scalar ones.
+
+Sources: the scalar methods themselves (``analytic.methods.ode``, scipy's RK23, and
+``ode_reference``, DOP853 at rtol 1e-11), numpy's ``interp`` for each table, and
+``harness.reconcile.compare`` for what a grid row must say about a flown case. The issue asks
+the vectorised ODE to give the scalar answers to 1e-6.
+"""
+from dataclasses import replace
+
+import numpy as np
+import pytest
+from hypothesis import given, settings, strategies as st
+
+from analytic import build_case, eq5, eq15, eq23, euler, ode, ode_reference
+from analytic.sweep import ode23_many, ode_reference_many, run_many, stack_cases
+from analytic.thrust import ConstantThrust, TabulatedThrust, TabulatedThrusts
+
+# the document's aircraft over the what-if ranges of its section 8 (mass, wind, surface,
+# slope, pressure altitude, temperature), every one able to lift off
+GRID = [dict(mass_kg=m, headwind_mps=w, surface=sfc, slope_deg=g, pressure_altitude_m=h, oat_c=t)
+        for m in (850.0, 1043.0) for w in (-2.0, 0.0, 6.0) for sfc in ("concrete", "grass")
+        for g in (-1.0, 1.0) for h, t in ((0.0, 15.0), (900.0, 35.0))]
+
+
+def _tabulated(case, scale):
+    """A thrust table over airspeed, kinked at every knot, from the m-file propeller scaled."""
+    v = np.linspace(case.headwind_mps, case.v_lof_tas_mps + 3.0, 40)
+    return TabulatedThrust(v, scale * case.thrust(v - case.headwind_mps, case.headwind_mps, case.rho_kgm3))
+
+
+@pytest.fixture(scope="module")
+def cases():
+    return [build_case(**keys).case for keys in GRID]
+
+
+@pytest.fixture(scope="module")
+def tabulated_cases(cases):
+    return [replace(c, thrust=_tabulated(c, 0.9 + 0.01 * i)) for i, c in enumerate(cases)]
+
+
+def test_ode23_many_takes_the_steps_of_scipy_rk23(cases, tabulated_cases):
+    # same algorithm, same steps, same event: the scalar RK23 of each case to 1e-9 (not to
+    # RK23's 1e-5 tolerance, which two different step sequences would differ by)
+    for group in (cases, tabulated_cases):
+        many = ode23_many(stack_cases(group))
+        one = [ode(c) for c in group]
+        np.testing.assert_allclose(many.s_m, [r.s_m for r in one], rtol=1e-9)
+        np.testing.assert_allclose(many.t_s, [r.t_s for r in one], rtol=1e-9)
+
+
+def test_ode_reference_many_is_the_converged_ode(cases, tabulated_cases):
+    for group in (cases, tabulated_cases):
+        many = ode_reference_many(stack_cases(group))
+        one = [ode_reference(c) for c in group]
+        np.testing.assert_allclose(many.s_m, [r.s_m for r in one], rtol=1e-6)   # the issue's bound
+        np.testing.assert_allclose(many.t_s, [r.t_s for r in one], rtol=1e-6)
+
+
+def test_a_single_case_gives_the_same_as_in_a_sweep(cases):
+    sweep = stack_cases(cases)
+    for fn in (ode23_many, ode_reference_many):
+        many = fn(sweep)
+        for i in (0, len(cases) - 1):
+            alone = fn(cases[i])
+            assert float(alone.s_m) == pytest.approx(float(many.s_m[i]), rel=1e-12)
+
+
+def test_closed_forms_and_euler_of_a_stack_equal_each_case(cases):
+    sweep = stack_cases(cases)
+    for fn in (eq5, eq15, eq23, euler):
+        many = fn(sweep)
+        np.testing.assert_allclose(many.s_m, [float(fn(c).s_m) for c in cases], rtol=1e-12)
+
+
+@settings(max_examples=40, deadline=None)
+@given(st.lists(st.lists(st.integers(0, 5000), min_size=2, max_size=12, unique=True), min_size=1, max_size=5),
+       st.lists(st.floats(-100.0, 6000.0), min_size=1, max_size=30))
+def test_tabulated_thrusts_interpolate_each_row_as_numpy(knots, queries):
+    tables = [TabulatedThrust(np.sort(k) / 50.0, np.cos(np.sort(k))) for k in knots]
+    stacked = TabulatedThrusts(tables)
+    q = np.array(queries)[:, None] / 50.0 * np.ones(len(tables))
+    got = stacked(q, 0.0, 1.225)
+    want = np.column_stack([np.interp(q[:, i], t.airspeed_mps, t.thrust_n) for i, t in enumerate(tables)])
+    np.testing.assert_allclose(got, want, rtol=1e-12, atol=1e-12)
+
+
+def test_one_case_that_cannot_lift_off_fails_alone(cases):
+    # 1043 kg with a thrust far below the friction of grass (Table 2's 0.08 x m g): no lift-off
+    weak = replace(cases[1], thrust=ConstantThrust(300.0))
+    strong = [replace(c, thrust=ConstantThrust(2100.0)) for c in cases[:3]]
+    results = run_many(stack_cases(strong[:1] + [weak] + strong[1:]))
+    for name, (s, t, errors) in results.items():
+        if name == "eq15":       # Eq. (15) ignores friction: it always "lifts off"
+            continue
+        assert np.isnan(s[1]) and "lift" in errors[1], name
+        assert errors[0] == errors[2] == errors[3] == "", name
+        assert s[2] == pytest.approx(float(run_many(strong[1])[name][0]), rel=1e-12)
+
+
+def test_stacking_refuses_mixed_thrust_models(cases):
+    other = replace(cases[1], thrust=ConstantThrust(2100.0))
+    with pytest.raises(ValueError, match="same kind of thrust model"):
+        stack_cases([cases[0], other])
+
+
+@pytest.mark.jsbsim
+def test_grid_rows_equal_compare_case_by_case():
+    """A grid's reconciliation (vectorised, in the parent) says what ``compare`` says per case."""
+    from harness.reconcile.compare import compare
+    from harness.reconcile.whatif import flown_payload, reconcile
+    from harness.sim.session import Session
+
+    session = Session("c172m")
+    keys_list = [{}, {"surface": "grass", "headwind_mps": -2.0}, {"pressure_altitude_m": 1500.0, "oat_c": 30.0}]
+    results = [session.run(k) for k in keys_list]
+    session.close()
+    rows = reconcile([flown_payload({}, k, r) for k, r in zip(keys_list, results)])
+    tolerance = {"ode23": 1e-9, "ode": 1e-6}
+    for r, case_rows in zip(results, rows):
+        table, _ = compare(r)
+        for want in table.itertuples():
+            got = [x for x in case_rows if x["method"] == want.method and x["thrust_model"] == want.thrust_model]
+            assert len(got) == 1
+            assert got[0]["s_m"] == pytest.approx(want.s_m, rel=tolerance.get(want.method, 1e-12))
+            assert got[0]["t_s"] == pytest.approx(want.t_s, rel=tolerance.get(want.method, 1e-12))
