@@ -26,6 +26,7 @@ bench: $(STAMP)
 	$(BIN)/python bench/bench_hand_methods.py
 	$(BIN)/python bench/bench_harness_run.py
 	$(BIN)/python bench/bench_whatif.py
+	$(BIN)/python bench/bench_whatif_memory.py
 
 clean:
 	rm -rf $(VENV) build *.egg-info

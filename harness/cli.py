@@ -45,8 +45,6 @@ def build_parser():
                      help="fly your own copy of the project's aircraft folders (DIR holds c172_roll/, c172m/)")
     rep.add_argument("--case-timeout-s", type=float, default=CASE_TIMEOUT_S,
                      help=f"wall-clock limit of one case [s] (default {CASE_TIMEOUT_S:g})")
-    rep.add_argument("--update-baseline", action="store_true",
-                     help="also write results/baseline/cases.csv and report.md (commit them)")
     wi = sub.add_parser("whatif", help="a grid of take-offs (density altitude, mass, wind, surface) against the hand methods")
     wi.add_argument("--aircraft", default="c172m", help="c172m (default), c172_roll, c172p or c172x")
     _case_options(wi)
@@ -75,6 +73,25 @@ def build_parser():
     li.add_argument("--case-timeout-s", type=float, default=CASE_TIMEOUT_S,
                     help=f"wall-clock limit of one run [s] (default {CASE_TIMEOUT_S:g})")
     li.add_argument("--json", action="store_true", help="print JSON")
+    ni = sub.add_parser("nightly", help="the regression suite: every figure against the baseline and the invariants")
+    ni.add_argument("--suite", metavar="FILE.toml", help="the suite (default: suites/nightly.toml)")
+    ni.add_argument("--baseline", metavar="DIR", help="baseline folder with cases.csv and tolerances.toml "
+                                                      "(default: results/baseline/)")
+    ni.add_argument("--history", metavar="FILE.sqlite", help="history database (default: results/history.sqlite)")
+    ni.add_argument("--junit", metavar="FILE.xml", help="also write a JUnit XML file (one testcase per check)")
+    ni.add_argument("--out", metavar="DIR", help="directory for nightly.md, .html, figures.csv "
+                                                 "(default: results/nightly/)")
+    ni.add_argument("--processes", type=int, default=None, help="worker processes (default: all cores)")
+    ni.add_argument("--update-baseline", action="store_true", help="accept this run's figures as the new baseline")
+    ni.add_argument("--reason", metavar="TEXT", help="why the new numbers are right (needed with --update-baseline)")
+    ni.add_argument("--aircraft-root", default=None, metavar="DIR", help="fly your own copy of the aircraft folders")
+    ni.add_argument("--case-timeout-s", type=float, default=CASE_TIMEOUT_S,
+                    help=f"wall-clock limit of one case [s] (default {CASE_TIMEOUT_S:g})")
+    hi = sub.add_parser("history", help="a nightly figure over time, from the history database")
+    hi.add_argument("--history", metavar="FILE.sqlite", help="history database (default: results/history.sqlite)")
+    hi.add_argument("--figure", default="jsbsim_liftoff.s_m", help="figure name or glob (default jsbsim_liftoff.s_m)")
+    hi.add_argument("--case", default="*", help="case name glob (default: every case)")
+    hi.add_argument("--plot", metavar="FILE.png", help="also plot it")
     sub.add_parser("keys", help="print the case keys with unit, default and meaning (Markdown)")
     return parser
 
@@ -98,6 +115,12 @@ def main(argv=None):
         if args.command == "limit":
             from harness.commands import limit
             return limit.main(args)
+        if args.command == "nightly":
+            from harness.commands import nightly
+            return nightly.main(args)
+        if args.command == "history":
+            from harness.commands import history
+            return history.main(args)
         if args.command == "keys":
             from analytic.inputs import keys_markdown
             print(keys_markdown())

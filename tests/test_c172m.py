@@ -40,7 +40,7 @@ def test_ground_roll_on_the_sea_level_row_within_3_percent(sea_level_row, i):
     assert s == pytest.approx(cell.ground_roll_m, rel=0.03)
 
 
-@pytest.mark.xfail(strict=True, reason="issue 7 target not met: the totals over 50 ft are 13-15 % long. "
+@pytest.mark.xfail(strict=True, reason="issue 7 target not met: the totals over 50 ft are 14-16 % long. "
                    "The manual's air distances need a mean climb gradient of about 0.115 at 59 KIAS, "
                    "but its own 645 fpm climb figure (which c172m meets within 4 %) gives about 0.10")
 @pytest.mark.parametrize("i", range(len(ROW)))

@@ -13,3 +13,22 @@ def test_readme_key_table_is_the_codes():
 def test_readme_shows_the_two_commands_first():
     first_block = README.split("```")[1]
     assert "make report" in first_block and "make test" in first_block
+
+
+def test_readme_names_every_option_of_every_command():
+    # the CLI's own parser is the source: each subcommand and each of its options appears in the README
+    import argparse
+
+    from harness.cli import build_parser
+    parser = build_parser()
+    sub = next(a for a in parser._actions if isinstance(a, argparse._SubParsersAction))
+    missing = []
+    for name, p in sub.choices.items():
+        if f"harness {name}" not in README:
+            missing.append(f"harness {name}")
+        for action in p._actions:
+            if action.help == argparse.SUPPRESS:
+                continue
+            missing += [f"{name} {o}" for o in action.option_strings if o.startswith("--") and o != "--help"
+                        and o not in README]
+    assert missing == []

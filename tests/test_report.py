@@ -6,14 +6,14 @@ fail); the default matrix is what `make report` runs.
 import base64
 import html
 import re
-import shutil
-import subprocess
 from html.parser import HTMLParser
 
 import matplotlib.image as mpimg
 import numpy as np
 import pandas as pd
 import pytest
+
+import browser
 
 from harness.io import output
 from harness.commands import report
@@ -161,38 +161,12 @@ def test_atomic_write_keeps_the_old_file_when_the_writer_fails(tmp_path, monkeyp
     assert path.read_text() == "old" and [p.name for p in tmp_path.iterdir()] == ["x.txt"]
 
 
-def _chromium():
-    found = shutil.which("chromium")
-    if found:
-        return found
-    if shutil.which("apt-get") is None:
-        pytest.skip("no chromium and no apt-get to install Debian's chromium")
-    proc = subprocess.run(["apt-get", "install", "-y", "-q", "chromium"], capture_output=True, text=True, timeout=600)
-    if proc.returncode != 0 or not shutil.which("chromium"):
-        pytest.skip(f"Debian's chromium could not be installed: {proc.stderr.strip()[-300:]}")
-    return shutil.which("chromium")
-
-
 def test_html_renders_in_headless_chromium_without_broken_images(built, tmp_path):
-    browser = _chromium()
-    page = (built[1] / "report.html").read_text()
-    probe = ("<script>window.addEventListener('load', function () {"
-             "var imgs = document.images, bad = 0;"
-             "for (var i = 0; i < imgs.length; i++) { if (!imgs[i].complete || imgs[i].naturalWidth === 0) bad++; }"
-             "document.body.setAttribute('data-images', imgs.length);"
-             "document.body.setAttribute('data-broken', bad); });</script>")
-    probed = tmp_path / "probe.html"
-    probed.write_text(page.replace("</body>", probe + "</body>"))
-    proc = subprocess.run([browser, "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
-                           "--disable-background-networking", "--disable-component-update", "--disable-sync",
-                           f"--user-data-dir={tmp_path / 'profile'}", "--virtual-time-budget=10000",
-                           "--dump-dom", probed.as_uri()], capture_output=True, text=True, timeout=120)
-    dom = proc.stdout
-    images = re.search(r'data-images="(\d+)"', dom)
-    broken = re.search(r'data-broken="(\d+)"', dom)
-    assert images and broken, proc.stderr[-500:]
-    assert int(images.group(1)) == len(built[0].figures)
-    assert int(broken.group(1)) == 0
+    images, broken = browser.images_in_page(built[1] / "report.html", tmp_path)
+    assert images == len(built[0].figures)
+    assert broken == 0
+    shot = browser.screenshot(built[1] / "report.html", tmp_path)
+    assert browser.drawn_rows(shot) > 200          # text, tables and figures, not a blank page
 
 
 def test_against_the_flight_manual_section(built):

@@ -1,7 +1,31 @@
-"""The nightly regression: a DataFrame of what moved against the committed baseline."""
+"""The report's regression: a DataFrame of what moved against the nightly baseline's matrix group.
+
+Sources: the baseline format of ``harness nightly`` (one row per case x figure) and the
+tolerances file beside it; the expected rows are the ones this test moves.
+"""
+import json
+
 import pandas as pd
 
-from harness.commands.report import REGRESSION_TOL_M, regression_table
+from harness.commands.report import regression_table
+
+TOLERANCES = """
+[[tolerance]]
+figures = "*"
+rel = 0.0
+abs = 0.01
+reason = "1 cm, for this test"
+"""
+
+
+def _baseline(rows):
+    out = []
+    for aircraft, surface, kt, method, thrust_model, s, t in rows:
+        given = json.dumps({"surface": surface, "headwind_kt": kt}, sort_keys=True)
+        tag = method if method.startswith("jsbsim") else f"{method}({thrust_model})"
+        case = f"{aircraft}, surface {surface}, headwind_kt {kt:g}"
+        out += [("matrix", case, aircraft, given, f"{tag}.s_m", s), ("matrix", case, aircraft, given, f"{tag}.t_s", t)]
+    return pd.DataFrame(out, columns=["group", "case", "aircraft", "given", "figure", "value"])
 
 
 def _frame(rows):
@@ -9,16 +33,19 @@ def _frame(rows):
 
 
 def test_regression_lists_moved_new_and_gone_rows(tmp_path):
-    base = _frame([("c172_roll", "concrete", 0.0, "ode", "jsbsim", 239.80, 14.59),
-                   ("c172_roll", "concrete", 0.0, "eq5", "jsbsim", 229.10, 16.02),
-                   ("c172_roll", "grass", 0.0, "ode", "jsbsim", 269.70, 16.00)])
+    rows = [("c172_roll", "concrete", 0.0, "ode", "jsbsim", 239.80, 14.59),
+            ("c172_roll", "concrete", 0.0, "eq5", "jsbsim", 229.10, 16.02),
+            ("c172_roll", "grass", 0.0, "ode", "jsbsim", 269.70, 16.00),
+            ("c172p", "grass", 0.0, "jsbsim_liftoff", "jsbsim", 297.4, 17.0)]
     path = tmp_path / "cases.csv"
-    base.to_csv(path, index=False)
-    now = _frame([("c172_roll", "concrete", 0.0, "ode", "jsbsim", 239.80 + 0.5 * REGRESSION_TOL_M, 14.59),  # within
-                  ("c172_roll", "concrete", 0.0, "eq5", "jsbsim", 230.10, 16.02),                           # moved 1 m
-                  ("c172p", "grass", 0.0, "ode", "jsbsim", 297.4, 17.0)])                                   # new
+    _baseline(rows[:3]).to_csv(path, index=False)
+    (tmp_path / "tolerances.toml").write_text(TOLERANCES)
+    now = _frame([("c172_roll", "concrete", 0.0, "ode", "jsbsim", 239.80 + 0.005, 14.59),  # within 1 cm
+                  ("c172_roll", "concrete", 0.0, "eq5", "jsbsim", 230.10, 16.02),          # moved 1 m
+                  rows[3]])                                                              # new
     table, sentence = regression_table(now, path)
-    assert sorted(zip(table["method"], table["change"])) == [("eq5", "moved"), ("ode", "gone"), ("ode", "new")]
+    assert sorted(zip(table["method"], table["change"])) == [("eq5", "moved"), ("jsbsim_liftoff", "new"),
+                                                             ("ode", "gone")]
     moved = table[table.change == "moved"].iloc[0]
     assert moved.ds_m == 230.10 - 229.10
     assert "3 of 4 rows differ" in sentence
@@ -26,4 +53,4 @@ def test_regression_lists_moved_new_and_gone_rows(tmp_path):
 
 def test_no_baseline_says_so(tmp_path):
     table, sentence = regression_table(_frame([]), tmp_path / "missing.csv")
-    assert table is None and "No baseline" in sentence
+    assert table is None and "No baseline" in sentence and "harness nightly" in sentence

@@ -7,6 +7,7 @@ sentences. The explanation is written from the numbers of the run, not canned.
 import base64
 import datetime as dt
 import html
+import json
 import platform
 import sys
 import time
@@ -24,7 +25,6 @@ from harness.reconcile import manual
 from harness.sim import units
 from harness.reconcile.executor import CASE_TIMEOUT_S
 from harness.sim.aircraft import REPO_ROOT
-from harness.sim.paths import CHECKOUT
 from harness.reconcile.compare import LABELS
 from harness.io.reference import document_table, document_value
 from harness.reconcile.matrix import (DOCUMENT_CLOSED_FORM_M, DOCUMENT_NUMERICAL_M, HEADWINDS_KT, POH_M, cases_frame,
@@ -203,30 +203,57 @@ def budget_note(budget):
 
 
 KEY_COLUMNS = ["aircraft", "surface", "headwind_kt", "method", "thrust_model"]
-REGRESSION_TOL_M = 0.01
+
+
+def baseline_matrix(baseline_path):
+    """The matrix group of the nightly baseline (long: one row per case x figure) as report rows,
+    with each row's tolerance on s and t from the baseline's ``tolerances.toml``."""
+    from harness.reconcile.suite import load_tolerances, tolerance_for
+    path = Path(baseline_path)
+    base = pd.read_csv(path)
+    if "figure" not in base.columns:
+        raise ValueError(f"{path}: not a nightly baseline (no column 'figure')")
+    tolerances = load_tolerances(path.parent / "tolerances.toml")
+    m = base[base.group == "matrix"].copy()
+    given = m["given"].map(json.loads)
+    m["surface"] = given.map(lambda g: g.get("surface"))
+    m["headwind_kt"] = given.map(lambda g: float(g.get("headwind_kt", 0.0)))
+    name = m["figure"].str.rsplit(".", n=1).str[0]
+    m["quantity"] = m["figure"].str.rsplit(".", n=1).str[1]
+    m["method"] = name.str.replace(r"\(.*\)$", "", regex=True)
+    m["thrust_model"] = np.where(name.str.contains("(", regex=False), name.str.extract(r"\((.*)\)$")[0], "jsbsim")
+    m = m[m.quantity.isin(["s_m", "t_s"])]
+    m["tol"] = [tolerance_for(tolerances, "matrix", f, path.parent / "tolerances.toml").width(v)
+                for f, v in zip(m["figure"], m["value"])]
+    wide = m.pivot_table(index=KEY_COLUMNS, columns="quantity", values=["value", "tol"], sort=False)
+    wide.columns = [q if kind == "value" else f"tol_{q}" for kind, q in wide.columns]
+    return wide.reset_index()
 
 
 def regression_table(cases, baseline_path):
-    """Differences of s_m and t_s against the committed baseline beyond 1 cm (JSBSim is deterministic).
+    """Differences of s_m and t_s against the nightly baseline's matrix group beyond its tolerances.
 
     Returns (DataFrame of the rows that moved, appeared or vanished, a sentence), or
     (None, sentence) when there is no baseline.
     """
     if not Path(baseline_path).exists():
-        return None, f"No baseline at {baseline_path}; `harness report --update-baseline` writes one."
-    base = pd.read_csv(baseline_path)
-    merged = cases.merge(base, on=KEY_COLUMNS, how="outer", suffixes=("", "_baseline"), indicator=True)
+        return None, (f"No baseline at {baseline_path}; `harness nightly --update-baseline --reason TEXT` "
+                      "writes one.")
+    base = baseline_matrix(baseline_path)
+    mine = cases[cases.method != "failed"]
+    merged = mine.merge(base, on=KEY_COLUMNS, how="outer", suffixes=("", "_baseline"), indicator=True)
     merged["ds_m"] = merged["s_m"] - merged["s_m_baseline"]
     merged["dt_s"] = merged["t_s"] - merged["t_s_baseline"]
-    moved = merged[(merged["_merge"] != "both") | (merged["ds_m"].abs() > REGRESSION_TOL_M)
-                   | (merged["dt_s"].abs() > REGRESSION_TOL_M)]
+    moved = merged[(merged["_merge"] != "both") | (merged["ds_m"].abs() > merged["tol_s_m"])
+                   | (merged["dt_s"].abs() > merged["tol_t_s"])]
     table = moved[KEY_COLUMNS + ["s_m_baseline", "s_m", "ds_m", "t_s_baseline", "t_s", "dt_s"]].copy()
     table.insert(len(KEY_COLUMNS), "change", moved["_merge"].map(
         {"both": "moved", "left_only": "new", "right_only": "gone"}).astype(str))
     if len(table) == 0:
-        return table, (f"All {len(merged)} rows agree with the committed baseline to {REGRESSION_TOL_M * 100:g} cm "
-                       f"in s and {REGRESSION_TOL_M} s in t.")
-    return table, f"{len(table)} of {len(merged)} rows differ from the committed baseline by more than 1 cm or 0.01 s."
+        return table, (f"All {len(merged)} rows agree with the committed baseline (`harness nightly`'s) within "
+                       "its tolerances (results/baseline/tolerances.toml).")
+    return table, (f"{len(table)} of {len(merged)} rows differ from the committed baseline by more than its "
+                   "tolerances (results/baseline/tolerances.toml).")
 
 
 def closest_methods(cases):
@@ -541,15 +568,6 @@ def write_report(rep, out_dir):
 def main(args):
     rep = build_report(processes=args.processes, case_timeout_s=args.case_timeout_s, aircraft_root=args.aircraft_root)
     write_report(rep, args.out)
-    if args.update_baseline:
-        if CHECKOUT is None:
-            raise ValueError("--update-baseline: the baseline is committed with the project; run it in a checkout")
-        title = next(t for t in rep.tables if t.startswith("Regression against"))
-        rep.tables[title] = pd.DataFrame()
-        rep.notes[title] = rep.regression = "This report is the committed baseline."
-        output.write_csv(BASELINE, rep.cases)
-        output.atomic_write_text(BASELINE.parent / "report.md", render_markdown(rep))
-        print(f"baseline updated: {BASELINE}")
     print(f"report: {Path(args.out) / 'report.html'} ({rep.provenance['cases']} cases, "
           f"{len(rep.failed)} failed, {rep.provenance['run time [s]']} s)")
     for label, err in rep.failed:

@@ -110,7 +110,11 @@ def thrust_curves(runs, document):
 
 
 def ground_roll_bars(labels, values_m, colors, poh_m, title):
-    """s_G per method as bars, with the flight manual's figure as a line."""
+    """s_G per method as bars, with the flight manual's figure as a line (PNG)."""
+    return _png(ground_roll_bars_figure(labels, values_m, colors, poh_m, title))
+
+
+def ground_roll_bars_figure(labels, values_m, colors, poh_m, title):
     fig, ax = plt.subplots(figsize=(9, 4.5))
     x = np.arange(len(labels))
     ax.bar(x, values_m, color=colors)
@@ -126,11 +130,16 @@ def ground_roll_bars(labels, values_m, colors, poh_m, title):
     ax.set_title(title)
     ax.legend()
     ax.grid(alpha=0.3, axis="y")
-    return _png(fig)
+    return fig
 
 
 def euler_convergence(case, steps_s):
-    """|Euler - reference ODE| against dt on log axes, with a first-order slope."""
+    """|Euler - reference ODE| against dt on log axes, with a first-order slope: (PNG, errors)."""
+    fig, errors = euler_convergence_figure(case, steps_s)
+    return _png(fig), errors
+
+
+def euler_convergence_figure(case, steps_s):
     ref = float(ode_reference(case).s_m)
     errors = np.array([abs(float(euler(case, dt_s=dt).s_m) - ref) for dt in steps_s])
     fig, ax = plt.subplots(figsize=(6, 4.5))
@@ -145,7 +154,7 @@ def euler_convergence(case, steps_s):
     ax.set_title("Euler error against the step, built-in case (a)")
     ax.grid(alpha=0.3, which="both")
     ax.legend(fontsize=8)
-    return _png(fig), errors
+    return fig, errors
 
 
 def distance_vs_density_altitude(frame, title, methods=("eq5", "eq23", "ode"), labels=None):

@@ -1,0 +1,28 @@
+"""``harness history``: a nightly figure over time, printed and (``--plot``) plotted."""
+from pathlib import Path
+
+from harness.io import figures, history, output
+from harness.io.render import markdown_table
+
+DEFAULT_HISTORY = Path("results") / "history.sqlite"
+
+
+def main(args):
+    path = Path(args.history) if args.history else DEFAULT_HISTORY
+    if not path.is_file():
+        raise ValueError(f"--history {path}: no history database here (`harness nightly` writes one)")
+    s = history.series(path, figure=args.figure, case=args.case)
+    if s.empty:
+        print(f"no nightly run holds a figure matching {args.figure!r} for cases matching {args.case!r}")
+        return 1
+    table = s.pivot_table(index=["run_id", "time_utc"], columns=["case_id", "figure"], values="value",
+                          sort=False).reset_index()
+    table.columns = [" ".join(str(x) for x in c if x) if isinstance(c, tuple) else c for c in table.columns]
+    print(markdown_table(table))
+    updates = history.updates(path)
+    if len(updates):
+        print(f"\nbaseline updates: {', '.join(f'run {r} ({why})' for r, why in updates.groupby('run_id').reason.first().items())}")
+    if args.plot:
+        output.atomic_write_bytes(args.plot, figures.nightly_trends(s, f"{args.figure}, nightly history"))
+        print(f"plot: {args.plot}")
+    return 0

@@ -1,0 +1,172 @@
+"""The nightly suite (``suites/nightly.toml``) and the tolerances of a baseline (``tolerances.toml``).
+
+Both are reviewed TOML files. Anything wrong in them is a ``SuiteError`` (exit 2) that names
+the file and the entry, before anything flies.
+"""
+import fnmatch
+import itertools
+import tomllib
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from harness.reconcile.grid import parse_spec
+from harness.sim import units
+from harness.sim.aircraft import JSBSIM_ROOT, get_profile
+from harness.sim.session import RUN_KEYS
+
+DEFAULT_SUITE = JSBSIM_ROOT / "suites" / "nightly.toml"
+#: chart columns a band may refer to (reference/poh_c172m_takeoff_sea_level.csv)
+CHART_COLUMNS = ("ground_roll_m", "total_50ft_m")
+
+
+class SuiteError(ValueError):
+    """A suite, baseline or tolerance file that cannot be used (exit 2); the message names it."""
+
+
+@dataclass(frozen=True)
+class Band:
+    figure: str
+    chart: str
+    within_pct: float
+    reason: str
+    known: str = ""
+
+
+@dataclass
+class Group:
+    name: str
+    description: str
+    aircraft: tuple
+    fixed: dict
+    axes: dict                  # key -> values as the suite gives them
+    regulatory_wind: bool = False
+    bands: tuple = ()
+    cases: list = field(default_factory=list)   # (aircraft, given, run_keys)
+
+
+def _read_toml(path, what):
+    path = Path(path)
+    if not path.is_file():
+        raise SuiteError(f"{path}: no such {what}")
+    try:
+        return tomllib.loads(path.read_text())
+    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as exc:
+        raise SuiteError(f"{path}: malformed {what}: {exc}") from None
+
+
+def _expand(group, where):
+    """The group's cases: every aircraft x every combination of its axes."""
+    values = {}
+    for key, spec in group.axes.items():
+        run_key = "headwind_mps" if key == "headwind_kt" else key
+        try:
+            values[key] = parse_spec(run_key, str(spec))
+        except ValueError as exc:
+            raise SuiteError(f"{where}: {exc}") from None
+    cases = []
+    for aircraft in group.aircraft:
+        for combo in itertools.product(*values.values()):
+            given = dict(zip(values, combo))
+            keys = dict(group.fixed)
+            for k, v in given.items():
+                if k == "headwind_kt":
+                    keys["headwind_mps"] = v * units.KT_MPS
+                else:
+                    keys[k] = v
+            cases.append((aircraft, given, keys))
+    return cases
+
+
+def load_suite(path=DEFAULT_SUITE):
+    """The groups of a suite file, each with its cases; ``SuiteError`` naming the file and entry."""
+    data = _read_toml(path, "suite file")
+    groups = []
+    entries = data.get("group")
+    if not isinstance(entries, list) or not entries:
+        raise SuiteError(f"{path}: a suite needs one or more [[group]] entries")
+    for i, g in enumerate(entries):
+        where = f"{path}: group {g.get('name', i + 1)!s}"
+        unknown = set(g) - {"name", "description", "aircraft", "set", "grid", "regulatory_wind", "band"}
+        if unknown:
+            raise SuiteError(f"{where}: unknown entry {sorted(unknown)[0]!r}")
+        if not isinstance(g.get("name"), str) or not g["name"]:
+            raise SuiteError(f"{where}: needs a name")
+        aircraft = g.get("aircraft")
+        if not isinstance(aircraft, list) or not aircraft:
+            raise SuiteError(f"{where}: aircraft must be a list of aircraft names")
+        for a in aircraft:
+            try:
+                get_profile(a)
+            except ValueError as exc:
+                raise SuiteError(f"{where}: {exc}") from None
+        fixed, axes = g.get("set", {}), g.get("grid", {})
+        for key in list(fixed) + list(axes):
+            if key not in RUN_KEYS and key != "headwind_kt":
+                raise SuiteError(f"{where}: {key!r} is not a run key ({', '.join(RUN_KEYS)}, headwind_kt)")
+        clash = set(fixed) & set(axes)
+        if clash:
+            raise SuiteError(f"{where}: {sorted(clash)[0]} is both in set and in grid")
+        bands = []
+        for b in g.get("band", []):
+            try:
+                band = Band(str(b["figure"]), str(b["chart"]), float(b["within_pct"]), str(b["reason"]),
+                            str(b.get("known", "")))
+            except (KeyError, TypeError, ValueError) as exc:
+                raise SuiteError(f"{where}: a band needs figure, chart, within_pct and reason ({exc})") from None
+            if band.chart not in CHART_COLUMNS or band.within_pct <= 0:
+                raise SuiteError(f"{where}: band {band.figure}: chart one of {', '.join(CHART_COLUMNS)}, "
+                                 "within_pct > 0")
+            bands.append(band)
+        group = Group(g["name"], str(g.get("description", "")), tuple(aircraft), dict(fixed), dict(axes),
+                      bool(g.get("regulatory_wind", False)), tuple(bands))
+        group.cases = _expand(group, where)
+        groups.append(group)
+    names = [g.name for g in groups]
+    if len(set(names)) != len(names):
+        raise SuiteError(f"{path}: two groups share a name")
+    return groups
+
+
+@dataclass(frozen=True)
+class Tolerance:
+    figures: str          # fnmatch pattern on "group/figure"
+    rel: float
+    abs: float
+    reason: str
+
+    def allows(self, baseline, now):
+        """|now - baseline| <= abs + rel |baseline|; NaN (not reached) only matches NaN."""
+        if baseline != baseline or now != now:
+            return baseline != baseline and now != now
+        return abs(now - baseline) <= self.abs + self.rel * abs(baseline)
+
+    def width(self, baseline):
+        return self.abs + self.rel * abs(baseline) if baseline == baseline else 0.0
+
+
+def load_tolerances(path):
+    """The tolerances of a baseline folder, in file order (the first match applies)."""
+    data = _read_toml(path, "tolerance file")
+    entries = data.get("tolerance")
+    if not isinstance(entries, list) or not entries:
+        raise SuiteError(f"{path}: needs one or more [[tolerance]] entries")
+    out = []
+    for i, t in enumerate(entries):
+        where = f"{path}: tolerance {i + 1}"
+        try:
+            tol = Tolerance(str(t["figures"]), float(t.get("rel", 0.0)), float(t.get("abs", 0.0)), str(t["reason"]))
+        except (KeyError, TypeError, ValueError) as exc:
+            raise SuiteError(f"{where}: needs figures, reason and rel and/or abs ({exc})") from None
+        if tol.rel < 0 or tol.abs < 0 or not tol.reason.strip():
+            raise SuiteError(f"{where}: rel and abs must be >= 0 and the reason given")
+        out.append(tol)
+    return out
+
+
+def tolerance_for(tolerances, group, figure, path):
+    """The first tolerance whose pattern matches ``group/figure``; a figure none covers is an error."""
+    name = f"{group}/{figure}"
+    for tol in tolerances:
+        if fnmatch.fnmatchcase(name, tol.figures):
+            return tol
+    raise SuiteError(f"{path}: no tolerance covers {name}")

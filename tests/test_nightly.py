@@ -1,0 +1,333 @@
+"""``harness nightly`` and ``harness history`` (issue 9): baseline, tolerances, invariants, JUnit, SQLite.
+
+Sources: the issue's exit codes (0 within tolerance, 1 moved or broken, 2 cannot run), the
+JUnit XML schema as CI systems read it (testsuite counts, ``<failure>``), SQLite's
+transactions (a write killed before COMMIT leaves nothing), and the runs themselves: a
+figure moved by this test is the figure that must be named.
+"""
+import json
+import os
+import signal
+import sqlite3
+import subprocess
+import sys
+import time
+import xml.etree.ElementTree as ET
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from harness.io import history
+from harness.io.junit import junit_xml
+from harness.reconcile.nightly import Check, what_changed
+from harness.reconcile.suite import SuiteError, Tolerance, load_suite, load_tolerances
+
+CLI = [sys.executable, "-m", "harness.cli"]
+
+SMALL_SUITE = """
+[[group]]
+name = "small"
+description = "two c172m cases and the built-in c172_roll case: enough to move and to break"
+aircraft = ["c172m", "c172_roll"]
+set = { mass_kg = 1043.0 }
+grid = { surface = "concrete,grass" }
+"""
+
+
+def nightly(tmp, *extra, env=None):
+    args = CLI + ["nightly", "--suite", str(tmp / "suite.toml"), "--baseline", str(tmp / "baseline"),
+                  "--history", str(tmp / "history.sqlite"), "--out", str(tmp / "out"), *extra]
+    return subprocess.run(args, capture_output=True, text=True, env=env, timeout=600)
+
+
+def junit_failures(path):
+    root = ET.parse(path).getroot()
+    suite = root.find("testsuite")
+    failed = [(tc.get("classname"), tc.get("name"), tc.find("failure").get("message"))
+              for tc in suite.iter("testcase") if tc.find("failure") is not None]
+    return int(suite.get("tests")), int(suite.get("failures")), failed
+
+
+@pytest.fixture(scope="module")
+def small(tmp_path_factory):
+    """A small suite with its own baseline, made by ``--update-baseline`` (one history row)."""
+    tmp = tmp_path_factory.mktemp("nightly")
+    (tmp / "suite.toml").write_text(SMALL_SUITE)
+    made = nightly(tmp, "--update-baseline", "--reason", "the first baseline of this test")
+    assert made.returncode == 0, made.stderr
+    return tmp
+
+
+# --- files that cannot be used: exit 2, the file named, before anything flies -------------------
+
+def test_a_missing_baseline_exits_2_naming_the_file(tmp_path):
+    (tmp_path / "suite.toml").write_text(SMALL_SUITE)
+    got = nightly(tmp_path)
+    assert got.returncode == 2
+    assert str(tmp_path / "baseline" / "cases.csv") in got.stderr and "Traceback" not in got.stderr
+
+
+def test_a_malformed_tolerance_file_exits_2_naming_the_file(tmp_path):
+    (tmp_path / "suite.toml").write_text(SMALL_SUITE)
+    (tmp_path / "baseline").mkdir()
+    pd.DataFrame(columns=["group", "case", "aircraft", "given", "figure", "value"]).to_csv(
+        tmp_path / "baseline" / "cases.csv", index=False)
+    (tmp_path / "baseline" / "tolerances.toml").write_text("[[tolerance]\nfigures = '*'\n")
+    got = nightly(tmp_path)
+    assert got.returncode == 2
+    assert "tolerances.toml" in got.stderr and "malformed" in got.stderr
+
+
+def test_a_malformed_or_missing_suite_exits_2_naming_it(tmp_path):
+    (tmp_path / "suite.toml").write_text("[[group]]\nname = 'x'\naircraft = ['c172m']\ngrid = { oat_c = '0:x:1' }\n")
+    got = nightly(tmp_path, "--update-baseline", "--reason", "r")
+    assert got.returncode == 2 and "suite.toml" in got.stderr and "oat_c" in got.stderr
+    got = subprocess.run(CLI + ["nightly", "--suite", str(tmp_path / "none.toml")], capture_output=True, text=True)
+    assert got.returncode == 2 and "none.toml" in got.stderr
+
+
+def test_suite_entries_are_checked(tmp_path):
+    for text, message in (("[[group]]\nname = 'g'\naircraft = ['c999']\n", "c999"),
+                          ("[[group]]\nname = 'g'\naircraft = ['c172m']\nset = { speed = 3 }\n", "speed"),
+                          ("[[group]]\nname = 'g'\naircraft = ['c172m']\n[[group.band]]\nfigure = 'x'\n", "band")):
+        path = tmp_path / "s.toml"
+        path.write_text(text)
+        with pytest.raises(SuiteError, match=message):
+            load_suite(path)
+
+
+def test_the_default_suite_and_tolerances_load():
+    from harness.commands.nightly import DEFAULT_BASELINE
+    groups = load_suite()
+    assert [g.name for g in groups] == ["matrix", "manual", "density_altitude"]
+    assert len(groups[0].cases) == 18 and len(groups[1].cases) == 5 and len(groups[2].cases) == 6
+    assert all(t.reason for t in load_tolerances(DEFAULT_BASELINE / "tolerances.toml"))
+
+
+def test_tolerance_semantics():
+    tol = Tolerance("*", rel=1e-3, abs=0.01, reason="test")
+    assert tol.allows(100.0, 100.0 + 0.1 + 0.01 - 1e-9) and not tol.allows(100.0, 100.11 + 1e-6)
+    assert tol.allows(np.nan, np.nan)               # not reached, still not reached
+    assert not tol.allows(np.nan, 5.0) and not tol.allows(5.0, np.nan)
+
+
+def test_junit_counts_failures_and_known_ones():
+    checks = [Check("baseline", "g", "c172m, oat_c 0", "jsbsim_liftoff.s_m", True),
+              Check("baseline", "g", "c172m, oat_c 0", "ode(jsbsim).s_m", False, "baseline 1, now 2, tolerance 0.1"),
+              Check("invariant", "g", "c172m, oat_c 0", "band", False, "+13 %", skipped="issue 7")]
+    root = ET.fromstring(junit_xml(checks))
+    suite = root.find("testsuite")
+    assert (suite.get("tests"), suite.get("failures"), suite.get("skipped")) == ("3", "1", "1")
+    failure = [tc for tc in suite.iter("testcase") if tc.find("failure") is not None]
+    assert failure[0].get("name") == "c172m, oat_c 0: ode(jsbsim).s_m"
+    assert "baseline 1, now 2, tolerance 0.1" in failure[0].find("failure").get("message")
+
+
+def test_what_changed_names_files_versions_and_commit():
+    before = {"git_commit": "a", "versions": {"jsbsim": "1.3.3"}, "file_hashes": {"aircraft/x.xml": "1", "y": "2"}}
+    now = {"git_commit": "b", "versions": {"jsbsim": "1.3.4"}, "file_hashes": {"aircraft/x.xml": "9", "y": "2"}}
+    lines = what_changed(before, now)
+    assert lines == ["commit a -> b", "package jsbsim 1.3.3 -> 1.3.4", "file aircraft/x.xml changed (1 -> 9)"]
+
+
+# --- the history database ----------------------------------------------------------------------
+
+def _run(i):
+    return dict(time_utc=f"2026-01-0{i}T00:00:00+00:00", git_commit="c", versions={"jsbsim": "1"}, file_hashes={},
+                suite="s.toml", suite_hash="h", exit_code=0, kind="nightly")
+
+
+def test_history_appends_a_run_with_its_results(tmp_path):
+    path = tmp_path / "h.sqlite"
+    for i in (1, 2):
+        history.record_run(path, _run(i), [("g", "case", "jsbsim_liftoff.s_m", 100.0 + i, 100.0, 0.2, "ok"),
+                                           ("g", "case", "jsbsim_screen_50ft.s_m", np.nan, np.nan, 0.0, "ok")])
+    assert len(history.runs(path)) == 2
+    s = history.series(path, figure="jsbsim_liftoff.s_m")
+    assert list(s.value) == [101.0, 102.0]
+    assert history.series(path, figure="jsbsim_screen_50ft.s_m").value.isna().all()   # NaN stored as NULL
+
+
+WRITER = """
+import sqlite3, sys, time
+from harness.io import history
+conn = history._connect(sys.argv[1])
+conn.execute("BEGIN IMMEDIATE")
+conn.execute("INSERT INTO runs (time_utc, versions, file_hashes, suite, suite_hash, exit_code, kind) "
+             "VALUES ('t', '{}', '{}', 's', 'h', 0, 'nightly')")
+conn.executemany("INSERT INTO results (run_id, grp, case_id, figure, value, status) VALUES (99, 'g', 'c', 'f', ?, 'ok')",
+                 [(float(i),) for i in range(20000)])
+print("inside", flush=True)
+time.sleep(60)
+"""
+
+
+def test_a_write_killed_before_commit_leaves_the_history_as_it_was(tmp_path):
+    path = tmp_path / "h.sqlite"
+    history.record_run(path, _run(1), [("g", "c", "f", 1.0, 1.0, 0.0, "ok")])
+    proc = subprocess.Popen([sys.executable, "-c", WRITER, str(path)], stdout=subprocess.PIPE, text=True)
+    assert proc.stdout.readline().strip() == "inside"
+    proc.send_signal(signal.SIGKILL)
+    proc.wait()
+    with sqlite3.connect(path) as conn:
+        assert conn.execute("PRAGMA integrity_check").fetchone()[0] == "ok"
+        assert conn.execute("SELECT COUNT(*) FROM runs").fetchone()[0] == 1
+        assert conn.execute("SELECT COUNT(*) FROM results").fetchone()[0] == 1
+
+
+CONCURRENT = """
+import sys
+from harness.io import history
+for i in range(int(sys.argv[2])):
+    history.record_run(sys.argv[1], dict(time_utc="t", versions={}, file_hashes={}, suite="s", suite_hash="h",
+                                         exit_code=0, kind="nightly"),
+                       [("g", "c", "f%d" % k, float(k), None or 0.0, 0.0, "ok") for k in range(200)])
+"""
+
+
+def test_two_writers_at_once_do_not_corrupt_it(tmp_path):
+    path = tmp_path / "h.sqlite"
+    procs = [subprocess.Popen([sys.executable, "-c", CONCURRENT, str(path), "25"]) for _ in range(2)]
+    assert [p.wait(timeout=300) for p in procs] == [0, 0]
+    with sqlite3.connect(path) as conn:
+        assert conn.execute("PRAGMA integrity_check").fetchone()[0] == "ok"
+        assert conn.execute("SELECT COUNT(*) FROM runs").fetchone()[0] == 50
+        assert conn.execute("SELECT COUNT(*) FROM results").fetchone()[0] == 50 * 200
+
+
+# --- flown: the small suite ----------------------------------------------------------------------
+
+@pytest.mark.jsbsim
+def test_a_clean_run_exits_0_with_a_junit_file_without_failures(small):
+    got = nightly(small, "--junit", str(small / "clean.xml"))
+    assert got.returncode == 0, got.stderr
+    tests, failures, _ = junit_failures(small / "clean.xml")
+    assert failures == 0 and tests > 100
+    runs = history.runs(small / "history.sqlite")
+    assert list(runs.kind[:2]) == ["baseline-update", "nightly"]     # two runs, two rows
+    md = (small / "out" / "nightly.md").read_text()
+    assert "all within tolerance" in md
+
+
+@pytest.mark.jsbsim
+def test_a_baseline_value_moved_by_5_percent_exits_1_and_names_that_case(small, tmp_path):
+    moved = tmp_path / "moved"
+    (moved / "baseline").mkdir(parents=True)
+    (moved / "suite.toml").write_text(SMALL_SUITE)
+    base = pd.read_csv(small / "baseline" / "cases.csv")
+    pick = (base.case == "c172m, surface grass") & (base.figure == "jsbsim_liftoff.s_m")
+    assert pick.sum() == 1
+    base.loc[pick, "value"] *= 1.05
+    base.to_csv(moved / "baseline" / "cases.csv", index=False)
+    for name in ("tolerances.toml", "provenance.json"):
+        (moved / "baseline" / name).write_text((small / "baseline" / name).read_text())
+    got = nightly(moved, "--junit", str(moved / "j.xml"))
+    assert got.returncode == 1
+    _, failures, failed = junit_failures(moved / "j.xml")
+    assert failures == 1
+    classname, name, message = failed[0]
+    assert (classname, name) == ("nightly.small.baseline", "c172m, surface grass: jsbsim_liftoff.s_m")
+    assert "baseline" in message and "now" in message and "tolerance" in message and "-4.76" in message
+
+
+@pytest.mark.jsbsim
+def test_a_changed_aircraft_file_exits_1_and_names_exactly_the_figures_that_moved(small, tmp_path):
+    import shutil
+    from harness.sim.aircraft import JSBSIM_ROOT
+    copy = tmp_path / "aircraft"
+    shutil.copytree(JSBSIM_ROOT / "aircraft", copy)
+    xml = copy / "c172m" / "c172m.xml"
+    text = xml.read_text()
+    assert '<property value="0.031">   aero/polar/cd0' in text
+    xml.write_text(text.replace('<property value="0.031">   aero/polar/cd0', '<property value="0.045">   aero/polar/cd0'))
+    got = nightly(small, "--aircraft-root", str(copy), "--junit", str(tmp_path / "j.xml"),
+                  "--out", str(tmp_path / "out"))
+    assert got.returncode == 1
+    _, _, failed = junit_failures(tmp_path / "j.xml")
+    named = {(n.split(": ")[0], n.split(": ")[1]) for c, n, _ in failed if c.endswith(".baseline")}
+    # what moved, from the two runs' own figures and the baseline's tolerances
+    from harness.reconcile.suite import tolerance_for
+    before = pd.read_csv(small / "baseline" / "cases.csv")
+    now = pd.read_csv(tmp_path / "out" / "figures.csv")
+    both = before.merge(now, on=["group", "case", "figure"], suffixes=("_b", "_n"))
+    tolerances = load_tolerances(small / "baseline" / "tolerances.toml")
+    beyond = {(r.case, r.figure) for r in both.itertuples()
+              if not tolerance_for(tolerances, r.group, r.figure, "t").allows(r.value_b, r.value_n)}
+    assert named == beyond
+    assert all(case.startswith("c172m") for case, _ in named)                  # c172_roll did not move
+    assert not any("(document)" in f for _, f in named)                        # (a) knows nothing of C_D0
+    assert {("c172m, surface concrete", "jsbsim_liftoff.s_m"), ("c172m, surface grass", "jsbsim_liftoff.s_m")} <= named
+    md = (tmp_path / "out" / "nightly.md").read_text()
+    assert "file aircraft/c172m/c172m.xml changed" in md
+
+
+@pytest.mark.jsbsim
+def test_update_baseline_rewrites_it_and_records_old_and_new(small, tmp_path):
+    import shutil
+    work = tmp_path / "w"
+    shutil.copytree(small, work)
+    got = nightly(work, "--update-baseline", "--reason", "the same numbers again")
+    assert got.returncode == 0, got.stderr
+    prov = json.loads((work / "baseline" / "provenance.json").read_text())
+    assert prov["reason"] == "the same numbers again"
+    assert not list(work.glob(".baseline.*"))          # the temporary folders are gone
+    runs = history.runs(work / "history.sqlite")
+    assert runs.kind.iloc[-1] == "baseline-update" and runs.reason.iloc[-1] == "the same numbers again"
+    got = nightly(work, "--update-baseline")
+    assert got.returncode == 2 and "--reason" in got.stderr
+
+
+@pytest.mark.jsbsim
+def test_a_nightly_killed_halfway_leaves_the_history_unchanged(small, tmp_path):
+    import shutil
+    work = tmp_path / "w"
+    shutil.copytree(small, work)
+    before = history.runs(work / "history.sqlite")
+    env = dict(os.environ, TAKEOFF_HARNESS_TEST_HANG_CASE="1")     # the second case hangs in its worker
+    args = CLI + ["nightly", "--suite", str(work / "suite.toml"), "--baseline", str(work / "baseline"),
+                  "--history", str(work / "history.sqlite"), "--out", str(work / "out2")]
+    proc = subprocess.Popen(args, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                            start_new_session=True)
+    time.sleep(8.0)
+    os.killpg(proc.pid, signal.SIGKILL)
+    proc.wait()
+    after = history.runs(work / "history.sqlite")
+    assert len(after) == len(before)
+    with sqlite3.connect(work / "history.sqlite") as conn:
+        assert conn.execute("PRAGMA integrity_check").fetchone()[0] == "ok"
+
+
+@pytest.mark.jsbsim
+def test_history_prints_and_plots_a_figure(small, tmp_path):
+    nightly(small)
+    got = subprocess.run(CLI + ["history", "--history", str(small / "history.sqlite"), "--figure",
+                                "jsbsim_liftoff.s_m", "--plot", str(tmp_path / "h.png")],
+                         capture_output=True, text=True)
+    assert got.returncode == 0, got.stderr
+    assert "c172m, surface grass jsbsim_liftoff.s_m" in got.stdout
+    assert (tmp_path / "h.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+# --- the committed suite on the committed baseline ---------------------------------------------
+
+@pytest.mark.jsbsim
+def test_the_committed_suite_passes_on_the_committed_baseline(tmp_path):
+    got = subprocess.run(CLI + ["nightly", "--history", str(tmp_path / "h.sqlite"), "--out", str(tmp_path / "out"),
+                                "--junit", str(tmp_path / "j.xml")], capture_output=True, text=True, timeout=900)
+    assert got.returncode == 0, got.stderr[-3000:]
+    tests, failures, _ = junit_failures(tmp_path / "j.xml")
+    assert failures == 0 and tests > 1000
+    root = ET.parse(tmp_path / "j.xml").getroot()
+    assert int(root.find("testsuite").get("skipped")) == 5      # the known 50 ft band, one per cell of the row
+
+
+@pytest.mark.jsbsim
+def test_the_nightly_page_renders_in_headless_chromium(small, tmp_path):
+    import browser
+    got = nightly(small)
+    assert got.returncode == 0, got.stderr
+    page = small / "out" / "nightly.html"
+    images, broken = browser.images_in_page(page, tmp_path)
+    assert images == 1 and broken == 0            # the trend of the headline figures
+    assert browser.drawn_rows(browser.screenshot(page, tmp_path)) > 100
