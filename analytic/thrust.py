@@ -155,7 +155,9 @@ class ConstantThrust(_PerCase):
         require_positive("thrust_n", self.thrust_n)
 
     def __call__(self, v_ground_mps, headwind_mps, rho_kgm3):
-        return np.broadcast_to(self.thrust_n, np.broadcast(v_ground_mps, headwind_mps, rho_kgm3).shape) * 1.0
+        shape = np.broadcast_shapes(np.shape(v_ground_mps), np.shape(headwind_mps), np.shape(rho_kgm3),
+                                    np.shape(self.thrust_n))    # a sweep of thrusts broadcasts too
+        return np.broadcast_to(self.thrust_n, shape) * 1.0
 
 
 @dataclass(frozen=True)

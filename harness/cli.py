@@ -48,12 +48,22 @@ def build_parser():
     wi = sub.add_parser("whatif", help="a grid of take-offs (density altitude, mass, wind, surface) against the hand methods")
     wi.add_argument("--aircraft", default="c172m", help="c172m (default), c172_roll, c172p or c172x")
     _case_options(wi)
-    wi.add_argument("--grid", metavar="KEY=SPEC", action="append", default=[], required=True,
+    wi.add_argument("--grid", metavar="KEY=SPEC", action="append", default=[],
                     help="an axis: v1,v2,... or start:stop:step (stop included on the grid); repeatable")
+    wi.add_argument("--sample", metavar="KEY=DIST", action="append", default=[],
+                    help="a sampled key: normal(mean,sd), uniform(lo,hi), triangular(lo,mode,hi) or "
+                         "choice(a,b,...); repeatable; with --grid, every cell gets the samples")
+    wi.add_argument("--samples", type=int, default=None, metavar="N", help="how many samples (with --sample)")
+    wi.add_argument("--seed", type=int, default=0, help="seed of the samples (default 0)")
+    wi.add_argument("--sampler", choices=["lhs", "random", "saltelli"], default="lhs",
+                    help="Latin hypercube (default), plain random, or Saltelli's design (Sobol indices)")
     wi.add_argument("--regulatory-wind", action="store_true",
                     help="count 50 %% of a headwind and 150 %% of a tailwind (JAR-OPS 1.530(c)(6))")
     wi.add_argument("--processes", type=int, default=None, help="worker processes (default: all cores)")
-    wi.add_argument("--executor", choices=["local"], default="local", help="where the cases run (local processes)")
+    wi.add_argument("--executor", choices=["local", "dask"], default="local",
+                    help="where the cases run: local processes (default) or a Dask cluster")
+    wi.add_argument("--scheduler", metavar="ADDR", default=None,
+                    help="the Dask scheduler (tcp://host:8786); without it, a local Dask cluster")
     wi.add_argument("--no-cache", action="store_true", help="fly every case; neither read nor write the cache")
     wi.add_argument("--units", choices=["si", "us"], default="si", help="the flight-manual tables in m (si) or ft (us)")
     wi.add_argument("--keep-timehistories", action="store_true", help="also write DIR/runs/caseNNNNN/ per case")

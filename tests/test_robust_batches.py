@@ -114,8 +114,11 @@ def test_jsbsim_crashing_is_one_line_not_a_dead_command(tmp_path):
 
 
 def test_ctrl_c_leaves_no_child_processes(tmp_path):
+    # one case hangs in its worker, so the report is surely still flying when Ctrl-C comes (on a loaded
+    # machine a report could otherwise be between phases, or done: it takes about 30 s)
+    env = dict(os.environ, TAKEOFF_HARNESS_TEST_HANG_CASE="1")
     proc = subprocess.Popen(CLI + ["report", "--out", str(tmp_path / "rep"), "--processes", "2"],
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, start_new_session=True)
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, start_new_session=True, env=env)
     time.sleep(6.0)                                       # the workers are flying by now
     os.killpg(proc.pid, signal.SIGINT)                    # what Ctrl-C in a terminal sends
     _, err = proc.communicate(timeout=60)

@@ -15,6 +15,7 @@ import pandas as pd
 
 from harness.io.render import CSS, html_table, markdown_table
 from harness.io import cache, figures, output
+from harness.reconcile import spread
 from harness.io.caseio import gather
 from harness.reconcile.compare import LABELS
 from harness.reconcile.grid import parse_grid
@@ -134,14 +135,22 @@ def whatif_figures(frame):
             figures.whatif_error_map(frame, axes, LABELS)}
 
 
-def render(frame, tables, errors, failed, aircraft, unit, pngs=None):
-    md = [f"# What-if grid: {aircraft}", "",
-          f"{frame.attrs['n_cases']} cases over {', '.join(frame.attrs['axes'])}; {len(failed)} failed.", ""]
+def render(frame, tables, errors, failed, aircraft, unit, pngs=None, notes=(), dists=None, args=None):
+    over = ", ".join(frame.attrs["axes"]) or "no grid axis"
+    if dists:
+        over += (f"; {args.samples} {args.sampler} samples (seed {args.seed}) of "
+                 + ", ".join(f"{k} ~ {d.kind}{d.params}" for k, d in dists.items()))
+    md = [f"# What-if grid: {aircraft}", "", f"{frame.attrs['n_cases']} cases over {over}; {len(failed)} failed.", ""]
     page = [f"<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'><title>What-if grid: {html.escape(aircraft)}"
             f"</title><style>{CSS}</style></head><body><h1>What-if grid: {html.escape(aircraft)}</h1>",
             f"<p>{html.escape(md[2])}</p>"]
+    for note in notes:
+        md += [f"- {note}"]
+        page.append(f"<p class='note'>{html.escape(note)}</p>")
+    if notes:
+        md.append("")
     sections = dict(tables)
-    sens = sensitivities(frame)
+    sens = sensitivities(frame) if not dists else pd.DataFrame()
     if not sens.empty:
         sections["Sensitivities of the distance, fitted over the grid, beside the rules of thumb"] = sens
     if not errors.empty:
@@ -162,21 +171,94 @@ def render(frame, tables, errors, failed, aircraft, unit, pngs=None):
     return "\n".join(md), "\n".join(page)
 
 
+def sampled_sections(frame, dists, grid_axes, sampler, n_base, seed):
+    """The spread of a sampled what-if: {title: DataFrame}, warnings, figures (issue 11).
+
+    With grid axes, every statistic is per grid cell.
+    """
+    sections, warnings = {}, []
+    cells = frame.groupby(grid_axes, sort=False) if grid_axes else [((), frame)]
+    numeric = [k for k in dists if k != "surface"] + (["surface"] if "surface" in dists else [])
+    for label, cell in cells:
+        label = label if isinstance(label, tuple) else (label,)
+        where = "".join(f", {k} = {v}" for k, v in zip(grid_axes, label))
+        sections[f"Distances over the samples{where} [m]: mean, sd, percentiles with "
+                 f"{100 * spread.CONFIDENCE:g} % bootstrap intervals"] = spread.percentile_table(cell, seed)
+        sections[f"How often each hand method is conservative{where}: longer than JSBSim"] = (
+            spread.conservative_share(cell))
+        sections[f"Rank correlation of each sampled key with JSBSim's lift-off distance{where}"] = (
+            spread.rank_correlations(cell, numeric))
+        if sampler == "saltelli":
+            sobol = spread.sobol_indices(cell, list(dists), n_base)
+            if sobol is not None:
+                sections[f"Sobol indices of JSBSim's lift-off distance{where} (SALib, Saltelli design)"] = sobol
+            else:
+                warnings.append(f"no Sobol indices{where}: a sample failed, and the Saltelli design needs all")
+        p95, half, change, ok = spread.convergence(cell)
+        text = (f"P95 of JSBSim's lift-off{where}: {p95:.1f} m from all {cell['sample'].nunique()} samples, "
+                f"{half:.1f} m from the first half ({100 * change:.2f} %)")
+        warnings.append(text + (": converged (under 0.5 %)." if ok else
+                                ": NOT converged (0.5 % needed); take more samples."))
+    pngs = {}
+    if (frame["status"] == "ok").any():
+        pairs = [p for p in spread.quantities(frame)
+                 if p[0].startswith("jsbsim") or p[0] in ("ode", "eq23", "eq5")]
+        pngs = {"histograms of the distances over the samples: JSBSim and the hand methods":
+                figures.sample_histograms(frame, pairs, LABELS),
+                "empirical CDFs of the same distances": figures.sample_ecdfs(frame, pairs, LABELS)}
+    return sections, warnings, pngs
+
+
+def _sampled_cases(args, fixed, axes):
+    from harness.reconcile.grid import grid_cases
+    from harness.reconcile.sampling import check_ranges, draw, parse_samples, sample_cases
+    from harness.reconcile.whatif import aircraft_limits
+    dists = parse_samples(args.sample)
+    if args.samples is None:
+        raise ValueError("--samples: give the number of samples N with --sample")
+    clash = sorted(set(dists) & (set(axes) | set(fixed)))
+    if clash:
+        raise ValueError(f"--sample {clash[0]}: also given by --grid, --set or the case file")
+    everything = set(dists) | set(axes) | set(fixed)
+    if {"mu", "surface"} <= everything:
+        raise ValueError("--sample mu: mu and surface both given (sampled, on the grid or set); give one")
+    samples = draw(dists, args.samples, seed=args.seed, sampler=args.sampler)
+    check_ranges(samples, aircraft_limits(args.aircraft, args.aircraft_root))
+    return dists, sample_cases(dists, samples, grid_cases(axes, fixed) if axes else [({}, dict(fixed))])
+
+
 def main(args):
+    from harness.reconcile.whatif import run_cases
     fixed = gather(args.case, args.set)
-    axes = parse_grid(args.grid)
+    if not args.grid and not args.sample:
+        raise ValueError("--grid or --sample: give at least one axis or one sampled key")
+    axes = parse_grid(args.grid) if args.grid else {}
     out = Path(args.out)
-    frame = run_grid(args.aircraft, axes, fixed, regulatory_wind=args.regulatory_wind, processes=args.processes,
-                     case_timeout_s=args.case_timeout_s, aircraft_root=args.aircraft_root,
-                     keep_timehistories=out / "runs" if args.keep_timehistories else None,
-                     use_cache=not args.no_cache)
+    options = dict(regulatory_wind=args.regulatory_wind, processes=args.processes,
+                   case_timeout_s=args.case_timeout_s, aircraft_root=args.aircraft_root,
+                   keep_timehistories=out / "runs" if args.keep_timehistories else None,
+                   use_cache=not args.no_cache, executor=args.executor, scheduler=args.scheduler)
+    dists = None
+    if args.sample:
+        dists, cases = _sampled_cases(args, fixed, axes)
+        frame = run_cases(args.aircraft, cases, **options)
+        frame.attrs.update(axes=list(axes))
+        label_keys = list(axes) + ["sample"] + list(dists)
+    else:
+        frame = run_grid(args.aircraft, axes, fixed, **options)
+        label_keys = list(axes)
     # a case failed when it did not fly, or flew but is no valid take-off: one row of each says why
     failed_rows = frame[(frame.method == "failed") | ((frame.method == "jsbsim_liftoff") & (frame.status != "ok"))]
-    failed = [(", ".join(f"{k} = {r[k]}" for k in axes), r["status"]) for _, r in failed_rows.iterrows()]
-    tables = manual_tables(frame, args.units)
-    errors = method_errors(frame)
-    pngs = whatif_figures(frame)
-    md, page = render(frame, tables, errors, failed, args.aircraft, args.units, pngs)
+    failed = [(", ".join(f"{k} = {r[k]}" for k in label_keys), r["status"]) for _, r in failed_rows.iterrows()]
+    notes = []
+    if dists is None:
+        tables = manual_tables(frame, args.units)
+        errors = method_errors(frame)
+        pngs = whatif_figures(frame)
+    else:
+        tables, notes, pngs = sampled_sections(frame, dists, list(axes), args.sampler, args.samples, args.seed)
+        errors = pd.DataFrame()
+    md, page = render(frame, tables, errors, failed, args.aircraft, args.units, pngs, notes, dists, args)
     for i, png in enumerate(pngs.values()):
         output.atomic_write_bytes(out / f"whatif_{i}.png", png)
     output.write_csv(out / "whatif.csv", frame)

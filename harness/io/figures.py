@@ -252,3 +252,46 @@ def nightly_trends(series, title):
     axes[-1, 0].xaxis.set_major_locator(matplotlib.ticker.MaxNLocator(integer=True))
     axes[0, 0].set_title(title)
     return _png(fig)
+
+
+def _sample_series(frame, pairs, labels):
+    for method, tm in pairs:
+        rows = frame[(frame.method == method) & (frame.thrust_model == tm) & (frame.status == "ok")]
+        s = rows["s_m"].dropna().to_numpy()
+        if len(s):
+            name = method.replace("jsbsim_", "JSBSim ") if method.startswith("jsbsim") else \
+                f"{labels.get(method, method)} ({'a' if tm == 'document' else 'b'})"
+            yield name, s
+
+
+def sample_histograms(frame, pairs, labels):
+    """The distances over the samples as histograms, one panel per distance."""
+    series = list(_sample_series(frame, pairs, labels))
+    cols = 2
+    rows = (len(series) + 1) // cols
+    fig, axes = plt.subplots(rows, cols, figsize=(10, 2.6 * rows), squeeze=False)
+    for ax, (name, s) in zip(axes.flat, series):
+        ax.hist(s, bins=min(50, max(10, len(s) // 20)), color="C0", alpha=0.8)
+        ax.axvline(np.percentile(s, 95), color="black", ls="--", lw=0.8, label="P95")
+        ax.set_title(name, fontsize=8)
+        ax.set_xlabel("distance [m]", fontsize=8)
+        ax.legend(fontsize=7)
+    for ax in list(axes.flat)[len(series):]:
+        ax.axis("off")
+    fig.tight_layout()
+    return _png(fig)
+
+
+def sample_ecdfs(frame, pairs, labels):
+    """The empirical CDFs of the same distances on one axes."""
+    fig, ax = plt.subplots(figsize=(9, 5))
+    for name, s in _sample_series(frame, pairs, labels):
+        x = np.sort(s)
+        ax.step(x, np.arange(1, len(x) + 1) / len(x), where="post", label=name,
+                lw=2 if name.startswith("JSBSim") else 1)
+    ax.axhline(0.95, color="gray", ls=":", lw=0.8)
+    ax.set_xlabel("distance [m]")
+    ax.set_ylabel("share of samples at or below")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7)
+    return _png(fig)

@@ -40,13 +40,29 @@ def describe(aircraft, root=None, aircraft_root=None):
     return f"aircraft {aircraft}{where}, script scripts/takeoff.xml"
 
 
+EXECUTORS = ("local", "dask")
+
+
 def executor_for(aircraft, n_cases, case_fn=fly_case, processes=None, rate_hz=120.0, root=None,
-                 aircraft_root=None, case_timeout_s=CASE_TIMEOUT_S):
-    """A ``LocalExecutor`` whose workers each load ``aircraft``: all cores, at most one per case."""
+                 aircraft_root=None, case_timeout_s=CASE_TIMEOUT_S, executor="local", scheduler=None):
+    """The executor whose workers each load ``aircraft``: all cores, at most one per case.
+
+    ``executor``: "local" (``LocalExecutor``, processes on this machine) or "dask"
+    (``DaskExecutor``: a Dask cluster at ``scheduler``, or a local one).
+    """
     get_profile(aircraft)  # an unknown name fails here, not inside every worker
     processes = min(processes or os.cpu_count() or 1, max(n_cases, 1))
-    return LocalExecutor(load_session, (aircraft, rate_hz, root, aircraft_root), case_fn,
-                         describe(aircraft, root, aircraft_root), processes, case_timeout_s)
+    load_args = (aircraft, rate_hz, root, aircraft_root)
+    if executor == "dask":
+        from harness.reconcile.dask_executor import DaskExecutor
+        return DaskExecutor(load_session, load_args, case_fn, describe(aircraft, root, aircraft_root), processes,
+                            scheduler)
+    if executor != "local":
+        raise ValueError(f"--executor: {executor!r}; choose one of {', '.join(EXECUTORS)}")
+    if scheduler:
+        raise ValueError("--scheduler: only with --executor dask")
+    return LocalExecutor(load_session, load_args, case_fn, describe(aircraft, root, aircraft_root), processes,
+                         case_timeout_s)
 
 
 def run_batch(aircraft, cases, regulatory_wind=False, processes=None, rate_hz=120.0, root=None,

@@ -55,17 +55,23 @@ def parse_spec(key, spec):
     return values
 
 
-def parse_grid(items):
-    """``["KEY=SPEC", ...]`` -> ``{key: [values]}`` in the order given."""
-    axes = {}
+def parse_keyed(items, option, form, parse):
+    """``["KEY=TEXT", ...]`` of a repeatable option -> ``{key: parse(key, text)}`` in the order given."""
+    out = {}
     for item in items:
-        key, sep, spec = item.partition("=")
+        key, sep, text = item.partition("=")
         key = key.strip()
         if not sep:
-            raise ValueError(f"--grid {item}: expected KEY=SPEC")
-        if key in axes:
-            raise ValueError(f"--grid {key}: given twice")
-        axes[key] = parse_spec(key, spec)
+            raise ValueError(f"{option} {item}: expected {form}")
+        if key in out:
+            raise ValueError(f"{option} {key}: given twice")
+        out[key] = parse(key, text)
+    return out
+
+
+def parse_grid(items):
+    """``["KEY=SPEC", ...]`` -> ``{key: [values]}`` in the order given."""
+    axes = parse_keyed(items, "--grid", "KEY=SPEC", parse_spec)
     if not axes:
         raise ValueError("--grid: give at least one axis, KEY=SPEC")
     if "density_altitude_m" in axes and "pressure_altitude_m" in axes:

@@ -25,6 +25,7 @@ from harness.reconcile.compare import document_inputs, matched_case, matched_inp
 from harness.reconcile.executor import CASE_TIMEOUT_S
 from harness.reconcile.grid import grid_cases
 from harness.sim.aircraft import JSBSIM_ROOT, get_profile
+from harness.sim.session import V_ROTATE_DOCUMENT_MPS
 
 PROGRESS_AFTER_S = 3.0   # the bar shows only once a grid has run this long
 RECONCILE_CHUNK = 2000   # cases reconciled at once: vectorised enough, and their rows stay small
@@ -164,8 +165,28 @@ def run_grid(aircraft, axes, fixed, **options):
     return frame
 
 
+def model_limits(session, _payload):
+    """A worker's answer: the loaded aircraft's mass limits and rotation speed."""
+    m = session.model
+    return {"min_mass_kg": m.min_mass_kg, "max_mass_kg": m.max_mass_kg, "v_rotate_cas_mps": m.v_rotate_cas_mps}
+
+
+def aircraft_limits(aircraft, aircraft_root=None):
+    """The physical ranges a sampled key must keep on this aircraft (asked of a worker, not loaded here):
+    mass from the empty aircraft with a pilot to 1.5 x MTOW (the run checks' bounds), wind within
+    0.95 of the rotation speed either way, a rotation speed within -20/+50 % of the aircraft's."""
+    outcome = executor_for(aircraft, 1, model_limits, 1, aircraft_root=aircraft_root).map([None])[0]
+    if not outcome.ok:
+        raise ValueError(f"{aircraft}: could not read the aircraft's limits ({outcome.error})")
+    m = outcome.value
+    v_r = m["v_rotate_cas_mps"] or V_ROTATE_DOCUMENT_MPS
+    return {"mass_kg": (m["min_mass_kg"], 1.5 * (m["max_mass_kg"] or m["min_mass_kg"] * 3.0)),
+            "headwind_mps": (-0.95 * v_r, 0.95 * v_r), "v_lof_mps": (0.8 * v_r, 1.5 * v_r)}
+
+
 def run_cases(aircraft, cases, regulatory_wind=False, processes=None, case_timeout_s=CASE_TIMEOUT_S,
-              aircraft_root=None, keep_timehistories=None, use_cache=False, cache_folder=None):
+              aircraft_root=None, keep_timehistories=None, use_cache=False, cache_folder=None,
+              executor="local", scheduler=None):
     """Fly a list of ``(given, run_keys)`` cases (``grid_cases``) and reconcile them: the rows.
 
     ``keep_timehistories``: a folder; each case's run is written to ``caseNNNNN/`` in it (those
@@ -187,12 +208,12 @@ def run_cases(aircraft, cases, regulatory_wind=False, processes=None, case_timeo
             flown_of[i] = _compact(cache.load(keys_of[i], cache_folder))
     todo = [i for i in range(len(cases)) if flown_of[i] is None]
     if todo:
-        executor = executor_for(aircraft, len(todo), fly_and_reconcile, processes, aircraft_root=aircraft_root,
-                                case_timeout_s=case_timeout_s)
+        runner = executor_for(aircraft, len(todo), fly_and_reconcile, processes, aircraft_root=aircraft_root,
+                              case_timeout_s=case_timeout_s, executor=executor, scheduler=scheduler)
         # a progress bar on stderr for grids that take more than a few seconds; silent off a terminal
         with tqdm(total=len(todo), desc=f"{aircraft} what-if", unit="case", delay=PROGRESS_AFTER_S,
                   disable=not sys.stderr.isatty(), file=sys.stderr) as bar:
-            outcomes = executor.map([(cases[i][0], cases[i][1], regulatory_wind,
+            outcomes = runner.map([(cases[i][0], cases[i][1], regulatory_wind,
                                       keep / f"case{i:05d}" if keep else None, keys_of[i], cache_folder)
                                      for i in todo], progress=bar.update)
         for i, outcome in zip(todo, outcomes):

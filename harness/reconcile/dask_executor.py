@@ -1,0 +1,120 @@
+"""The cases on a Dask distributed cluster: the executor seam's second engine (issue 11).
+
+``DaskExecutor`` has ``LocalExecutor``'s interface (``map(payloads, progress)`` -> one
+``Outcome`` per payload, in order), so the commands do not know which one runs them:
+
+- each Dask worker process loads the model once, on its first chunk, and keeps it
+  (``_STATES``) for every later chunk;
+- the cases go in chunks of a few, so that the scheduler's cost per task (about a
+  millisecond) stays far under 5 % of the work (tens of milliseconds per case);
+- a worker lost mid-run (JSBSim's SIGSEGV, the out-of-memory killer, a machine gone) costs
+  its chunk: the scheduler runs it once more on another worker (``allowed-failures = 1``),
+  and if that worker dies too, its cases come back as ``worker died``; the rest go on;
+- a model that does not load ends the batch with ``ModelLoadError`` (exit 2), as locally.
+
+Without a scheduler address it starts a local cluster of ``processes`` single-threaded
+workers. Dask is an optional extra: ``pip install .[dask]``.
+"""
+import importlib.util
+import os
+import signal
+
+from harness.reconcile.executor import ModelLoadError, Outcome
+
+#: test hook (environment): a Dask worker given the case of this index kills itself (SIGKILL)
+KILL_HOOK = "TAKEOFF_HARNESS_TEST_KILL_CASE"
+#: the scheduler runs a chunk once more after its worker died, then reports it
+ALLOWED_FAILURES = 1
+#: the model loaded in this worker process, by how it was loaded
+_STATES = {}
+
+
+def _state(load, load_args):
+    key = (load.__module__, load.__qualname__, repr(load_args))
+    if key not in _STATES:
+        _STATES[key] = load(*load_args)
+    return _STATES[key]
+
+
+def run_chunk(load, load_args, case_fn, items):
+    """A Dask task: the chunk's cases on this worker's model; (index, value, error, kind) each."""
+    try:
+        state = _state(load, load_args)
+    except (ValueError, RuntimeError) as exc:
+        return [("load-error", str(exc))]
+    kill = os.environ.get(KILL_HOOK)
+    out = []
+    for index, payload in items:
+        if kill is not None and int(kill) == index:
+            os.kill(os.getpid(), signal.SIGKILL)
+        try:
+            out.append((index, case_fn(state, payload), None, ""))
+        except ValueError as exc:
+            out.append((index, None, str(exc), "input"))
+        except RuntimeError as exc:
+            out.append((index, None, str(exc), "run"))
+    return out
+
+
+def chunk_size(n_cases, n_workers):
+    """Cases per task: about eight tasks per worker, at most 16 cases (what a lost worker costs)."""
+    return max(1, min(16, n_cases // max(1, 8 * n_workers)))
+
+
+class DaskExecutor:
+    """``LocalExecutor``'s interface on a Dask cluster (``scheduler``: its address, or None for a local one)."""
+
+    def __init__(self, load, load_args, case_fn, what, processes=1, scheduler=None):
+        if importlib.util.find_spec("distributed") is None:
+            raise ValueError("--executor dask: Dask is not installed; pip install 'takeoff-harness[dask]'")
+        self.load, self.load_args, self.case_fn, self.what = load, load_args, case_fn, what
+        self.processes = max(1, int(processes))
+        self.scheduler = scheduler
+
+    def _client(self):
+        import logging
+
+        import dask
+        from distributed import Client, LocalCluster
+        if self.scheduler:
+            return Client(self.scheduler), None
+        with dask.config.set({"distributed.scheduler.allowed-failures": ALLOWED_FAILURES}):
+            cluster = LocalCluster(n_workers=self.processes, threads_per_worker=1, processes=True,
+                                   dashboard_address=None, silence_logs=logging.ERROR)
+        return Client(cluster), cluster
+
+    def map(self, payloads, progress=None):
+        from distributed import as_completed
+        payloads = list(payloads)
+        outcomes = [None] * len(payloads)
+        if not payloads:
+            return []
+        client, cluster = self._client()
+        try:
+            workers = max(1, len(client.scheduler_info()["workers"]))
+            size = chunk_size(len(payloads), workers)
+            items = list(enumerate(payloads))
+            chunks = [items[i:i + size] for i in range(0, len(items), size)]
+            futures = {client.submit(run_chunk, self.load, self.load_args, self.case_fn, chunk, pure=False): chunk
+                       for chunk in chunks}
+            for future in as_completed(futures):
+                chunk = futures[future]
+                try:
+                    done = future.result()
+                except Exception as exc:      # KilledWorker: its worker died twice with this chunk
+                    for index, _ in chunk:
+                        outcomes[index] = Outcome(index, error=f"worker died: the Dask worker was lost running "
+                                                               f"this case ({type(exc).__name__}; {self.what})",
+                                                  kind="worker")
+                else:
+                    if done and done[0][0] == "load-error":
+                        raise ModelLoadError(done[0][1])
+                    for index, value, error, kind in done:
+                        outcomes[index] = Outcome(index, value, error, kind)
+                if progress:
+                    progress(len(chunk))
+        finally:
+            client.close()
+            if cluster is not None:
+                cluster.close()
+        return outcomes

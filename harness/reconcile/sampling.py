@@ -1,0 +1,151 @@
+"""Random what-ifs: the distributions a user gives (``--sample KEY=DIST``) and the samples drawn.
+
+``DIST`` is ``normal(mean,sd)``, ``uniform(lo,hi)``, ``triangular(lo,mode,hi)`` or
+``choice(a,b,...)`` (``surface`` takes only ``choice``). The samples are drawn in the parent,
+before anything flies, from a seed: Latin hypercube by default (scipy's ``qmc.LatinHypercube``),
+plain random (numpy's ``default_rng``), or Saltelli's scheme (SALib), which allows Sobol
+indices. The same seed and N give the same samples bit for bit, whatever runs them. Each value
+is the inverse CDF of its distribution at a uniform number (scipy.stats), so each marginal is
+exactly the distribution asked for.
+"""
+import re
+from dataclasses import dataclass
+
+import numpy as np
+from scipy import stats
+from scipy.stats import qmc
+
+from analytic.inputs import PHYSICAL_RANGES
+from analytic.surfaces import SURFACES
+from harness.reconcile.grid import parse_keyed
+from harness.sim.session import RUN_KEYS
+
+SAMPLERS = ("lhs", "random", "saltelli")
+#: where a sampled key is refused before anything runs (besides the aircraft's mass limits and
+#: its rotation speed, which bound the mass and the wind): the input ranges of the project
+STATIC_RANGES = {"mu": (0.0, 1.0), "pressure_altitude_m": (-500.0, 4500.0), **PHYSICAL_RANGES}
+_FORM = re.compile(r"^\s*(normal|uniform|triangular|choice)\s*\((.*)\)\s*$")
+
+
+@dataclass(frozen=True)
+class Dist:
+    """One key's distribution; ``ppf`` maps uniform numbers in [0, 1) to its values."""
+
+    kind: str
+    params: tuple
+
+    def ppf(self, u):
+        if self.kind == "normal":
+            return stats.norm.ppf(u, loc=self.params[0], scale=self.params[1])
+        if self.kind == "uniform":
+            lo, hi = self.params
+            return lo + u * (hi - lo)
+        if self.kind == "triangular":
+            lo, mode, hi = self.params
+            return stats.triang.ppf(u, (mode - lo) / (hi - lo), loc=lo, scale=hi - lo)
+        k = np.minimum((np.asarray(u) * len(self.params)).astype(int), len(self.params) - 1)
+        return np.asarray(self.params, dtype=object)[k]
+
+    def cdf(self, x):
+        """The distribution's CDF (numeric kinds), for the tests' Kolmogorov-Smirnov check."""
+        if self.kind == "normal":
+            return stats.norm.cdf(x, loc=self.params[0], scale=self.params[1])
+        if self.kind == "uniform":
+            return stats.uniform.cdf(x, loc=self.params[0], scale=self.params[1] - self.params[0])
+        if self.kind == "triangular":
+            lo, mode, hi = self.params
+            return stats.triang.cdf(x, (mode - lo) / (hi - lo), loc=lo, scale=hi - lo)
+        raise ValueError("choice has no continuous CDF")
+
+
+def parse_dist(key, text):
+    """``KEY=DIST`` -> Dist; ValueError naming the key for anything it cannot use."""
+    where = f"--sample {key}"
+    if key not in RUN_KEYS:
+        raise ValueError(f"{where}: not a run key; a sample takes {', '.join(RUN_KEYS)}")
+    m = _FORM.match(text)
+    if not m:
+        raise ValueError(f"{where}: {text!r} is not normal(mean,sd), uniform(lo,hi), triangular(lo,mode,hi) "
+                         "or choice(a,b,...)")
+    kind, inner = m.group(1), [p.strip() for p in m.group(2).split(",")]
+    if key == "surface":
+        if kind != "choice":
+            raise ValueError(f"{where}: a surface is sampled with choice(a,b,...)")
+        unknown = [p for p in inner if p not in SURFACES]
+        if unknown:
+            raise ValueError(f"{where}: unknown surface(s) {', '.join(unknown)}; known: {', '.join(SURFACES)}")
+        return Dist(kind, tuple(inner))
+    try:
+        values = tuple(float(p) for p in inner)
+    except ValueError:
+        raise ValueError(f"{where}: {text!r}: the parameters must be numbers") from None
+    if not all(np.isfinite(values)):
+        raise ValueError(f"{where}: {text!r}: the parameters must be finite")
+    need = {"normal": 2, "uniform": 2, "triangular": 3}.get(kind)
+    if need is not None and len(values) != need:
+        raise ValueError(f"{where}: {kind} takes {need} parameters, got {len(values)}")
+    if kind == "normal" and values[1] <= 0:
+        raise ValueError(f"{where}: normal(mean,sd) needs sd > 0")
+    if kind == "uniform" and not values[0] < values[1]:
+        raise ValueError(f"{where}: uniform(lo,hi) needs lo < hi")
+    if kind == "triangular" and not (values[0] <= values[1] <= values[2] and values[0] < values[2]):
+        raise ValueError(f"{where}: triangular(lo,mode,hi) needs lo <= mode <= hi, lo < hi")
+    if kind == "choice" and not values:
+        raise ValueError(f"{where}: choice() needs one or more values")
+    return Dist(kind, values)
+
+
+def parse_samples(items):
+    """The ``--sample KEY=DIST`` options -> {key: Dist}, in the order given."""
+    return parse_keyed(items, "--sample", "KEY=DIST", parse_dist)
+
+
+def unit_samples(d, n, seed, sampler="lhs"):
+    """n points in [0, 1)^d: the sampler's design, reproducible from the seed."""
+    if n < 1:
+        raise ValueError(f"--samples: must be >= 1, got {n}")
+    if sampler == "lhs":
+        return qmc.LatinHypercube(d=d, rng=np.random.default_rng(seed)).random(n)
+    if sampler == "random":
+        return np.random.default_rng(seed).random((n, d))
+    if sampler == "saltelli":
+        from SALib.sample import sobol
+        problem = {"num_vars": d, "names": [f"x{i}" for i in range(d)], "bounds": [[0.0, 1.0]] * d}
+        u = sobol.sample(problem, n, calc_second_order=False, seed=seed)
+        return np.clip(u, 0.0, np.nextafter(1.0, 0.0))
+    raise ValueError(f"--sampler: {sampler!r}; choose one of {', '.join(SAMPLERS)}")
+
+
+def draw(dists, n, seed=0, sampler="lhs"):
+    """{key: values} of the samples (length n, or n (d + 2) for Saltelli)."""
+    u = unit_samples(len(dists), n, seed, sampler)
+    return {key: dist.ppf(u[:, j]) for j, (key, dist) in enumerate(dists.items())}
+
+
+def check_ranges(samples, limits):
+    """Refuse, naming the key, any sample outside its physical range.
+
+    ``limits``: the aircraft's own bounds, {"mass_kg": (lo, hi), "headwind_mps": (lo, hi),
+    "v_lof_mps": (lo, hi)}; the rest are ``STATIC_RANGES``.
+    """
+    ranges = dict(STATIC_RANGES, **limits)
+    for key, values in samples.items():
+        if key == "surface" or key not in ranges:
+            continue
+        lo, hi = ranges[key]
+        x = np.asarray(values, dtype=float)
+        bad = (x < lo) | (x > hi)
+        if np.any(bad):
+            raise ValueError(f"--sample {key}: {int(bad.sum())} of {x.size} samples lie outside the physical "
+                             f"range {lo:g}..{hi:g} (first {x[bad][0]:g}); narrow the distribution")
+
+
+def sample_cases(dists, samples, cells):
+    """Every grid cell with every sample: (given, run_keys) with the sample's index and values."""
+    n = len(next(iter(samples.values())))
+    out = []
+    for cell_given, cell_keys in cells:
+        for i in range(n):
+            values = {k: (v[i] if k == "surface" else float(v[i])) for k, v in samples.items()}
+            out.append((dict(cell_given, sample=i, **values), dict(cell_keys, **values)))
+    return out

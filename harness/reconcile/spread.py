@@ -1,0 +1,115 @@
+"""How a sampled distance spreads: percentiles with bootstrap intervals, conservatism, sensitivities.
+
+All from scipy (``stats.bootstrap``, ``stats.spearmanr``) and SALib (Sobol indices from a
+Saltelli design); none of it is code of our own beyond arranging the columns.
+"""
+import numpy as np
+import pandas as pd
+from scipy import stats
+
+PERCENTILES = (5, 50, 95, 99)
+BOOTSTRAP_RESAMPLES = 1000
+CONFIDENCE = 0.95
+#: issue 11: the P95 is converged when dropping the last half of the samples moves it by less
+CONVERGED_P95 = 0.005
+#: the distances summarised: JSBSim's, and each hand method's (a) and (b)
+JSBSIM = (("jsbsim_liftoff", "jsbsim"), ("jsbsim_screen_50ft", "jsbsim"))
+
+
+def quantities(frame):
+    """(method, thrust_model) pairs present in a sampled frame, JSBSim's first."""
+    ok = frame[frame.status == "ok"]
+    pairs = [p for p in JSBSIM if ((ok.method == p[0]) & (ok.thrust_model == p[1])).any()]
+    hand = ok[~ok.method.str.startswith("jsbsim") & (ok.thrust_model != "")]
+    pairs += sorted(set(zip(hand.method, hand.thrust_model)))
+    return pairs
+
+
+def distances(frame, method, thrust_model):
+    """s [m] per sample (index: sample), the valid ones."""
+    rows = frame[(frame.method == method) & (frame.thrust_model == thrust_model) & (frame.status == "ok")]
+    return rows.set_index("sample")["s_m"].dropna()
+
+
+def percentile_table(frame, seed=0):
+    """One row per distance: n, mean, sd, and each percentile with its bootstrap interval."""
+    rows = []
+    rng = np.random.default_rng(seed)
+    for method, tm in quantities(frame):
+        s = distances(frame, method, tm).to_numpy()
+        row = {"method": method, "thrust_model": tm, "n": len(s), "mean_m": np.mean(s) if len(s) else np.nan,
+               "sd_m": np.std(s, ddof=1) if len(s) > 1 else np.nan}
+        for p in PERCENTILES:
+            row[f"P{p}_m"] = np.percentile(s, p) if len(s) else np.nan
+            if len(s) >= 10:
+                ci = stats.bootstrap((s,), lambda x, axis: np.percentile(x, p, axis=axis), vectorized=True,
+                                     n_resamples=BOOTSTRAP_RESAMPLES, confidence_level=CONFIDENCE,
+                                     method="percentile", rng=rng).confidence_interval
+                row[f"P{p} CI"] = f"{ci.low:.1f}..{ci.high:.1f}"
+            else:
+                row[f"P{p} CI"] = "too few"
+        rows.append(row)
+    return pd.DataFrame(rows)
+
+
+def conservative_share(frame):
+    """Per hand method: the share of samples in which it is longer than JSBSim (conservative).
+
+    Two references: JSBSim's lift-off, the distance a runway must hold, and its v_R crossing,
+    where the hand methods end (like for like).
+    """
+    refs = {"lift-off": distances(frame, "jsbsim_liftoff", "jsbsim"),
+            "v_R crossing": distances(frame, "jsbsim_v_lof_crossing", "jsbsim")}
+    rows = []
+    for method, tm in quantities(frame):
+        if method.startswith("jsbsim"):
+            continue
+        s = distances(frame, method, tm)
+        row = {"method": method, "thrust_model": tm}
+        for name, ref in refs.items():
+            both = s.index.intersection(ref.index)
+            row["n"] = len(both)
+            row[f"longer than JSBSim's {name} [%]"] = (100.0 * float(np.mean(s[both] > ref[both]))
+                                                       if len(both) else np.nan)
+        rows.append(row)
+    return pd.DataFrame(rows)
+
+
+def rank_correlations(frame, keys, target=("jsbsim_liftoff", "jsbsim")):
+    """Spearman's rank correlation of each sampled numeric key with the target distance."""
+    s = distances(frame, *target)
+    per_sample = frame.drop_duplicates("sample").set_index("sample")
+    rows = []
+    for key in keys:
+        x = per_sample.loc[s.index, key]
+        if x.dtype == object:
+            x = x.astype("category").cat.codes
+        rho, p = stats.spearmanr(x.to_numpy(dtype=float), s.to_numpy()) if x.nunique() > 1 else (np.nan, np.nan)
+        rows.append({"key": key, "rank correlation": rho, "p-value": p})
+    return pd.DataFrame(rows)
+
+
+def sobol_indices(frame, keys, n_base, target=("jsbsim_liftoff", "jsbsim")):
+    """First-order and total Sobol indices of the target (SALib), from a Saltelli design.
+
+    Needs every sample's distance: a failed sample leaves no index.
+    """
+    from SALib.analyze import sobol
+    s = distances(frame, *target)
+    total = n_base * (len(keys) + 2)
+    if len(s) != total:
+        return None
+    problem = {"num_vars": len(keys), "names": list(keys), "bounds": [[0.0, 1.0]] * len(keys)}
+    res = sobol.analyze(problem, s.sort_index().to_numpy(), calc_second_order=False)
+    return pd.DataFrame({"key": list(keys), "S1": res["S1"], "S1 CI": res["S1_conf"], "ST": res["ST"],
+                         "ST CI": res["ST_conf"]})
+
+
+def convergence(frame, target=("jsbsim_liftoff", "jsbsim")):
+    """(P95 of all samples, P95 of the first half, relative change, converged?)."""
+    s = distances(frame, *target).sort_index().to_numpy()
+    if len(s) < 4:
+        return np.nan, np.nan, np.nan, False
+    full, half = np.percentile(s, 95), np.percentile(s[: len(s) // 2], 95)
+    change = abs(full / half - 1.0)
+    return full, half, change, bool(change < CONVERGED_P95)
