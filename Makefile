@@ -27,6 +27,7 @@ bench: $(STAMP)
 	$(BIN)/python bench/bench_harness_run.py
 	$(BIN)/python bench/bench_whatif.py
 	$(BIN)/python bench/bench_whatif_memory.py
+	$(BIN)/python bench/bench_sampling.py
 
 clean:
 	rm -rf $(VENV) build *.egg-info

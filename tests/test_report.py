@@ -227,3 +227,10 @@ def test_density_altitude_section(built):
     # the matched ODE follows JSBSim to its v_LOF crossing at every density altitude (issue 3 bound)
     assert ((table["ode (b)"] / table["jsbsim_v_lof_crossing"] - 1.0).abs() < 0.01).all()
     assert (out / "figures" / "density_altitude.png").stat().st_size > 10_000
+
+
+def test_the_report_agrees_with_the_nightly_baseline(built):
+    # the report and `harness nightly` fly the same matrix cases through different paths (scalar
+    # integrators here, the grid's vectorised ones there): within the baseline's own tolerances
+    rep, _ = built
+    assert rep.regression.startswith("All "), rep.regression

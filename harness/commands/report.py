@@ -205,6 +205,9 @@ def budget_note(budget):
 KEY_COLUMNS = ["aircraft", "surface", "headwind_kt", "method", "thrust_model"]
 
 
+REPORT_METHODS = ("jsbsim_v_lof_crossing", "jsbsim_liftoff") + tuple(METHODS)
+
+
 def baseline_matrix(baseline_path):
     """The matrix group of the nightly baseline (long: one row per case x figure) as report rows,
     with each row's tolerance on s and t from the baseline's ``tolerances.toml``."""
@@ -240,6 +243,10 @@ def regression_table(cases, baseline_path):
         return None, (f"No baseline at {baseline_path}; `harness nightly --update-baseline --reason TEXT` "
                       "writes one.")
     base = baseline_matrix(baseline_path)
+    # what the report computes (the nightly has more events), for the cases this report flew
+    base = base[base.method.isin(REPORT_METHODS)]
+    flown = cases[["aircraft", "surface", "headwind_kt"]].drop_duplicates()
+    base = base.merge(flown, on=["aircraft", "surface", "headwind_kt"])
     mine = cases[cases.method != "failed"]
     merged = mine.merge(base, on=KEY_COLUMNS, how="outer", suffixes=("", "_baseline"), indicator=True)
     merged["ds_m"] = merged["s_m"] - merged["s_m_baseline"]
