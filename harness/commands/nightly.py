@@ -214,7 +214,9 @@ def main(args):
         merged = figures.merge(old[["group", "case", "figure", "value"]], on=["group", "case", "figure"],
                                how="outer", suffixes=("", "_old"))
         for r in merged.itertuples():
-            if not (r.value == r.value_old or (r.value != r.value and r.value_old != r.value_old)):
+            # at the precision the baseline keeps (cases.csv: 12 significant digits)
+            new, was = (float(f"{x:.12g}") for x in (r.value, r.value_old))
+            if not (new == was or (new != new and was != was)):
                 updates.append((r.group, r.case, r.figure, r.value_old, r.value))
     history.record_run(history_path, dict(prov, exit_code=exit_code,
                                           kind="baseline-update" if args.update_baseline else "nightly",
