@@ -71,6 +71,9 @@ def check_reaches_lift_off(case, where="case"):
         v_ground = frac[first:first + _CHECK_CHUNK] * case.v_ground_lof_mps
         excess = np.broadcast_to(case.forces(v_ground).excess_n,
                                  np.broadcast_shapes(v_ground.shape, (1,) + case.shape))
+        if not np.all(np.isfinite(excess)):
+            raise ValueError(f"{where}: the excess thrust is not a number somewhere below lift-off "
+                             "(a NaN or infinite input)")
         if np.any(excess <= 0.0):
             v_all = frac * case.v_ground_lof_mps
             _raise_no_lift_off(case, v_all, np.broadcast_to(case.forces(v_all).excess_n,

@@ -135,6 +135,10 @@ def ode23_many(case, rtol=1e-5, atol=1e-6):
         scale_v = atol + np.maximum(np.abs(v), np.abs(v_new)) * rtol
         scale_s = atol + np.maximum(np.abs(s), np.abs(s_new)) * rtol
         norm = _rms(err_v / scale_v, err_s / scale_s)
+        if np.any(active & ~np.isfinite(norm)):
+            raise ValueError("ode: the integration gave a non-finite error estimate (a force is not a number)")
+        if np.any(active & (h_abs < min_step) & (norm >= 1.0)):
+            raise ValueError("ode: the step size fell below the smallest step; the case is too stiff to integrate")
         accept = active & (norm < 1.0)
         factor = _SAFETY * np.where(norm > 0.0, norm, 1.0) ** (-1.0 / 3.0)
         grow = np.where(norm == 0.0, _MAX_FACTOR, np.minimum(_MAX_FACTOR, factor))

@@ -331,3 +331,68 @@ def test_the_nightly_page_renders_in_headless_chromium(small, tmp_path):
     images, broken = browser.images_in_page(page, tmp_path)
     assert images == 1 and broken == 0            # the trend of the headline figures
     assert browser.drawn_rows(browser.screenshot(page, tmp_path)) > 100
+
+
+# --- found in review ------------------------------------------------------------------------------
+
+def test_a_figure_without_a_tolerance_exits_2_before_anything_flies(tmp_path):
+    (tmp_path / "suite.toml").write_text(SMALL_SUITE)
+    (tmp_path / "baseline").mkdir()
+    pd.DataFrame(columns=["group", "case", "aircraft", "given", "figure", "value"]).to_csv(
+        tmp_path / "baseline" / "cases.csv", index=False)
+    (tmp_path / "baseline" / "tolerances.toml").write_text(
+        "[[tolerance]]\nfigures = 'small/jsbsim_*'\nabs = 0.01\nreason = 'only JSBSim'\n")
+    started = time.perf_counter()
+    got = nightly(tmp_path)
+    assert got.returncode == 2 and "no tolerance covers small/" in got.stderr
+    assert time.perf_counter() - started < 20.0 and not (tmp_path / "history.sqlite").exists()
+
+
+def test_headwind_in_knots_in_a_set_is_converted(tmp_path):
+    from harness.sim import units
+    path = tmp_path / "s.toml"
+    path.write_text("[[group]]\nname = 'g'\naircraft = ['c172m']\nset = { headwind_kt = 10.0 }\n"
+                    "grid = { oat_c = '0,20' }\n")
+    group = load_suite(path)[0]
+    assert all(keys["headwind_mps"] == pytest.approx(10.0 * units.KT_MPS) and "headwind_kt" not in keys
+               for _, _, keys in group.cases)
+    path.write_text("[[group]]\nname = 'g'\naircraft = ['c172m']\nset = 5\n")
+    with pytest.raises(SuiteError, match="tables"):
+        load_suite(path)
+
+
+def test_names_that_look_like_numbers_stay_names(tmp_path):
+    from harness.commands.nightly import load_baseline
+    from harness.commands.nightly import DEFAULT_BASELINE
+    pd.DataFrame([("2024", "NA", "c172m", "{}", "static_rpm", 2350.0)],
+                 columns=["group", "case", "aircraft", "given", "figure", "value"]).to_csv(tmp_path / "cases.csv",
+                                                                                          index=False)
+    (tmp_path / "tolerances.toml").write_text((DEFAULT_BASELINE / "tolerances.toml").read_text())
+    base, _, _ = load_baseline(tmp_path)
+    assert base.group.iloc[0] == "2024" and base.case.iloc[0] == "NA"
+
+
+def test_a_figure_moved_from_zero_says_so():
+    from harness.reconcile.nightly import baseline_checks
+    now = pd.DataFrame([("g", "c", "a", "{}", "static_thrust_n", 5.0)],
+                       columns=["group", "case", "aircraft", "given", "figure", "value"])
+    check = baseline_checks(now, now.assign(value=0.0), [Tolerance("*", 0.0, 0.5, "r")], "t")[0]
+    assert not check.ok and "from zero" in check.message
+
+
+def test_case_names_are_matched_literally_in_the_history(tmp_path):
+    path = tmp_path / "h.sqlite"
+    history.record_run(path, _run(1), [("g", "c172m, x [1]", "f", 1.0, 1.0, 0.0, "ok"),
+                                       ("g", "c172m, x 1", "f", 2.0, 2.0, 0.0, "ok")])
+    assert list(history.series(path, figure="f", case=history.glob_literal("c172m, x [1]")).value) == [1.0]
+
+
+@pytest.mark.jsbsim
+def test_update_baseline_refuses_a_run_whose_cases_did_not_fly(small, tmp_path):
+    import shutil
+    work = tmp_path / "w"
+    shutil.copytree(small, work)
+    before = (work / "baseline" / "cases.csv").read_text()
+    got = nightly(work, "--update-baseline", "--reason", "broken", "--case-timeout-s", "0.001")
+    assert got.returncode == 1 and "refused" in got.stderr
+    assert (work / "baseline" / "cases.csv").read_text() == before

@@ -35,17 +35,18 @@ def _frame(rows):
 def test_regression_lists_moved_new_and_gone_rows(tmp_path):
     rows = [("c172_roll", "concrete", 0.0, "ode", "jsbsim", 239.80, 14.59),
             ("c172_roll", "concrete", 0.0, "eq5", "jsbsim", 229.10, 16.02),
-            ("c172_roll", "grass", 0.0, "ode", "jsbsim", 269.70, 16.00),
-            ("c172p", "grass", 0.0, "jsbsim_liftoff", "jsbsim", 297.4, 17.0)]
+            ("c172_roll", "concrete", 0.0, "euler", "jsbsim", 238.10, 14.50),   # this report lacks it: gone
+            ("c172p", "grass", 0.0, "jsbsim_liftoff", "jsbsim", 297.4, 17.0),
+            ("c172_roll", "grass", 0.0, "ode", "jsbsim", 269.70, 16.00)]          # a case not flown: not listed
     path = tmp_path / "cases.csv"
-    _baseline(rows[:3]).to_csv(path, index=False)
+    _baseline(rows[:3] + rows[4:]).to_csv(path, index=False)
     (tmp_path / "tolerances.toml").write_text(TOLERANCES)
     now = _frame([("c172_roll", "concrete", 0.0, "ode", "jsbsim", 239.80 + 0.005, 14.59),  # within 1 cm
                   ("c172_roll", "concrete", 0.0, "eq5", "jsbsim", 230.10, 16.02),          # moved 1 m
                   rows[3]])                                                              # new
     table, sentence = regression_table(now, path)
-    assert sorted(zip(table["method"], table["change"])) == [("eq5", "moved"), ("jsbsim_liftoff", "new"),
-                                                             ("ode", "gone")]
+    assert sorted(zip(table["method"], table["change"])) == [("eq5", "moved"), ("euler", "gone"),
+                                                             ("jsbsim_liftoff", "new")]
     moved = table[table.change == "moved"].iloc[0]
     assert moved.ds_m == 230.10 - 229.10
     assert "3 of 4 rows differ" in sentence

@@ -188,3 +188,9 @@ def test_samples_on_a_grid_give_each_cell_its_spread(tmp_path):
     assert frame.groupby("surface")["sample"].nunique().to_dict() == {"concrete": 6, "grass": 6}
     md = (tmp_path / "g" / "whatif.md").read_text()
     assert "surface = concrete [m]" in md and "surface = grass [m]" in md
+
+
+def test_a_density_altitude_grid_with_a_sampled_oat_is_refused(tmp_path):
+    got = subprocess.run(CLI + ["whatif", "--grid", "density_altitude_m=0,1500", "--sample", "oat_c=uniform(0,30)",
+                                "--samples", "4", "--out", str(tmp_path)], capture_output=True, text=True)
+    assert got.returncode == 2 and "density-altitude grid" in got.stderr

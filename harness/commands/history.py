@@ -15,8 +15,8 @@ def main(args):
     if s.empty:
         print(f"no nightly run holds a figure matching {args.figure!r} for cases matching {args.case!r}")
         return 1
-    table = s.pivot_table(index=["run_id", "time_utc"], columns=["case_id", "figure"], values="value",
-                          sort=False).reset_index()
+    table = s.pivot_table(index=["run_id", "time_utc"], columns=["grp", "case_id", "figure"], values="value",
+                          aggfunc="first", sort=False).reset_index()
     table.columns = [" ".join(str(x) for x in c if x) if isinstance(c, tuple) else c for c in table.columns]
     print(markdown_table(table))
     updates = history.updates(path)

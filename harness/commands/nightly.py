@@ -23,9 +23,9 @@ from harness.io import history, output, provenance
 from harness.io.junit import write_junit
 from harness.io.render import CSS, html_table, markdown_table
 from harness.reconcile.nightly import (
-    baseline_checks, figures_and_status, fly_suite, invariant_checks, what_changed,
+    FIGURE_NAMES, baseline_checks, figures_and_status, fly_suite, invariant_checks, what_changed,
 )
-from harness.reconcile.suite import DEFAULT_SUITE, SuiteError, load_suite, load_tolerances
+from harness.reconcile.suite import DEFAULT_SUITE, SuiteError, load_suite, load_tolerances, tolerance_for
 from harness.sim.aircraft import JSBSIM_ROOT, get_profile
 from harness.sim.paths import CHECKOUT
 
@@ -44,7 +44,9 @@ def load_baseline(folder):
     if not cases.is_file():
         raise SuiteError(f"{cases}: no baseline here (`harness nightly --update-baseline --reason ...` writes one)")
     try:
-        base = pd.read_csv(cases)
+        # names stay text: a group called "2024" or "NA" is a name, not a number or a gap
+        base = pd.read_csv(cases, dtype={"group": str, "case": str, "aircraft": str, "given": str, "figure": str},
+                           keep_default_na=False, na_values={"value": ["", "NaN", "nan"]})
     except (pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError) as exc:
         raise SuiteError(f"{cases}: malformed baseline: {exc}") from None
     missing = {"group", "case", "figure", "value"} - set(base.columns)
@@ -167,7 +169,7 @@ def _trend(history_path, groups):
     for name, (aircraft, given, _) in firsts.items():
         cid = case_id(aircraft, given)
         for figure in HEADLINE:
-            s = history.series(history_path, figure=figure, case=cid.replace("[", "[[]"))
+            s = history.series(history_path, figure=figure, case=history.glob_literal(cid))
             frames.append(s[s.grp == name])
     frame = pd.concat(frames, ignore_index=True) if frames else pd.DataFrame()
     return plots.nightly_trends(frame, "headline figures, nightly history") if len(frame) else None
@@ -188,6 +190,9 @@ def main(args):
     before = {}
     if not args.update_baseline:
         base, tolerances, before = load_baseline(baseline_dir)
+        for group in groups:       # every figure a run can give has a tolerance, checked before flying
+            for figure in FIGURE_NAMES:
+                tolerance_for(tolerances, group.name, figure, baseline_dir / "tolerances.toml")
     started = time.perf_counter()
     flown = fly_suite(groups, processes=args.processes, case_timeout_s=args.case_timeout_s,
                       aircraft_root=args.aircraft_root)
@@ -230,7 +235,11 @@ def main(args):
         output.atomic_write_bytes(out / "nightly_trend.png", trend)
     if args.junit:
         write_junit(args.junit, checks, time.perf_counter() - started)
-    if args.update_baseline:
+    if args.update_baseline and failed:
+        # a baseline is what a good run gives: one with cases that did not fly or broke an invariant is refused
+        print(f"harness nightly: --update-baseline refused: {len(failed)} checks failed (cases that did not fly "
+              f"or invariants broken); the baseline {baseline_dir} is unchanged", file=sys.stderr)
+    elif args.update_baseline:
         write_baseline(baseline_dir, figures, prov, args.reason, md)
         print(f"baseline rewritten: {baseline_dir} ({len(updates)} figures changed; reason: {args.reason})")
     n_moved = sum(1 for c in failed if c.kind == "baseline")
@@ -242,4 +251,4 @@ def main(args):
         print(f"  ... and {len(failed) - 20} more (see {out / 'nightly.md'})", file=sys.stderr)
     for line in changes:
         print(f"  changed since the baseline: {line}", file=sys.stderr)
-    return 0 if args.update_baseline else exit_code
+    return exit_code

@@ -219,6 +219,9 @@ def _sampled_cases(args, fixed, axes):
     clash = sorted(set(dists) & (set(axes) | set(fixed)))
     if clash:
         raise ValueError(f"--sample {clash[0]}: also given by --grid, --set or the case file")
+    if "density_altitude_m" in axes and {"oat_c", "pressure_altitude_m"} & set(dists):
+        raise ValueError("--sample: a density-altitude grid fixes the pressure altitude and OAT of each cell; "
+                         "sample neither with it")
     everything = set(dists) | set(axes) | set(fixed)
     if {"mu", "surface"} <= everything:
         raise ValueError("--sample mu: mu and surface both given (sampled, on the grid or set); give one")

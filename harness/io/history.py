@@ -8,7 +8,7 @@ Tables:
     code, the kind (``nightly`` or ``baseline-update``) and, for an update, its reason;
 ``results``
     one row per run x case x figure: the value now, the baseline's, the tolerance and the status
-    (``ok``, ``moved``, ``new``, ``gone``);
+    (``ok``, ``failed`` (moved, new or gone), ``known``; ``baseline`` for an update's figures);
 ``baseline_updates``
     one row per figure an update changed: the old and the new value and the reason.
 
@@ -102,6 +102,11 @@ def record_run(path, run, results, updates=()):
             conn.execute("ROLLBACK")
             raise
     return run_id
+
+
+def glob_literal(text):
+    """A GLOB pattern that matches ``text`` only: its *, ? and [ each in brackets."""
+    return "".join(f"[{c}]" if c in "*?[" else c for c in text)
 
 
 def runs(path):

@@ -25,9 +25,14 @@ import pandas as pd
 from harness.io.reference import poh_c172m_sea_level
 from harness.reconcile.executor import CASE_TIMEOUT_S
 from harness.reconcile.suite import tolerance_for
-from harness.reconcile.whatif import run_cases
+from analytic import METHODS
+from harness.reconcile.whatif import JSBSIM_EVENTS, run_cases
 
 FIGURE_COLUMNS = ["group", "case", "aircraft", "given", "figure", "value"]
+#: every figure a flown case gives: JSBSim's events, each hand method (a) and (b), the run-up
+FIGURE_NAMES = tuple(f"{tag}.{q}" for tag in list(JSBSIM_EVENTS) + [f"{m}({tm})" for m in METHODS
+                                                                     for tm in ("document", "jsbsim")]
+                     for q in ("s_m", "t_s")) + ("static_rpm", "static_thrust_n")
 #: issue 3: the matched ODE reproduces JSBSim's distance to the v_LOF crossing to 1 %
 MATCHED_ODE_BOUND = 0.01
 EVENT_ORDER = ("jsbsim_v_lof_crossing", "jsbsim_liftoff", "jsbsim_screen_50ft")
@@ -100,6 +105,10 @@ def figures_and_status(flown):
     return pd.DataFrame(rows, columns=FIGURE_COLUMNS), status
 
 
+def _percent(now, baseline):
+    return f"{100.0 * (now / baseline - 1.0):+.3f} %" if baseline else "from zero"
+
+
 def baseline_checks(now, base, tolerances, tolerance_path):
     """Each figure against the baseline's; figures new or gone are failures too."""
     merged = now.merge(base[["group", "case", "figure", "value"]], on=["group", "case", "figure"], how="outer",
@@ -118,7 +127,7 @@ def baseline_checks(now, base, tolerances, tolerance_path):
         ok = tol.allows(r.value_baseline, r.value)
         message = "" if ok else (
             f"baseline {r.value_baseline:.6g}, now {r.value:.6g}, difference {r.value - r.value_baseline:+.4g} "
-            f"({100.0 * (r.value / r.value_baseline - 1.0):+.3f} %); tolerance {tol.width(r.value_baseline):.4g} "
+            f"({_percent(r.value, r.value_baseline)}); tolerance {tol.width(r.value_baseline):.4g} "
             f"({tol.reason})")
         checks.append(Check("baseline", r.group, r.case, r.figure, ok, message, baseline=r.value_baseline,
                             now=r.value, tolerance=tol.width(r.value_baseline)))
@@ -135,6 +144,7 @@ def invariant_checks(figures, status, groups):
     the matched ODE within 1 % of JSBSim, and the suite's flight-manual bands."""
     checks = []
     bands = {g.name: g.bands for g in groups}
+    fixed = {g.name: g.fixed for g in groups}
     by_case = {key: f for key, f in figures.groupby(["group", "case"], sort=False)}
     for (group, cid), why in status.items():
         ran = (group, cid) in by_case
@@ -157,12 +167,12 @@ def invariant_checks(figures, status, groups):
                                               f"{s_cross:.2f} m: {100 * err:+.2f} % (issue 3: 1 %)",
                                 baseline=s_cross, now=s_ode))
         for band in bands.get(group, ()):
-            checks.append(_band_check(band, group, cid, figs))
+            checks.append(_band_check(band, group, cid, figs, fixed.get(group, {})))
     return checks
 
 
-def _band_check(band, group, cid, figs):
-    given = json.loads(figs.given.iloc[0])
+def _band_check(band, group, cid, figs, fixed):
+    given = dict(fixed, **json.loads(figs.given.iloc[0]))
     chart = poh_c172m_sea_level().set_index("oat_c")
     oat = given.get("oat_c")
     name = f"flight manual: {band.figure} within {band.within_pct:g} %"

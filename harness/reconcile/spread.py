@@ -68,7 +68,7 @@ def conservative_share(frame):
         row = {"method": method, "thrust_model": tm}
         for name, ref in refs.items():
             both = s.index.intersection(ref.index)
-            row["n"] = len(both)
+            row[f"n ({name})"] = len(both)
             row[f"longer than JSBSim's {name} [%]"] = (100.0 * float(np.mean(s[both] > ref[both]))
                                                        if len(both) else np.nan)
         rows.append(row)

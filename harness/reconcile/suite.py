@@ -100,12 +100,19 @@ def load_suite(path=DEFAULT_SUITE):
             except ValueError as exc:
                 raise SuiteError(f"{where}: {exc}") from None
         fixed, axes = g.get("set", {}), g.get("grid", {})
+        if not isinstance(fixed, dict) or not isinstance(axes, dict):
+            raise SuiteError(f"{where}: set and grid are tables (set = {{ key = value }})")
         for key in list(fixed) + list(axes):
             if key not in RUN_KEYS and key != "headwind_kt":
                 raise SuiteError(f"{where}: {key!r} is not a run key ({', '.join(RUN_KEYS)}, headwind_kt)")
         clash = set(fixed) & set(axes)
         if clash:
             raise SuiteError(f"{where}: {sorted(clash)[0]} is both in set and in grid")
+        if {"headwind_kt", "headwind_mps"} <= set(fixed) | set(axes):
+            raise SuiteError(f"{where}: give headwind_kt or headwind_mps, not both")
+        fixed = dict(fixed)
+        if "headwind_kt" in fixed:           # knots at the unit boundary, as on the grid
+            fixed["headwind_mps"] = float(fixed.pop("headwind_kt")) * units.KT_MPS
         bands = []
         for b in g.get("band", []):
             try:
@@ -157,8 +164,8 @@ def load_tolerances(path):
             tol = Tolerance(str(t["figures"]), float(t.get("rel", 0.0)), float(t.get("abs", 0.0)), str(t["reason"]))
         except (KeyError, TypeError, ValueError) as exc:
             raise SuiteError(f"{where}: needs figures, reason and rel and/or abs ({exc})") from None
-        if tol.rel < 0 or tol.abs < 0 or not tol.reason.strip():
-            raise SuiteError(f"{where}: rel and abs must be >= 0 and the reason given")
+        if not (0 <= tol.rel < float("inf") and 0 <= tol.abs < float("inf")) or not tol.reason.strip():
+            raise SuiteError(f"{where}: rel and abs must be finite and >= 0, and the reason given")
         out.append(tol)
     return out
 
