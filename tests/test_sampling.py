@@ -99,8 +99,12 @@ def test_the_convergence_check_says_when_n_is_too_small():
     s = eq5(build_case(thrust_n=thrust).case).s_m
     big = _frame("jsbsim_liftoff", s, "jsbsim")
     small = _frame("jsbsim_liftoff", s[:12], "jsbsim")
-    assert spread.convergence(big)[3] is True
-    assert spread.convergence(small)[3] is False
+    converged, needed = spread.convergence(big)[3:]
+    assert converged is True and 16 <= needed <= 4000
+    # from `needed` on, dropping the last half of the first n samples moves the P95 by under 0.5 %
+    p95 = lambda x: np.percentile(x, 95)          # noqa: E731
+    assert abs(p95(s[:needed]) / p95(s[:needed // 2]) - 1.0) < 0.005
+    assert spread.convergence(small)[3] is False and spread.convergence(small)[4] is None
 
 
 def test_sobol_indices_of_a_linear_function_are_its_variance_shares():

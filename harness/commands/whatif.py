@@ -194,11 +194,11 @@ def sampled_sections(frame, dists, grid_axes, sampler, n_base, seed):
                 sections[f"Sobol indices of JSBSim's lift-off distance{where} (SALib, Saltelli design)"] = sobol
             else:
                 warnings.append(f"no Sobol indices{where}: a sample failed, and the Saltelli design needs all")
-        p95, half, change, ok = spread.convergence(cell)
+        p95, half, change, ok, needed = spread.convergence(cell)
         text = (f"P95 of JSBSim's lift-off{where}: {p95:.1f} m from all {cell['sample'].nunique()} samples, "
                 f"{half:.1f} m from the first half ({100 * change:.2f} %)")
-        warnings.append(text + (": converged (under 0.5 %)." if ok else
-                                ": NOT converged (0.5 % needed); take more samples."))
+        warnings.append(text + (f": converged (under 0.5 %); it needed about {needed} samples." if ok and needed
+                                else ": NOT converged (0.5 % needed); take more samples."))
     pngs = {}
     if (frame["status"] == "ok").any():
         pairs = [p for p in spread.quantities(frame)

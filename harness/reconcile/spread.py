@@ -105,11 +105,22 @@ def sobol_indices(frame, keys, n_base, target=("jsbsim_liftoff", "jsbsim")):
                          "ST CI": res["ST_conf"]})
 
 
+def _p95_change(s):
+    return abs(np.percentile(s, 95) / np.percentile(s[: len(s) // 2], 95) - 1.0)
+
+
 def convergence(frame, target=("jsbsim_liftoff", "jsbsim")):
-    """(P95 of all samples, P95 of the first half, relative change, converged?)."""
+    """(P95 of all samples, P95 of the first half, relative change, converged?, samples needed).
+
+    Samples needed: the smallest of 16, 32, 64, ... (and N) from which on the P95 of the first n
+    samples moves by less than 0.5 % when their last half is dropped; None if N is not enough.
+    """
     s = distances(frame, *target).sort_index().to_numpy()
     if len(s) < 4:
-        return np.nan, np.nan, np.nan, False
+        return np.nan, np.nan, np.nan, False, None
     full, half = np.percentile(s, 95), np.percentile(s[: len(s) // 2], 95)
     change = abs(full / half - 1.0)
-    return full, half, change, bool(change < CONVERGED_P95)
+    sizes = [n for n in (16 * 2 ** i for i in range(20)) if n < len(s)] + [len(s)]
+    ok = [_p95_change(s[:n]) < CONVERGED_P95 for n in sizes]
+    needed = next((n for i, n in enumerate(sizes) if all(ok[i:])), None)
+    return full, half, change, bool(change < CONVERGED_P95), needed
