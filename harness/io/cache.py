@@ -2,7 +2,7 @@
 
 The key of a case is a hash of everything its rows depend on: the aircraft and the case's
 keys, the rate, every file of the JSBSim root a run can read (aircraft, engines, systems,
-scripts), the versions of jsbsim, numpy, scipy and pandas, and the source of ``analytic/`` and
+scripts), the versions of Python, jsbsim, numpy, scipy and pandas, and the source of ``analytic/`` and
 ``harness/``. Change any of them and the case is flown again. Each entry is written atomically
 as soon as its case has finished, so an interrupted grid keeps what it flew and its next run
 starts from there. Failed cases are not cached: a worker that died may not die again.
@@ -14,9 +14,9 @@ import hashlib
 import json
 import os
 from functools import lru_cache
-from importlib import metadata
 from pathlib import Path
 
+from harness.io import provenance
 from harness.io.output import _plain, atomic_write_text
 
 PACKAGES = ("jsbsim", "numpy", "scipy", "pandas")
@@ -53,13 +53,7 @@ def code_hash():
 
 
 def versions():
-    out = {}
-    for package in PACKAGES:
-        try:
-            out[package] = metadata.version(package)
-        except metadata.PackageNotFoundError:
-            out[package] = "not installed"
-    return out
+    return provenance.versions(PACKAGES)
 
 
 def case_key(context, case):

@@ -22,9 +22,10 @@ def git_commit():
         return "unknown (not a git checkout)"
 
 
-def versions():
+def versions(packages=PACKAGES):
+    """The Python version and each package's, or "not installed"."""
     out = {"python": platform.python_version()}
-    for package in PACKAGES:
+    for package in packages:
         try:
             out[package] = metadata.version(package)
         except metadata.PackageNotFoundError:
