@@ -23,7 +23,7 @@ from harness.io import history, output, provenance
 from harness.io.junit import write_junit
 from harness.io.render import CSS, html_table, markdown_table
 from harness.reconcile.nightly import (
-    FIGURE_NAMES, baseline_checks, figures_and_status, fly_suite, invariant_checks, what_changed,
+    FIGURE_NAMES, baseline_checks, case_id, figures_and_status, fly_suite, invariant_checks, what_changed,
 )
 from harness.reconcile.suite import DEFAULT_SUITE, SuiteError, load_suite, load_tolerances, tolerance_for
 from harness.sim.aircraft import JSBSIM_ROOT, get_profile
@@ -164,7 +164,6 @@ def render(checks, changes, trend_png, prov, exit_code, update_reason=None):
 
 def _trend(history_path, groups):
     firsts = {g.name: g.cases[0] for g in groups if g.cases}
-    from harness.reconcile.nightly import case_id
     frames = []
     for name, (aircraft, given, _) in firsts.items():
         cid = case_id(aircraft, given)
