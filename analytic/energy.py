@@ -61,3 +61,59 @@ def mean_specific_excess_power_mps(air_distance_m, v_liftoff_mps, v_screen_mps, 
         raise ValueError("v_liftoff_mps, v_screen_mps: must be > 0")
     time_s = 2.0 * d / (v1 + v2)
     return energy_height_gain_m(v1, v2, screen_height_m, g_mps2) / time_s
+
+
+def polar_drag_n(mass_kg, tas_mps, rho_kgm3, wing_area_m2, cd0, oswald_e, aspect_ratio, g_mps2=G0_MPS2):
+    """Drag in level flight out of ground effect, lift = weight, of a parabolic polar [N].
+
+    D = q S (C_D0 + C_L^2 / (pi e Lambda)), C_L = m g / (q S): Eq. (9) with phi = 1 (no ground
+    effect, Eq. (10) far from the ground). In a climb at angle gamma the lift is m g cos gamma; at
+    the 3-6 deg of a light aircraft's climb that lowers the induced drag by 0.3-1 %, neglected.
+
+    Parameters
+    ----------
+    mass_kg : array_like
+        Mass [kg].
+    tas_mps : array_like
+        True airspeed [m/s].
+    rho_kgm3 : array_like
+        Air density [kg/m^3].
+    wing_area_m2, cd0, oswald_e, aspect_ratio : array_like
+        Wing area S [m^2], zero-lift drag coefficient, Oswald efficiency e, aspect ratio Lambda [-].
+    """
+    q = 0.5 * np.asarray(rho_kgm3, dtype=float) * np.asarray(tas_mps, dtype=float) ** 2
+    cl = np.asarray(mass_kg, dtype=float) * g_mps2 / (q * wing_area_m2)
+    return q * wing_area_m2 * (cd0 + cl ** 2 / (np.pi * oswald_e * aspect_ratio))
+
+
+def specific_excess_power_mps(thrust_n, drag_n, tas_mps, mass_kg, g_mps2=G0_MPS2):
+    """Specific excess power P_s = (T - D) v / (m g) [m/s]: the rate of climb at constant speed.
+
+    Parameters
+    ----------
+    thrust_n, drag_n : array_like
+        Thrust along the flight path and drag [N].
+    tas_mps : array_like
+        True airspeed [m/s].
+    mass_kg : array_like
+        Mass [kg].
+    """
+    return (np.asarray(thrust_n, dtype=float) - drag_n) * np.asarray(tas_mps, dtype=float) / (
+        np.asarray(mass_kg, dtype=float) * g_mps2)
+
+
+def constant_cas_climb_factor(tas_mps, dtas_dh_per_s, g_mps2=G0_MPS2):
+    """P_s / (dh/dt) in a climb at constant calibrated airspeed [-]: 1 + (v / g) dv/dh.
+
+    At constant CAS the true airspeed grows with height, so part of the excess power goes into
+    speed: dh_E/dt = dh/dt (1 + (v / g) dv/dh) (Anderson 1999, section 5.12). A climb table's
+    rate of climb, flown at constant indicated airspeed, is dh/dt.
+
+    Parameters
+    ----------
+    tas_mps : array_like
+        True airspeed [m/s].
+    dtas_dh_per_s : array_like
+        Growth of the true airspeed with height at constant CAS [1/s].
+    """
+    return 1.0 + np.asarray(tas_mps, dtype=float) * dtas_dh_per_s / g_mps2

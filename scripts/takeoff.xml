@@ -48,6 +48,17 @@
     <property value="1.0">    takeoff/rudder-sense </property>
     <property value="1.0">    takeoff/steer-sense </property>
     <property value="0.0">    takeoff/headwind-fps </property>
+    <!-- the manual's take-off flaps as the model's flap command (0: flaps up) -->
+    <property value="0.0">    takeoff/flap-cmd-norm </property>
+    <!-- the generic pilot's climb-out speed hold (aircraft without pilot aids of their own): the
+         climb attitude plus kp (v - v_climb) + ki integral(v - v_climb), too fast -> nose up;
+         0 kt: no speed hold, the climb attitude alone. The gains are the project's own pilot's
+         (systems/takeoff_pilot.xml) -->
+    <property value="0.0">    takeoff/vclimb-kcas </property>
+    <property value="0.6">    takeoff/speed-kp-deg-per-kt </property>
+    <property value="0.08">   takeoff/speed-ki-deg-per-kt-s </property>
+    <property value="0.0">    takeoff/speed-int-deg </property>
+    <property value="0.0">    takeoff/theta-speed-deg </property>
     <property value="50.0">   takeoff/screen-height-ft </property>
     <property value="0.0">    takeoff/screen-agl-ft </property>
     <property value="0">      takeoff/phase </property>
@@ -72,6 +83,7 @@
       <set name="fcs/left-brake-cmd-norm" value="1.0"/>
       <set name="fcs/right-brake-cmd-norm" value="1.0"/>
       <set name="fcs/elevator-cmd-norm" value="0.0"/>
+      <set name="fcs/flap-cmd-norm"> <function> <property>takeoff/flap-cmd-norm</property> </function> </set>
       <set name="takeoff/phase" value="0"/>
     </event>
 
@@ -164,7 +176,9 @@
           <max> <value>-1.0</value> <min> <value>1.0</value>
             <sum>
               <product> <property>takeoff/pitch-kp-per-deg</property>
-                <difference> <property>attitude/theta-deg</property> <property>takeoff/theta-cmd-deg</property> </difference>
+                <difference> <property>attitude/theta-deg</property>
+                    <sum> <property>takeoff/theta-cmd-deg</property> <property>takeoff/theta-speed-deg</property> </sum>
+                  </difference>
               </product>
               <product> <property>takeoff/pitch-kd-per-degps</property> <property>velocities/q-rad_sec</property> <value>57.29577951308232</value> </product>
             </sum>
@@ -180,6 +194,41 @@
                 <product> <property>takeoff/roll-kd-per-degps</property> <property>velocities/p-rad_sec</property> <value>57.29577951308232</value> </product>
               </sum>
             </product>
+          </min> </max>
+        </function>
+      </set>
+    </event>
+
+    <event name="Climb-out speed hold" continuous="true">
+      <description>Once airborne, the generic pitch pilot climbs at the manual's speed at 50 ft
+        (takeoff/vclimb-kcas): the attitude it flies is the climb attitude plus
+        kp (v - v_climb) + ki integral of (v - v_climb), the integral within +-8 deg and the sum
+        within +-10 deg. Off where v_climb is 0 or the aircraft has pilot aids of its own.</description>
+      <condition>
+        takeoff/phase ge 4
+        takeoff/vclimb-kcas gt 0
+        takeoff/pitch-kp-per-deg gt 0
+      </condition>
+      <set name="takeoff/speed-int-deg">
+        <function>
+          <max> <value>-8.0</value> <min> <value>8.0</value>
+            <sum> <property>takeoff/speed-int-deg</property>
+              <product> <property>takeoff/speed-ki-deg-per-kt-s</property> <property>simulation/dt</property>
+                <difference> <property>velocities/vc-kts</property> <property>takeoff/vclimb-kcas</property> </difference>
+              </product>
+            </sum>
+          </min> </max>
+        </function>
+      </set>
+      <set name="takeoff/theta-speed-deg">
+        <function>
+          <max> <value>-10.0</value> <min> <value>10.0</value>
+            <sum>
+              <product> <property>takeoff/speed-kp-deg-per-kt</property>
+                <difference> <property>velocities/vc-kts</property> <property>takeoff/vclimb-kcas</property> </difference>
+              </product>
+              <property>takeoff/speed-int-deg</property>
+            </sum>
           </min> </max>
         </function>
       </set>

@@ -41,6 +41,6 @@ def test_the_documents_draggy_polar_says_why_where_it_cannot_climb():
     assert failed, "expected hot/high cases without a climb-out"
     for o in failed:
         status = o.result.status
-        assert ("no climb out of ground effect" in status
+        assert ("no climb out of ground effect" in status or "no climb to the screen height" in status
                 or "the excess thrust reaches zero before" in status), status
         assert o.keys["pressure_altitude_m"] > 3200 * units.FT_M      # at or below 3200 ft every case flies

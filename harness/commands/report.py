@@ -21,7 +21,7 @@ from analytic import METHODS, euler_table, ode_reference
 from analytic.wind import eq12_wind_ratio, regulatory_wind_mps
 from harness.io import figures, output, provenance
 from harness.io.render import CSS, html_table, markdown_table
-from harness.reconcile import manual
+from harness.reconcile import manual, sheets
 from harness.sim import units
 from harness.reconcile.executor import CASE_TIMEOUT_S
 from harness.sim.aircraft import REPO_ROOT
@@ -412,12 +412,48 @@ def _manual_section(rep, processes, case_timeout_s, aircraft_root):
         "totals over 50 ft and the chart's lift-off speed (three constants, aircraft/c172m/README.md). "
         "c172_roll flies the document's polar (C_D0 = 0.10) and c172p is the jsbsim package's model, both at 1043 kg.")
     rep.manual = manual.paragraphs(section)
+    _sheet_section(rep, processes, case_timeout_s, aircraft_root)
     rep.tables[MANUAL_RULES] = section.rules
     rep.notes[MANUAL_RULES] = (
         "The chart's notes: -10 % per 9 kt of headwind, +10 % per 2 kt of tailwind up to 10 kt, +15 % of the ground "
         "roll on dry grass (Table 2 grass, mu = 0.05, here). Each factor is the distance with the wind or grass over "
         "the one without, at sea level, 15 C, the wind as it blows. A manual's rule is meant to be conservative: a "
         "factor below the manual's for headwind and grass, and above it never, means the rule is on the safe side.")
+
+
+SHEET_CELLS = "Against each aircraft's own flight manual: every cell of its take-off sheet"
+SHEET_ENERGY = "The 172M sheet in energy terms: the excess power its air distance asks, against the climb table's"
+SHEET_CLIMB = "c172m's rate of climb against the 172M climb table (standard temperature)"
+
+
+def _sheet_section(rep, processes, case_timeout_s, aircraft_root):
+    section = sheets.build(processes=processes, case_timeout_s=case_timeout_s, aircraft_root=aircraft_root)
+    rep.failed += section.failed
+    rep.tables[SHEET_CELLS] = section.cells
+    rep.notes[SHEET_CELLS] = (
+        "c172m and c172_roll at 2300 lb against the 172M chart (flaps up, lift-off 52 KIAS, 59 KIAS at 50 ft), "
+        "c172p at 2400 lb against the 172P chart (flaps 10 deg, 51 and 56 KIAS), each flying its manual's "
+        "speeds. c172m's three constants were fitted on the sea-level row of its sheet only; the rows above are "
+        "evidence. c172p is the jsbsim package's model as it is: nothing is tuned on it. Its generic pilot "
+        "rotates at the manual's lift-off speed to a fixed 8 deg attitude and lifts off about 4-5 kt above the "
+        "manual's speed, which lengthens its ground roll. A cell that failed is empty and listed as failed.")
+    rep.tables[SHEET_CLIMB] = section.climbs
+    rep.notes[SHEET_CLIMB] = (
+        "Steady climbs at the table's speeds (KIAS through the manual's airspeed calibration), measured from 100 to "
+        "650 ft above the runway where the speed is held; the table is taken at the mean height flown. Not fitted.")
+    rep.tables[SHEET_ENERGY] = section.energy
+    rep.notes[SHEET_ENERGY] = (
+        "Excess power (T - D) v / W in ft/min. The chart's air distance (total minus ground roll) asks for the "
+        "energy height from 52 KIAS on the runway to 59 KIAS at 50 ft over its length (analytic/energy.py). The "
+        "climb table gives it at Vy (rate of climb times 1 + (v/g) dv/dh at constant CAS); c172m's own polar "
+        "(out of ground effect, lift = weight) and propeller carry it to the chart's speeds and the cell's "
+        "temperature. 'Total the climb table gives' is the chart's ground roll plus the air distance at that "
+        "excess power. It has no ground effect: c172m's own air segment, which accelerates in ground effect "
+        "before it climbs, is shorter than that estimate.")
+    rep.manual += sheets.paragraphs(section)
+    rep.figures["manual_sheets"] = (
+        "Each aircraft against its own manual's sheet, every cell, against density altitude: ground roll and total "
+        "over 50 ft.", figures.manual_sheet_errors(section.cells))
 
 
 def build_report(cases=None, processes=None, baseline=BASELINE, with_manual=True, case_timeout_s=CASE_TIMEOUT_S,

@@ -295,3 +295,24 @@ def sample_ecdfs(frame, pairs, labels):
     ax.grid(alpha=0.3)
     ax.legend(fontsize=7)
     return _png(fig)
+
+
+def manual_sheet_errors(cells):
+    """Each aircraft's error against its own manual's sheet, against density altitude: ground roll and total.
+
+    ``cells`` is ``harness.reconcile.sheets.SheetSection.cells``: one row per aircraft and cell.
+    """
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2), sharey=True)
+    for ax, column, title in ((axes[0], "lift-off vs manual [%]", "ground roll (lift-off)"),
+                              (axes[1], "over 50 ft vs manual [%]", "total over 50 ft")):
+        for i, (aircraft, part) in enumerate(cells.groupby("aircraft", sort=False)):
+            part = part.sort_values("density altitude [m]")
+            ax.plot(part["density altitude [m]"], part[column], "o", ms=4, color=f"C{i}",
+                    label=f"{aircraft} ({part['manual'].iloc[0]})")
+        ax.axhline(0.0, color="black", lw=0.8)
+        ax.set_title(title)
+        ax.set_xlabel("density altitude [m]")
+        ax.grid(True, alpha=0.3)
+    axes[0].set_ylabel("JSBSim against the manual [%]")
+    axes[0].legend(fontsize=8, loc="upper left")
+    return _png(fig)

@@ -9,6 +9,7 @@ import pandas as pd
 
 from harness.sim import units
 from harness.sim.paths import JSBSIM_ROOT
+from harness.sim.technique import kias_to_kcas   # noqa: F401  (the manuals' airspeed calibration, one place)
 
 FOLDER = JSBSIM_ROOT / "reference"
 
@@ -30,12 +31,50 @@ def poh_c172m_figures():
     return dict(zip(df["name"], df["value"].astype(float)))
 
 
-def kias_to_kcas(kias):
-    """The manual's airspeed calibration, flaps up, interpolated linearly between its 50 and 60 KIAS rows [kt]."""
-    f = poh_c172m_figures()
-    return float(np.interp(kias, [50.0, 60.0], [f["airspeed_cal_flaps_up_50_kias_kcas"],
-                                                f["airspeed_cal_flaps_up_60_kias_kcas"]],
-                           left=np.nan, right=np.nan))
+@lru_cache(maxsize=None)
+def poh_c172m_sheet():
+    """The 172M take-off chart, 2300 lb, every cell it prints: ``pressure_altitude_m, oat_c, ground_roll_m, total_50ft_m``.
+
+    ``pressure_altitude_ft`` is kept beside, as the chart prints it. Evidence only: nothing is
+    fitted to the rows above sea level.
+    """
+    return _sheet("poh_c172m_takeoff_2300lb.csv")
+
+
+@lru_cache(maxsize=None)
+def poh_c172p_sheet():
+    """The 172P take-off chart, 2400 lb, flaps 10 deg, every cell it prints (as ``poh_c172m_sheet``)."""
+    return _sheet("poh_c172p_takeoff_2400lb.csv")
+
+
+def _sheet(name):
+    df = pd.read_csv(FOLDER / name)
+    return pd.DataFrame({"pressure_altitude_ft": df["pressure_altitude_ft"].astype(float),
+                         "pressure_altitude_m": df["pressure_altitude_ft"] * units.FT_M,
+                         "oat_c": df["oat_c"].astype(float),
+                         "ground_roll_m": df["ground_roll_ft"] * units.FT_M,
+                         "total_50ft_m": df["total_50ft_ft"] * units.FT_M,
+                         "source": df["source"]})
+
+
+@lru_cache(maxsize=None)
+def poh_c172m_climb():
+    """The 172M climb table, 2300 lb, standard temperature: ``pressure_altitude_m, oat_c, climb_kias, rate_of_climb_mps``."""
+    df = pd.read_csv(FOLDER / "poh_c172m_climb.csv")
+    return pd.DataFrame({"pressure_altitude_ft": df["pressure_altitude_ft"].astype(float),
+                         "pressure_altitude_m": df["pressure_altitude_ft"] * units.FT_M,
+                         "oat_c": df["oat_c"].astype(float),
+                         "climb_kias": df["climb_kias"].astype(float),
+                         "rate_of_climb_fpm": df["rate_of_climb_fpm"].astype(float),
+                         "rate_of_climb_mps": df["rate_of_climb_fpm"] * units.FT_M / 60.0,
+                         "source": df["source"]})
+
+
+@lru_cache(maxsize=None)
+def poh_c172p_figures():
+    """name -> value of ``poh_c172p_figures.csv`` (the 172P chart header: weight, flaps, speeds)."""
+    df = pd.read_csv(FOLDER / "poh_c172p_figures.csv")
+    return dict(zip(df["name"], df["value"].astype(float)))
 
 
 @lru_cache(maxsize=None)

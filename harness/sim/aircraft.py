@@ -78,6 +78,10 @@ class AircraftProfile:
         an increase goes to the first, a decrease empties them in this order
     signed_ballast : the first of them is a ballast at the CG that may go negative, so
         that any mass change leaves the CG where it is
+    technique : the flight manual whose take-off technique the pilot flies (a name of
+        ``harness.sim.technique.TECHNIQUES``: flaps, lift-off and 50 ft speeds by weight), or None
+        for the aircraft's own speeds (c172_roll: the document's m-file)
+    flap_cmd_norm : the take-off flaps as the model's ``fcs/flap-cmd-norm`` (0 for flaps up)
     script_parameters : ``takeoff/*`` properties of the script for this aircraft
     document_aero : True if the model's roll aerodynamics are the document's form
         (C_L = C_L0 + 2 pi alpha, Eq. 9-10 drag), with its parameters as properties
@@ -92,6 +96,8 @@ class AircraftProfile:
     document_aero: bool = False
     signed_ballast: bool = False
     mtow_kg: float | None = None
+    technique: str | None = None
+    flap_cmd_norm: float = 0.0
 
     @property
     def aircraft_dir(self):
@@ -104,15 +110,21 @@ PROFILES = MappingProxyType({
                                  signed_ballast=True, mtow_kg=MTOW_C172M_KG),
     # c172m: the same airframe (it includes c172_roll's files) with the published C172 polar and
     # the flight manual's short-field technique; it starts from c172_roll's initial condition
+    # The manual's speeds by weight set its rotation (v_R, calibrated at 2300 lb, kept at the same
+    # fraction of the lift-off speed) and its climb-out speed at every mass.
     "c172m": AircraftProfile("c172m", False, "../c172_roll/reset_runway", None, (4,), {}, document_aero=True,
-                             signed_ballast=True, mtow_kg=MTOW_C172M_KG),
+                             signed_ballast=True, mtow_kg=MTOW_C172M_KG, technique="c172m"),
     # c172p: the co-pilot seat, next to the CG (loaded as 852.7 kg). Its rudder and its nose-wheel
     # steering turn the nose opposite ways for the same sign of input (measured here: +0.3 rudder
     # gives -2.2 deg/s of yaw at 16 kt, +0.3 steering +7.9 deg/s), so the script gives each its sense;
     # with one sense for both, the rudder undid the steering as the speed rose and c172p left the runway.
+    # It flies its own manual's short-field technique (the 172P's): flaps 10 deg, which is 1/3 of
+    # its flap command (c172p.xml, "Flaps Control": 0, 10, 20, 30 deg over 0..1); rotation at the
+    # manual's lift-off speed (the model has no rotation speed of its own, and nothing is tuned
+    # on it), the climb-out at its speed at 50 ft.
     "c172p": AircraftProfile("c172p", True, None, 4.5, (1,), dict(
         _STOCK_PILOT, **_STOCK_YAW, **{"takeoff/rudder-sense": -1.0, "takeoff/steer-sense": 1.0}),
-        mtow_kg=MTOW_C172P_KG),
+        mtow_kg=MTOW_C172P_KG, technique="c172p", flap_cmd_norm=1.0 / 3.0),
     # c172x loads as 1125 kg: for the document's 1043 kg its pesticide tank and luggage go first.
     # Both its rudder and its steering turn the nose left for a positive input.
     "c172x": AircraftProfile("c172x", True, None, 4.5, (5, 4, 3, 2), dict(

@@ -21,9 +21,11 @@ from analytic.validation import require_finite, require_non_negative, require_po
 from analytic.wind import regulatory_wind_mps
 from harness.sim import units
 from harness.sim.aircraft import JSBSIM_ROOT, PACKAGE_ROOT, get_profile, runway_ic_path, script_path
+from harness.sim.climb import CLIMB_RUN_LIMIT_S
 from harness.sim.leaning import lean_for_max_rpm, needs_leaning
 from harness.sim.model import ModelParameters, read_xml
 from harness.sim.quiet import quiet_stdout
+from harness.sim.technique import TECHNIQUES
 from harness.sim.timehistory import CHANNELS, LATCHED, RECORD_HZ, to_timehistory
 
 #: the case keys a JSBSim run takes; the rest describe the hand methods' aircraft
@@ -31,6 +33,10 @@ RUN_KEYS = ("mass_kg", "mu", "surface", "headwind_mps", "pressure_altitude_m", "
 #: the document's v_R = v_LOF (m-file) for aircraft that do not carry one
 V_ROTATE_DOCUMENT_MPS = KEYS["v_lof_mps"].default
 T_LIMIT_S = 90.0       # from brake release: beyond this, "no lift-off"
+#: from lift-off to the screen height, by default; a caller climbing higher sets its own
+CLIMB_LIMIT_S = 90.0
+#: the longest run-up on the brakes (the leaning for maximum rpm above 3000 ft included)
+LEAN_RUNUP_LIMIT_S = 120.0
 #: a what-if may go past the maximum take-off mass (the document's section 8 question), not far
 MASS_MARGIN = 1.5
 S_LIMIT_M = 3000.0
@@ -49,13 +55,20 @@ class RunConditions:
     slope_rad: float
     v_lof_cas_mps: float       # rotation speed v_R, = the hand methods' v_LOF (document: v_LOF ~ v_R)
     regulatory_wind: bool
+    v_screen_cas_mps: float | None = None   # the manual's climb-out speed at this mass; None: the model's own
 
     def as_dict(self):
         return dict(self.__dict__)
 
 
-def resolve_conditions(keys, model, regulatory_wind=False):
-    """Case keys -> ``RunConditions``; the model's own figures where a key is not given."""
+def resolve_conditions(keys, model, regulatory_wind=False, technique=None):
+    """Case keys -> ``RunConditions``; the model's own figures where a key is not given.
+
+    With a ``technique`` (``harness.sim.technique.Technique``) the speeds follow the mass: the
+    climb-out speed is the manual's speed at 50 ft at this mass; the rotation speed, where the model
+    carries one (a calibration, flown at the model's own mass), keeps its fraction of the manual's lift-off speed,
+    and where it carries none it is the manual's lift-off speed (the document's v_LOF ~ v_R).
+    """
     check_keys(keys)
     foreign = sorted(set(keys) - set(RUN_KEYS))
     if foreign:
@@ -70,7 +83,15 @@ def resolve_conditions(keys, model, regulatory_wind=False):
     oat = values.get("oat_c", float(atmosphere.isa_temperature_c(pa)))
     wind = values.get("headwind_mps", 0.0)
     used = float(regulatory_wind_mps(wind)) if regulatory_wind else wind
-    v_lof = values.get("v_lof_mps", model.v_rotate_cas_mps or V_ROTATE_DOCUMENT_MPS)
+    mass = values.get("mass_kg", model.mass_kg)
+    v_screen = None
+    if technique is None:
+        v_r = model.v_rotate_cas_mps or V_ROTATE_DOCUMENT_MPS
+    else:
+        v_screen = technique.screen_at(mass)
+        v_r = (technique.rotation_at(mass, model.v_rotate_cas_mps, model.mass_kg) if model.v_rotate_cas_mps
+               else technique.liftoff_at(mass))
+    v_lof = values.get("v_lof_mps", v_r)
     if used >= v_lof:
         raise ValueError(f"headwind_mps: a headwind of {used:.2f} m/s is at or above v_LOF = {v_lof:.2f} m/s")
     if -used >= v_lof:
@@ -84,7 +105,7 @@ def resolve_conditions(keys, model, regulatory_wind=False):
         raise ValueError(f"mass_kg: {mass:g} kg is far above the maximum take-off mass of "
                          f"{model.max_mass_kg:.1f} kg (more than {MASS_MARGIN:g} x)")
     return RunConditions(mass, mu, surface, used, pa, oat,
-                         float(np.radians(values.get("slope_deg", 0.0))), v_lof, bool(regulatory_wind))
+                         float(np.radians(values.get("slope_deg", 0.0))), v_lof, bool(regulatory_wind), v_screen)
 
 
 class Session:
@@ -97,8 +118,13 @@ class Session:
     root : JSBSim root holding ``aircraft/<name>`` for the project's aircraft (default: the repo)
     """
 
-    def __init__(self, aircraft="c172_roll", rate_hz=120.0, root=None, properties=None, aircraft_root=None):
+    def __init__(self, aircraft="c172_roll", rate_hz=120.0, root=None, properties=None, aircraft_root=None,
+                 climb_limit_s=CLIMB_LIMIT_S):
         self.profile = get_profile(aircraft)
+        self.technique = TECHNIQUES[self.profile.technique]() if self.profile.technique else None
+        if not (np.isfinite(climb_limit_s) and climb_limit_s > 0.0):
+            raise ValueError(f"climb_limit_s: must be > 0 s, got {climb_limit_s}")
+        self.climb_limit_s = float(climb_limit_s)
         # JSBSim properties set before every run, after the profile's (a fault to inject, in tests)
         self.properties = dict(properties or {})
         if not (np.isfinite(rate_hz) and 10.0 <= rate_hz <= 10_000.0):
@@ -186,6 +212,12 @@ class Session:
         use = tree.getroot().find("use")
         use.set("aircraft", self.profile.name)
         use.set("initialize", self.profile.initialize or "runway")
+        run = tree.getroot().find("run")
+        if run is not None:
+            # the harness's own limits end a run (no lift-off, no climb); the script's end time must
+            # not come first: a run-up of minutes while leaning, the roll, then the climb
+            end = float(run.get("end", "0"))
+            run.set("end", f"{max(end, LEAN_RUNUP_LIMIT_S + T_LIMIT_S + max(self.climb_limit_s, CLIMB_RUN_LIMIT_S)):.1f}")
         path = Path(self._sandbox.name) / self.script.name
         tree.write(path)
         return path
@@ -212,7 +244,7 @@ class Session:
 
     # -- one case ----------------------------------------------------------------
     def conditions(self, keys, regulatory_wind=False):
-        return resolve_conditions(keys, self.model, regulatory_wind)
+        return resolve_conditions(keys, self.model, regulatory_wind, self.technique)
 
     def _apply(self, c):
         fdm = self.fdm
@@ -223,6 +255,11 @@ class Session:
         fdm["ground/rolling_friction-factor"] = c.mu / self.model.mu if self.model.mu else 1.0
         fdm["takeoff/headwind-fps"] = c.headwind_mps / units.FPS_MPS
         fdm["takeoff/vr-kcas"] = c.v_lof_cas_mps / units.KT_MPS
+        if c.v_screen_cas_mps is not None:
+            # the project's pilot (systems/takeoff_pilot.xml) and the script's generic one
+            fdm["ap/pilot/vcas-cmd-kts"] = c.v_screen_cas_mps / units.KT_MPS
+            fdm["takeoff/vclimb-kcas"] = c.v_screen_cas_mps / units.KT_MPS
+        fdm["takeoff/flap-cmd-norm"] = self.profile.flap_cmd_norm
         slope_lbf = c.mass_kg * atmosphere.G0_MPS2 * np.sin(c.slope_rad) / units.LBF_N
         if fdm.get_property_manager().hasNode("external_reactions/slope/weight-component-lbs"):
             fdm["external_reactions/slope/weight-component-lbs"] = slope_lbf
@@ -280,8 +317,9 @@ class Session:
         the gear contact keeps a trace (~1e-8 ft) of the previous case, so event times and
         distances agree with a fresh load to about 1e-8 relative, not to the last bit.
 
-        The run ends with the script, or T_LIMIT_S / S_LIMIT_M after brake release
-        (then ``result.status`` is "no lift-off").
+        The run ends with the script, or T_LIMIT_S / S_LIMIT_M after brake release without a
+        lift-off (then ``result.status`` is "no lift-off"), or ``climb_limit_s`` after lift-off
+        without the screen height.
         """
         c = conditions or self.conditions(keys or {}, regulatory_wind)
         fdm = self.fdm
@@ -291,9 +329,9 @@ class Session:
             for name, value in self.profile.script_parameters.items():
                 fdm[name] = value
         self._first = False
-        for name, value in self.properties.items():
-            fdm[name] = value
         self._apply(c)
+        for name, value in self.properties.items():   # after the case: a test's own settings win
+            fdm[name] = value
         self._set_atmosphere(c)   # ends with run_ic
         fdm_mass_kg = self._check_applied(c)
         if self._nodes is None:
@@ -326,8 +364,9 @@ class Session:
         phase_i, n_i = CHANNELS.index("takeoff/phase"), CHANNELS.index("position/from-start-neu-n-ft")
         s_limit_ft = S_LIMIT_M / units.FT_M
         steps_limit = int(T_LIMIT_S * self.rate_hz)
+        climb_steps = int(self.climb_limit_s * self.rate_hz)
         run = fdm.run
-        step, nose_down, release_step = 0, True, None
+        step, nose_down, release_step, liftoff_step = 0, True, None, None
         # the hot loop (issue 3: the harness may cost at most 25 % over bare stepping): the full
         # record every `every` steps; every step only the nose wheel until it leaves the ground.
         # The other events are latched by the script at their exact step (LATCHED).
@@ -346,7 +385,12 @@ class Session:
                 if release_step is None:
                     if row[phase_i] >= 2:
                         release_step, n_released = step, row[n_i]
-                elif step - release_step > steps_limit or row[n_i] - n_released > s_limit_ft:
+                elif liftoff_step is None:
+                    if row[phase_i] >= 4:
+                        liftoff_step = step
+                    elif step - release_step > steps_limit or row[n_i] - n_released > s_limit_ft:
+                        break
+                elif step - liftoff_step > climb_steps:
                     break
             step += 1
         return step

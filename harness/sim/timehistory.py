@@ -13,6 +13,7 @@ import pandas as pd
 
 from analytic.energy import SCREEN_HEIGHT_M    # CS/FAR 23.53 screen height, 50 ft
 from harness.sim import units
+from harness.sim.climb import climb_figure, describe
 
 #: properties read every step, in this order (raw JSBSim units)
 CHANNELS = [
@@ -172,12 +173,15 @@ MAX_HEADING_CHANGE_DEG = 30.0  # a take-off holds the runway heading; beyond thi
 REVERSE_SPEED_MPS = -0.5       # ground speed along the runway below this after brake release
 
 
-def run_checks(df, events):
+def run_checks(df, events, climb=None):
     """Does this run describe a take-off? The measures, and a list of what broke (empty: valid).
 
     From brake release to lift-off: the largest centre-line deviation, the largest heading
     change, the lowest ground speed along the runway; after lift-off up to the 50 ft screen:
-    whether a wheel touched again; and the order of the events in time and distance.
+    whether a wheel touched again, and whether it got there at all; and the order of the events
+    in time and distance. Where it touched again or never reached the screen height, the
+    message gives the figure that decides whether it could have climbed (``climb``:
+    ``harness.sim.climb.climb_figure``).
     """
     t = df["t_s"].to_numpy()
     liftoff = events.get("liftoff")
@@ -214,12 +218,18 @@ def run_checks(df, events):
             risen = float(np.max(h[:first_touch + 1], initial=h_release)) - h_release
             out["height_before_touching_again_m"] = risen
             broken.append(f"a wheel touched the runway again after lift-off (it rose {risen:.2f} m, "
-                          "then settled back: no climb out of ground effect)")
+                          f"then settled back; {describe(climb)})")
+        elif not screen:
+            broken.append(f"no climb to the screen height: {float(df['h_agl_m'].max() - np.interp(0.0, t, df['h_agl_m'])):.1f} m "
+                          f"above the runway {t[-1] - liftoff['t_s']:.0f} s after lift-off; {describe(climb)}")
     order = [n for n in ("brake_release", "v_lof_crossing", "liftoff", "screen_50ft") if events.get(n)]
     for a, b in zip(order, order[1:]):
         if events[b]["t_s"] < events[a]["t_s"] or events[b]["s_m"] < events[a]["s_m"]:
             broken.append(f"events out of order: {b} (t = {events[b]['t_s']:.2f} s, s = {events[b]['s_m']:.1f} m) "
                           f"before {a} (t = {events[a]['t_s']:.2f} s, s = {events[a]['s_m']:.1f} m)")
+    if climb is not None:
+        out["climb_gradient"] = climb["gradient"]
+        out["excess_power_at_climb_speed_mps"] = climb["excess_power_mps"]
     return out
 
 
@@ -271,5 +281,6 @@ def to_timehistory(raw, names, nose_on, n_steps, latched, session, conditions, f
         df["alpha_wing_deg"] = col["aero/polar/alpha-wing-deg"]
         df["h_wing_m"] = col["aero/h_b-mac-ft"] * session.model.span_m
     events = detect_events(df, nose_on, latched, 1.0 / session.rate_hz, conditions.v_lof_cas_mps)
+    climb = climb_figure(df, session.model, flown_mass_kg, conditions.v_screen_cas_mps)
     return RunResult(session.profile.name, conditions, session.model, df, events, session.rate_hz,
-                     flown_mass_kg, n_steps, gear_names, checks=run_checks(df, events))
+                     flown_mass_kg, n_steps, gear_names, checks=run_checks(df, events, climb))

@@ -1,0 +1,205 @@
+"""Each aircraft against its own flight manual's whole take-off sheet, and the 172M sheet in energy terms.
+
+c172m and c172_roll fly every cell of the 172M chart at 2300 lb (``reference/poh_c172m_takeoff_2300lb.csv``),
+c172p every cell of the 172P chart at 2400 lb, flaps 10 deg (``reference/poh_c172p_takeoff_2400lb.csv``),
+each with its manual's technique (``harness.sim.technique``). Evidence only: c172m's three
+constants were fitted on the sea-level row of its sheet and nothing else; c172p is the jsbsim
+package's model as it is.
+
+The energy analysis (``analytic.energy``) asks, per cell of the 172M sheet, whether the chart's
+air distance (total over 50 ft minus ground roll) is consistent with the same manual's climb
+table (``reference/poh_c172m_climb.csv``). The chart's air distance needs a mean specific
+excess power from lift-off (52 KIAS) to 50 ft (59 KIAS). The climb table gives the excess
+power at the climb speed Vy (its rate of climb, flown at constant CAS, times 1 + (v/g) dv/dh);
+c172m's own polar and propeller carry it from Vy to the chart's speeds and from standard to the
+cell's temperature: P_s,table(cell) = P_s,table(Vy; PA, ISA) x P_s,c172m(chart speeds; cell) /
+P_s,c172m(Vy; PA, ISA). The air distance at that excess power, added to the chart's ground roll,
+is the total the climb table allows: where the chart asks for more, this is the total an
+aeroplane whose climb matches the table can fly.
+"""
+from dataclasses import dataclass
+
+import numpy as np
+import pandas as pd
+
+from analytic.atmosphere import density_altitude_m, density_kgm3, isa_temperature_c, tas_from_cas_mps
+from analytic.energy import constant_cas_climb_factor, energy_height_gain_m, mean_specific_excess_power_mps
+from harness.io.reference import kias_to_kcas, poh_c172m_climb, poh_c172m_sheet, poh_c172p_sheet
+from harness.reconcile.batch import executor_for
+from harness.reconcile.executor import CASE_TIMEOUT_S
+from harness.reconcile.matrix import Case, run_matrix
+from harness.sim import units
+from harness.sim.climb import excess_power_between, measure_climb
+from harness.sim.technique import TECHNIQUES
+
+#: which manual's sheet each aircraft is measured against, and its chart weight [lb]
+SHEETS = {"c172m": ("172M, 2300 lb, flaps up", poh_c172m_sheet, 2300.0),
+          "c172_roll": ("172M, 2300 lb, flaps up", poh_c172m_sheet, 2300.0),
+          "c172p": ("172P, 2400 lb, flaps 10 deg", poh_c172p_sheet, 2400.0)}
+AIRCRAFT = tuple(SHEETS)
+#: the climb table's rows the energy analysis uses: the chart's altitudes
+CLIMB_TOP_FT = 8000.0
+FPM = 60.0 / units.FT_M
+TABLE_TOTAL_ERROR = "c172m vs the climb table's total [%]"
+
+
+def _keys(cell, weight_lb):
+    return (("mass_kg", weight_lb * units.LB_KG), ("oat_c", float(cell.oat_c)),
+            ("pressure_altitude_m", float(cell.pressure_altitude_m)))
+
+
+def sheet_cases(aircraft=AIRCRAFT):
+    return [Case(a, "concrete", 0.0, extra=_keys(cell, SHEETS[a][2]))
+            for a in aircraft for cell in SHEETS[a][1]().itertuples()]
+
+
+def _climb_case(session, payload):
+    pressure_altitude_m, oat_c, v_cas_mps = payload
+    return measure_climb(session, pressure_altitude_m, oat_c, v_cas_mps)
+
+
+def fly_climbs(processes=None, case_timeout_s=CASE_TIMEOUT_S, aircraft_root=None):
+    """c172m's steady climbs at the climb table's speeds and standard temperatures, sea level to 8000 ft.
+
+    One row per table row: the table's rate of climb and c172m's, measured from 100 to 650 ft
+    above the runway (``harness.sim.climb.measure_climb``), the table taken at the mean height
+    flown (it lapses about 40 ft/min per 1000 ft), and both as excess power.
+    """
+    table = poh_c172m_climb()
+    table = table[table["pressure_altitude_ft"] <= CLIMB_TOP_FT]
+    payloads = [(r.pressure_altitude_m, r.oat_c, kias_to_kcas(r.climb_kias) * units.KT_MPS)
+                for r in table.itertuples()]
+    executor = executor_for("c172m", len(payloads), _climb_case, processes, aircraft_root=aircraft_root,
+                            case_timeout_s=case_timeout_s)
+    try:
+        outcomes = executor.map(payloads)
+    finally:
+        executor.close()
+    full = poh_c172m_climb()
+    rows, failed = [], []
+    for r, (pa_m, oat_c, v_cas), out in zip(table.itertuples(), payloads, outcomes):
+        if not out.ok:
+            failed.append((f"c172m climb at {r.pressure_altitude_ft:g} ft", out.error))
+            continue
+        m = out.value
+        at_ft = r.pressure_altitude_ft + m["h_mean_m"] / units.FT_M
+        table_roc = float(np.interp(at_ft, full["pressure_altitude_ft"], full["rate_of_climb_mps"]))
+        rows.append({"pressure altitude [ft]": r.pressure_altitude_ft, "OAT [C]": r.oat_c,
+                     "climb speed [KIAS]": r.climb_kias, "measured at [ft]": at_ft,
+                     "table: rate of climb [ft/min]": table_roc * FPM,
+                     "c172m: rate of climb [ft/min]": m["roc_mps"] * FPM,
+                     "c172m vs table [%]": 100.0 * (m["roc_mps"] / table_roc - 1.0),
+                     "table: excess power at Vy [ft/min]": table_roc * _cas_factor(v_cas, pa_m, oat_c) * FPM,
+                     "c172m: excess power at Vy [ft/min]": m["excess_power_mps"] * FPM})
+    return pd.DataFrame(rows), failed
+
+
+def _cas_factor(v_cas_mps, pressure_altitude_m, oat_c, dh_m=50.0):
+    """1 + (v/g) dv/dh of a climb at constant CAS in an atmosphere of constant ISA offset."""
+    offset = oat_c - float(isa_temperature_c(pressure_altitude_m))
+    lo, hi = pressure_altitude_m - dh_m, pressure_altitude_m + dh_m
+    v_lo = tas_from_cas_mps(v_cas_mps, density_kgm3(lo, float(isa_temperature_c(lo)) + offset))
+    v_hi = tas_from_cas_mps(v_cas_mps, density_kgm3(hi, float(isa_temperature_c(hi)) + offset))
+    v = tas_from_cas_mps(v_cas_mps, density_kgm3(pressure_altitude_m, oat_c))
+    return float(constant_cas_climb_factor(v, (v_hi - v_lo) / (2.0 * dh_m)))
+
+
+@dataclass
+class SheetSection:
+    cells: pd.DataFrame      # every cell of every aircraft's sheet: the manual and JSBSim
+    energy: pd.DataFrame     # the 172M sheet per cell: the excess power asked, the climb table's, c172m's
+    climbs: pd.DataFrame     # c172m's climbs against the climb table
+    failed: list
+
+
+def build(processes=None, case_timeout_s=CASE_TIMEOUT_S, aircraft_root=None, aircraft=AIRCRAFT):
+    cases = sheet_cases(aircraft)
+    results = run_matrix(cases, processes=processes, regulatory_wind=False, case_timeout_s=case_timeout_s,
+                         aircraft_root=aircraft_root)
+    failed = [(r.case.label, r.error) for r in results if not r.ok]
+    rows = []
+    for r in results:
+        keys = dict(r.case.extra)
+        what, sheet, _ = SHEETS[r.case.aircraft]
+        cell = sheet().set_index(["pressure_altitude_m", "oat_c"]).loc[(keys["pressure_altitude_m"], keys["oat_c"])]
+        ev = r.run.events if r.ok else {}
+        ground = ev["liftoff"]["s_m"] if ev.get("liftoff") else np.nan
+        total = ev["screen_50ft"]["s_m"] if ev.get("screen_50ft") else np.nan
+        rows.append({"aircraft": r.case.aircraft, "manual": what,
+                     "pressure altitude [ft]": cell["pressure_altitude_ft"], "OAT [C]": keys["oat_c"],
+                     "density altitude [m]": float(density_altitude_m(density_kgm3(keys["pressure_altitude_m"],
+                                                                                   keys["oat_c"]))),
+                     "manual: ground roll [m]": cell["ground_roll_m"], "JSBSim: lift-off [m]": ground,
+                     "lift-off vs manual [%]": 100.0 * (ground / cell["ground_roll_m"] - 1.0),
+                     "manual: total over 50 ft [m]": cell["total_50ft_m"], "JSBSim: over 50 ft [m]": total,
+                     "over 50 ft vs manual [%]": 100.0 * (total / cell["total_50ft_m"] - 1.0),
+                     "_result": r})
+    cells = pd.DataFrame(rows)
+    cells["density altitude [m]"] = cells["density altitude [m]"].round(1) + 0.0
+    climbs, climb_failed = (fly_climbs(processes, case_timeout_s, aircraft_root) if "c172m" in aircraft
+                            else (pd.DataFrame(), []))
+    energy = energy_table(cells[cells["aircraft"] == "c172m"], climbs) if not climbs.empty else pd.DataFrame()
+    return SheetSection(cells.drop(columns="_result"), energy, climbs, failed + climb_failed)
+
+
+def energy_table(cells, climbs):
+    """Per cell of the 172M sheet: the excess power its air distance asks, the climb table's and c172m's."""
+    technique = TECHNIQUES["c172m"]()
+    mass = 2300.0 * units.LB_KG
+    v1_cas, v2_cas = technique.liftoff_at(mass), technique.screen_at(mass)
+    vy_ps = climbs.set_index("pressure altitude [ft]")
+    out = []
+    for _, c in cells.iterrows():
+        result = c["_result"]
+        pa_ft, oat = c["pressure altitude [ft]"], c["OAT [C]"]
+        rho = density_kgm3(pa_ft * units.FT_M, oat)
+        v1, v2 = tas_from_cas_mps(v1_cas, rho), tas_from_cas_mps(v2_cas, rho)
+        air = c["manual: total over 50 ft [m]"] - c["manual: ground roll [m]"]
+        need = float(mean_specific_excess_power_mps(air, v1, v2))
+        table_vy = float(np.interp(pa_ft, vy_ps.index, vy_ps["table: excess power at Vy [ft/min]"])) / FPM
+        own_vy = float(np.interp(pa_ft, vy_ps.index, vy_ps["c172m: excess power at Vy [ft/min]"])) / FPM
+        own = (excess_power_between(result.run.timehistory, result.run.model, result.run.flown_mass_kg, v1_cas, v2_cas)
+               if result.ok else np.nan)
+        table_here = table_vy * own / own_vy
+        air_table = float(energy_height_gain_m(v1, v2)) * 0.5 * (v1 + v2) / table_here
+        total_table = c["manual: ground roll [m]"] + air_table
+        out.append({"pressure altitude [ft]": pa_ft, "OAT [C]": oat,
+                    "chart's air distance [m]": air,
+                    "chart's air asks (T-D)v/W [ft/min]": need * FPM,
+                    "climb table at Vy [ft/min]": table_vy * FPM,
+                    "c172m at Vy [ft/min]": own_vy * FPM,
+                    "c172m at the chart's speeds [ft/min]": own * FPM,
+                    "climb table at the chart's speeds [ft/min]": table_here * FPM,
+                    "chart asks / climb table": need / table_here,
+                    "total the climb table gives [m]": total_table,
+                    "manual: total over 50 ft [m]": c["manual: total over 50 ft [m]"],
+                    "JSBSim c172m: over 50 ft [m]": c["JSBSim: over 50 ft [m]"],
+                    TABLE_TOTAL_ERROR: 100.0 * (c["JSBSim: over 50 ft [m]"] / total_table - 1.0),
+                    "c172m vs manual total [%]": c["over 50 ft vs manual [%]"]})
+    return pd.DataFrame(out)
+
+
+def _range(x):
+    x = np.asarray(x, dtype=float)
+    return f"{np.nanmin(x):+.1f} to {np.nanmax(x):+.1f} %"
+
+
+def paragraphs(section):
+    cells, energy, climbs = section.cells, section.energy, section.climbs
+    out = []
+    for a in dict.fromkeys(cells["aircraft"]):
+        mine = cells[cells["aircraft"] == a]
+        out.append(f"Against its own manual's whole sheet ({mine['manual'].iloc[0]}, {len(mine)} cells): JSBSim {a} "
+                   f"lifts off {_range(mine['lift-off vs manual [%]'])} from the chart's ground roll and passes 50 ft "
+                   f"{_range(mine['over 50 ft vs manual [%]'])} from its total.")
+    if not climbs.empty:
+        out.append(f"c172m's rate of climb at the 172M climb table's speeds, standard temperature, sea level to "
+                   f"{CLIMB_TOP_FT:g} ft: {_range(climbs['c172m vs table [%]'])} from the table.")
+    if not energy.empty:
+        asks = energy["chart asks / climb table"]
+        out.append(f"The 172M chart's air distance asks for {asks.min():.2f} to {asks.max():.2f} times the excess power "
+                   f"the climb table gives at the chart's speeds ({int((asks > 1.0).sum())} of {len(asks)} cells ask "
+                   f"for more). c172m's total over 50 ft is {_range(energy[TABLE_TOTAL_ERROR])} "
+                   f"from the total the climb table gives (the chart's ground roll plus the air distance at the climb "
+                   f"table's excess power).")
+    return out

@@ -1,0 +1,157 @@
+"""Can the aircraft of a run climb at its climb-out speed? The figure that decides it.
+
+A take-off that lifts off and does not reach the screen height, or touches the runway again,
+is judged by the physics, not by its trajectory: the climb gradient (T - D) / W and the
+specific excess power (T - D) v / W at the climb-out speed, out of ground effect. The thrust
+is the run's own (its propeller at that airspeed, interpolated in the record; the highest
+airspeed the run reached where it never got there, which overstates the thrust, since it
+falls with speed). The drag is the model's polar at lift = weight where the model is in the
+document's form (``ModelParameters.cd0``); for a stock model, the drag the run recorded in
+the air at that speed.
+"""
+import numpy as np
+
+from analytic.aero import aspect_ratio
+from analytic.atmosphere import tas_from_cas_mps
+from analytic.energy import polar_drag_n, specific_excess_power_mps
+from harness.sim import units
+
+G0 = units.G0_MPS2
+#: a run counts as having reached a speed within this of it [kt]: a speed hold settles onto its
+#: speed from below and a run ends 2 s past 50 ft
+REACHED_KT = 0.5
+
+
+def _along_path(df):
+    """The propeller's thrust along the flight path [N]: T cos(alpha), the thrust line on the body axis.
+
+    Not ``thrust_along_n``, the component along the runway, which in a climb is T cos(theta).
+    """
+    return df["thrust_n"].to_numpy() * np.cos(np.radians(df["alpha_deg"].to_numpy()))
+
+
+def climb_figure(df, model, mass_kg, v_climb_cas_mps):
+    """``{"v_cas_mps", "thrust_n", "drag_n", "gradient", "excess_power_mps", "drag_from"}`` at the climb speed, or None.
+
+    Parameters
+    ----------
+    df : the run's time history (``harness.sim.timehistory``), SI
+    model : its ``ModelParameters``
+    mass_kg : the mass flown [kg]
+    v_climb_cas_mps : the climb-out speed [m/s CAS]; None: the highest airspeed of the run
+    """
+    if df.empty:
+        return None
+    v = df["vcas_mps"].to_numpy()
+    v_target = float(v_climb_cas_mps) if v_climb_cas_mps else float(np.max(v))
+    reached = float(np.max(v)) >= v_target - REACHED_KT * units.KT_MPS
+    # thrust against airspeed on the way up to the highest speed (the record before it is monotone enough)
+    upto = int(np.argmax(v)) + 1
+    order = np.argsort(v[:upto], kind="stable")
+    v_at = min(v_target, float(np.max(v)))
+    thrust = float(np.interp(v_at, v[:upto][order], _along_path(df)[:upto][order]))
+    rho = float(df["rho_kgm3"].iloc[-1])
+    tas = float(tas_from_cas_mps(v_target, rho))
+    if model.cd0 is not None:
+        drag = float(polar_drag_n(mass_kg, tas, rho, model.wing_area_m2, model.cd0, model.oswald_e,
+                                  aspect_ratio(model.span_m, model.wing_area_m2)))
+        drag_from = "the model's polar, lift = weight, out of ground effect"
+    else:
+        air = df["wow"].to_numpy() < 0.5
+        if not air.any():
+            return None
+        k = np.nonzero(air)[0][int(np.argmin(np.abs(v[air] - v_target)))]
+        drag = float(df["drag_n"].iloc[k])
+        drag_from = f"the run's drag in the air at {v[k] / units.KT_MPS:.1f} kt CAS"
+    return {"v_cas_mps": v_target, "reached": reached, "thrust_n": thrust, "drag_n": drag,
+            "gradient": (thrust - drag) / (mass_kg * G0),
+            "excess_power_mps": float(specific_excess_power_mps(thrust, drag, tas, mass_kg)),
+            "drag_from": drag_from}
+
+
+def describe(figure):
+    """The climb figure in one clause, for a run check's message."""
+    if figure is None:
+        return "no climb figure (the run has no airborne record)"
+    fpm = figure["excess_power_mps"] / units.FT_M * 60.0
+    return (f"at the climb speed {figure['v_cas_mps'] / units.KT_MPS:.1f} kt CAS the thrust "
+            f"{figure['thrust_n']:.0f} N against a drag of {figure['drag_n']:.0f} N ({figure['drag_from']}) "
+            f"gives a climb gradient of {100.0 * figure['gradient']:+.1f} % and an excess power of {fpm:+.0f} ft/min")
+
+
+#: the steady part of a climb that the climb measures use, above the runway [ft]: from 100 ft,
+#: where the speed hold has settled after the climb-out at the 50 ft speed, to 650 ft
+CLIMB_WINDOW_FT = (100.0, 650.0)
+#: the speed counts as held within this of the climb speed [kt]
+SPEED_HELD_KT = 0.3
+
+
+def measure_climb(session, pressure_altitude_m, oat_c, v_climb_cas_mps, mass_kg=None, window_ft=CLIMB_WINDOW_FT):
+    """Fly a take-off and a climb at ``v_climb_cas_mps`` to above ``window_ft``; its steady rate of climb.
+
+    The take-off is the aircraft's own; after 50 ft the pilot holds the climb speed. Within the
+    window, where the speed is held, the rate of climb dh/dt is the slope of a straight line fit
+    of height against time.
+
+    Returns
+    -------
+    dict
+        ``roc_mps`` the rate of climb [m/s]; ``h_mean_m`` the mean height above the runway of the
+        samples fitted [m]; ``tas_mps``, ``thrust_n``, ``rho_kgm3`` their means; ``excess_power_mps``
+        (T - D) v / W from the model's polar (document-form models) at those means, else None;
+        ``status`` of the run.
+    """
+    keys = {"pressure_altitude_m": pressure_altitude_m, "oat_c": oat_c}
+    if mass_kg is not None:
+        keys["mass_kg"] = mass_kg
+    saved = dict(session.properties), session.climb_limit_s
+    top_ft = window_ft[1] + 50.0
+    session.properties.update({"ap/pilot/vcas-cmd-kts": v_climb_cas_mps / units.KT_MPS,
+                               "takeoff/vclimb-kcas": v_climb_cas_mps / units.KT_MPS,
+                               "takeoff/screen-height-ft": top_ft})
+    session.climb_limit_s = max(session.climb_limit_s, CLIMB_RUN_LIMIT_S)
+    try:
+        result = session.run(keys)
+    finally:
+        session.properties, session.climb_limit_s = saved
+    df = result.timehistory
+    h = df["h_agl_m"].to_numpy() - float(np.interp(0.0, df["t_s"].to_numpy(), df["h_agl_m"].to_numpy()))
+    held = np.abs(df["vcas_mps"].to_numpy() - v_climb_cas_mps) < SPEED_HELD_KT * units.KT_MPS
+    sel = (h > window_ft[0] * units.FT_M) & (h < window_ft[1] * units.FT_M) & held & (df["wow"].to_numpy() < 0.5)
+    if sel.sum() < 30:
+        raise RuntimeError(f"{session.profile.name}: the climb at {v_climb_cas_mps / units.KT_MPS:.1f} kt CAS from "
+                           f"{pressure_altitude_m:g} m, {oat_c:g} C never held its speed between {window_ft[0]:g} and "
+                           f"{window_ft[1]:g} ft ({result.status})")
+    t = df["t_s"].to_numpy()[sel]
+    roc = float(np.polyfit(t, h[sel], 1)[0])
+    tas = float(df["vtas_mps"].to_numpy()[sel].mean())
+    thrust = float(_along_path(df)[sel].mean())
+    rho = float(df["rho_kgm3"].to_numpy()[sel].mean())
+    model, mass = session.model, result.flown_mass_kg
+    ps = None
+    if model.cd0 is not None:
+        drag = polar_drag_n(mass, tas, rho, model.wing_area_m2, model.cd0, model.oswald_e,
+                            aspect_ratio(model.span_m, model.wing_area_m2))
+        ps = float(specific_excess_power_mps(thrust, drag, tas, mass))
+    return {"roc_mps": roc, "h_mean_m": float(h[sel].mean()), "tas_mps": tas, "thrust_n": thrust, "rho_kgm3": rho,
+            "excess_power_mps": ps, "status": result.status}
+
+
+#: how long after lift-off a climb measure may take (a climb to 700 ft at 300 ft/min, and more)
+CLIMB_RUN_LIMIT_S = 240.0
+
+
+def excess_power_between(df, model, mass_kg, v1_cas_mps, v2_cas_mps, n=9):
+    """The mean specific excess power out of ground effect from ``v1`` to ``v2`` [m/s], of a document-form model.
+
+    At n speeds evenly between the two, (T - D) v / W with the thrust the run's propeller gave at
+    that airspeed (``climb_figure``) and the polar's drag at lift = weight, averaged: the mean a
+    climb-out that gains speed at a steady rate sees.
+    """
+    values = []
+    for v in np.linspace(v1_cas_mps, v2_cas_mps, n):
+        figure = climb_figure(df, model, mass_kg, v)
+        if figure is None or not figure["reached"]:
+            return float("nan")
+        values.append(figure["excess_power_mps"])
+    return float(np.mean(values))
