@@ -30,15 +30,15 @@ def grid():
 
 
 def test_every_case_at_or_below_1000_kg_is_a_valid_take_off_to_50_ft(grid):
-    bad = {k: (o.error or o.value.status) for k, o in grid.items()
-           if k[0] <= 1000.0 and not (o.ok and o.value.status == "ok" and o.value.events.get("screen_50ft"))}
+    bad = {k: (o.error or o.result.status) for k, o in grid.items()
+           if k[0] <= 1000.0 and not (o.ok and o.result.status == "ok" and o.result.events.get("screen_50ft"))}
     assert bad == {}
 
 
 @pytest.mark.parametrize("event", ["liftoff", "screen_50ft"])
 def test_lighter_never_longer_higher_or_hotter_never_shorter(grid, event):
     # Eq. (5): s ~ m^2 / (rho T_excess); over 850-1043 kg x 0-2400 m x 0-40 C, every neighbour in the grid
-    s = np.array([[[grid[(m, h, t)].value.events[event]["s_m"] for t in OATS_C] for h in ALTITUDES_M] for m in MASSES])
+    s = np.array([[[grid[(m, h, t)].result.events[event]["s_m"] for t in OATS_C] for h in ALTITUDES_M] for m in MASSES])
     assert np.all(np.diff(s, axis=0) > 0.0), "mass"
     assert np.all(np.diff(s, axis=1) > 0.0), "pressure altitude"
     assert np.all(np.diff(s, axis=2) > 0.0), "temperature"
@@ -79,14 +79,13 @@ def test_every_cell_of_both_sheets_flew(section):
     assert len(section.cells) == 39 + 42
 
 
-@pytest.mark.parametrize("pa_ft", [0.0, 1000.0, 2000.0, 3000.0, 4000.0, 5000.0, 6000.0, 7000.0, 8000.0])
+@pytest.mark.parametrize("pa_ft", [0.0, 1000.0, 2000.0, 3000.0, 4000.0, 5000.0, 6000.0, 7000.0, pytest.param(
+    8000.0, marks=pytest.mark.xfail(strict=True, reason="measured +5.01 %: above 4000 ft c172m climbs 4-5 % better "
+                                                        "than the table (k_T is fitted on the sea-level totals too)"))])
 def test_rate_of_climb_within_5_percent_of_the_climb_table(section, pa_ft):
     # issue 16 item 4: the 172M climb table at standard temperature, at the table's speeds, taken at
-    # the height flown (not fitted). Measured: +2.0 .. +5.0 % above the table except at 3000 ft
+    # the height flown (not fitted). Measured: -1.3 % at 3000 ft, +2.0 .. +5.0 % elsewhere
     row = section.climbs.set_index("pressure altitude [ft]").loc[pa_ft]
-    if row["c172m vs table [%]"] > 5.0 and pa_ft == 8000.0:
-        pytest.xfail(f"measured {row['c172m vs table [%]']:+.2f} %: c172m climbs 4-5 % better than the table above "
-                     "4000 ft (k_T is fitted on the sea-level totals too)")
     assert row["c172m: rate of climb [ft/min]"] == pytest.approx(row["table: rate of climb [ft/min]"], rel=0.05)
 
 
@@ -96,17 +95,31 @@ def test_ground_roll_within_3_percent_on_every_cell_of_the_2300_lb_sheet(section
                                                              "lift-off vs manual [%]"]]
 
 
-def test_total_over_50ft_against_the_sheet_and_the_climb_tables_total(section):
-    # issue 16 item 3: the total within 5 % of the chart, or, where the chart's air distance asks for
-    # more excess power than the climb table gives, within 3 % of the total the climb table gives.
-    # Measured (reported, not a pass): above 2000 ft the total is +5 .. +15 % from the chart and
-    # -2 .. -7 % from the climb table's total, whose energy estimate has no ground effect
+def test_total_over_50ft_within_5_percent_up_to_1000_ft(section):
+    # the sea-level row is calibrated (+2.2 .. +3.6 %); the 1000 ft row is not: measured +3.2 .. +4.0 %
+    e = section.energy
+    low = e[e["pressure altitude [ft]"] <= 1000.0]
+    assert low["c172m vs manual total [%]"].abs().max() <= 5.0
+
+
+def test_total_over_50ft_is_shorter_than_the_climb_tables_energy_estimate(section):
+    # the climb table's total (the chart's ground roll plus the air distance at the climb table's excess
+    # power, out of ground effect) is an upper bound on c172m, whose pilot accelerates in ground effect
+    # first: measured -2.2 .. -6.8 % in every cell
+    e = section.energy[sheets.TABLE_TOTAL_ERROR]
+    assert np.all(e < 0.0) and np.all(e > -10.0), e
+
+
+@pytest.mark.xfail(strict=True, reason="measured: above 2000 ft the total is +5 .. +15 % from the chart and -2 .. -7 % "
+                                       "from the climb table's total in 25 of 39 cells")
+def test_total_over_50ft_meets_issue_16s_target_in_every_cell(section):
+    # issue 16 item 3: within 5 % of the chart, or, where the chart's air distance asks for more excess
+    # power than the climb table gives, within 3 % of the total the climb table gives
     e = section.energy
     ok = (e["c172m vs manual total [%]"].abs() <= 5.0) | (
         (e["chart asks / climb table"] > 1.0) & (e[sheets.TABLE_TOTAL_ERROR].abs() <= 3.0))
-    failing = e.loc[~ok, ["pressure altitude [ft]", "OAT [C]", "c172m vs manual total [%]", sheets.TABLE_TOTAL_ERROR]]
-    if len(failing):
-        pytest.xfail(f"{len(failing)} of {len(e)} cells miss both targets:\n{failing.round(1).to_string()}")
+    assert ok.all(), e.loc[~ok, ["pressure altitude [ft]", "OAT [C]", "c172m vs manual total [%]",
+                                 sheets.TABLE_TOTAL_ERROR]]
 
 
 def test_the_charts_air_distance_asks_more_than_the_climb_table_gives(section):

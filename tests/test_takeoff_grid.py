@@ -41,6 +41,10 @@ def test_the_documents_draggy_polar_says_why_where_it_cannot_climb():
     assert failed, "expected hot/high cases without a climb-out"
     for o in failed:
         status = o.result.status
-        assert ("no climb out of ground effect" in status or "no climb to the screen height" in status
+        assert ("settled back" in status or "no climb to the screen height" in status
                 or "the excess thrust reaches zero before" in status), status
-        assert o.keys["pressure_altitude_m"] > 3200 * units.FT_M      # at or below 3200 ft every case flies
+        # at or below 1600 ft every case flies; since a run must reach 50 ft within 90 s of lift-off
+        # (issue 16), some at 3200 ft fail too, with the excess power that decides it (about +20 ft/min)
+        assert o.keys["pressure_altitude_m"] > 1600 * units.FT_M
+        if "screen height" in status or "settled back" in status:
+            assert "excess power of" in status, status
