@@ -86,7 +86,12 @@ def test_documents_figures_appear_in_the_comparison(built):
 
 def test_a_failed_case_is_shown_and_the_others_appear(built):
     rep, out = built
-    assert [label for label, _ in rep.failed] == ["c172_roll_concrete_0kt_mass_kg-1"]
+    # besides the bad case, only c172_roll's hot and high cells of the 172M sheet fail (the document's
+    # C_D0 = 0.10 cannot climb there), each saying why with its excess power or that it found no v_R
+    others = [(label, why) for label, why in rep.failed if label != "c172_roll_concrete_0kt_mass_kg-1"]
+    assert len(others) == len(rep.failed) - 1
+    assert all(label.startswith("c172_roll_concrete_0kt_mass_kg1043.26_") and
+               ("excess power" in why or "no lift-off" in why) for label, why in others), others
     page = html.unescape((out / "report.html").read_text())
     assert "FAILED" in page and "mass_kg: must be > 0" in page
     cases = pd.read_csv(out / "cases.csv")
@@ -96,7 +101,8 @@ def test_a_failed_case_is_shown_and_the_others_appear(built):
 
 def test_every_figure_is_a_png_with_content(built):
     rep, out = built
-    names = {"time_histories", "forces", "thrust", "ground_roll", "euler_convergence", "density_altitude"}
+    names = {"time_histories", "forces", "thrust", "ground_roll", "euler_convergence", "density_altitude",
+             "manual_sheets"}
     assert set(rep.figures) == names
     for name in names:
         path = out / "figures" / f"{name}.png"
