@@ -11,9 +11,9 @@ The manual's speeds are not exactly on one sqrt(W) curve (the 172M's lift-off sp
 falls more slowly than sqrt(W): its chart rounds to whole knots and its technique changes a
 little with weight), so the law interpolates the coefficient c = v / sqrt(W) linearly in W
 between the printed weights, which gives the printed speed at every printed weight, and holds
-c at the nearest printed weight beyond them (sqrt(W) from the nearest printed speed). Any
-such interpolant is monotone in W wherever c does not fall faster than c / (2 W) per unit
-weight; ``speeds_for_weight`` checks that of its table.
+c at the nearest printed weight beyond them (sqrt(W) from the nearest printed speed). The
+speed then rises with W wherever dc/dW >= -c / (3 W) at both ends of each segment (c is linear
+in W there); ``speeds_for_weight`` checks that of its table.
 
 Speeds are calibrated airspeeds (equivalent at these speeds, below 0.05 % apart) in any one
 unit; weights in kg.
@@ -57,8 +57,15 @@ def speeds_for_weight(mass_kg, table_mass_kg, table_speed):
     if np.any(np.diff(w) == 0.0):
         raise ValueError("table_mass_kg: a mass is printed twice")
     c = v / np.sqrt(w)
-    if np.any(np.diff(v) < 0.0):
-        raise ValueError("table_speed: a heavier aircraft would fly slower; the law needs speeds that rise with mass")
+    # within a segment c = a + b W, so v = c sqrt(W) has dv/dW = (a + 3 b W) / (2 sqrt(W)): linear in W
+    # on top, so v rises over the whole segment where it rises at both ends (b >= -c / (3 W) there);
+    # beyond the table c is constant and v ~ sqrt(W) rises
+    if len(w) > 1:
+        b = np.diff(c) / np.diff(w)
+        a = c[:-1] - b * w[:-1]
+        if np.any(a + 3.0 * b * w[:-1] < 0.0) or np.any(a + 3.0 * b * w[1:] < 0.0):
+            raise ValueError("table_speed: a heavier aircraft would fly slower somewhere; the law needs speeds "
+                             "that rise with mass")
     return np.interp(m, w, c) * np.sqrt(m)
 
 

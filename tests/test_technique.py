@@ -76,3 +76,10 @@ def test_the_172p_technique_is_flaps_10_and_its_chart_speeds():
 def test_an_airspeed_outside_the_calibration_is_refused():
     with pytest.raises(ValueError, match="outside"):
         kias_to_kcas(30.0)
+
+
+def test_a_table_whose_law_would_dip_between_its_weights_is_refused():
+    # 60.0 kt at 800 kg and 60.1 kt at 1000 kg: the speeds rise, but c = v / sqrt(W) falls so fast that
+    # v = c sqrt(W), c linear in W, falls over the last part of the segment (v(990 kg) > v(1000 kg))
+    with pytest.raises(ValueError, match="table_speed"):
+        speeds_for_weight(900.0, [800.0, 1000.0], [60.0, 60.1])

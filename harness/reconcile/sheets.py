@@ -117,11 +117,12 @@ def build(processes=None, case_timeout_s=CASE_TIMEOUT_S, aircraft_root=None, air
     results = run_matrix(cases, processes=processes, regulatory_wind=False, case_timeout_s=case_timeout_s,
                          aircraft_root=aircraft_root)
     failed = [(r.case.label, r.error) for r in results if not r.ok]
+    charts = {a: SHEETS[a][1]().set_index(["pressure_altitude_m", "oat_c"]) for a in aircraft}
     rows = []
     for r in results:
         keys = dict(r.case.extra)
-        what, sheet, _ = SHEETS[r.case.aircraft]
-        cell = sheet().set_index(["pressure_altitude_m", "oat_c"]).loc[(keys["pressure_altitude_m"], keys["oat_c"])]
+        what = SHEETS[r.case.aircraft][0]
+        cell = charts[r.case.aircraft].loc[(keys["pressure_altitude_m"], keys["oat_c"])]
         ev = r.run.events if r.ok else {}
         ground = ev["liftoff"]["s_m"] if ev.get("liftoff") else np.nan
         total = ev["screen_50ft"]["s_m"] if ev.get("screen_50ft") else np.nan

@@ -30,6 +30,12 @@ def _along_path(df):
     return df["thrust_n"].to_numpy() * np.cos(np.radians(df["alpha_deg"].to_numpy()))
 
 
+def _polar_drag(model, mass_kg, tas_mps, rho_kgm3):
+    """A document-form model's drag out of ground effect at lift = weight [N] (``analytic.energy.polar_drag_n``)."""
+    return float(polar_drag_n(mass_kg, tas_mps, rho_kgm3, model.wing_area_m2, model.cd0, model.oswald_e,
+                              aspect_ratio(model.span_m, model.wing_area_m2)))
+
+
 def climb_figure(df, model, mass_kg, v_climb_cas_mps):
     """``{"v_cas_mps", "thrust_n", "drag_n", "gradient", "excess_power_mps", "drag_from"}`` at the climb speed, or None.
 
@@ -53,8 +59,7 @@ def climb_figure(df, model, mass_kg, v_climb_cas_mps):
     rho = float(df["rho_kgm3"].iloc[-1])
     tas = float(tas_from_cas_mps(v_target, rho))
     if model.cd0 is not None:
-        drag = float(polar_drag_n(mass_kg, tas, rho, model.wing_area_m2, model.cd0, model.oswald_e,
-                                  aspect_ratio(model.span_m, model.wing_area_m2)))
+        drag = _polar_drag(model, mass_kg, tas, rho)
         drag_from = "the model's polar, lift = weight, out of ground effect"
     else:
         air = df["wow"].to_numpy() < 0.5
@@ -130,9 +135,7 @@ def measure_climb(session, pressure_altitude_m, oat_c, v_climb_cas_mps, mass_kg=
     model, mass = session.model, result.flown_mass_kg
     ps = None
     if model.cd0 is not None:
-        drag = polar_drag_n(mass, tas, rho, model.wing_area_m2, model.cd0, model.oswald_e,
-                            aspect_ratio(model.span_m, model.wing_area_m2))
-        ps = float(specific_excess_power_mps(thrust, drag, tas, mass))
+        ps = float(specific_excess_power_mps(thrust, _polar_drag(model, mass, tas, rho), tas, mass))
     return {"roc_mps": roc, "h_mean_m": float(h[sel].mean()), "tas_mps": tas, "thrust_n": thrust, "rho_kgm3": rho,
             "excess_power_mps": ps, "status": result.status}
 
