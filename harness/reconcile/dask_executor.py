@@ -25,6 +25,12 @@ from harness.reconcile.executor import ModelLoadError, Outcome
 KILL_HOOK = "TAKEOFF_HARNESS_TEST_KILL_CASE"
 #: the scheduler runs a chunk once more after its worker died, then reports it
 ALLOWED_FAILURES = 1
+#: tasks the scheduler hands a worker per thread at a time. Dask's default, 1.1, rounds up to two on
+#: a single-threaded worker, so a worker that dies holds a queued chunk too, and that chunk is charged
+#: with the death: twice (the retry's worker holding it as well) and it came back as "worker died"
+#: though it never ran (a flake of the kill test, about 1 in 10 runs here). At 1.0 a lost worker
+#: costs only the chunk it was running.
+WORKER_SATURATION = 1.0
 #: the model loaded in this worker process, by how it was loaded
 _STATES = {}
 
@@ -78,7 +84,8 @@ class DaskExecutor:
         from distributed import Client, LocalCluster
         if self.scheduler:
             return Client(self.scheduler), None
-        with dask.config.set({"distributed.scheduler.allowed-failures": ALLOWED_FAILURES}):
+        with dask.config.set({"distributed.scheduler.allowed-failures": ALLOWED_FAILURES,
+                              "distributed.scheduler.worker-saturation": WORKER_SATURATION}):
             cluster = LocalCluster(n_workers=self.processes, threads_per_worker=1, processes=True,
                                    dashboard_address=None, silence_logs=logging.CRITICAL)
         return Client(cluster), cluster
