@@ -288,6 +288,47 @@ def integrate_to_speed(acceleration, v_ground_end_mps, method="DOP853", rtol=1e-
     return float(sol.y_events[0][0][1]), float(sol.t_events[0][0]), sol
 
 
+_GAUSS_3 = np.polynomial.legendre.leggauss(3)
+
+
+def integrate_table_to_speed(v_ground_mps, acceleration_mps2, v_ground_end_mps):
+    """Eq. (4) for an acceleration tabulated over the ground speed: (s [m], t [s]) from rest to ``v_ground_end_mps``.
+
+    The table is linear between its knots and held beyond its ends (``np.interp``), as the
+    harness tabulates forces JSBSim recorded. Written in the ground speed, t = int dv_G / a and
+    s = int v_G dv_G / a (Eq. 4 divided by m), integrated by 3-point Gauss-Legendre on every
+    panel between knots: the integrands are smooth there. The same integral as
+    ``integrate_to_speed`` gives for ``lambda v: np.interp(v, v_ground_mps, acceleration_mps2)``
+    by another route (the tests hold the two together), in one numpy pass instead of
+    thousands of scalar steps.
+    """
+    v = np.asarray(v_ground_mps, dtype=float)
+    a = np.asarray(acceleration_mps2, dtype=float)
+    v1 = float(v_ground_end_mps)
+    if v.ndim != 1 or v.shape != a.shape or len(v) < 1:
+        raise ValueError("integrate_table_to_speed: give the speeds and accelerations as two 1-D arrays of one length")
+    if np.any(np.diff(v) <= 0.0):
+        raise ValueError("integrate_table_to_speed: the table's speeds must rise strictly")
+    if not (np.isfinite(v1) and v1 > 0.0):
+        raise ValueError(f"integrate_table_to_speed: the end speed must be > 0 m/s, got {v_ground_end_mps!r}")
+    inside = (v > 0.0) & (v < v1)
+    edges = np.concatenate([[0.0], v[inside], [v1]])
+    at_edges = np.interp(edges, v, a)
+    if not np.all(np.isfinite(at_edges)):
+        raise ValueError("integrate_table_to_speed: the tabulated acceleration is not a number below the end speed")
+    if np.any(at_edges <= 0.0):
+        k = int(np.argmax(at_edges <= 0.0))
+        raise ValueError(f"the tabulated acceleration reaches zero at v_G = {edges[k]:.2f} m/s, before "
+                         f"v_G = {v1:.2f} m/s: the roll never gets there")
+    x, w = _GAUSS_3
+    lo, width = edges[:-1, None], np.diff(edges)[:, None]
+    nodes = lo + width * 0.5 * (x + 1.0)
+    # linear between knots: interpolate each panel's own ends, so no node reads a neighbour's slope
+    a_nodes = at_edges[:-1, None] + (at_edges[1:, None] - at_edges[:-1, None]) * 0.5 * (x + 1.0)
+    per = 0.5 * width * w / a_nodes
+    return float(np.sum(per * nodes)), float(np.sum(per))
+
+
 def _ode_one(case, method, rtol, atol, dense):
     return integrate_to_speed(lambda v: case.forces(v).excess_n / case.mass_kg,   # Eq. (24)
                               case.v_ground_lof_mps, method, rtol, atol, dense)

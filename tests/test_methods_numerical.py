@@ -159,3 +159,43 @@ def test_broadcast_sweep_matches_single_cases_for_every_method():
             single = method(one)
             assert swept.s_m[index] == pytest.approx(float(single.s_m), rel=1e-9), name
             assert swept.t_s[index] == pytest.approx(float(single.t_s), rel=1e-9), name
+
+
+def test_table_integration_of_a_constant_acceleration_is_kinematics():
+    """Constant a: s = v^2 / (2 a), t = v / a (uniform acceleration from rest)."""
+    from analytic.methods import integrate_table_to_speed
+    s, t = integrate_table_to_speed(np.array([0.0, 10.0, 40.0]), np.full(3, 2.5), 30.0)
+    assert s == pytest.approx(30.0 ** 2 / (2 * 2.5), rel=1e-13)
+    assert t == pytest.approx(30.0 / 2.5, rel=1e-13)
+
+
+def test_table_integration_of_a_linear_acceleration_is_the_closed_form():
+    """a = a0 - k v: t = ln(a0 / a1) / k, s = (a0 t - v1) / k (Eq. 4 integrated by hand), one panel."""
+    from analytic.methods import integrate_table_to_speed
+    a0, k, v1 = 3.0, 0.04, 28.0
+    s, t = integrate_table_to_speed(np.array([0.0, v1]), np.array([a0, a0 - k * v1]), v1)
+    t_exact = np.log(a0 / (a0 - k * v1)) / k
+    assert t == pytest.approx(t_exact, rel=1e-5)    # 3-point Gauss on one wide panel of a 1/a this curved
+    assert s == pytest.approx((a0 * t_exact - v1) / k, rel=1e-4)
+
+
+def test_table_integration_equals_the_dop853_ode_on_the_same_table():
+    """A recorded-force table (kinked at every knot, held beyond its ends): the quadrature in v_G and
+    ``integrate_to_speed`` (DOP853, rtol 1e-11, in time) integrate the same Eq. (4) by two routes."""
+    from analytic.methods import integrate_table_to_speed, integrate_to_speed
+    rng = np.random.default_rng(7)
+    v = np.cumsum(rng.uniform(0.02, 0.08, 600)) + 0.3          # like JSBSim's 30 Hz samples of v_G
+    a = 2.4 - 0.0012 * v ** 2 + rng.normal(0.0, 0.03, v.size)   # noisy, as recorded
+    v1 = 0.9 * v[-1]
+    s, t = integrate_table_to_speed(v, a, v1)
+    s_ode, t_ode, _ = integrate_to_speed(lambda x: float(np.interp(x, v, a)), v1)
+    assert s == pytest.approx(s_ode, rel=1e-7)
+    assert t == pytest.approx(t_ode, rel=1e-7)
+
+
+def test_table_integration_refuses_an_acceleration_that_reaches_zero():
+    from analytic.methods import integrate_table_to_speed
+    with pytest.raises(ValueError, match=r"reaches zero at v_G = 20.00 m/s, before v_G = 30.00 m/s"):
+        integrate_table_to_speed(np.array([0.0, 10.0, 20.0, 40.0]), np.array([2.0, 1.0, 0.0, -1.0]), 30.0)
+    with pytest.raises(ValueError, match="must rise strictly"):
+        integrate_table_to_speed(np.array([0.0, 10.0, 10.0]), np.ones(3), 5.0)

@@ -2,7 +2,7 @@
 
 Sources: the scalar methods themselves (``analytic.methods.ode``, scipy's RK23, and
 ``ode_reference``, DOP853 at rtol 1e-11), numpy's ``interp`` for each table, and
-``harness.reconcile.compare`` for what a grid row must say about a flown case. The issue asks
+the scalar methods on ``harness.reconcile.compare``'s cases for what a grid row must say about a flown case. The issue asks
 the vectorised ODE to give the scalar answers to 1e-6.
 """
 from dataclasses import replace
@@ -104,9 +104,11 @@ def test_stacking_refuses_mixed_thrust_models(cases):
 
 
 @pytest.mark.jsbsim
-def test_grid_rows_equal_compare_case_by_case():
-    """A grid's reconciliation (vectorised, in the parent) says what ``compare`` says per case."""
-    from harness.reconcile.compare import compare
+def test_grid_rows_equal_the_scalar_methods_case_by_case():
+    """A grid's reconciliation (vectorised, in the parent) says what the scalar methods say per case:
+    scipy's RK23 and DOP853 one case at a time on the cases ``compare`` builds, (a) and (b)."""
+    from analytic import METHODS
+    from harness.reconcile.compare import document_case, matched_case
     from harness.reconcile.whatif import flown_payload, reconcile
     from harness.sim.session import Session
 
@@ -117,9 +119,10 @@ def test_grid_rows_equal_compare_case_by_case():
     rows = reconcile([flown_payload({}, k, r) for k, r in zip(keys_list, results)])
     tolerance = {"ode23": 1e-9, "ode": 1e-6}
     for r, case_rows in zip(results, rows):
-        table, _ = compare(r)
-        for want in table.itertuples():
-            got = [x for x in case_rows if x["method"] == want.method and x["thrust_model"] == want.thrust_model]
-            assert len(got) == 1
-            assert got[0]["s_m"] == pytest.approx(want.s_m, rel=tolerance.get(want.method, 1e-12))
-            assert got[0]["t_s"] == pytest.approx(want.t_s, rel=tolerance.get(want.method, 1e-12))
+        for model, case in (("document", document_case(r).case), ("jsbsim", matched_case(r))):
+            for method, fn in METHODS.items():
+                want = fn(case)
+                got = [x for x in case_rows if x["method"] == method and x["thrust_model"] == model]
+                assert len(got) == 1
+                assert got[0]["s_m"] == pytest.approx(float(want.s_m), rel=tolerance.get(method, 1e-12))
+                assert got[0]["t_s"] == pytest.approx(float(want.t_s), rel=tolerance.get(method, 1e-12))

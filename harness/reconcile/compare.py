@@ -19,7 +19,8 @@ import pandas as pd
 
 from analytic import METHODS, build_case
 from analytic.aero import aspect_ratio, ground_effect_factor
-from analytic.methods import integrate_to_speed
+from analytic.methods import integrate_table_to_speed
+from analytic.sweep import run_many, stack_cases
 from analytic.thrust import TabulatedThrust
 
 #: how tables and reports name each hand method
@@ -164,13 +165,14 @@ def document_case(result, v_lof_cas_mps=None):
     return build_case(**document_inputs(result, v_lof_cas_mps))
 
 
-def gap_budget(result, matched):
+def gap_budget(result, matched, s_model_m=None):
     """Where the reference ODE of (b) and JSBSim part, in metres to the v_LOF crossing.
 
-    Successive ODEs replace one modelled force at a time by what JSBSim recorded
+    Successive integrations replace one modelled force at a time by what JSBSim recorded
     (tabulated over ground speed): lift and drag, then the gear's friction. The last
-    ODE integrates JSBSim's own net force, so what it leaves is what is not a function
-    of speed at all (transients of attitude, gear and propeller).
+    integrates JSBSim's own net force, so what it leaves is what is not a function
+    of speed at all (transients of attitude, gear and propeller). ``s_model_m``: the
+    reference ODE's distance of (b), if ``compare`` has it already.
     """
     w = roll_window(result)
     c = result.conditions
@@ -181,14 +183,10 @@ def gap_budget(result, matched):
     v1 = float(matched.v_ground_lof_mps)
     slope = m * g * np.sin(matched.slope_rad)
     normal_w = m * g * np.cos(matched.slope_rad)
-
-    def table(y):
-        return lambda v: float(np.interp(v, vg, y))
-
-    T, Tx, D, L, F = table(t_eff), table(t_along), table(drag), table(lift), table(gear)
-    s_model = float(METHODS["ode"](matched).s_m)
-    s_aero, _, _ = integrate_to_speed(lambda v: (T(v) - D(v) - c.mu * (normal_w - L(v)) - slope) / m, v1)
-    s_gear, _, _ = integrate_to_speed(lambda v: (Tx(v) - D(v) + F(v) - slope) / m, v1)
+    s_model = float(METHODS["ode"](matched).s_m) if s_model_m is None else float(s_model_m)
+    # every force is linear in v_G between the recorded samples, so each net acceleration is too
+    s_aero, _ = integrate_table_to_speed(vg, (t_eff - drag - c.mu * (normal_w - lift) - slope) / m, v1)
+    s_gear, _ = integrate_table_to_speed(vg, (t_along - drag + gear - slope) / m, v1)
     s_jsbsim = result.events["v_lof_crossing"]["s_m"]
     return {
         "ode_matched_m": s_model,
@@ -206,32 +204,78 @@ NO_PROPELLER = ("(a) does not apply: the document's thrust model is a propeller'
                 "this aircraft's engines drive none")
 
 
+def hand_methods_many(cases):
+    """Every method of ``METHODS`` on each of ``cases`` (single ``Takeoff``s) at once.
+
+    The cases are stacked into sweeps (``analytic.sweep``: the ODEs' vectorised twins give the
+    answers of the scalar ones to 1e-9), one per ground-effect law and kind of thrust model; a
+    group whose thrust models do not stack runs case by case. Returns, in order, one
+    ``{method: (s [m], t [s], error or "")}`` per case.
+    """
+    out = [None] * len(cases)
+    groups = {}
+    for i, case in enumerate(cases):
+        groups.setdefault((case.ground_effect, type(case.thrust).__name__), []).append(i)
+    for members in groups.values():
+        try:
+            batches = [(members, stack_cases([cases[i] for i in members]))]
+        except ValueError:      # e.g. m-file propellers of different diameters: one by one
+            batches = [([i], stack_cases([cases[i]])) for i in members]
+        for index, sweep in batches:
+            got = run_many(sweep)
+            for k, i in enumerate(index):
+                out[i] = {m: (float(s[k]), float(t[k]), str(err[k])) for m, (s, t, err) in got.items()}
+    return out
+
+
+def _row(method, thrust_model, s, t, note, crossing, liftoff):
+    row = dict(method=method, thrust_model=thrust_model, s_m=s, t_s=t, note=note,
+               ds_vs_crossing_pct=100.0 * (s / crossing["s_m"] - 1.0),
+               dt_vs_crossing_pct=100.0 * (t / crossing["t_s"] - 1.0),
+               ds_vs_liftoff_pct=100.0 * (s / liftoff["s_m"] - 1.0) if liftoff else np.nan,
+               dt_vs_liftoff_pct=100.0 * (t / liftoff["t_s"] - 1.0) if liftoff else np.nan)
+    return row
+
+
+def compare_many(results):
+    """``compare`` for many runs, the hand methods vectorised over all of them (``hand_methods_many``).
+
+    Returns, in order, ``(table, cases)`` per run, or the ``ValueError`` that kept that run's
+    hand-method cases from being built (the others go on).
+    """
+    built = []
+    for result in results:
+        try:
+            built.append({"document": document_case(result).case, "jsbsim": matched_case(result)})
+        except ValueError as exc:
+            built.append(exc)
+    todo = [(i, model) for i, cases in enumerate(built) if not isinstance(cases, ValueError)
+            for model in cases if model == "jsbsim" or results[i].model.propeller_driven]
+    answers = dict(zip(todo, hand_methods_many([built[i][model] for i, model in todo])))
+    out = []
+    for i, (result, cases) in enumerate(zip(results, built)):
+        if isinstance(cases, ValueError):
+            out.append(cases)
+            continue
+        crossing, liftoff = result.events["v_lof_crossing"], result.events["liftoff"]
+        rows = []
+        for model in cases:
+            got = answers.get((i, model))
+            for method in METHODS:
+                if got is None:     # (a) of a jet
+                    rows.append(_row(method, model, np.nan, np.nan, NO_PROPELLER, crossing, liftoff))
+                    continue
+                s, t, error = got[method]
+                # a hand method that cannot lift off under its own model is a result, not a crash
+                rows.append(_row(method, model, np.nan, np.nan, error, crossing, liftoff) if error
+                            else _row(method, model, s, t, "", crossing, liftoff))
+        out.append((pd.DataFrame(rows), cases))
+    return out
+
+
 def compare(result):
     """Hand methods (a) and (b) against one JSBSim run: a DataFrame, one row per method x thrust model."""
-    cases = {"document": document_case(result).case, "jsbsim": matched_case(result)}
-    crossing, liftoff = result.events["v_lof_crossing"], result.events["liftoff"]
-    rows = []
-    for thrust_model, case in cases.items():
-        for method, fn in METHODS.items():
-            if thrust_model == "document" and not result.model.propeller_driven:
-                rows.append(dict(method=method, thrust_model=thrust_model, s_m=np.nan, t_s=np.nan,
-                                 ds_vs_crossing_pct=np.nan, dt_vs_crossing_pct=np.nan, ds_vs_liftoff_pct=np.nan,
-                                 dt_vs_liftoff_pct=np.nan, note=NO_PROPELLER))
-                continue
-            try:
-                r = fn(case)
-            except ValueError as exc:
-                # a hand method that cannot lift off under its own model is a result, not a crash
-                rows.append(dict(method=method, thrust_model=thrust_model, s_m=np.nan, t_s=np.nan,
-                                 ds_vs_crossing_pct=np.nan, dt_vs_crossing_pct=np.nan,
-                                 ds_vs_liftoff_pct=np.nan, dt_vs_liftoff_pct=np.nan, note=str(exc)))
-                continue
-            s, t = float(r.s_m), float(r.t_s)
-            row = dict(method=method, thrust_model=thrust_model, s_m=s, t_s=t, note="",
-                       ds_vs_crossing_pct=100.0 * (s / crossing["s_m"] - 1.0),
-                       dt_vs_crossing_pct=100.0 * (t / crossing["t_s"] - 1.0))
-            if liftoff:
-                row.update(ds_vs_liftoff_pct=100.0 * (s / liftoff["s_m"] - 1.0),
-                           dt_vs_liftoff_pct=100.0 * (t / liftoff["t_s"] - 1.0))
-            rows.append(row)
-    return pd.DataFrame(rows), cases
+    [got] = compare_many([result])
+    if isinstance(got, ValueError):
+        raise got
+    return got

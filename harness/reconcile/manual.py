@@ -21,11 +21,10 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
-from analytic import METHODS
 from analytic.atmosphere import density_kgm3, tas_from_cas_mps
 from analytic.energy import mean_specific_excess_power_mps
 from harness.sim import units
-from harness.reconcile.compare import document_case, matched_case
+from harness.reconcile.compare import document_case, hand_methods_many, matched_case
 from harness.reconcile.executor import CASE_TIMEOUT_S
 from harness.reconcile.compare import LABELS
 from harness.reconcile.matrix import Case, run_matrix
@@ -55,22 +54,22 @@ class ManualSection:
     failed: list            # (label, reason)
 
 
-def _hand(result, v_lof_cas_mps):
-    """s_G [m] and time [s] of every hand method, (a) and (b), to the manual's lift-off speed; NaN where one
-    cannot lift off."""
-    out = {f"{LABELS[m]} ({tag}) {q}": np.nan for tag in ("a", "b") for m in HAND for q in ("[m]", "t [s]")}
-    try:
-        cases = (("a", document_case(result, v_lof_cas_mps).case), ("b", matched_case(result, v_lof_cas_mps)))
-    except ValueError:
-        return out          # the run's inputs do not make a hand-method case: every method NaN, the row stays
-    for tag, case in cases:
+def _hands(runs, v_lof_cas_mps):
+    """Per run: s_G [m] and time [s] of every hand method, (a) and (b), to the manual's lift-off speed; NaN
+    where one cannot lift off. The methods run on all the runs at once (``hand_methods_many``)."""
+    blank = {f"{LABELS[m]} ({tag}) {q}": np.nan for tag in ("a", "b") for m in HAND for q in ("[m]", "t [s]")}
+    todo = []
+    for i, run in enumerate(runs):
+        try:
+            todo += [(i, "a", document_case(run, v_lof_cas_mps).case), (i, "b", matched_case(run, v_lof_cas_mps))]
+        except ValueError:
+            continue     # the run's inputs do not make a hand-method case: every method NaN, the row stays
+    out = [dict(blank) for _ in runs]
+    for (i, tag, _), got in zip(todo, hand_methods_many([case for _, _, case in todo])):
         for m in HAND:
-            try:
-                got = METHODS[m](case)
-            except ValueError:
-                continue                 # it cannot lift off: NaN, as set above
-            out[f"{LABELS[m]} ({tag}) [m]"] = float(got.s_m)
-            out[f"{LABELS[m]} ({tag}) t [s]"] = float(got.t_s)
+            s, t, error = got[m]
+            if not error:                # one that cannot lift off stays NaN
+                out[i][f"{LABELS[m]} ({tag}) [m]"], out[i][f"{LABELS[m]} ({tag}) t [s]"] = s, t
     return out
 
 
@@ -88,16 +87,18 @@ def build(processes=None, case_timeout_s=CASE_TIMEOUT_S, aircraft_root=None):
         r = by_case[case]
         return r.run.events[event][quantity] if r.ok and r.run.events.get(event) else np.nan
 
+    sea_level = poh_c172m_sea_level()
+    c172m_cells = [by_case[Case("c172m", "concrete", 0.0, extra=(("oat_c", float(oat)),))] for oat in sea_level["oat_c"]]
+    hands = iter(_hands([r.run for r in c172m_cells if r.ok], v_lof))
     rows = []
-    for cell in poh_c172m_sea_level().itertuples():
+    for cell, c172m in zip(sea_level.itertuples(), c172m_cells):
         line = {"OAT [C]": cell.oat_c, "manual: ground roll [m]": cell.ground_roll_m}
         for a in AIRCRAFT:
             case = Case(a, "concrete", 0.0, extra=(("oat_c", float(cell.oat_c)),))
             line[f"JSBSim {a}: lift-off [m]"] = s(case, "liftoff")
             line[f"JSBSim {a}: lift-off t [s]"] = s(case, "liftoff", "t_s")      # the manual prints no times
-        c172m = by_case[Case("c172m", "concrete", 0.0, extra=(("oat_c", float(cell.oat_c)),))]
         if c172m.ok:
-            line.update(_hand(c172m.run, v_lof))
+            line.update(next(hands))
         line["manual: total over 50 ft [m]"] = cell.total_50ft_m
         for a in AIRCRAFT:
             line[f"JSBSim {a}: over 50 ft [m]"] = s(Case(a, "concrete", 0.0, extra=(("oat_c", float(cell.oat_c)),)),
@@ -148,11 +149,13 @@ def _rules(by_case, v_lof):
     base = by_case[Case("c172m", "concrete", 0.0, extra=std)]
     if not base.ok:
         return pd.DataFrame()
-    hand0 = _hand(base.run, v_lof)
     g0, t0 = base.run.events["liftoff"]["s_m"], base.run.events["screen_50ft"]["s_m"]
+    variants = [(w, "concrete") for w in HEADWINDS_KT + tuple(-x for x in TAILWINDS_KT)] + [(0.0, "grass")]
+    flown = [by_case[Case("c172m", surface, w, extra=std)] for w, surface in variants]
+    hand0, *hands = _hands([base.run] + [r.run for r in flown if r.ok], v_lof)
+    hands = iter(hands)
     rows = []
-    for w, surface in [(w, "concrete") for w in HEADWINDS_KT + tuple(-x for x in TAILWINDS_KT)] + [(0.0, "grass")]:
-        r = by_case[Case("c172m", surface, w, extra=std)]
+    for (w, surface), r in zip(variants, flown):
         what = (f"headwind {w:g} kt" if w > 0 else f"tailwind {-w:g} kt" if w < 0 else "dry grass")
         line = {"case (15 C, sea level)": what,
                 "manual: ground roll factor": manual_factor(w, surface == "grass"),
@@ -161,7 +164,7 @@ def _rules(by_case, v_lof):
                 "JSBSim c172m: over 50 ft factor": (r.run.events["screen_50ft"]["s_m"] / t0
                                                     if r.ok and r.run.events.get("screen_50ft") else np.nan)}
         if r.ok:
-            hand = _hand(r.run, v_lof)
+            hand = next(hands)
             line.update({k.replace(" [m]", " factor"): hand[k] / hand0[k] for k in hand if k.endswith(") [m]")})
         rows.append(line)
     return pd.DataFrame(rows)

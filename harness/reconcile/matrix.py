@@ -12,7 +12,7 @@ import pandas as pd
 from harness.sim import units
 from harness.reconcile.batch import run_batch
 from harness.reconcile.executor import CASE_TIMEOUT_S
-from harness.reconcile.compare import compare, gap_budget
+from harness.reconcile.compare import compare_many, gap_budget
 from harness.io.reference import document_table, document_value
 
 AIRCRAFT = ("c172_roll", "c172m", "c172p")
@@ -66,15 +66,15 @@ def run_matrix(cases, processes=None, regulatory_wind=True, case_timeout_s=CASE_
     ``reconcile``: "budget" compares each run with the hand methods (``compare``) and works out
     the gap budget of the matched ODE; "table" only compares; None keeps the runs alone, for a
     section that reads only JSBSim's events (the flight-manual sheets). The comparisons run in
-    this process after the flights, about 0.6 s a case and 0.8 s more for the budget, several
-    times a flight: a section that does not show them should not pay for them.
+    this process after the flights, vectorised over all cases (``compare_many``): a few
+    hundredths of a second a case.
 
     A case that fails, in JSBSim, in its worker or in the comparison, is kept with its error; the
     rest go on. A model that does not load raises ``ModelLoadError`` (exit 2) before any case flies.
     """
     if reconcile not in ("budget", "table", None):
         raise ValueError(f"reconcile: 'budget', 'table' or None, not {reconcile!r}")
-    out = []
+    out, flown = [], []
     for aircraft in dict.fromkeys(c.aircraft for c in cases):
         mine = [c for c in cases if c.aircraft == aircraft]
         # a model that does not load (ModelLoadError) ends the whole matrix: it is not a case's fault
@@ -88,19 +88,33 @@ def run_matrix(cases, processes=None, regulatory_wind=True, case_timeout_s=CASE_
             result = outcome.result
             if result.status != "ok" or result.events["v_lof_crossing"] is None:
                 out.append(CaseResult(case, run=result, error=result.status))
-                continue
-            if reconcile is None:
+            elif reconcile is None:
                 out.append(CaseResult(case, result))
-                continue
+            else:
+                flown.append((case, result))
+    out += _reconciled(flown, reconcile)
+    order = {c: i for i, c in enumerate(cases)}
+    return sorted(out, key=lambda r: order[r.case])
+
+
+def _reconciled(flown, reconcile):
+    """The hand methods on every flown case at once (``compare_many``), and each gap budget if asked."""
+    out = []
+    for (case, result), got in zip(flown, compare_many([r for _, r in flown])):
+        if isinstance(got, ValueError):
+            out.append(CaseResult(case, run=result, error=f"comparison failed: {got}"))
+            continue
+        table, cases_ab = got
+        budget = {}
+        if reconcile == "budget":
+            ode = table[(table.method == "ode") & (table.thrust_model == "jsbsim")].s_m
             try:
-                table, cases_ab = compare(result)
-                budget = gap_budget(result, cases_ab["jsbsim"]) if reconcile == "budget" else {}
+                budget = gap_budget(result, cases_ab["jsbsim"], s_model_m=ode.iloc[0] if ode.notna().all() else None)
             except (ValueError, RuntimeError) as exc:
                 out.append(CaseResult(case, run=result, error=f"comparison failed: {exc}"))
                 continue
-            out.append(CaseResult(case, result, table, cases_ab["jsbsim"], cases_ab["document"], budget))
-    order = {c: i for i, c in enumerate(cases)}
-    return sorted(out, key=lambda r: order[r.case])
+        out.append(CaseResult(case, result, table, cases_ab["jsbsim"], cases_ab["document"], budget))
+    return out
 
 
 #: the document's own figures for each method and case (section 11, Bild 6, Bild 7), [m]:
