@@ -1,10 +1,21 @@
-"""Sampled what-ifs at scale (issue 11): 10 000 Latin hypercube cases on local processes and on Dask.
+"""Sampled what-ifs at scale (issues 11 and 18): the cost per case at 500 and at 10 000 cases, against
+bare JSBSim stepping, and local processes against Dask.
 
 Runs ``harness whatif --sample ...`` in this process on c172m (mass, friction, wind, OAT and the
-pilot's rotation speed sampled), without the cache: first on 2 local worker processes, then on
-a 2-worker local Dask cluster, and prints the cases per second of each, their ratio (goal:
-Dask at least 0.9 of local) and the parent's peak resident memory (goal under 1 GB, the what-if
-issue's bound). ``--samples N`` scales it. Printed, not asserted: this machine is shared and noisy.
+pilot's rotation speed sampled), without the cache, on 2 local worker processes, at each size of
+``--sizes`` (default 500 and 10 000), and prints for each:
+
+- the cases per second and the wall time per case; their ratio at the largest size over the
+  smallest (issue 18: the same cost per case at 10 000 as at 500, a ratio near 1);
+- the throughput against bare JSBSim take-offs on the same cores: every case's JSBSim steps
+  (``whatif.csv``'s ``jsbsim_steps``) at the bare step cost of c172m on its own take-off script
+  (a bare ``FGFDMExec.run`` loop, measured in this run), divided by the cores, over the wall
+  time (issue 18 goal: >= 0.8). It holds everything the command costs: the start-up, the
+  workers, the flights, the hand methods, the tables, the bootstrap and the figures;
+- the parent's peak resident memory (goal under 1 GB, the what-if issue's bound).
+
+``--dask`` adds the largest size on a 2-worker local Dask cluster (issue 11: at least 0.9 of
+local). Printed, not asserted: this machine is shared and noisy.
 """
 import argparse
 import contextlib
@@ -13,37 +24,75 @@ import resource
 import sys
 import tempfile
 import time
+from pathlib import Path
+
+import pandas as pd
 
 from harness.cli import main as harness
+from harness.sim.quiet import quiet_stdout
+from harness.sim.session import Session
 
 SAMPLES = ["mass_kg=triangular(900,1000,1043)", "mu=uniform(0.015,0.03)", "headwind_mps=normal(2,1.5)",
            "oat_c=normal(15,8)", "v_lof_mps=normal(24.2,0.5)"]
+PROCESSES = 2
+
+
+def bare_step_s(aircraft="c172m", n_steps=4000, repeats=5):
+    """The bare cost of one JSBSim step of ``aircraft`` on the harness's take-off script [s]: the model
+    loaded as a run loads it, then ``fdm.run()`` alone, nothing read or set (best of ``repeats``)."""
+    session = Session(aircraft)
+    best = float("inf")
+    for _ in range(repeats):
+        with quiet_stdout():
+            fdm = session._load(*session._load_from)     # the script and IC a run of this session flies
+            fdm.run_ic()
+        start = time.perf_counter()
+        for _ in range(n_steps):
+            fdm.run()
+        best = min(best, (time.perf_counter() - start) / n_steps)
+    session.close()
+    return best
 
 
 def timed(n, executor):
     args = ["whatif", "--aircraft", "c172m", "--no-cache", "--samples", str(n), "--seed", "1",
-            "--processes", "2", "--executor", executor]
+            "--processes", str(PROCESSES), "--executor", executor]
     for s in SAMPLES:
         args += ["--sample", s]
     with tempfile.TemporaryDirectory() as out:
         start = time.perf_counter()
         with contextlib.redirect_stdout(io.StringIO()):
             code = harness(args + ["--out", out])
-        return time.perf_counter() - start, code
+        wall = time.perf_counter() - start
+        frame = pd.read_csv(Path(out) / "whatif.csv", usecols=["sample", "jsbsim_steps"]) if code == 0 else None
+    steps = float(frame.groupby("sample")["jsbsim_steps"].first().sum()) if frame is not None else float("nan")
+    return wall, code, steps
 
 
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__)
-    parser.add_argument("--samples", type=int, default=10_000)
-    n = parser.parse_args(argv).samples
-    t_local, code_local = timed(n, "local")
-    t_dask, code_dask = timed(n, "dask")
+    parser.add_argument("--sizes", default="500,10000", help="comma-separated sample sizes")
+    parser.add_argument("--dask", action="store_true", help="also the largest size on a local Dask cluster")
+    args = parser.parse_args(argv)
+    sizes = [int(x) for x in args.sizes.split(",")]
+    step_s = bare_step_s()
+    print(f"bare JSBSim step, c172m          {step_s * 1e6:8.1f} us")
+    per_case = {}
+    for n in sizes:
+        wall, code, steps = timed(n, "local")
+        bare = steps * step_s / PROCESSES
+        per_case[n] = wall / n
+        print(f"{n:6d} cases, {PROCESSES} processes       {n / wall:8.1f} cases/s  {1e3 * wall / n:7.1f} ms per case "
+              f"({wall:.0f} s, exit {code}); {steps / n:.0f} steps per case; "
+              f"throughput / bare {bare / wall:6.3f} (goal >= 0.8)")
+    if len(sizes) > 1:
+        print(f"cost per case at {sizes[-1]} / at {sizes[0]}   {per_case[sizes[-1]] / per_case[sizes[0]]:8.3f}   (goal ~1)")
+    if args.dask:
+        wall, code, _ = timed(sizes[-1], "dask")
+        print(f"Dask, 2-worker local cluster     {sizes[-1] / wall:8.1f} cases/s (exit {code}); "
+              f"Dask / local {per_case[sizes[-1]] * sizes[-1] / wall:6.3f} (goal >= 0.9)")
     peak_mb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
-    print(f"samples                      {n}  (exit codes {code_local}, {code_dask})")
-    print(f"local, 2 processes           {n / t_local:8.1f} cases/s  ({t_local:.0f} s)")
-    print(f"Dask, 2-worker local cluster {n / t_dask:8.1f} cases/s  ({t_dask:.0f} s)")
-    print(f"Dask / local                 {t_local / t_dask:8.3f}   (goal >= 0.9)")
-    print(f"parent peak RSS              {peak_mb:8.1f} MB (goal < 1 GB)")
+    print(f"parent peak RSS                  {peak_mb:8.1f} MB (goal < 1 GB)")
     return 0
 
 

@@ -1,5 +1,9 @@
 """What a what-if grid costs: time per case on 1 and 2 workers, and the parent's memory.
 
+First, end to end (issue 18): ``harness whatif`` on a 200-case c172m grid (mass x OAT x surface x
+wind), without the cache, on 1 and on 2 processes; the efficiency t1 / (2 t2) (goal >= 0.85) and
+the serial part it implies, 2 t2 - t1 (start-up, the parent's reconciliation, tables, figures).
+
 Prints, in one run: the wall time per case of a c172m grid (fly, lean where needed, compare
 with every hand method in the worker) on 1 and on 2 worker processes, the parallel efficiency
 (t1 / (2 t2), goal >= 0.85 on 2 cores, issue 8), a cached re-run against its first run
@@ -7,11 +11,14 @@ with every hand method in the worker) on 1 and on 2 worker processes, the parall
 bytes per case the results cost there, extrapolated to 10 000 cases (goal < 1 GB). Printed, not
 asserted: this machine is shared and noisy.
 """
+import contextlib
+import io
 import resource
 import sys
 import tempfile
 import time
 
+from harness.cli import main as harness
 from harness.reconcile.whatif import run_grid
 
 N_MASSES = 60   # x 2 surfaces = 120 cases
@@ -27,7 +34,29 @@ def timed(processes):
     return time.perf_counter() - start, frame
 
 
+#: issue 18: a grid of 200 cases end to end, as a user runs it (start-up, tables and figures included)
+COMMAND_GRID = ["--grid", "mass_kg=900:1035:15", "--grid", "oat_c=0,10,20,30,40", "--grid", "surface=concrete,grass",
+                "--grid", "headwind_mps=0,5"]
+
+
+def command(processes):
+    """``harness whatif`` on the 200-case grid, without the cache: its wall time [s] in this process."""
+    with tempfile.TemporaryDirectory() as out:
+        start = time.perf_counter()
+        with contextlib.redirect_stdout(io.StringIO()):
+            code = harness(["whatif", "--aircraft", "c172m", "--no-cache", "--processes", str(processes), "--out", out]
+                           + COMMAND_GRID)
+        wall = time.perf_counter() - start
+    if code != 0:
+        raise SystemExit(f"harness whatif exited {code}")
+    return wall
+
+
 def main():
+    c1, c2 = command(1), command(2)
+    print(f"harness whatif, 200-case grid  1 process {c1:6.1f} s, 2 processes {c2:6.1f} s")
+    print(f"end-to-end efficiency c1/(2 c2) {c1 / (2 * c2):8.2f}   (goal >= 0.85, issue 18); "
+          f"serial part (Amdahl) {max(0.0, 2 * c2 - c1):.1f} s")
     before_kb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
     t1, frame = timed(1)
     t2, _ = timed(2)

@@ -126,3 +126,28 @@ def test_grid_rows_equal_the_scalar_methods_case_by_case():
                 assert len(got) == 1
                 assert got[0]["s_m"] == pytest.approx(float(want.s_m), rel=tolerance.get(method, 1e-12))
                 assert got[0]["t_s"] == pytest.approx(float(want.t_s), rel=tolerance.get(method, 1e-12))
+
+
+@pytest.mark.jsbsim
+def test_a_case_whose_inputs_do_not_build_fails_alone_in_a_grid():
+    """reconcile builds all cases' (a) and (b) in one go; one whose inputs do not build (a mass below
+    zero, refused by build_case) gets the 'compare' row with the reason, and the others the rows they
+    have without it."""
+    import copy
+
+    from harness.reconcile.whatif import flown_payload, reconcile
+    from harness.sim.session import Session
+
+    session = Session("c172m")
+    keys_list = [{}, {"surface": "grass"}, {"headwind_mps": 3.0}]
+    payloads = [flown_payload({}, k, session.run(k)) for k in keys_list]
+    session.close()
+    alone = reconcile([copy.deepcopy(payloads[0]), copy.deepcopy(payloads[2])])
+    payloads[1]["inputs"]["document"]["mass_kg"] = -5.0
+    rows = reconcile(payloads)
+    [bad] = [r for r in rows[1] if r["method"] == "compare"]
+    assert bad["status"].startswith("comparison failed: mass_kg")
+    assert not [r for r in rows[1] if r["thrust_model"] in ("document", "jsbsim") and not r["method"].startswith("jsbsim")]
+    for got, want in zip((rows[0], rows[2]), alone):
+        assert [(r["method"], r["thrust_model"], r["s_m"], r["t_s"]) for r in got] == \
+               [(r["method"], r["thrust_model"], r["s_m"], r["t_s"]) for r in want]

@@ -32,22 +32,25 @@ def distances(frame, method, thrust_model):
 
 
 def percentile_table(frame, seed=0):
-    """One row per distance: n, mean, sd, and each percentile with its bootstrap interval."""
+    """One row per distance: n, mean, sd, and each percentile with its bootstrap interval.
+
+    One bootstrap per distance gives the intervals of all of ``PERCENTILES`` (the statistic is
+    the vector of them): each resample is drawn and partitioned once, not once per percentile.
+    """
     rows = []
     rng = np.random.default_rng(seed)
     for method, tm in quantities(frame):
         s = distances(frame, method, tm).to_numpy()
         row = {"method": method, "thrust_model": tm, "n": len(s), "mean_m": np.mean(s) if len(s) else np.nan,
                "sd_m": np.std(s, ddof=1) if len(s) > 1 else np.nan}
-        for p in PERCENTILES:
+        ci = None
+        if len(s) >= 10:
+            ci = stats.bootstrap((s,), lambda x, axis: np.percentile(x, PERCENTILES, axis=axis),
+                                 vectorized=True, n_resamples=BOOTSTRAP_RESAMPLES, confidence_level=CONFIDENCE,
+                                 method="percentile", rng=rng).confidence_interval
+        for k, p in enumerate(PERCENTILES):
             row[f"P{p}_m"] = np.percentile(s, p) if len(s) else np.nan
-            if len(s) >= 10:
-                ci = stats.bootstrap((s,), lambda x, axis: np.percentile(x, p, axis=axis), vectorized=True,
-                                     n_resamples=BOOTSTRAP_RESAMPLES, confidence_level=CONFIDENCE,
-                                     method="percentile", rng=rng).confidence_interval
-                row[f"P{p} CI"] = f"{ci.low:.1f}..{ci.high:.1f}"
-            else:
-                row[f"P{p} CI"] = "too few"
+            row[f"P{p} CI"] = f"{ci.low[k]:.1f}..{ci.high[k]:.1f}" if ci is not None else "too few"
         rows.append(row)
     return pd.DataFrame(rows)
 

@@ -8,9 +8,11 @@ The rows carry the grid keys as given, the resolved ``pressure_altitude_m, oat_c
 density_altitude_m, mass_kg``, and ``method, thrust_model, s_m, t_s, status``, where the JSBSim
 rows are the run's events ``jsbsim_v_lof_crossing``, ``jsbsim_rotation``, ``jsbsim_nose_off``,
 ``jsbsim_liftoff`` and ``jsbsim_screen_50ft``; every row of a flown case also carries the static
-run-up on the brakes, ``static_rpm`` and ``static_thrust_n``.
+run-up on the brakes, ``static_rpm`` and ``static_thrust_n``, and the JSBSim steps it took,
+``jsbsim_steps`` (the run-up included).
 """
 import sys
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -19,6 +21,7 @@ from tqdm import tqdm
 
 from analytic import atmosphere, build_case
 from analytic.sweep import run_many, stack_cases
+from analytic.thrust import TabulatedThrust, TabulatedThrusts
 from harness.io import cache, output
 from harness.reconcile.batch import executor_for
 from harness.reconcile.compare import document_inputs, matched_case, matched_inputs
@@ -68,6 +71,7 @@ def flown_payload(given, keys, result):
     # the static run-up on the brakes: what a pilot reads before releasing them
     base["static_rpm"] = float(df["rpm"].iloc[release])
     base["static_thrust_n"] = float(df["thrust_n"].iloc[release])
+    base["jsbsim_steps"] = int(result.n_steps)     # what the flight cost: a bench sets it against bare stepping
     events = {method: result.events.get(event) for method, event in JSBSIM_EVENTS.items()}
     payload = {"base": base, "status": result.status, "events": events, "inputs": None, "error": ""}
     if result.status != "ok" or result.events.get("v_lof_crossing") is None:
@@ -90,15 +94,38 @@ def _jsbsim_rows(p):
     return rows
 
 
-def _method_rows(payloads, thrust_model, cases):
-    """Every hand method on the stacked cases of one thrust model: rows per payload index."""
-    results = run_many(stack_cases(cases))
+def _method_rows(payloads, thrust_model, sweep):
+    """Every hand method on one sweep of one thrust model (a case per payload): rows per payload index."""
+    results = run_many(sweep)
     rows = [[] for _ in payloads]
     for i, p in enumerate(payloads):
         for method, (s, t, errors) in results.items():
             rows[i].append(dict(p["base"], method=method, thrust_model=thrust_model, s_m=float(s[i]),
                                 t_s=float(t[i]), status="ok" if not errors[i] else f"no lift-off: {errors[i]}"))
     return rows
+
+
+def _column(values):
+    return values[0] if isinstance(values[0], str) else np.array(values, dtype=float)
+
+
+def _sweeps(inputs):
+    """The (a) and (b) sweeps of many cases' inputs, each built by one ``build_case`` over arrays.
+
+    One validation for all cases instead of one per case: at 10 000 cases, building them one by
+    one and stacking cost as much as the methods. ValueError if any case's inputs do not build
+    (then ``reconcile`` builds them one by one, to tell which).
+    """
+    documents = [d["document"] for d in inputs if d["document"] is not None]
+    document = (build_case(**{k: _column([d[k] for d in documents]) for k in documents[0]}).case
+                if documents else None)
+    matched = [d["jsbsim"] for d in inputs]
+    keys = matched[0]["keys"]
+    if any(m["keys"].keys() != keys.keys() or m["keys"]["ground_effect"] != keys["ground_effect"] for m in matched):
+        raise ValueError("the matched cases differ in their keys or ground-effect law")
+    base = build_case(**{k: _column([m["keys"][k] for m in matched]) for k in keys}).case
+    tables = TabulatedThrusts([TabulatedThrust(m["airspeed_mps"], m["thrust_n"]) for m in matched])
+    return document, replace(base, thrust=tables, g_mps2=np.array([m["g_mps2"] for m in matched]))
 
 
 def reconcile(payloads):
@@ -108,28 +135,38 @@ def reconcile(payloads):
     as ``compare`` would fail for it alone.
     """
     out = [_jsbsim_rows(p) for p in payloads]
-    ready = []
+    flown = []
     for i, p in enumerate(payloads):
         if p["error"]:
             out[i].append(dict(p["base"], method="compare", thrust_model="", s_m=np.nan, t_s=np.nan,
                                status=p["error"]))
-            continue
-        if p["inputs"] is None:
-            continue
-        try:
-            document = p["inputs"]["document"]
-            cases = (build_case(**document).case if document is not None else None,
-                     matched_case(p["inputs"]["jsbsim"]))
-        except ValueError as exc:
-            out[i].append(dict(p["base"], method="compare", thrust_model="", s_m=np.nan, t_s=np.nan,
-                               status=f"comparison failed: {exc}"))
-            continue
-        ready.append((i, cases))
-    for k, model in enumerate(("document", "jsbsim")):
-        mine = [(i, c) for i, c in ready if c[k] is not None]
+        elif p["inputs"] is not None:
+            flown.append(i)
+    if not flown:
+        return out
+    try:
+        ready, (document, matched) = flown, _sweeps([payloads[i]["inputs"] for i in flown])
+    except ValueError:
+        ready, built = [], []
+        for i in flown:      # one by one: each case that does not build says why, the others go on
+            try:
+                document = payloads[i]["inputs"]["document"]
+                built.append((build_case(**document).case if document is not None else None,
+                              matched_case(payloads[i]["inputs"]["jsbsim"])))
+                ready.append(i)
+            except ValueError as exc:
+                out[i].append(dict(payloads[i]["base"], method="compare", thrust_model="", s_m=np.nan, t_s=np.nan,
+                                   status=f"comparison failed: {exc}"))
+        if not ready:
+            return out
+        with_document = [c[0] for c in built if c[0] is not None]
+        document = stack_cases(with_document) if with_document else None
+        matched = stack_cases([c[1] for c in built])
+    with_document = [i for i in ready if payloads[i]["inputs"]["document"] is not None]
+    for model, sweep, mine in (("document", document, with_document), ("jsbsim", matched, ready)):
         if mine:
-            rows = _method_rows([payloads[i] for i, _ in mine], model, [c[k] for _, c in mine])
-            for j, (i, _) in enumerate(mine):
+            rows = _method_rows([payloads[i] for i in mine], model, sweep)
+            for j, i in enumerate(mine):
                 out[i] += rows[j]
     return out
 
