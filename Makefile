@@ -27,7 +27,7 @@ bench: $(STAMP)
 	$(BIN)/python bench/bench_harness_run.py
 	$(BIN)/python bench/bench_whatif.py
 	$(BIN)/python bench/bench_whatif_memory.py
-	$(BIN)/python bench/bench_sampling.py
+	$(BIN)/python bench/bench_sampling.py --dask
 	$(BIN)/python bench/bench_report.py
 
 clean:

@@ -288,7 +288,19 @@ def integrate_to_speed(acceleration, v_ground_end_mps, method="DOP853", rtol=1e-
     return float(sol.y_events[0][0][1]), float(sol.t_events[0][0]), sol
 
 
-_GAUSS_3 = np.polynomial.legendre.leggauss(3)
+def _log1p_over_x(x):
+    """log(1 + x) / x, and its series where x is too small for the quotient."""
+    small = np.abs(x) < 1e-4
+    safe = np.where(small, 1.0, x)
+    return np.where(small, 1.0 - x / 2.0 + x * x / 3.0 - x ** 3 / 4.0, np.log1p(safe) / safe)
+
+
+def _one_minus_log1p_over_x_over_x(x):
+    """(1 - log(1 + x) / x) / x, and its series where x is small (the quotient cancels)."""
+    small = np.abs(x) < 1e-3
+    safe = np.where(small, 1.0, x)
+    return np.where(small, 0.5 - x / 3.0 + x * x / 4.0 - x ** 3 / 5.0 + x ** 4 / 6.0,
+                    (1.0 - np.log1p(safe) / safe) / safe)
 
 
 def integrate_table_to_speed(v_ground_mps, acceleration_mps2, v_ground_end_mps):
@@ -296,8 +308,9 @@ def integrate_table_to_speed(v_ground_mps, acceleration_mps2, v_ground_end_mps):
 
     The table is linear between its knots and held beyond its ends (``np.interp``), as the
     harness tabulates forces JSBSim recorded. Written in the ground speed, t = int dv_G / a and
-    s = int v_G dv_G / a (Eq. 4 divided by m), integrated by 3-point Gauss-Legendre on every
-    panel between knots: the integrands are smooth there. The same integral as
+    s = int v_G dv_G / a (Eq. 4 divided by m). On a panel [v0, v0 + dv] where a runs linearly
+    from a0 to a1 = a0 (1 + x), both have closed forms: t = (dv / a0) log(1 + x) / x and
+    s = v0 t + (dv^2 / a0) (1 - log(1 + x) / x) / x (series for small x). The same integral as
     ``integrate_to_speed`` gives for ``lambda v: np.interp(v, v_ground_mps, acceleration_mps2)``
     by another route (the tests hold the two together), in one numpy pass instead of
     thousands of scalar steps.
@@ -320,13 +333,11 @@ def integrate_table_to_speed(v_ground_mps, acceleration_mps2, v_ground_end_mps):
         k = int(np.argmax(at_edges <= 0.0))
         raise ValueError(f"the tabulated acceleration reaches zero at v_G = {edges[k]:.2f} m/s, before "
                          f"v_G = {v1:.2f} m/s: the roll never gets there")
-    x, w = _GAUSS_3
-    lo, width = edges[:-1, None], np.diff(edges)[:, None]
-    nodes = lo + width * 0.5 * (x + 1.0)
-    # linear between knots: interpolate each panel's own ends, so no node reads a neighbour's slope
-    a_nodes = at_edges[:-1, None] + (at_edges[1:, None] - at_edges[:-1, None]) * 0.5 * (x + 1.0)
-    per = 0.5 * width * w / a_nodes
-    return float(np.sum(per * nodes)), float(np.sum(per))
+    v0, dv, a0 = edges[:-1], np.diff(edges), at_edges[:-1]
+    x = at_edges[1:] / a0 - 1.0
+    t = dv / a0 * _log1p_over_x(x)
+    s = v0 * t + dv * dv / a0 * _one_minus_log1p_over_x_over_x(x)
+    return float(np.sum(s)), float(np.sum(t))
 
 
 def _ode_one(case, method, rtol, atol, dense):

@@ -5,8 +5,14 @@ A bare take-off is the bare JSBSim step loop of c172_roll's take-off on scripts/
 report is built as ``make report`` builds it (the default matrix and every section) on the cores
 given, without writing. Printed: the report's wall time, the same in bare take-offs (target of
 issue 18: <= 160), and each section's share, timed by wrapping the section modules' entry points.
-Printed, not asserted: this machine is shared and noisy.
+
+Also the floor its flights set: every JSBSim step the report's runs take (the matrix, the sections'
+cases, the climbs; counted in the workers through a shared counter), at the bare step cost, over
+the processes. The report cannot be faster than that on these cores without flying less; its wall
+time over the floor is what the harness adds (its own step loop, the workers, the hand methods,
+tables and figures). Printed, not asserted: this machine is shared and noisy.
 """
+import multiprocessing as mp
 import sys
 import time
 from pathlib import Path
@@ -34,10 +40,24 @@ def _timed(module, name, spent):
     setattr(module, name, wrapper)
 
 
+def _count_steps(counter):
+    """Every Session.run, in this process and in the workers it forks, adds its steps to ``counter``."""
+    run = Session.run
+
+    def counted(self, *args, **kwargs):
+        result = run(self, *args, **kwargs)
+        with counter.get_lock():
+            counter.value += int(result.n_steps)
+        return result
+    Session.run = counted
+
+
 def main():
     session = Session("c172_roll")
     n_steps = session.run({}).n_steps
     bare = min(bare_loop(n_steps) for _ in range(5))
+    steps = mp.get_context("fork").Value("q", 0)
+    _count_steps(steps)
     spent = {}
     for module, name in ((flight_manual, "add"), (density_altitude, "add"), (aircraft_classes, "add"),
                          (all_cases, "add_analysis"), (document_example, "add_builtin_notes"),
@@ -50,6 +70,10 @@ def main():
     print(f"harness report, {PROCESSES} processes          {wall:8.1f} s   ({rep.provenance['cases']} matrix cases, "
           f"{len(rep.failed)} failed)")
     print(f"report in bare take-offs            {wall / bare:8.0f}     (target <= 160)")
+    floor = steps.value * (bare / n_steps) / PROCESSES
+    print(f"its flights: {steps.value} JSBSim steps; bare, over {PROCESSES} processes {floor:6.1f} s = "
+          f"{floor / bare:.0f} bare take-offs (the floor)")
+    print(f"report over its floor               {wall / floor:8.2f}")
     matrix = wall - sum(spent.values())
     print(f"  matrix and the rest               {matrix:8.1f} s")
     for name, seconds in spent.items():

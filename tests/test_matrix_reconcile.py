@@ -66,6 +66,8 @@ def test_the_gap_budget_integrates_the_recorded_forces_as_the_dop853_ode_does():
     ode = float(table[(table.method == "ode") & (table.thrust_model == "jsbsim")].s_m.iloc[0])
     budget = gap_budget(run, matched)
     assert gap_budget(run, matched, s_model_m=ode) == pytest.approx(budget, abs=1e-5)   # the sweep ODE: 1e-9 of it
+    from analytic import ode_reference
+    assert budget["ode_matched_m"] == pytest.approx(float(ode_reference(matched).s_m), rel=1e-6)   # scalar DOP853
     w, c = roll_window(run), run.conditions
     vg, t_eff, t_along, drag, lift, gear = _increasing(
         w["vg_mps"].to_numpy(), effective_thrust(w, c.mu), w["thrust_along_n"].to_numpy(),

@@ -175,8 +175,8 @@ def test_table_integration_of_a_linear_acceleration_is_the_closed_form():
     a0, k, v1 = 3.0, 0.04, 28.0
     s, t = integrate_table_to_speed(np.array([0.0, v1]), np.array([a0, a0 - k * v1]), v1)
     t_exact = np.log(a0 / (a0 - k * v1)) / k
-    assert t == pytest.approx(t_exact, rel=1e-5)    # 3-point Gauss on one wide panel of a 1/a this curved
-    assert s == pytest.approx((a0 * t_exact - v1) / k, rel=1e-4)
+    assert t == pytest.approx(t_exact, rel=1e-13)
+    assert s == pytest.approx((a0 * t_exact - v1) / k, rel=1e-12)
 
 
 def test_table_integration_equals_the_dop853_ode_on_the_same_table():
@@ -191,6 +191,18 @@ def test_table_integration_equals_the_dop853_ode_on_the_same_table():
     s_ode, t_ode, _ = integrate_to_speed(lambda x: float(np.interp(x, v, a)), v1)
     assert s == pytest.approx(s_ode, rel=1e-7)
     assert t == pytest.approx(t_ode, rel=1e-7)
+
+
+@pytest.mark.parametrize("slope", [0.0, 1e-9, 1e-5, 1e-3, 0.02])
+def test_table_integration_is_exact_for_nearly_constant_accelerations(slope):
+    """Across the switch to the series (small relative change of a over a panel): the same closed form,
+    by quad (scipy, to 1e-13) on a = a0 - slope v, five panels."""
+    from analytic.methods import integrate_table_to_speed
+    a0, v1 = 2.0, 30.0
+    knots = np.linspace(0.0, 40.0, 6)
+    s, t = integrate_table_to_speed(knots, a0 - slope * knots, v1)
+    assert t == pytest.approx(quad(lambda v: 1.0 / (a0 - slope * v), 0.0, v1, epsabs=0, epsrel=1e-13)[0], rel=1e-12)
+    assert s == pytest.approx(quad(lambda v: v / (a0 - slope * v), 0.0, v1, epsabs=0, epsrel=1e-13)[0], rel=1e-12)
 
 
 def test_table_integration_refuses_an_acceleration_that_reaches_zero():

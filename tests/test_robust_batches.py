@@ -184,3 +184,40 @@ def test_aircraft_root_flies_a_users_modified_copy(tmp_path):
     bad = subprocess.run(CLI + ["run", "--aircraft", "c172m", "--out", str(tmp_path / "x"), "--aircraft-root",
                                 str(tmp_path / "nowhere")], capture_output=True, text=True, timeout=60)
     assert bad.returncode == 2 and "--aircraft-root" in bad.stderr
+
+
+def _counted_load(counter_path, loads_that_work):
+    """A stand-in for a model load: the first ``loads_that_work`` loads succeed, every later one fails."""
+    with open(counter_path, "a") as f:
+        f.write("x")
+    n = len(Path(counter_path).read_text())
+    if n > loads_that_work:
+        raise ValueError(f"load {n} failed")
+    return n
+
+
+def _case_that_kills_on_3(_state, payload):
+    time.sleep(0.02)
+    if payload == 3:
+        os._exit(9)
+    return payload
+
+
+def test_a_lost_worker_whose_replacement_does_not_load_costs_only_its_case(tmp_path):
+    """Two workers; the one holding case 3 dies, and no worker loads after the first two: the batch
+    ends on the worker left, with case 3 the only failure (issue 5: one failed case, the others go on)."""
+    counter = tmp_path / "loads"
+    executor = LocalExecutor(_counted_load, (str(counter), 2), _case_that_kills_on_3, "fake model", processes=2,
+                             case_timeout_s=30.0)
+    outcomes = executor.map(list(range(12)))
+    assert [o.index for o in outcomes if not o.ok] == [3]
+    assert outcomes[3].error.startswith("worker died: signal 9") or "exit code 9" in outcomes[3].error
+    assert [o.value for o in outcomes if o.ok] == [i for i in range(12) if i != 3]
+
+
+def test_workers_beyond_the_cases_are_not_started(tmp_path):
+    counter = tmp_path / "loads"
+    outcomes = LocalExecutor(_counted_load, (str(counter), 5), _case_that_kills_on_3, "fake model",
+                             processes=4).map([0, 1])
+    assert [o.value for o in outcomes] == [0, 1]
+    assert len(counter.read_text()) == 2

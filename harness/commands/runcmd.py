@@ -77,7 +77,8 @@ def compare_main(args):
         print(result.summary())
         return _verdict(args, result)
     table, cases = compare(result)
-    budget = gap_budget(result, cases["jsbsim"])
+    ode = table[(table.method == "ode") & (table.thrust_model == "jsbsim")].s_m
+    budget = gap_budget(result, cases["jsbsim"], s_model_m=ode.iloc[0] if ode.notna().all() else None)
     if args.out:
         output.write_run(result, args.out)
         output.write_csv(Path(args.out) / "compare.csv", table)

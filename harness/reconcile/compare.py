@@ -20,7 +20,7 @@ import pandas as pd
 from analytic import METHODS, build_case
 from analytic.aero import aspect_ratio, ground_effect_factor
 from analytic.methods import integrate_table_to_speed
-from analytic.sweep import run_many, stack_cases
+from analytic.sweep import ode_reference_many, run_many, stack_cases
 from analytic.thrust import TabulatedThrust
 
 #: how tables and reports name each hand method
@@ -183,7 +183,8 @@ def gap_budget(result, matched, s_model_m=None):
     v1 = float(matched.v_ground_lof_mps)
     slope = m * g * np.sin(matched.slope_rad)
     normal_w = m * g * np.cos(matched.slope_rad)
-    s_model = float(METHODS["ode"](matched).s_m) if s_model_m is None else float(s_model_m)
+    s_model = (float(ode_reference_many(stack_cases([matched])).s_m[0]) if s_model_m is None   # DOP853's, to 1e-9
+               else float(s_model_m))
     # every force is linear in v_G between the recorded samples, so each net acceleration is too
     s_aero, _ = integrate_table_to_speed(vg, (t_eff - drag - c.mu * (normal_w - lift) - slope) / m, v1)
     s_gear, _ = integrate_table_to_speed(vg, (t_along - drag + gear - slope) / m, v1)

@@ -171,14 +171,18 @@ class LocalExecutor:
         queue = list(range(len(payloads)))
         try:
             self._start()        # the first worker loads the model before anything fans out
+            to_start = min(self.processes, len(payloads)) - len(self.workers)
             while queue or any(w.task for w in self.workers):
                 for w in self.workers:
                     if w.task is None and queue:
                         index = queue.pop(0)
                         w.conn.send((index, payloads[index]))
                         w.task = (index, time.monotonic())
-                if len(self.workers) < min(self.processes, len(payloads)) and queue:
-                    self._start()    # the others load while the first already flies
+                if to_start > 0 and queue:
+                    # the others load while the first already flies; only at start-up: a worker lost
+                    # later is replaced below, where a replacement that does not load is survived
+                    to_start -= 1
+                    self._start()
                     continue
                 busy = [w for w in self.workers if w.task]
                 ready = wait([w.conn for w in busy] + [w.process.sentinel for w in busy], timeout=0.2)

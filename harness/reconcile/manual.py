@@ -78,7 +78,7 @@ def build(processes=None, case_timeout_s=CASE_TIMEOUT_S, aircraft_root=None):
     row_cases, rule_cases = _cases()
     results = run_matrix(row_cases + rule_cases, processes=processes, regulatory_wind=False,
                          case_timeout_s=case_timeout_s, aircraft_root=aircraft_root,
-                         reconcile=None)     # the hand methods end at the manual's speed here (_hand)
+                         reconcile=None)     # the hand methods end at the manual's speed here (_hands)
     by_case = {r.case: r for r in results}
     failed = [(r.case.label, r.error) for r in results if not r.ok]
     v_lof = kias_to_kcas(poh_c172m_figures()["liftoff_kias"]) * units.KT_MPS

@@ -84,7 +84,7 @@ class RunResult:
     events: dict
     rate_hz: float
     flown_mass_kg: float
-    n_steps: int
+    n_steps: int                 # JSBSim steps the case took (both flights where the run-up was retried at idle)
     gear_names: tuple = field(default=())
     engine: dict = field(default_factory=dict)   # the run-up: mixture, leaned, rpm
 
