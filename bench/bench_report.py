@@ -71,9 +71,10 @@ def main():
           f"{len(rep.failed)} failed)")
     print(f"report in bare take-offs            {wall / bare:8.0f}     (target <= 160)")
     floor = steps.value * (bare / n_steps) / PROCESSES
-    print(f"its flights: {steps.value} JSBSim steps; bare, over {PROCESSES} processes {floor:6.1f} s = "
-          f"{floor / bare:.0f} bare take-offs (the floor)")
-    print(f"report over its floor               {wall / floor:8.2f}")
+    if floor > 0:      # the counter reaches only workers forked from this process
+        print(f"its flights: {steps.value} JSBSim steps; bare, over {PROCESSES} processes {floor:6.1f} s = "
+              f"{floor / bare:.0f} bare take-offs (the floor)")
+        print(f"report over its floor               {wall / floor:8.2f}")
     matrix = wall - sum(spent.values())
     print(f"  matrix and the rest               {matrix:8.1f} s")
     for name, seconds in spent.items():

@@ -75,16 +75,19 @@ def main(argv=None):
     parser.add_argument("--dask", action="store_true", help="also the largest size on a local Dask cluster")
     args = parser.parse_args(argv)
     sizes = [int(x) for x in args.sizes.split(",")]
-    step_s = bare_step_s()
-    print(f"bare JSBSim step, c172m          {step_s * 1e6:8.1f} us")
     per_case = {}
+    before = bare_step_s()
     for n in sizes:
         wall, code, steps = timed(n, "local")
+        after = bare_step_s()
+        # the machine's speed drifts: the bare step before and after the run, and their mean
+        step_s = 0.5 * (before + after)
         bare = steps * step_s / PROCESSES
         per_case[n] = wall / n
         print(f"{n:6d} cases, {PROCESSES} processes       {n / wall:8.1f} cases/s  {1e3 * wall / n:7.1f} ms per case "
-              f"({wall:.0f} s, exit {code}); {steps / n:.0f} steps per case; "
-              f"throughput / bare {bare / wall:6.3f} (goal >= 0.8)")
+              f"({wall:.0f} s, exit {code}); {steps / n:.0f} steps per case; bare c172m step {before * 1e6:.1f} us "
+              f"before, {after * 1e6:.1f} us after; throughput / bare {bare / wall:6.3f} (goal >= 0.8)")
+        before = after
     if len(sizes) > 1:
         print(f"cost per case at {sizes[-1]} / at {sizes[0]}   {per_case[sizes[-1]] / per_case[sizes[0]]:8.3f}   (goal ~1)")
     if args.dask:
