@@ -66,6 +66,10 @@ def main():
     start = time.perf_counter()
     rep = build.build_report(processes=PROCESSES)
     wall = time.perf_counter() - start
+    # the machine's speed drifts: the bare take-off before and after the report, and their mean
+    after = min(bare_loop(n_steps) for _ in range(5))
+    print(f"bare take-off before {bare * 1e3:.1f} ms, after {after * 1e3:.1f} ms")
+    bare = 0.5 * (bare + after)
     print(f"bare take-off (c172_roll, {n_steps} steps)  {bare * 1e3:8.1f} ms")
     print(f"harness report, {PROCESSES} processes          {wall:8.1f} s   ({rep.provenance['cases']} matrix cases, "
           f"{len(rep.failed)} failed)")

@@ -57,15 +57,14 @@ def test_the_gap_budget_integrates_the_recorded_forces_as_the_dop853_ode_does():
     import numpy as np
 
     from analytic.methods import integrate_to_speed
-    from harness.reconcile.compare import _increasing, compare, effective_thrust, gap_budget, roll_window
+    from harness.reconcile.compare import _increasing, compare, effective_thrust, gap_budget, matched_ode_m, roll_window
 
     [r] = run_matrix([Case("c172m", "grass", 10.0)], processes=1, regulatory_wind=False, reconcile=None)
     run = r.run
     table, cases = compare(run)
     matched = cases["jsbsim"]
-    ode = float(table[(table.method == "ode") & (table.thrust_model == "jsbsim")].s_m.iloc[0])
     budget = gap_budget(run, matched)
-    assert gap_budget(run, matched, s_model_m=ode) == pytest.approx(budget, abs=1e-5)   # the sweep ODE: 1e-9 of it
+    assert gap_budget(run, matched, s_model_m=matched_ode_m(table)) == pytest.approx(budget, abs=1e-5)   # the sweep ODE: 1e-9 of it
     from analytic import ode_reference
     assert budget["ode_matched_m"] == pytest.approx(float(ode_reference(matched).s_m), rel=1e-6)   # scalar DOP853
     w, c = roll_window(run), run.conditions

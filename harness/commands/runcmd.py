@@ -7,7 +7,7 @@ import numpy as np
 from harness.commands.defaults import DEFAULT_AIRCRAFT
 from harness.io import output
 from harness.io.caseio import gather
-from harness.reconcile.compare import LABELS, NO_PROPELLER, compare, gap_budget
+from harness.reconcile.compare import LABELS, NO_PROPELLER, compare, gap_budget, matched_ode_m
 from harness.reconcile.batch import run_batch
 
 EXIT_NO_LIFT_OFF = 1
@@ -77,8 +77,7 @@ def compare_main(args):
         print(result.summary())
         return _verdict(args, result)
     table, cases = compare(result)
-    ode = table[(table.method == "ode") & (table.thrust_model == "jsbsim")].s_m
-    budget = gap_budget(result, cases["jsbsim"], s_model_m=ode.iloc[0] if ode.notna().all() else None)
+    budget = gap_budget(result, cases["jsbsim"], s_model_m=matched_ode_m(table))
     if args.out:
         output.write_run(result, args.out)
         output.write_csv(Path(args.out) / "compare.csv", table)

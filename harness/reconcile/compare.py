@@ -274,6 +274,13 @@ def compare_many(results):
     return out
 
 
+def matched_ode_m(table):
+    """The reference ODE's distance of (b) in a ``compare`` table [m], or None where it could not lift off
+    (``gap_budget`` then integrates it itself)."""
+    ode = table[(table.method == "ode") & (table.thrust_model == "jsbsim")].s_m
+    return float(ode.iloc[0]) if len(ode) and ode.notna().all() else None
+
+
 def compare(result):
     """Hand methods (a) and (b) against one JSBSim run: a DataFrame, one row per method x thrust model."""
     [got] = compare_many([result])

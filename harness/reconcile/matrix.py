@@ -12,7 +12,7 @@ import pandas as pd
 from harness.sim import units
 from harness.reconcile.batch import run_batch
 from harness.reconcile.executor import CASE_TIMEOUT_S
-from harness.reconcile.compare import compare_many, gap_budget
+from harness.reconcile.compare import compare_many, gap_budget, matched_ode_m
 from harness.io.reference import document_table, document_value
 
 AIRCRAFT = ("c172_roll", "c172m", "c172p")
@@ -107,9 +107,8 @@ def _reconciled(flown, reconcile):
         table, cases_ab = got
         budget = {}
         if reconcile == "budget":
-            ode = table[(table.method == "ode") & (table.thrust_model == "jsbsim")].s_m
             try:
-                budget = gap_budget(result, cases_ab["jsbsim"], s_model_m=ode.iloc[0] if ode.notna().all() else None)
+                budget = gap_budget(result, cases_ab["jsbsim"], s_model_m=matched_ode_m(table))
             except (ValueError, RuntimeError) as exc:
                 out.append(CaseResult(case, run=result, error=f"comparison failed: {exc}"))
                 continue
