@@ -216,7 +216,7 @@ def hand_methods_many(cases):
     out = [None] * len(cases)
     groups = {}
     for i, case in enumerate(cases):
-        groups.setdefault((case.ground_effect, type(case.thrust).__name__), []).append(i)
+        groups.setdefault((case.ground_effect, type(case.thrust)), []).append(i)
     for members in groups.values():
         try:
             batches = [(members, stack_cases([cases[i] for i in members]))]
@@ -230,12 +230,11 @@ def hand_methods_many(cases):
 
 
 def _row(method, thrust_model, s, t, note, crossing, liftoff):
-    row = dict(method=method, thrust_model=thrust_model, s_m=s, t_s=t, note=note,
-               ds_vs_crossing_pct=100.0 * (s / crossing["s_m"] - 1.0),
-               dt_vs_crossing_pct=100.0 * (t / crossing["t_s"] - 1.0),
-               ds_vs_liftoff_pct=100.0 * (s / liftoff["s_m"] - 1.0) if liftoff else np.nan,
-               dt_vs_liftoff_pct=100.0 * (t / liftoff["t_s"] - 1.0) if liftoff else np.nan)
-    return row
+    return dict(method=method, thrust_model=thrust_model, s_m=s, t_s=t, note=note,
+                ds_vs_crossing_pct=100.0 * (s / crossing["s_m"] - 1.0),
+                dt_vs_crossing_pct=100.0 * (t / crossing["t_s"] - 1.0),
+                ds_vs_liftoff_pct=100.0 * (s / liftoff["s_m"] - 1.0) if liftoff else np.nan,
+                dt_vs_liftoff_pct=100.0 * (t / liftoff["t_s"] - 1.0) if liftoff else np.nan)
 
 
 def compare_many(results):

@@ -150,17 +150,17 @@ def reconcile(payloads):
         ready, built = [], []
         for i in flown:      # one by one: each case that does not build says why, the others go on
             try:
-                document = payloads[i]["inputs"]["document"]
-                built.append((build_case(**document).case if document is not None else None,
-                              matched_case(payloads[i]["inputs"]["jsbsim"])))
+                inputs = payloads[i]["inputs"]
+                built.append((build_case(**inputs["document"]).case if inputs["document"] is not None else None,
+                              matched_case(inputs["jsbsim"])))
                 ready.append(i)
             except ValueError as exc:
                 out[i].append(dict(payloads[i]["base"], method="compare", thrust_model="", s_m=np.nan, t_s=np.nan,
                                    status=f"comparison failed: {exc}"))
         if not ready:
             return out
-        with_document = [c[0] for c in built if c[0] is not None]
-        document = stack_cases(with_document) if with_document else None
+        documents = [c[0] for c in built if c[0] is not None]
+        document = stack_cases(documents) if documents else None
         matched = stack_cases([c[1] for c in built])
     with_document = [i for i in ready if payloads[i]["inputs"]["document"] is not None]
     for model, sweep, mine in (("document", document, with_document), ("jsbsim", matched, ready)):

@@ -521,12 +521,11 @@ class Session:
         if given is None and not held:
             # what a pilot does when the brakes will not hold full power (a jet, a turboprop): run up
             # at idle and open the throttle at brake release; the spool-up is then part of the roll
-            crept = result.checks["speed_at_brake_release_mps"]
             first_steps = result.n_steps
             result = self._run_takeoff(c, 0.0)
             result.n_steps += first_steps      # what the case cost JSBSim: both flights
             result.engine["runup"] = (f"idle on the brakes, full throttle at brake release: at full power the "
-                                      f"brakes did not hold it ({crept:.1f} m/s at release)")
+                                      f"brakes did not hold it ({speed:.1f} m/s at release)")
         return result
 
     def _run_takeoff(self, c, runup_throttle):
