@@ -9,6 +9,7 @@ from dataclasses import dataclass
 
 from harness.sim.aircraft import get_profile
 from harness.reconcile.executor import CASE_TIMEOUT_S, LocalExecutor
+from harness.reconcile.flightplan import Flight, Spec, current_plan
 from harness.sim import userscript
 from harness.sim.session import Session
 
@@ -56,6 +57,13 @@ def executor_for(aircraft, n_cases, case_fn=fly_case, processes=None, rate_hz=12
     get_profile(aircraft, aircraft_root, root)  # an unknown name or a bad profile fails here, not in every worker
     processes = min(processes or os.cpu_count() or 1, max(n_cases, 1))
     load_args = (aircraft, rate_hz, root, aircraft_root, script)
+    plan = current_plan()
+    spec = Spec(*load_args)
+    if plan is not None and executor == "local" and not scheduler and plan.serves(spec):
+        # a job flying all its cases in one pool (the report): this batch reads them from it
+        return plan.executor(spec, case_fn, lambda: LocalExecutor(
+            load_session, load_args, case_fn, describe(aircraft, root, aircraft_root, script), processes,
+            case_timeout_s))
     if executor == "dask":
         from harness.reconcile.dask_executor import DaskExecutor
         return DaskExecutor(load_session, load_args, case_fn, describe(aircraft, root, aircraft_root, script), processes,
@@ -66,6 +74,12 @@ def executor_for(aircraft, n_cases, case_fn=fly_case, processes=None, rate_hz=12
         raise ValueError("--scheduler: only with --executor dask")
     return LocalExecutor(load_session, load_args, case_fn, describe(aircraft, root, aircraft_root, script), processes,
                          case_timeout_s)
+
+
+def flights(aircraft, cases, regulatory_wind=False, rate_hz=120.0, root=None, aircraft_root=None):
+    """``run_batch``'s cases as a flight plan's flights (``harness.reconcile.flightplan``)."""
+    spec = Spec(aircraft, rate_hz, root, aircraft_root, None)
+    return [Flight(spec, fly_case, (dict(keys), regulatory_wind)) for keys in cases]
 
 
 def run_batch(aircraft, cases, regulatory_wind=False, processes=None, rate_hz=120.0, root=None,

@@ -14,6 +14,8 @@ import pandas as pd
 from harness.reconcile.batch import executor_for
 from harness.reconcile.compare import LABELS
 from harness.reconcile.executor import CASE_TIMEOUT_S
+from harness.reconcile import matrix
+from harness.reconcile.flightplan import Flight, Spec
 from harness.reconcile.matrix import Case, cases_frame, run_matrix
 from harness.sim.units import KT_MPS
 
@@ -51,6 +53,24 @@ def describe(session, _payload=None):
     speeds = (f"v_R {v_r / KT_MPS:.1f} KCAS, speeds from {t.source}" if t is not None
               else f"the document's v_R {v_r / KT_MPS:.1f} KCAS (its profile gives no speeds)")
     return {"class": ", ".join(words), "mass_kg": float(mass), "mass_is": why, "speeds": speeds}
+
+
+#: the wind as it blows, not the regulatory half
+REGULATORY_WIND = False
+
+
+def _cases(aircraft, described):
+    """An aircraft's small matrix at the take-off mass its description gives."""
+    return [Case(aircraft, s, w, extra=(("mass_kg", round(described["mass_kg"], 3)),))
+            for s in SURFACES for w in HEADWINDS_KT]
+
+
+def flights(aircraft, aircraft_root=None):
+    """What ``build`` flies, for a flight plan: each description, and on it the aircraft's matrix."""
+    def then(aircraft):
+        return lambda outcome: (matrix.flights(_cases(aircraft, outcome.value), REGULATORY_WIND, aircraft_root)
+                                if outcome.ok else [])
+    return [Flight(Spec(a, aircraft_root=aircraft_root), describe, None, then=then(a)) for a in aircraft]
 
 
 def _describe_all(aircraft, aircraft_root, case_timeout_s):
@@ -102,9 +122,8 @@ def _text(lo, hi):
 def build(aircraft, processes=None, case_timeout_s=CASE_TIMEOUT_S, aircraft_root=None):
     """Fly each aircraft's matrix; ``(table, figure data, results, failed)``."""
     info, failed = _describe_all(aircraft, aircraft_root, case_timeout_s)
-    cases = [Case(a, s, w, extra=(("mass_kg", round(info[a]["mass_kg"], 3)),))
-             for a in info for s in SURFACES for w in HEADWINDS_KT]
-    results = run_matrix(cases, processes=processes, regulatory_wind=False, case_timeout_s=case_timeout_s,
+    cases = [c for a in info for c in _cases(a, info[a])]
+    results = run_matrix(cases, processes=processes, regulatory_wind=REGULATORY_WIND, case_timeout_s=case_timeout_s,
                          aircraft_root=aircraft_root, reconcile="table") if cases else []
     failed += [(r.case.label, r.error) for r in results if not r.ok]
     failed += [(r.case.label, r.run.status) for r in results if r.ok and r.run.status != "ok"]

@@ -34,6 +34,34 @@ LOAD_TIMEOUT_S = 60.0
 HANG_HOOK = "TAKEOFF_HARNESS_TEST_HANG_CASE"
 
 
+class ListFeed:
+    """The cases of one ``map``: a fixed list, handed out in order."""
+
+    aborted = False
+    open = False          # nothing comes after the list
+
+    def __init__(self, payloads):
+        self.payloads = payloads
+        self._queue = list(range(len(payloads)))[::-1]
+
+    def pending(self):
+        return bool(self._queue)
+
+    def take(self):
+        """The next ``(index, payload)``, or None."""
+        if not self._queue:
+            return None
+        index = self._queue.pop()
+        return index, self.payloads[index]
+
+    def idle(self, timeout):
+        pass
+
+    def drain(self):
+        out, self._queue = self._queue[::-1], []
+        return out
+
+
 class ModelLoadError(ValueError):
     """The model or script did not load in the worker (exit 2)."""
 
@@ -162,29 +190,59 @@ class LocalExecutor:
         self.workers.append(worker)
         return worker
 
+    def start_workers(self, n):
+        """Fork ``n`` workers and wait until all have loaded (in parallel); ModelLoadError if one cannot."""
+        started = [_Worker(self.ctx, self.load, self.load_args, self.case_fn) for _ in range(n)]
+        try:
+            for worker in started:
+                worker.wait_ready(self.what)
+        except BaseException:
+            for worker in started:
+                worker.kill()
+            raise
+        self.workers += started
+
     def map(self, payloads, progress=None):
         """One ``Outcome`` per payload, in order; ``progress(n)`` is called as n more cases finish."""
         payloads = list(payloads)
         outcomes = [None] * len(payloads)
-        if not payloads:
-            return []
-        queue = list(range(len(payloads)))
+
+        def done(outcome):
+            outcomes[outcome.index] = outcome
+            if progress:
+                progress(1)
+        if payloads:
+            self.serve(ListFeed(payloads), done)
+        return outcomes
+
+    def serve(self, feed, done):
+        """Fly what ``feed`` hands out until it is closed and empty; ``done(outcome)`` as each case finishes.
+
+        ``feed``: a ``ListFeed`` (``map``), or a queue that grows while the workers fly (a flight plan,
+        ``harness.reconcile.flightplan``), which may also abort: then the busy workers are killed.
+        """
         try:
-            self._start()        # the first worker loads the model before anything fans out
-            to_start = min(self.processes, len(payloads)) - len(self.workers)
-            while queue or any(w.task for w in self.workers):
+            if not self.workers:
+                self._start()    # the first worker loads the model before anything fans out
+            to_start = self.processes - len(self.workers)
+            while not feed.aborted and (feed.pending() or feed.open or any(w.task for w in self.workers)):
                 for w in self.workers:
-                    if w.task is None and queue:
-                        index = queue.pop(0)
-                        w.conn.send((index, payloads[index]))
-                        w.task = (index, time.monotonic())
-                if to_start > 0 and queue:
+                    if w.task is None:
+                        item = feed.take()
+                        if item is None:
+                            break
+                        w.conn.send(item)
+                        w.task = (item[0], time.monotonic())
+                if to_start > 0 and feed.pending():
                     # the others load while the first already flies; only at start-up: a worker lost
                     # later is replaced below, where a replacement that does not load is survived
                     to_start -= 1
                     self._start()
                     continue
                 busy = [w for w in self.workers if w.task]
+                if not busy:
+                    feed.idle(0.2)         # an open feed: wait for more
+                    continue
                 ready = wait([w.conn for w in busy] + [w.process.sentinel for w in busy], timeout=0.2)
                 for w in list(busy):
                     index, started = w.task
@@ -194,35 +252,31 @@ class LocalExecutor:
                         except (EOFError, OSError):
                             pass
                         else:
-                            outcomes[done_index] = Outcome(done_index, value, error, kind)
                             w.task = None
-                            if progress:
-                                progress(1)
+                            done(Outcome(done_index, value, error, kind))
                             continue
                     if not w.process.is_alive() or w.process.sentinel in ready:
                         w.process.join()
-                        outcomes[index] = Outcome(index, error=f"worker died: {_signal_name(w.process.exitcode)} "
-                                                               f"({self.what})", kind="worker")
+                        lost = Outcome(index, error=f"worker died: {_signal_name(w.process.exitcode)} ({self.what})",
+                                       kind="worker")
                     elif time.monotonic() - started > self.case_timeout_s:
-                        outcomes[index] = Outcome(index, error=f"timed out after {self.case_timeout_s:g} s "
-                                                               f"(the worker was stopped; {self.what})", kind="worker")
+                        lost = Outcome(index, error=f"timed out after {self.case_timeout_s:g} s "
+                                                    f"(the worker was stopped; {self.what})", kind="worker")
                     else:
                         continue
-                    if progress:
-                        progress(1)
                     w.kill()
                     self.workers.remove(w)
-                    if queue:
+                    done(lost)
+                    if feed.pending() or feed.open:
                         try:
                             self._start()
                         except ModelLoadError as exc:
                             if not self.workers:     # nothing left to fly the rest: each says why
-                                for i in queue:
-                                    outcomes[i] = Outcome(i, error=f"no worker: {exc}", kind="worker")
-                                queue.clear()
+                                for i in feed.drain():
+                                    done(Outcome(i, error=f"no worker: {exc}", kind="worker"))
+                                return
         finally:
             self.close()
-        return outcomes
 
     def close(self):
         """Idle workers are asked to leave (and clean up); busy or stuck ones are killed."""

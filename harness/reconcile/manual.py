@@ -27,6 +27,7 @@ from harness.sim import units
 from harness.reconcile.compare import document_case, hand_methods_many, matched_case
 from harness.reconcile.executor import CASE_TIMEOUT_S
 from harness.reconcile.compare import LABELS
+from harness.reconcile import matrix
 from harness.reconcile.matrix import Case, run_matrix
 from harness.io.reference import kias_to_kcas, poh_c172m_figures, poh_c172m_sea_level
 
@@ -73,10 +74,20 @@ def _hands(runs, v_lof_cas_mps):
     return out
 
 
+def flights(aircraft_root=None):
+    """What ``build`` flies, for a flight plan."""
+    row_cases, rule_cases = _cases()
+    return matrix.flights(row_cases + rule_cases, REGULATORY_WIND, aircraft_root)
+
+
+#: the chart's notes are for the wind as it blows
+REGULATORY_WIND = False
+
+
 def build(processes=None, case_timeout_s=CASE_TIMEOUT_S, aircraft_root=None):
     """Fly the section's cases (a batch per aircraft) and tabulate them."""
     row_cases, rule_cases = _cases()
-    results = run_matrix(row_cases + rule_cases, processes=processes, regulatory_wind=False,
+    results = run_matrix(row_cases + rule_cases, processes=processes, regulatory_wind=REGULATORY_WIND,
                          case_timeout_s=case_timeout_s, aircraft_root=aircraft_root,
                          reconcile=None)     # the hand methods end at the manual's speed here (_hands)
     by_case = {r.case: r for r in results}

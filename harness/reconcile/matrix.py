@@ -10,6 +10,7 @@ import numpy as np
 import pandas as pd
 
 from harness.sim import units
+from harness.reconcile import batch
 from harness.reconcile.batch import run_batch
 from harness.reconcile.executor import CASE_TIMEOUT_S
 from harness.reconcile.compare import compare_many, gap_budget, matched_ode_m
@@ -57,6 +58,13 @@ class CaseResult:
     @property
     def ok(self):
         return self.error is None
+
+
+def flights(cases, regulatory_wind=True, aircraft_root=None):
+    """The flights ``run_matrix`` asks for, for a flight plan (``harness.reconcile.flightplan``)."""
+    return [f for aircraft in dict.fromkeys(c.aircraft for c in cases)
+            for f in batch.flights(aircraft, [c.keys for c in cases if c.aircraft == aircraft], regulatory_wind,
+                                   aircraft_root=aircraft_root)]
 
 
 def run_matrix(cases, processes=None, regulatory_wind=True, case_timeout_s=CASE_TIMEOUT_S, aircraft_root=None,

@@ -27,6 +27,8 @@ from analytic.energy import constant_cas_climb_factor, energy_height_gain_m, mea
 from harness.io.reference import kias_to_kcas, poh_c172m_climb, poh_c172m_sheet, poh_c172p_sheet
 from harness.reconcile.batch import executor_for
 from harness.reconcile.executor import CASE_TIMEOUT_S
+from harness.reconcile import matrix
+from harness.reconcile.flightplan import Flight, Spec
 from harness.reconcile.matrix import Case, run_matrix
 from harness.sim import units
 from harness.sim.air_segment import air_budget, share_of_air
@@ -60,6 +62,24 @@ def _climb_case(session, payload):
     return measure_climb(session, pressure_altitude_m, oat_c, v_cas_mps)
 
 
+def _climb_table():
+    table = poh_c172m_climb()
+    return table[table["pressure_altitude_ft"] <= CLIMB_TOP_FT]
+
+
+def _climb_payloads(table):
+    return [(r.pressure_altitude_m, r.oat_c, kias_to_kcas(r.climb_kias) * units.KT_MPS) for r in table.itertuples()]
+
+
+def flights(aircraft=AIRCRAFT, aircraft_root=None):
+    """What ``build`` flies (every cell of each sheet, c172m's climbs), for a flight plan."""
+    out = matrix.flights(sheet_cases(aircraft), False, aircraft_root)
+    if "c172m" in aircraft:
+        spec = Spec("c172m", aircraft_root=aircraft_root)
+        out += [Flight(spec, _climb_case, p) for p in _climb_payloads(_climb_table())]
+    return out
+
+
 def fly_climbs(processes=None, case_timeout_s=CASE_TIMEOUT_S, aircraft_root=None):
     """c172m's steady climbs at the climb table's speeds and standard temperatures, sea level to 8000 ft.
 
@@ -67,10 +87,8 @@ def fly_climbs(processes=None, case_timeout_s=CASE_TIMEOUT_S, aircraft_root=None
     above the runway (``harness.sim.climb.measure_climb``), the table taken at the mean height
     flown (it lapses about 40 ft/min per 1000 ft), and both as excess power.
     """
-    table = poh_c172m_climb()
-    table = table[table["pressure_altitude_ft"] <= CLIMB_TOP_FT]
-    payloads = [(r.pressure_altitude_m, r.oat_c, kias_to_kcas(r.climb_kias) * units.KT_MPS)
-                for r in table.itertuples()]
+    table = _climb_table()
+    payloads = _climb_payloads(table)
     executor = executor_for("c172m", len(payloads), _climb_case, processes, aircraft_root=aircraft_root,
                             case_timeout_s=case_timeout_s)
     try:

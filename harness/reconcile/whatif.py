@@ -24,6 +24,7 @@ from analytic.sweep import run_many, stack_cases
 from analytic.thrust import TabulatedThrust, TabulatedThrusts
 from harness.io import cache, output
 from harness.reconcile.batch import executor_for
+from harness.reconcile.flightplan import Flight, Spec
 from harness.reconcile.compare import document_inputs, matched_case, matched_inputs
 from harness.reconcile.executor import CASE_TIMEOUT_S
 from harness.reconcile.grid import grid_cases
@@ -225,6 +226,17 @@ def aircraft_limits(aircraft, aircraft_root=None, script=None):
             "headwind_mps": (-0.95 * v_r, 0.95 * v_r), "v_lof_mps": (0.8 * v_r, 1.5 * v_r)}
 
 
+def _payload(given, keys, regulatory_wind, keep_dir=None, cache_key=None, cache_folder=None):
+    """A worker's case (``fly_and_reconcile``)."""
+    return given, keys, regulatory_wind, keep_dir, cache_key, cache_folder
+
+
+def flights(aircraft, cases, regulatory_wind=False, aircraft_root=None):
+    """``run_cases``'s flights without the cache or kept time histories, for a flight plan."""
+    spec = Spec(aircraft, aircraft_root=aircraft_root)
+    return [Flight(spec, fly_and_reconcile, _payload(given, keys, regulatory_wind)) for given, keys in cases]
+
+
 def run_cases(aircraft, cases, regulatory_wind=False, processes=None, case_timeout_s=CASE_TIMEOUT_S,
               aircraft_root=None, keep_timehistories=None, use_cache=False, cache_folder=None,
               executor="local", scheduler=None, script=None):
@@ -256,9 +268,8 @@ def run_cases(aircraft, cases, regulatory_wind=False, processes=None, case_timeo
         # a progress bar on stderr for grids that take more than a few seconds; silent off a terminal
         with tqdm(total=len(todo), desc=f"{aircraft} what-if", unit="case", delay=PROGRESS_AFTER_S,
                   disable=not sys.stderr.isatty(), file=sys.stderr) as bar:
-            outcomes = runner.map([(cases[i][0], cases[i][1], regulatory_wind,
-                                      keep / f"case{i:05d}" if keep else None, keys_of[i], cache_folder)
-                                     for i in todo], progress=bar.update)
+            outcomes = runner.map([_payload(*cases[i], regulatory_wind, keep / f"case{i:05d}" if keep else None,
+                                            keys_of[i], cache_folder) for i in todo], progress=bar.update)
         for i, outcome in zip(todo, outcomes):
             flown_of[i] = outcome.value if outcome.ok else outcome.error
     frames = []

@@ -7,6 +7,8 @@ import pandas as pd
 
 from harness.io import provenance
 from harness.reconcile.executor import CASE_TIMEOUT_S
+from harness.reconcile import classes, manual, matrix, sheets
+from harness.reconcile.flightplan import FlightPlan
 from harness.reconcile.matrix import cases_frame, default_matrix, run_matrix
 from harness.report import (aircraft_classes, all_cases, answer, builtin_figures, density_altitude,
                             document_example, flight_manual, regression)
@@ -18,7 +20,31 @@ def build_report(cases=None, processes=None, baseline=regression.BASELINE, with_
     started = dt.datetime.now(dt.timezone.utc)
     t0 = time.perf_counter()
     cases = cases or default_matrix()
-    results = run_matrix(cases, processes=processes, case_timeout_s=case_timeout_s, aircraft_root=aircraft_root)
+    plan = FlightPlan(flights(cases, with_manual, class_aircraft, aircraft_root), processes, case_timeout_s)
+    with plan:
+        return _build(cases, started, t0, processes, baseline, with_manual, case_timeout_s, aircraft_root,
+                      class_aircraft)
+
+
+def flights(cases, with_manual, class_aircraft, aircraft_root):
+    """Every flight of the report, in the order its sections read them: the class aircraft's descriptions
+    first (their take-offs queue as they land, at the end), then the matrix, the flight manual's row and
+    rules, the sheets and climbs, density altitude."""
+    out = classes.flights(class_aircraft, aircraft_root) if class_aircraft else []
+    out += matrix.flights(cases, MATRIX_REGULATORY_WIND, aircraft_root)
+    if with_manual:
+        out += manual.flights(aircraft_root) + sheets.flights(aircraft_root=aircraft_root)
+        out += density_altitude.flights(aircraft_root)
+    return out
+
+
+#: the matrix counts the wind as the document's Bild 7 does: 50 % of a headwind
+MATRIX_REGULATORY_WIND = True
+
+
+def _build(cases, started, t0, processes, baseline, with_manual, case_timeout_s, aircraft_root, class_aircraft):
+    results = run_matrix(cases, processes=processes, regulatory_wind=MATRIX_REGULATORY_WIND,
+                         case_timeout_s=case_timeout_s, aircraft_root=aircraft_root)
     frame = cases_frame(results)
     rep = Report(results, frame)
     rep.failed = [(r.case.label, r.error) for r in results if not r.ok]

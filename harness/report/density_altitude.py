@@ -1,11 +1,14 @@
 """Density altitude: c172m from sea level to 8000 ft at ISA and ISA+20, JSBSim and the hand methods."""
 import numpy as np
 
+from analytic import atmosphere
 from harness.io import figures
+from harness.reconcile import whatif
 from harness.reconcile.compare import LABELS
 from harness.sim import units
 
 DENSITY_ALTITUDE = "Density altitude: c172m from sea level to 8000 ft at ISA and ISA+20, JSBSim and the hand methods"
+AIRCRAFT = "c172m"
 DA_PRESSURE_ALTITUDES_FT = (0, 2000, 4000, 6000, 8000)
 DA_ISA_OFFSETS_K = (0.0, 20.0)
 DENSITY_ALTITUDE_TIME = "Density altitude: the time to v_LOF and to lift-off, c172m, JSBSim and the hand methods"
@@ -27,18 +30,26 @@ def _pivot(frame, quantity, columns):
     return table[INDEX + [c for c in columns if c in table.columns]]
 
 
+def _cases():
+    """(given, run keys) per point: ISA and ISA+20 K at each pressure altitude."""
+    out = []
+    for offset in DA_ISA_OFFSETS_K:
+        for pa_ft in DA_PRESSURE_ALTITUDES_FT:
+            pa = pa_ft * units.FT_M
+            keys = {"pressure_altitude_m": pa, "oat_c": float(atmosphere.isa_temperature_c(pa)) + offset}
+            out.append(({"isa_offset_k": offset, "pressure_altitude_ft": pa_ft}, keys))
+    return out
+
+
+def flights(aircraft_root=None):
+    """What ``add`` flies, for a flight plan."""
+    return whatif.flights(AIRCRAFT, _cases(), aircraft_root=aircraft_root)
+
+
 def add(rep, processes, case_timeout_s, aircraft_root):
     """c172m (the real aeroplane) over pressure altitude at ISA and ISA+20 K: the trend, in the main report."""
-    from analytic import atmosphere
-    from harness.reconcile.whatif import run_cases
-    points = [(offset, pa_ft) for offset in DA_ISA_OFFSETS_K for pa_ft in DA_PRESSURE_ALTITUDES_FT]
-    cases = []
-    for offset, pa_ft in points:
-        pa = pa_ft * units.FT_M
-        keys = {"pressure_altitude_m": pa, "oat_c": float(atmosphere.isa_temperature_c(pa)) + offset}
-        cases.append(({"isa_offset_k": offset, "pressure_altitude_ft": pa_ft}, keys))
-    frame = run_cases("c172m", cases, processes=processes, case_timeout_s=case_timeout_s,
-                      aircraft_root=aircraft_root)
+    frame = whatif.run_cases(AIRCRAFT, _cases(), processes=processes, case_timeout_s=case_timeout_s,
+                             aircraft_root=aircraft_root)
     for _, row in frame[frame.method == "failed"].iterrows():
         rep.failed.append((f"c172m PA {row.pressure_altitude_ft} ft ISA{row.isa_offset_k:+g}", row.status))
     rep.frames["density_altitude"] = (frame, ["isa_offset_k", "pressure_altitude_ft"])

@@ -1,0 +1,279 @@
+"""A whole job's flights in one pool, read by the job's sections as they land.
+
+The report has a dozen sections that each fly a batch of their own (the matrix, the flight
+manual's row and rules, three sheets, the climbs, density altitude, the aircraft classes). One
+pool per section and aircraft loads its workers, fills the cores with its first cases and
+leaves one core idle while its last case flies: fourteen start-ups and fourteen tails, with
+the parent's tables and figures in between, while the workers wait. A ``FlightPlan`` flies every
+section's cases in one pool instead, whose workers hold all the job's aircraft loaded, in the
+order the sections read them; the sections run as before in the main thread, and each one's
+batch (``batch.executor_for``) takes its outcomes from the plan as they land. While the workers
+fly the next section's cases, the parent reconciles and draws the last one's.
+
+What a section gets is what its own batch would have given: the same case function on the
+same payload in a worker of the same aircraft, with the same errors (a case's own, a worker's
+death or time-out). Where the plan cannot serve a case (not planned and the plan is over, or
+its pool could not load a model), the section's batch flies it as before, so a model that does
+not load still ends the job with ``ModelLoadError``. One difference: a worker holds several
+aircraft and resets its model between cases, so a case is rarely its worker's first flight;
+reset runs agree with a fresh load to about 1e-8 relative (``Session.run``).
+"""
+import os
+import threading
+from collections import deque
+from dataclasses import dataclass, field
+
+from harness.reconcile.executor import CASE_TIMEOUT_S, LocalExecutor, ModelLoadError, Outcome
+
+#: the plan whose pool is running, if any (``FlightPlan.__enter__``)
+_CURRENT = []
+
+
+def current_plan():
+    return _CURRENT[-1] if _CURRENT else None
+
+
+@dataclass(frozen=True)
+class Spec:
+    """What a worker loads: ``batch.load_session``'s arguments."""
+
+    aircraft: str
+    rate_hz: float = 120.0
+    root: object = None
+    aircraft_root: object = None
+    script: object = None
+
+
+@dataclass(frozen=True)
+class Flight:
+    """One case of a section: ``case_fn(session of spec, payload)`` in a worker.
+
+    ``then(outcome)``: the flights that depend on this one's outcome (a class aircraft's take-offs
+    on the mass its description gives), queued as it lands.
+    """
+
+    spec: Spec
+    case_fn: object
+    payload: object
+    then: object = field(default=None, compare=False)
+
+    @property
+    def key(self):
+        return flight_key(self.spec, self.case_fn, self.payload)
+
+
+def _frozen(x):
+    """A payload as a hashable value: dicts by their sorted items, lists as tuples."""
+    if isinstance(x, dict):
+        return ("dict", tuple(sorted((k, _frozen(v)) for k, v in x.items())))
+    if isinstance(x, (list, tuple)):
+        return (type(x).__name__, tuple(_frozen(v) for v in x))
+    return x
+
+
+def flight_key(spec, case_fn, payload):
+    return (spec, case_fn, _frozen(payload))
+
+
+class _Sessions:
+    """A plan worker's state: a loaded ``Session`` per spec of the plan."""
+
+    def __init__(self, specs):
+        from harness.reconcile.batch import load_session
+        self.sessions = {}
+        try:
+            for spec in specs:
+                self.sessions[spec] = load_session(spec.aircraft, spec.rate_hz, spec.root, spec.aircraft_root,
+                                                   spec.script)
+        except BaseException:
+            self.close()
+            raise
+
+    def close(self):
+        for session in self.sessions.values():
+            session.close()
+
+
+def _fly(state, item):
+    spec, case_fn, payload = item
+    if spec not in state.sessions:
+        raise RuntimeError(f"{spec.aircraft}: not loaded in the flight plan's workers")
+    return case_fn(state.sessions[spec], payload)
+
+
+class _Feed:
+    """The plan's queue: flights join it while the pool flies (``LocalExecutor.serve``)."""
+
+    def __init__(self, lock):
+        self._lock = lock
+        self._queue = deque()
+        self.open = True
+        self.aborted = False
+
+    def put(self, index, item):
+        self._queue.append((index, item))
+        self._lock.notify_all()
+
+    def pending(self):
+        with self._lock:
+            return bool(self._queue)
+
+    def take(self):
+        with self._lock:
+            return self._queue.popleft() if self._queue else None
+
+    def idle(self, timeout):
+        with self._lock:
+            if not self._queue and self.open and not self.aborted:
+                self._lock.wait(timeout)
+
+    def drain(self):
+        with self._lock:
+            out = [index for index, _ in self._queue]
+            self._queue.clear()
+            return out
+
+
+class FlightPlan:
+    """Fly ``flights`` in one pool of ``processes`` workers while the job reads them (``with plan:``).
+
+    Each worker loads every spec of ``flights`` once (``load``, by default a ``Session`` each) and flies
+    the flights in their order, one at a time, as workers come free.
+
+    Inside the ``with``, ``batch.executor_for`` serves any batch whose cases the plan holds from the
+    plan (``executor``); a case it does not hold joins the plan's queue while the plan is open.
+    """
+
+    def __init__(self, flights, processes=None, case_timeout_s=CASE_TIMEOUT_S, load=None):
+        flights = list(flights)
+        self.load = load or _Sessions     # specs -> a worker's state with ``sessions[spec]``
+        self.specs = tuple(dict.fromkeys(f.spec for f in flights))
+        self.processes = max(1, int(processes or os.cpu_count() or 1))
+        self.case_timeout_s = case_timeout_s
+        self._lock = threading.Condition()
+        self._feed = _Feed(self._lock)
+        self._flights = []             # by the pool's index
+        self._index = {}               # key -> pool index
+        self._wanted = {}              # key -> reads still to come
+        self._landed = {}              # key -> Outcome
+        self._over = False             # the pool has stopped
+        self.broken = None             # why the pool stopped before its end, if it did
+        self._thread = None
+        with self._lock:
+            self._queue(flights)
+
+    # -- the pool -------------------------------------------------------------------
+    def _queue(self, flights):
+        """Add flights (under the lock); one flight per key, however often it is asked for. A flight
+        of an aircraft the workers did not load is left to its section's own batch."""
+        for f in flights:
+            if f.spec not in self.specs:
+                continue
+            key = f.key
+            self._wanted[key] = self._wanted.get(key, 0) + 1
+            if key in self._index:
+                continue
+            self._index[key] = len(self._flights)
+            self._flights.append(f)
+            self._feed.put(len(self._flights) - 1, (f.spec, f.case_fn, f.payload))
+
+    def _land(self, outcome):
+        with self._lock:
+            flight = self._flights[outcome.index]
+            self._landed[flight.key] = outcome
+            if flight.then is not None and self._feed.open:
+                self._queue(flight.then(outcome))
+            self._lock.notify_all()
+
+    def _pool(self):
+        return LocalExecutor(self.load, (self.specs,), _fly, "the report's flight plan (" + ", ".join(
+            s.aircraft for s in self.specs) + ")", self.processes, self.case_timeout_s)
+
+    def _serve(self, pool):
+        try:
+            pool.serve(self._feed, self._land)
+        except Exception as exc:       # never lose the job to the plan: the batches fly as before
+            self.broken = f"{type(exc).__name__}: {exc}"
+        finally:
+            with self._lock:
+                self._over = True
+                self._lock.notify_all()
+
+    def __enter__(self):
+        pool = self._pool()
+        try:
+            # forked here, before the job's own threads and locks are busy; the thread only serves
+            pool.start_workers(min(self.processes, len(self._flights)) or 1)
+        except ModelLoadError as exc:
+            self.broken = str(exc)     # each section's own batch then flies its cases, and says so
+            self._over = True
+        else:
+            self._thread = threading.Thread(target=self._serve, args=(pool,), name="flight plan", daemon=True)
+            self._thread.start()
+        _CURRENT.append(self)
+        return self
+
+    def __exit__(self, kind, value, traceback):
+        _CURRENT.remove(self)
+        with self._lock:
+            # what is still queued, nobody reads (a section skipped): the workers stop now
+            self._feed.open = False
+            self._feed.aborted = True
+            self._lock.notify_all()
+        if self._thread is not None:
+            self._thread.join()
+        return False
+
+    # -- the sections' side -----------------------------------------------------------
+    def serves(self, spec):
+        return spec in self.specs and self.broken is None
+
+    def fetch(self, spec, case_fn, payloads, progress=None):
+        """Each payload's ``Outcome`` (its index in ``payloads``), or None where the plan cannot serve it.
+
+        A payload the plan does not hold joins its queue while the plan is open. Each read uses up
+        one of the reads the plan was built with; after the last, the plan lets the outcome go (a
+        later read flies it again).
+        """
+        keys = [flight_key(spec, case_fn, p) for p in payloads]
+        with self._lock:
+            if not self._over and self._feed.open:
+                self._queue([Flight(spec, case_fn, p) for k, p in zip(keys, payloads) if k not in self._index])
+        out = []
+        for i, key in enumerate(keys):
+            with self._lock:
+                while key in self._index and key not in self._landed and not self._over:
+                    self._lock.wait(0.5)
+                got = self._landed.get(key)
+                if got is not None:
+                    self._wanted[key] -= 1
+                    if self._wanted[key] <= 0:     # its last reader
+                        del self._landed[key], self._index[key], self._wanted[key]
+            if got is not None and progress:
+                progress(1)
+            out.append(None if got is None else Outcome(i, got.value, got.error, got.kind))
+        return out
+
+    def executor(self, spec, case_fn, fallback):
+        """A batch's executor that takes its cases from the plan; ``fallback()`` flies what the plan cannot."""
+        return _PlanExecutor(self, spec, case_fn, fallback)
+
+
+class _PlanExecutor:
+    """``LocalExecutor.map``'s contract, served by a ``FlightPlan``."""
+
+    def __init__(self, plan, spec, case_fn, fallback):
+        self.plan, self.spec, self.case_fn, self.fallback = plan, spec, case_fn, fallback
+
+    def map(self, payloads, progress=None):
+        payloads = list(payloads)
+        outcomes = self.plan.fetch(self.spec, self.case_fn, payloads, progress)
+        missing = [i for i, o in enumerate(outcomes) if o is None]
+        if missing:
+            flown = self.fallback().map([payloads[i] for i in missing], progress)
+            for i, o in zip(missing, flown):
+                outcomes[i] = Outcome(i, o.value, o.error, o.kind)
+        return outcomes
+
+    def close(self):
+        pass
