@@ -231,6 +231,11 @@ class TabulatedThrusts(_PerCase):
         object.__setattr__(self, "tables", tables)
         object.__setattr__(self, "airspeed_mps", v)
         object.__setattr__(self, "thrust_n", f)
+        # the rows' airspeeds, each from 0, laid end to end with a gap of 1 m/s: one sorted array
+        rel = v - v[:, :1]
+        span = rel[:, -1]
+        first = np.concatenate(([0.0], np.cumsum(span + 1.0)[:-1]))
+        object.__setattr__(self, "_end_to_end", ((rel + first[:, None]).ravel(), first, span))
 
     @property
     def shape(self):
@@ -262,17 +267,14 @@ class TabulatedThrusts(_PerCase):
             for row in range(n):
                 out[:, row] = np.interp(query[:, row], self.airspeed_mps[row], self.thrust_n[row])
             return out.reshape(shape)
-        # one speed per case (an ODE step): a binary search in every row at once
-        start = np.arange(n) * width
+        # one speed per case (an ODE step): one search for every row at once, in the rows laid end to end
+        # (each shifted to start where the one before ended, so that the whole is one sorted array)
+        width_i = np.arange(n) * width
+        flat, first, last = self._end_to_end
+        rel = np.clip(query - self.airspeed_mps[:, 0], 0.0, last) + first
+        lo = np.clip(np.searchsorted(flat, rel, side="right") - 1, width_i, width_i + width - 2)
+        hi = lo + 1
         knots, values = self.airspeed_mps.ravel(), self.thrust_n.ravel()
-        lo = np.broadcast_to(start, query.shape).copy()
-        hi = lo + (width - 1)
-        open_ = hi - lo > 1
-        while np.any(open_):
-            mid = (lo + hi) // 2
-            right = knots.take(mid) <= query
-            lo, hi = np.where(open_ & right, mid, lo), np.where(open_ & ~right, mid, hi)
-            open_ = hi - lo > 1
         x0, x1 = knots.take(lo), knots.take(hi)
         w = np.clip((query - x0) / (x1 - x0), 0.0, 1.0)
         out = (1.0 - w) * values.take(lo) + w * values.take(hi)

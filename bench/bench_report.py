@@ -61,7 +61,7 @@ def main():
     spent = {}
     for module, name in ((flight_manual, "add"), (density_altitude, "add"), (aircraft_classes, "add"),
                          (all_cases, "add_analysis"), (document_example, "add_builtin_notes"),
-                         (builtin_figures, "add")):
+                         (builtin_figures, "figures_of")):
         _timed(module, name, spent)
     start = time.perf_counter()
     rep = build.build_report(processes=PROCESSES)

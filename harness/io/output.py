@@ -3,8 +3,11 @@
 An interrupted run therefore leaves either the previous file or the new one, never
 a half-written one.
 """
+import csv
+import io
 import json
 import os
+import re
 import tempfile
 from pathlib import Path
 
@@ -51,8 +54,29 @@ def write_json(path, data):
     atomic_write_text(path, to_json(data) + "\n")
 
 
+CSV_FLOAT_FORMAT = "%.12g"
+
+
+def csv_text(df, float_format=CSV_FLOAT_FORMAT):
+    """``df.to_csv(index=False, float_format=float_format)``, character for character, formatted a row at a
+    time where every column holds numbers: a run's time history (30 columns, a thousand rows or more) then
+    takes a fraction of the time pandas' formatter takes, value by value."""
+    # (a single column: pandas quotes a missing value, "", so that its line is not blank)
+    if len(df.columns) < 2 or not {dtype.kind for dtype in df.dtypes} <= {"f", "i", "u"}:
+        return df.to_csv(index=False, float_format=float_format)
+    row = ",".join(float_format if dtype.kind == "f" else "%d" for dtype in df.dtypes) + "\n"
+    header = io.StringIO()
+    csv.writer(header, lineterminator="\n").writerow(df.columns)
+    body = "".join(row % values for values in df.itertuples(index=False, name=None))
+    # pandas writes a missing value as nothing (its na_rep); % writes "nan", only ever as a whole field
+    return header.getvalue() + _NAN_FIELD.sub("", body)
+
+
+_NAN_FIELD = re.compile(r"(?<![^,\n])nan(?![^,\n])")
+
+
 def write_csv(path, df):
-    atomic_write_text(path, df.to_csv(index=False, float_format="%.12g"))
+    atomic_write_text(path, csv_text(df))
 
 
 def write_run(result, out_dir):

@@ -16,7 +16,11 @@ from harness.report.core import BUILTIN, Report, find_case
 
 def build_report(cases=None, processes=None, baseline=regression.BASELINE, with_manual=True,
                  case_timeout_s=CASE_TIMEOUT_S, aircraft_root=None, class_aircraft=aircraft_classes.CLASS_AIRCRAFT):
-    """Fly the matrix and the sections' own cases; a ``Report`` with every table, note and figure."""
+    """Fly the matrix and the sections' own cases; a ``Report`` with every table, note and figure.
+
+    All the flights go into one ``FlightPlan`` first: each section below reads its own from it as
+    they land, while the workers fly the next section's.
+    """
     started = dt.datetime.now(dt.timezone.utc)
     t0 = time.perf_counter()
     cases = cases or default_matrix()
@@ -50,17 +54,19 @@ def _build(cases, started, t0, processes, baseline, with_manual, case_timeout_s,
     rep.failed = [(r.case.label, r.error) for r in results if not r.ok]
     document_example.add_tables(rep, results)
     all_cases.add_matrix(rep, frame)
+    builtin = find_case(results, *BUILTIN)
+    # drawn now, while the flight plan's workers fly the other sections' cases; placed after them
+    builtin_figs = builtin_figures.figures_of(builtin, results) if builtin is not None else {}
     if with_manual:
         flight_manual.add(rep, processes, case_timeout_s, aircraft_root)
         density_altitude.add(rep, processes, case_timeout_s, aircraft_root)
     if class_aircraft:
         aircraft_classes.add(rep, class_aircraft, processes, case_timeout_s, aircraft_root)
-    builtin = find_case(results, *BUILTIN)
     if builtin is not None:
         explained = all_cases.add_analysis(rep, builtin, results, frame)
         document_example.add_builtin_notes(rep, builtin)
         rep.explanation = explained + rep.manual
-        builtin_figures.add(rep, builtin, results)
+        rep.figures.update(builtin_figs)
     else:
         rep.explanation = ["The built-in case failed; see the failed cases."]
     rep.provenance = {

@@ -6,16 +6,18 @@ from harness.reconcile.matrix import POH_M
 from harness.report.core import jsbsim_s, method_s
 from harness.report.document_example import EULER_DT_S, EULER_STEPS_S
 
-def add(rep, builtin, results):
-    rep.figures["time_histories"] = (
+def figures_of(builtin, results):
+    """The built-in case's figures: {name: (caption, PNG bytes)}."""
+    out = {}
+    out["time_histories"] = (
         "Ground speed and distance over time: JSBSim c172_roll against Euler (Table 3) and the ODE, "
         "with (b) matched and (a) m-file thrust; events marked.",
         figures.time_histories(builtin.run, builtin.matched, builtin.document, EULER_DT_S))
-    rep.figures["forces"] = (
+    out["forces"] = (
         "Forces along the runway against ground speed, with the constant excess thrust Eq. (5) assumes.",
         figures.forces_against_speed(builtin.run, builtin.document, builtin.matched))
     runs = [r.run for r in results if r.ok and r.case.surface == "concrete" and r.case.headwind_kt == 0.0]
-    rep.figures["thrust"] = ("Thrust curves: the m-file model against the JSBSim propellers.",
+    out["thrust"] = ("Thrust curves: the m-file model against the JSBSim propellers.",
                              figures.thrust_curves(runs, builtin.document))
     labels, values, colors = [], [], []
     for m in METHODS:
@@ -27,10 +29,11 @@ def add(rep, builtin, results):
         labels.append(f"JSBSim {event.replace('_', ' ')}")
         values.append(jsbsim_s(builtin, event))
         colors.append(color)
-    rep.figures["ground_roll"] = (
+    out["ground_roll"] = (
         "Ground roll per method, built-in case: (a) m-file thrust in grey, (b) matched thrust in blue; the POH line.",
         figures.ground_roll_bars(labels, values, colors, POH_M[("concrete", 0.0)],
                                  "Cessna 172 at MTOW, concrete, no wind"))
     png, _ = figures.euler_convergence(builtin.document, EULER_STEPS_S)
-    rep.figures["euler_convergence"] = ("Euler error against the time step, log axes: first order.", png)
+    out["euler_convergence"] = ("Euler error against the time step, log axes: first order.", png)
+    return out
 

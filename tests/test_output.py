@@ -1,0 +1,38 @@
+"""harness.io.output.csv_text: the text pandas' to_csv writes, character for character (issue 18 item 4).
+
+The fast row formatter writes every run's time history; pandas' own formatter is the
+independent reference it must equal, for any numbers, missing ones and names included.
+"""
+import numpy as np
+import pandas as pd
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from hypothesis.extra import numpy as hnp
+
+from harness.io.output import CSV_FLOAT_FORMAT, csv_text
+
+
+def _pandas(df):
+    return df.to_csv(index=False, float_format=CSV_FLOAT_FORMAT)
+
+
+@settings(max_examples=60, deadline=None)
+@given(hnp.arrays(np.float64, hnp.array_shapes(min_dims=2, max_dims=2, min_side=0, max_side=12),
+                  elements=st.floats(allow_nan=True, allow_infinity=True, width=64)),
+       st.lists(st.integers(-10**12, 10**12), min_size=0, max_size=12))
+def test_csv_text_is_pandas_to_csv_for_any_numbers(values, ints):
+    df = pd.DataFrame(values, columns=[f"c{i}" for i in range(values.shape[1])])
+    if len(ints) >= len(df) and len(df.columns):
+        df["n"] = np.array(ints[:len(df)], dtype=np.int64)
+    assert csv_text(df) == _pandas(df)
+
+
+def test_csv_text_quotes_names_and_keeps_what_it_cannot_format_to_pandas():
+    df = pd.DataFrame({"t_s": [0.0, -0.0, 1e-300], "a,b": [np.nan, np.inf, -np.inf], 'say "x"': [1, 2, 3]})
+    assert csv_text(df) == _pandas(df)
+    assert csv_text(df).splitlines()[0] == 't_s,"a,b","say ""x"""'
+    assert csv_text(df.iloc[:0]) == _pandas(df.iloc[:0])
+    one = pd.DataFrame({"a": [np.nan, 1.5]})           # pandas writes the missing one as "" here
+    assert csv_text(one) == _pandas(one) == 'a\n""\n1.5\n'
+    text = df.assign(note=["x", "y", "z"])
+    assert csv_text(text) == _pandas(text)
