@@ -4,7 +4,6 @@ Every figure there carries its source; this module only converts units.
 """
 from functools import lru_cache
 
-import numpy as np
 import pandas as pd
 
 from harness.sim import units
