@@ -272,9 +272,18 @@ class TabulatedThrusts(_PerCase):
         width_i = np.arange(n) * width
         flat, first, last = self._end_to_end
         rel = np.clip(query - self.airspeed_mps[:, 0], 0.0, last) + first
-        lo = np.clip(np.searchsorted(flat, rel, side="right") - 1, width_i, width_i + width - 2)
-        hi = lo + 1
+        last_i = width_i + width - 2
+        lo = np.clip(np.searchsorted(flat, rel, side="right") - 1, width_i, last_i)
         knots, values = self.airspeed_mps.ravel(), self.thrust_n.ravel()
+        # the shift rounds: a query within a rounding step of a knot may land a panel or more off.
+        # Settled on the knots themselves: the last knot at or below the query, as numpy's interp takes
+        while True:
+            down = (lo > width_i) & (knots.take(lo) > query)
+            up = (lo < last_i) & (knots.take(np.minimum(lo + 1, last_i + 1)) <= query)
+            if not (down.any() or up.any()):
+                break
+            lo = lo - down + up
+        hi = lo + 1
         x0, x1 = knots.take(lo), knots.take(hi)
         w = np.clip((query - x0) / (x1 - x0), 0.0, 1.0)
         out = (1.0 - w) * values.take(lo) + w * values.take(hi)

@@ -10,9 +10,13 @@ Also the floor its flights set: every JSBSim step the report's runs take (the ma
 cases, the climbs; counted in the workers through a shared counter), at the bare step cost, over
 the processes. The report cannot be faster than that on these cores without flying less; its wall
 time over the floor is what the harness adds (its own step loop, the workers, the hand methods,
-tables and figures). Printed, not asserted: this machine is shared and noisy.
+tables and figures). And the CPU time of the parent and of the workers: the report flies all its
+sections in one flight plan (``harness.reconcile.flightplan``) while the parent reconciles and
+draws, so its wall time is bounded below by their sum over the cores. Each section's time is
+then mostly its wait for its flights. Printed, not asserted: this machine is shared and noisy.
 """
 import multiprocessing as mp
+import resource
 import sys
 import time
 from pathlib import Path
@@ -52,6 +56,12 @@ def _count_steps(counter):
     Session.run = counted
 
 
+def _cpu_s():
+    """CPU time [s] of this process and of its children that have ended (the report's workers)."""
+    me, children = resource.getrusage(resource.RUSAGE_SELF), resource.getrusage(resource.RUSAGE_CHILDREN)
+    return me.ru_utime + me.ru_stime, children.ru_utime + children.ru_stime
+
+
 def main():
     session = Session("c172_roll")
     n_steps = session.run({}).n_steps
@@ -64,8 +74,10 @@ def main():
                          (builtin_figures, "figures_of")):
         _timed(module, name, spent)
     start = time.perf_counter()
+    cpu0 = _cpu_s()
     rep = build.build_report(processes=PROCESSES)
     wall = time.perf_counter() - start
+    parent_cpu, workers_cpu = (now - before for now, before in zip(_cpu_s(), cpu0))
     # the machine's speed drifts: the bare take-off before and after the report, and their mean
     after = min(bare_loop(n_steps) for _ in range(5))
     print(f"bare take-off before {bare * 1e3:.1f} ms, after {after * 1e3:.1f} ms")
@@ -79,6 +91,9 @@ def main():
         print(f"its flights: {steps.value} JSBSim steps; bare, over {PROCESSES} processes {floor:6.1f} s = "
               f"{floor / bare:.0f} bare take-offs (the floor)")
         print(f"report over its floor               {wall / floor:8.2f}")
+    print(f"CPU: the workers {workers_cpu:.1f} s, the parent {parent_cpu:.1f} s: on {PROCESSES} cores at least "
+          f"{(workers_cpu + parent_cpu) / PROCESSES:.1f} s; the report took {wall / ((workers_cpu + parent_cpu) / PROCESSES):.2f} "
+          "times that")
     matrix = wall - sum(spent.values())
     print(f"  matrix and the rest               {matrix:8.1f} s")
     for name, seconds in spent.items():

@@ -42,6 +42,8 @@ def _square(session, payload):
         f.write(f"fly {session} {x}\n")
     if x == 13:
         raise ValueError("thirteen: not a case")
+    if x == 14:
+        raise RuntimeError("fourteen: JSBSim refused it")
     if x == 666:
         os._exit(9)
     time.sleep(0.01)
@@ -67,8 +69,8 @@ def test_each_batch_gets_what_its_own_batch_would_from_one_pool(tmp_path):
     flights = [Flight(A, _square, p) for p in a_payloads] + [Flight(B, _square, p) for p in b_payloads]
     with FlightPlan(flights, processes=2, load=_loader(log)) as plan:
         assert current_plan() is plan
-        got_a = plan.executor(A, _square, _no_fallback).map(a_payloads)
-        got_b = plan.executor(B, _square, _no_fallback).map(b_payloads)
+        got_a = plan.executor(A, _square, "stand-in", _no_fallback).map(a_payloads)
+        got_b = plan.executor(B, _square, "stand-in", _no_fallback).map(b_payloads)
     assert current_plan() is None
     # the same values, in the caller's order, each from the spec asked for
     assert [(o.index, o.value) for o in got_a] == [(i, ("a", x * x)) for i, (_, x) in enumerate(a_payloads)]
@@ -81,7 +83,7 @@ def test_each_batch_gets_what_its_own_batch_would_from_one_pool(tmp_path):
 def test_a_case_the_plan_does_not_hold_joins_it_while_it_is_open(tmp_path):
     log = str(tmp_path / "log")
     with FlightPlan([Flight(A, _square, (log, 1))], processes=1, load=_loader(log)) as plan:
-        got = plan.executor(A, _square, _no_fallback).map([(log, 1), (log, 7)])
+        got = plan.executor(A, _square, "stand-in", _no_fallback).map([(log, 1), (log, 7)])
     assert [o.value for o in got] == [("a", 1), ("a", 49)]
     assert len(_loads(log)) == 1          # flown by the plan's worker, not by a batch of its own
 
@@ -95,28 +97,31 @@ def test_a_flight_that_needs_another_outcome_queues_when_it_lands(tmp_path):
     # B's spec is in the plan (its description, say), so its workers hold it
     with FlightPlan([Flight(A, _square, (log, 3), then=then), Flight(B, _square, (log, 0))], processes=1,
                     load=_loader(log)) as plan:
-        plan.executor(B, _square, _no_fallback).map([(log, 0)])
-        first = plan.executor(A, _square, _no_fallback).map([(log, 3)])
+        plan.executor(B, _square, "stand-in", _no_fallback).map([(log, 0)])
+        first = plan.executor(A, _square, "stand-in", _no_fallback).map([(log, 3)])
         assert first[0].value == ("a", 9)
         deadline = time.monotonic() + 20.0
         while ["b", "10"] not in _flown(log) and time.monotonic() < deadline:
             time.sleep(0.05)     # flown before anyone asks for it
         assert ["b", "10"] in _flown(log)
-        second = plan.executor(B, _square, _no_fallback).map([(log, 10)])
+        second = plan.executor(B, _square, "stand-in", _no_fallback).map([(log, 10)])
     assert second[0].value == ("b", 100)
     assert _flown(log).count(["b", "10"]) == 1
 
 
 def test_a_case_that_fails_in_the_plan_fails_alone_as_in_its_own_batch(tmp_path):
     log = str(tmp_path / "log")
-    payloads = [(log, x) for x in (1, 13, 2, 666, 3)]
+    payloads = [(log, x) for x in (1, 13, 2, 666, 3, 14)]
     with FlightPlan([Flight(A, _square, p) for p in payloads], processes=2, load=_loader(log),
                     case_timeout_s=30.0) as plan:
-        got = plan.executor(A, _square, _no_fallback).map(payloads)
+        got = plan.executor(A, _square, "stand-in", _no_fallback).map(payloads)
     alone = LocalExecutor(_loader(log), ((A,),), _fly_alone, "stand-in", processes=2, case_timeout_s=30.0).map(payloads)
-    assert [o.ok for o in got] == [True, False, True, False, True] == [o.ok for o in alone]
+    assert [o.ok for o in got] == [True, False, True, False, True, False] == [o.ok for o in alone]
+    assert got[5].error == alone[5].error == "fourteen: JSBSim refused it" and got[5].kind == alone[5].kind == "run"
     assert got[1].error == alone[1].error == "thirteen: not a case" and got[1].kind == alone[1].kind == "input"
-    assert got[3].kind == "worker" and ("signal 9" in got[3].error or "exit code 9" in got[3].error)
+    # a worker's death reads as in a batch of its own, naming the batch's model, not the plan's pool
+    assert got[3].kind == alone[3].kind == "worker" and got[3].error == alone[3].error
+    assert "signal 9" in got[3].error or "exit code 9" in got[3].error
     assert [o.value for o in got if o.ok] == [("a", 1), ("a", 4), ("a", 9)]
 
 
@@ -124,15 +129,29 @@ def _fly_alone(state, payload):
     return _square(state.sessions[A], payload)
 
 
+def test_payloads_that_are_equal_but_not_the_same_are_different_flights(tmp_path):
+    log = str(tmp_path / "log")
+    payloads = [(log, 0.0), (log, -0.0), (log, 2), (log, 2.0)]
+    with FlightPlan([Flight(A, _square, p) for p in payloads], processes=1, load=_loader(log)) as plan:
+        got = plan.executor(A, _square, "stand-in", _no_fallback).map(payloads)
+    assert [str(o.value[1]) for o in got] == ["0.0", "0.0", "4", "4.0"]
+    assert [x for _, x in _flown(log)] == ["0.0", "-0.0", "2", "2.0"]
+
+
+def _as_dict(session, payload):
+    return {"session": session, "value": _square(session, payload)[1]}
+
+
 def test_a_flight_asked_for_twice_flies_once_and_is_let_go_after_its_last_reader(tmp_path):
     log = str(tmp_path / "log")
-    with FlightPlan([Flight(A, _square, (log, 5)), Flight(A, _square, (log, 5))], processes=1,
+    with FlightPlan([Flight(A, _as_dict, (log, 5)), Flight(A, _as_dict, (log, 5))], processes=1,
                     load=_loader(log)) as plan:
-        first = plan.executor(A, _square, _no_fallback).map([(log, 5)])
+        first = plan.executor(A, _as_dict, "stand-in", _no_fallback).map([(log, 5)])
         assert plan._landed                 # one reader to come: kept
-        second = plan.executor(A, _square, _no_fallback).map([(log, 5)])
+        first[0].value["value"] = -1        # what one reader does to its copy, the next does not see
+        second = plan.executor(A, _as_dict, "stand-in", _no_fallback).map([(log, 5)])
         assert not plan._landed             # the last reader has it: let go
-    assert first[0].value == second[0].value == ("a", 25)
+    assert second[0].value == {"session": "a", "value": 25}
     assert _flown(log) == [["a", "5"]]
 
 
@@ -144,8 +163,8 @@ def test_an_aircraft_the_plan_did_not_load_is_left_to_its_own_batch(tmp_path):
         fell_back.append(1)
         return LocalExecutor(_loader(str(tmp_path / "own")), ((B,),), _fly_b, "stand-in", processes=1)
     with FlightPlan([Flight(A, _square, (log, 2))], processes=1, load=_loader(log)) as plan:
-        got = plan.executor(B, _square, fallback).map([(log, 4)])
-        plan.executor(A, _square, _no_fallback).map([(log, 2)])
+        got = plan.executor(B, _square, "stand-in", fallback).map([(log, 4)])
+        plan.executor(A, _square, "stand-in", _no_fallback).map([(log, 2)])
     assert fell_back == [1] and got[0].value == ("b", 16)
 
 
@@ -162,15 +181,33 @@ def test_a_plan_whose_model_does_not_load_leaves_each_batch_to_fly_its_own(tmp_p
         return LocalExecutor(_loader(str(tmp_path / "own")), ((A,),), _fly_alone, "stand-in", processes=1)
     with FlightPlan([Flight(A, _square, (log, 2))], processes=1, load=_loader(log, fail=True)) as plan:
         assert "did not load" in plan.broken and not plan.serves(A)
-        got = plan.executor(A, _square, fallback).map([(log, 2)])
+        got = plan.executor(A, _square, "stand-in", fallback).map([(log, 2)])
     assert fell_back == [1] and got[0].value == ("a", 4)
+
+
+def test_a_pool_that_breaks_mid_run_leaves_the_rest_to_each_batch(tmp_path):
+    log = str(tmp_path / "log")
+
+    def then(outcome):
+        raise KeyError("a dependent flight that cannot be built")
+    own = []
+
+    def fallback():
+        own.append(1)
+        return LocalExecutor(_loader(str(tmp_path / "own")), ((A,),), _fly_alone, "stand-in", processes=1)
+    payloads = [(log, x) for x in range(4)]
+    with FlightPlan([Flight(A, _square, payloads[0], then=then)] + [Flight(A, _square, p) for p in payloads[1:]],
+                    processes=1, load=_loader(log)) as plan:
+        got = plan.executor(A, _square, "stand-in", fallback).map(payloads)
+        assert "KeyError" in plan.broken
+    assert [o.value for o in got] == [("a", x * x) for x in range(4)] and own == [1]
 
 
 def test_leaving_the_plan_stops_its_workers_and_flies_nothing_more(tmp_path):
     log = str(tmp_path / "log")
     slow = [Flight(A, _square, (log, x)) for x in range(200)]
     with FlightPlan(slow, processes=2, load=_loader(log)) as plan:
-        plan.executor(A, _square, _no_fallback).map([(log, 0)])
+        plan.executor(A, _square, "stand-in", _no_fallback).map([(log, 0)])
         pids = [int(line.split()[1]) for line in _loads(log)]
     time.sleep(0.2)
     assert len(_flown(log)) < 200             # the unread rest was not flown

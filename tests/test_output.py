@@ -36,3 +36,12 @@ def test_csv_text_quotes_names_and_keeps_what_it_cannot_format_to_pandas():
     assert csv_text(one) == _pandas(one) == 'a\n""\n1.5\n'
     text = df.assign(note=["x", "y", "z"])
     assert csv_text(text) == _pandas(text)
+
+
+def test_csv_text_leaves_nullable_sparse_and_odd_names_to_pandas():
+    nullable = pd.DataFrame({"a": pd.array([1, None, 3], dtype="Int64"), "b": [0.5, np.nan, 2.0]})
+    sparse = pd.DataFrame({"a": pd.arrays.SparseArray([0.0, 1.0, 0.0]), "b": [1.0, 2.0, 3.0]})
+    float_names = pd.DataFrame([[1.0, 2.0]], columns=[0.1, 2.5])
+    two_rows = pd.DataFrame([[1.0, 2.0]], columns=pd.MultiIndex.from_tuples([("x", "a"), ("x", "b")]))
+    for df in (nullable, sparse, float_names, two_rows):
+        assert csv_text(df) == _pandas(df)

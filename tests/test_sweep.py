@@ -84,6 +84,27 @@ def test_tabulated_thrusts_interpolate_each_row_as_numpy(knots, queries):
     np.testing.assert_allclose(got, want, rtol=1e-12, atol=1e-12)
 
 
+@settings(max_examples=60, deadline=None)
+@given(st.lists(st.lists(st.floats(0.0, 200.0), min_size=2, max_size=30, unique=True), min_size=1, max_size=20),
+       st.integers(0, 2**31 - 1))
+def test_tabulated_thrusts_take_each_rows_panel_as_a_search_of_that_row_alone(rows, seed):
+    # the rows are searched laid end to end (a shift that rounds); the panel must still be the row's own:
+    # the last knot at or below the query, as numpy.searchsorted on the row finds it, to the bit, for
+    # queries on the knots, a rounding step either side of them, and beyond both ends
+    tables = [TabulatedThrust(np.sort(r), np.sin(np.arange(len(r)))) for r in rows]
+    stacked = TabulatedThrusts(tables)
+    rng = np.random.default_rng(seed)
+    picks = [t.airspeed_mps[rng.integers(t.airspeed_mps.size)] for t in tables]
+    for q in (np.array(picks), np.nextafter(picks, np.inf), np.nextafter(picks, -np.inf),
+              rng.uniform(-10.0, 210.0, len(tables))):
+        got = stacked(q, 0.0, 1.225)
+        for i, t in enumerate(tables):
+            lo = int(np.clip(np.searchsorted(t.airspeed_mps, q[i], side="right") - 1, 0, t.airspeed_mps.size - 2))
+            x0, x1 = t.airspeed_mps[lo], t.airspeed_mps[lo + 1]
+            w = np.clip((q[i] - x0) / (x1 - x0), 0.0, 1.0)
+            assert got[i] == (1.0 - w) * t.thrust_n[lo] + w * t.thrust_n[lo + 1], (i, q[i])
+
+
 def test_one_case_that_cannot_lift_off_fails_alone(cases):
     # 1043 kg with a thrust far below the friction of grass (Table 2's 0.08 x m g): no lift-off
     weak = replace(cases[1], thrust=ConstantThrust(300.0))

@@ -12,6 +12,7 @@ import tempfile
 from pathlib import Path
 
 import numpy as np
+import pandas as pd
 
 
 def atomic_write_bytes(path, data):
@@ -61,8 +62,11 @@ def csv_text(df, float_format=CSV_FLOAT_FORMAT):
     """``df.to_csv(index=False, float_format=float_format)``, character for character, formatted a row at a
     time where every column holds numbers: a run's time history (30 columns, a thousand rows or more) then
     takes a fraction of the time pandas' formatter takes, value by value."""
-    # (a single column: pandas quotes a missing value, "", so that its line is not blank)
-    if len(df.columns) < 2 or not {dtype.kind for dtype in df.dtypes} <= {"f", "i", "u"}:
+    # pandas' own formatter for anything else: a single column (it quotes a missing value, "", so that
+    # its line is not blank), nullable or sparse columns, names that are not plain strings
+    plain = all(isinstance(dtype, np.dtype) and dtype.kind in "fiu" for dtype in df.dtypes)
+    if (len(df.columns) < 2 or not plain or isinstance(df.columns, pd.MultiIndex)
+            or not all(isinstance(name, str) for name in df.columns)):
         return df.to_csv(index=False, float_format=float_format)
     row = ",".join(float_format if dtype.kind == "f" else "%d" for dtype in df.dtypes) + "\n"
     header = io.StringIO()

@@ -61,7 +61,7 @@ def executor_for(aircraft, n_cases, case_fn=fly_case, processes=None, rate_hz=12
     spec = Spec(*load_args)
     if plan is not None and executor == "local" and not scheduler and plan.serves(spec):
         # a job flying all its cases in one pool (the report): this batch reads them from it
-        return plan.executor(spec, case_fn, lambda: LocalExecutor(
+        return plan.executor(spec, case_fn, describe(aircraft, root, aircraft_root, script), lambda: LocalExecutor(
             load_session, load_args, case_fn, describe(aircraft, root, aircraft_root, script), processes,
             case_timeout_s))
     if executor == "dask":

@@ -18,13 +18,17 @@ not load still ends the job with ``ModelLoadError``. One difference: a worker ho
 aircraft and resets its model between cases, so a case is rarely its worker's first flight;
 reset runs agree with a fresh load to about 1e-8 relative (``Session.run``).
 """
+import copy
 import os
+import pickle
 import threading
 from collections import deque
 from dataclasses import dataclass, field
 
 from harness.reconcile.executor import CASE_TIMEOUT_S, LocalExecutor, ModelLoadError, Outcome
 
+#: how the plan's pool signs a worker's death or time-out, until the batch names its model instead
+POOL_WHAT = "the flight plan's pool"
 #: the plan whose pool is running, if any (``FlightPlan.__enter__``)
 _CURRENT = []
 
@@ -62,17 +66,14 @@ class Flight:
         return flight_key(self.spec, self.case_fn, self.payload)
 
 
-def _frozen(x):
-    """A payload as a hashable value: dicts by their sorted items, lists as tuples."""
-    if isinstance(x, dict):
-        return ("dict", tuple(sorted((k, _frozen(v)) for k, v in x.items())))
-    if isinstance(x, (list, tuple)):
-        return (type(x).__name__, tuple(_frozen(v) for v in x))
-    return x
-
-
 def flight_key(spec, case_fn, payload):
-    return (spec, case_fn, _frozen(payload))
+    """A flight's identity: its spec, its case function and its payload's pickle.
+
+    The pickle tells apart what equality would merge (0.0 and -0.0, 1 and 1.0, a numpy float and a
+    Python one) and takes any payload a worker can be sent. Two equal payloads built in another
+    order (a dict's keys) are two flights: the second flies again, never the wrong case.
+    """
+    return (spec, case_fn, pickle.dumps(payload, protocol=pickle.HIGHEST_PROTOCOL))
 
 
 class _Sessions:
@@ -186,8 +187,8 @@ class FlightPlan:
             self._lock.notify_all()
 
     def _pool(self):
-        return LocalExecutor(self.load, (self.specs,), _fly, "the report's flight plan (" + ", ".join(
-            s.aircraft for s in self.specs) + ")", self.processes, self.case_timeout_s)
+        # a worker's death or time-out names the pool; each batch puts its own model's name there
+        return LocalExecutor(self.load, (self.specs,), _fly, POOL_WHAT, self.processes, self.case_timeout_s)
 
     def _serve(self, pool):
         try:
@@ -202,7 +203,8 @@ class FlightPlan:
     def __enter__(self):
         pool = self._pool()
         try:
-            # forked here, before the job's own threads and locks are busy; the thread only serves
+            # forked here, before the serving thread starts (a worker that replaces a lost one is
+            # forked from that thread, as is none of the start-up ones)
             pool.start_workers(min(self.processes, len(self._flights)) or 1)
         except ModelLoadError as exc:
             self.broken = str(exc)     # each section's own batch then flies its cases, and says so
@@ -249,25 +251,32 @@ class FlightPlan:
                     self._wanted[key] -= 1
                     if self._wanted[key] <= 0:     # its last reader
                         del self._landed[key], self._index[key], self._wanted[key]
+                    else:                          # each reader its own, as from a batch of its own
+                        got = copy.deepcopy(got)
             if got is not None and progress:
                 progress(1)
             out.append(None if got is None else Outcome(i, got.value, got.error, got.kind))
         return out
 
-    def executor(self, spec, case_fn, fallback):
-        """A batch's executor that takes its cases from the plan; ``fallback()`` flies what the plan cannot."""
-        return _PlanExecutor(self, spec, case_fn, fallback)
+    def executor(self, spec, case_fn, what, fallback):
+        """A batch's executor that takes its cases from the plan; ``fallback()`` flies what the plan cannot.
+
+        ``what``: the batch's model as its messages name it (``batch.describe``).
+        """
+        return _PlanExecutor(self, spec, case_fn, what, fallback)
 
 
 class _PlanExecutor:
     """``LocalExecutor.map``'s contract, served by a ``FlightPlan``."""
 
-    def __init__(self, plan, spec, case_fn, fallback):
-        self.plan, self.spec, self.case_fn, self.fallback = plan, spec, case_fn, fallback
+    def __init__(self, plan, spec, case_fn, what, fallback):
+        self.plan, self.spec, self.case_fn, self.what, self.fallback = plan, spec, case_fn, what, fallback
 
     def map(self, payloads, progress=None):
         payloads = list(payloads)
-        outcomes = self.plan.fetch(self.spec, self.case_fn, payloads, progress)
+        outcomes = [o if o is None or o.kind != "worker" else
+                    Outcome(o.index, o.value, o.error.replace(POOL_WHAT, self.what), o.kind)
+                    for o in self.plan.fetch(self.spec, self.case_fn, payloads, progress)]
         missing = [i for i, o in enumerate(outcomes) if o is None]
         if missing:
             flown = self.fallback().map([payloads[i] for i in missing], progress)
