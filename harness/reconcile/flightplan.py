@@ -203,8 +203,8 @@ class FlightPlan:
     def __enter__(self):
         pool = self._pool()
         try:
-            # forked here, before the serving thread starts (a worker that replaces a lost one is
-            # forked from that thread, as is none of the start-up ones)
+            # forked here, before the serving thread starts; only a worker that replaces a lost one
+            # is forked from that thread
             pool.start_workers(min(self.processes, len(self._flights)) or 1)
         except ModelLoadError as exc:
             self.broken = str(exc)     # each section's own batch then flies its cases, and says so
