@@ -279,7 +279,7 @@ class TabulatedThrusts(_PerCase):
         # Settled on the knots themselves: the last knot at or below the query, as numpy's interp takes
         while True:
             down = (lo > width_i) & (knots.take(lo) > query)
-            up = (lo < last_i) & (knots.take(np.minimum(lo + 1, last_i + 1)) <= query)
+            up = (lo < last_i) & (knots.take(lo + 1) <= query)     # lo <= last_i: lo + 1 is in the row
             if not (down.any() or up.any()):
                 break
             lo = lo - down + up

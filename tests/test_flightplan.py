@@ -6,6 +6,7 @@ case it does not hold joins it, dependent flights queue as their outcome lands, 
 with their case, and a plan that cannot load leaves each batch to fly its own. The JSBSim
 test checks that run_matrix under a plan gives the numbers it gives alone.
 """
+import functools
 import os
 import time
 from pathlib import Path
@@ -115,7 +116,8 @@ def test_a_case_that_fails_in_the_plan_fails_alone_as_in_its_own_batch(tmp_path)
     with FlightPlan([Flight(A, _square, p) for p in payloads], processes=2, load=_loader(log),
                     case_timeout_s=30.0) as plan:
         got = plan.executor(A, _square, "stand-in", _no_fallback).map(payloads)
-    alone = LocalExecutor(_loader(log), ((A,),), _fly_alone, "stand-in", processes=2, case_timeout_s=30.0).map(payloads)
+    alone = LocalExecutor(_loader(log), ((A,),), functools.partial(_fly_on, A), "stand-in", processes=2,
+                          case_timeout_s=30.0).map(payloads)
     assert [o.ok for o in got] == [True, False, True, False, True, False] == [o.ok for o in alone]
     assert got[5].error == alone[5].error == "fourteen: JSBSim refused it" and got[5].kind == alone[5].kind == "run"
     assert got[1].error == alone[1].error == "thirteen: not a case" and got[1].kind == alone[1].kind == "input"
@@ -125,8 +127,17 @@ def test_a_case_that_fails_in_the_plan_fails_alone_as_in_its_own_batch(tmp_path)
     assert [o.value for o in got if o.ok] == [("a", 1), ("a", 4), ("a", 9)]
 
 
-def _fly_alone(state, payload):
-    return _square(state.sessions[A], payload)
+def _fly_on(spec, state, payload):
+    """A batch of its own: ``_square`` on the session of ``spec``."""
+    return _square(state.sessions[spec], payload)
+
+
+def _own_batch(spec, log, used):
+    """A fallback: a batch of its own on ``spec`` (its loads logged in ``log``), counted in ``used``."""
+    def fallback():
+        used.append(1)
+        return LocalExecutor(_loader(log), ((spec,),), functools.partial(_fly_on, spec), "stand-in", processes=1)
+    return fallback
 
 
 def test_payloads_that_are_equal_but_not_the_same_are_different_flights(tmp_path):
@@ -158,27 +169,17 @@ def test_a_flight_asked_for_twice_flies_once_and_is_let_go_after_its_last_reader
 def test_an_aircraft_the_plan_did_not_load_is_left_to_its_own_batch(tmp_path):
     log = str(tmp_path / "log")
     fell_back = []
-
-    def fallback():
-        fell_back.append(1)
-        return LocalExecutor(_loader(str(tmp_path / "own")), ((B,),), _fly_b, "stand-in", processes=1)
+    fallback = _own_batch(B, str(tmp_path / "own"), fell_back)
     with FlightPlan([Flight(A, _square, (log, 2))], processes=1, load=_loader(log)) as plan:
         got = plan.executor(B, _square, "stand-in", fallback).map([(log, 4)])
         plan.executor(A, _square, "stand-in", _no_fallback).map([(log, 2)])
     assert fell_back == [1] and got[0].value == ("b", 16)
 
 
-def _fly_b(state, payload):
-    return _square(state.sessions[B], payload)
-
-
 def test_a_plan_whose_model_does_not_load_leaves_each_batch_to_fly_its_own(tmp_path):
     log = str(tmp_path / "log")
     fell_back = []
-
-    def fallback():
-        fell_back.append(1)
-        return LocalExecutor(_loader(str(tmp_path / "own")), ((A,),), _fly_alone, "stand-in", processes=1)
+    fallback = _own_batch(A, str(tmp_path / "own"), fell_back)
     with FlightPlan([Flight(A, _square, (log, 2))], processes=1, load=_loader(log, fail=True)) as plan:
         assert "did not load" in plan.broken and not plan.serves(A)
         got = plan.executor(A, _square, "stand-in", fallback).map([(log, 2)])
@@ -191,10 +192,7 @@ def test_a_pool_that_breaks_mid_run_leaves_the_rest_to_each_batch(tmp_path):
     def then(outcome):
         raise KeyError("a dependent flight that cannot be built")
     own = []
-
-    def fallback():
-        own.append(1)
-        return LocalExecutor(_loader(str(tmp_path / "own")), ((A,),), _fly_alone, "stand-in", processes=1)
+    fallback = _own_batch(A, str(tmp_path / "own"), own)
     payloads = [(log, x) for x in range(4)]
     with FlightPlan([Flight(A, _square, payloads[0], then=then)] + [Flight(A, _square, p) for p in payloads[1:]],
                     processes=1, load=_loader(log)) as plan:

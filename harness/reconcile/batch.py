@@ -57,23 +57,23 @@ def executor_for(aircraft, n_cases, case_fn=fly_case, processes=None, rate_hz=12
     get_profile(aircraft, aircraft_root, root)  # an unknown name or a bad profile fails here, not in every worker
     processes = min(processes or os.cpu_count() or 1, max(n_cases, 1))
     load_args = (aircraft, rate_hz, root, aircraft_root, script)
+    what = describe(aircraft, root, aircraft_root, script)
+
+    def local():
+        return LocalExecutor(load_session, load_args, case_fn, what, processes, case_timeout_s)
     plan = current_plan()
     spec = Spec(*load_args)
     if plan is not None and executor == "local" and not scheduler and plan.serves(spec):
         # a job flying all its cases in one pool (the report): this batch reads them from it
-        return plan.executor(spec, case_fn, describe(aircraft, root, aircraft_root, script), lambda: LocalExecutor(
-            load_session, load_args, case_fn, describe(aircraft, root, aircraft_root, script), processes,
-            case_timeout_s))
+        return plan.executor(spec, case_fn, what, local)
     if executor == "dask":
         from harness.reconcile.dask_executor import DaskExecutor
-        return DaskExecutor(load_session, load_args, case_fn, describe(aircraft, root, aircraft_root, script), processes,
-                            scheduler)
+        return DaskExecutor(load_session, load_args, case_fn, what, processes, scheduler)
     if executor != "local":
         raise ValueError(f"--executor: {executor!r}; choose one of {', '.join(EXECUTORS)}")
     if scheduler:
         raise ValueError("--scheduler: only with --executor dask")
-    return LocalExecutor(load_session, load_args, case_fn, describe(aircraft, root, aircraft_root, script), processes,
-                         case_timeout_s)
+    return local()
 
 
 def flights(aircraft, cases, regulatory_wind=False, rate_hz=120.0, root=None, aircraft_root=None):

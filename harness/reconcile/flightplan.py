@@ -3,7 +3,7 @@
 The report has a dozen sections that each fly a batch of their own (the matrix, the flight
 manual's row and rules, three sheets, the climbs, density altitude, the aircraft classes). One
 pool per section and aircraft loads its workers, fills the cores with its first cases and
-leaves one core idle while its last case flies: fourteen start-ups and fourteen tails, with
+leaves one core idle while its last case flies: seventeen start-ups and seventeen tails, with
 the parent's tables and figures in between, while the workers wait. A ``FlightPlan`` flies every
 section's cases in one pool instead, whose workers hold all the job's aircraft loaded, in the
 order the sections read them; the sections run as before in the main thread, and each one's
@@ -153,7 +153,7 @@ class FlightPlan:
         self.case_timeout_s = case_timeout_s
         self._lock = threading.Condition()
         self._feed = _Feed(self._lock)
-        self._flights = []             # by the pool's index
+        self._flights = []             # (flight, key) by the pool's index
         self._index = {}               # key -> pool index
         self._wanted = {}              # key -> reads still to come
         self._landed = {}              # key -> Outcome
@@ -175,13 +175,13 @@ class FlightPlan:
             if key in self._index:
                 continue
             self._index[key] = len(self._flights)
-            self._flights.append(f)
+            self._flights.append((f, key))
             self._feed.put(len(self._flights) - 1, (f.spec, f.case_fn, f.payload))
 
     def _land(self, outcome):
         with self._lock:
-            flight = self._flights[outcome.index]
-            self._landed[flight.key] = outcome
+            flight, key = self._flights[outcome.index]
+            self._landed[key] = outcome
             if flight.then is not None and self._feed.open:
                 self._queue(flight.then(outcome))
             self._lock.notify_all()

@@ -47,6 +47,10 @@ TABLE_TOTAL_ERROR = "c172m vs the climb table's total [%]"
 TABLE_TOTAL_GE_ERROR = "c172m vs the climb table's total in ground effect [%]"
 
 
+#: the charts are for no wind
+REGULATORY_WIND = False
+
+
 def _keys(cell, weight_lb):
     return (("mass_kg", weight_lb * units.LB_KG), ("oat_c", float(cell.oat_c)),
             ("pressure_altitude_m", float(cell.pressure_altitude_m)))
@@ -73,7 +77,7 @@ def _climb_payloads(table):
 
 def flights(aircraft=AIRCRAFT, aircraft_root=None):
     """What ``build`` flies (every cell of each sheet, c172m's climbs), for a flight plan."""
-    out = matrix.flights(sheet_cases(aircraft), False, aircraft_root)
+    out = matrix.flights(sheet_cases(aircraft), REGULATORY_WIND, aircraft_root)
     if "c172m" in aircraft:
         spec = Spec("c172m", aircraft_root=aircraft_root)
         out += [Flight(spec, _climb_case, p) for p in _climb_payloads(_climb_table())]
@@ -135,7 +139,7 @@ class SheetSection:
 
 def build(processes=None, case_timeout_s=CASE_TIMEOUT_S, aircraft_root=None, aircraft=AIRCRAFT):
     cases = sheet_cases(aircraft)
-    results = run_matrix(cases, processes=processes, regulatory_wind=False, case_timeout_s=case_timeout_s,
+    results = run_matrix(cases, processes=processes, regulatory_wind=REGULATORY_WIND, case_timeout_s=case_timeout_s,
                          aircraft_root=aircraft_root, reconcile=None)     # JSBSim's events only
     failed = [(r.case.label, r.error) for r in results if not r.ok]
     charts = {a: SHEETS[a][1]().set_index(["pressure_altitude_m", "oat_c"]) for a in aircraft}
