@@ -210,7 +210,8 @@ def test_against_the_flight_manual_section(built):
         for tag in ("a", "b"):
             assert row[f"{LABELS[m]} ({tag}) [m]"].notna().all()
     # the same cell flown through the API: JSBSim's lift-off and the (b) ODE to 56.4 KCAS
-    result = Session("c172m").run({"mass_kg": 1043.0, "oat_c": 20.0})
+    # (the row flies the sheet's own sea-level cells, at the chart's 2300 lb)
+    result = Session("c172m").run({"mass_kg": 2300.0 * units.LB_KG, "oat_c": 20.0, "pressure_altitude_m": 0.0})
     cell = row[row["OAT [C]"] == 20.0].iloc[0]
     assert cell["JSBSim c172m: lift-off [m]"] == pytest.approx(result.events["liftoff"]["s_m"], rel=1e-6)
     from harness.reconcile.compare import matched_case

@@ -3,8 +3,10 @@
 The JSBSim aircraft and every hand method against the 172M flight manual's sea-level row
 (``reference/poh_c172m_takeoff_sea_level.csv``), and the manual's wind and grass rules (its
 chart notes 2 and 3) against what c172m and the methods give for the same wind and grass.
-All at 1043 kg (2300 lb), concrete unless grass, the wind as it blows (not the 50 %/150 % of
-the operating rules: the chart's notes are for actual wind).
+All at the chart's weight, 2300 lb (1043.26 kg), concrete unless grass, the wind as it blows (not
+the 50 %/150 % of the operating rules: the chart's notes are for actual wind). The sea-level row's
+cases are the sheet's own sea-level cells (``sheets.cell_case``), so that c172m and c172_roll fly
+each once for this section and the sheets.
 
 The chart's air distance (total minus ground roll) is set against the manual's maximum rate
 of climb in energy terms (``analytic.energy``): the mean specific excess power it needs from
@@ -27,7 +29,7 @@ from harness.sim import units
 from harness.reconcile.compare import document_case, hand_methods_many, matched_case
 from harness.reconcile.executor import CASE_TIMEOUT_S
 from harness.reconcile.compare import LABELS
-from harness.reconcile import matrix
+from harness.reconcile import matrix, sheets
 from harness.reconcile.matrix import Case, run_matrix
 from harness.io.reference import kias_to_kcas, poh_c172m_figures, poh_c172m_sea_level
 
@@ -38,13 +40,20 @@ TAILWINDS_KT = (2.0, 6.0, 10.0)
 STANDARD_OAT_C = 15.0
 
 
+#: the rules' cases: the chart's weight, standard temperature at sea level
+RULES_KEYS = (("mass_kg", sheets.SHEETS["c172m"][2] * units.LB_KG), ("oat_c", STANDARD_OAT_C))
+
+
+def _row_case(aircraft, oat_c):
+    """The sea-level row's case: the 172M sheet's cell at sea level and ``oat_c``, for any aircraft."""
+    return sheets.cell_case(aircraft, 0.0, oat_c, sheets.SHEETS["c172m"][2])
+
+
 def _cases():
-    row = [Case(a, "concrete", 0.0, extra=(("oat_c", float(oat)),)) for a in AIRCRAFT
-           for oat in poh_c172m_sea_level()["oat_c"]]
-    standard = (("oat_c", STANDARD_OAT_C),)
-    rules = [Case("c172m", "concrete", w, extra=standard) for w in (0.0,) + HEADWINDS_KT]
-    rules += [Case("c172m", "concrete", -w, extra=standard) for w in TAILWINDS_KT]
-    rules += [Case("c172m", "grass", 0.0, extra=standard)]
+    row = [_row_case(a, oat) for a in AIRCRAFT for oat in poh_c172m_sea_level()["oat_c"]]
+    rules = [Case("c172m", "concrete", w, extra=RULES_KEYS) for w in (0.0,) + HEADWINDS_KT]
+    rules += [Case("c172m", "concrete", -w, extra=RULES_KEYS) for w in TAILWINDS_KT]
+    rules += [Case("c172m", "grass", 0.0, extra=RULES_KEYS)]
     return row, rules
 
 
@@ -99,21 +108,20 @@ def build(processes=None, case_timeout_s=CASE_TIMEOUT_S, aircraft_root=None):
         return r.run.events[event][quantity] if r.ok and r.run.events.get(event) else np.nan
 
     sea_level = poh_c172m_sea_level()
-    c172m_cells = [by_case[Case("c172m", "concrete", 0.0, extra=(("oat_c", float(oat)),))] for oat in sea_level["oat_c"]]
+    c172m_cells = [by_case[_row_case("c172m", oat)] for oat in sea_level["oat_c"]]
     hands = iter(_hands([r.run for r in c172m_cells if r.ok], v_lof))
     rows = []
     for cell, c172m in zip(sea_level.itertuples(), c172m_cells):
         line = {"OAT [C]": cell.oat_c, "manual: ground roll [m]": cell.ground_roll_m}
         for a in AIRCRAFT:
-            case = Case(a, "concrete", 0.0, extra=(("oat_c", float(cell.oat_c)),))
+            case = _row_case(a, cell.oat_c)
             line[f"JSBSim {a}: lift-off [m]"] = s(case, "liftoff")
             line[f"JSBSim {a}: lift-off t [s]"] = s(case, "liftoff", "t_s")      # the manual prints no times
         if c172m.ok:
             line.update(next(hands))
         line["manual: total over 50 ft [m]"] = cell.total_50ft_m
         for a in AIRCRAFT:
-            line[f"JSBSim {a}: over 50 ft [m]"] = s(Case(a, "concrete", 0.0, extra=(("oat_c", float(cell.oat_c)),)),
-                                                     "screen_50ft")
+            line[f"JSBSim {a}: over 50 ft [m]"] = s(_row_case(a, cell.oat_c), "screen_50ft")
         rows.append(line)
     row = pd.DataFrame(rows)
     row["manual: air distance [m]"] = row["manual: total over 50 ft [m]"] - row["manual: ground roll [m]"]
@@ -156,7 +164,7 @@ def manual_factor(headwind_kt=0.0, grass=False, ground_roll=True, s_ground_m=1.0
 
 
 def _rules(by_case, v_lof):
-    std = (("oat_c", STANDARD_OAT_C),)
+    std = RULES_KEYS
     base = by_case[Case("c172m", "concrete", 0.0, extra=std)]
     if not base.ok:
         return pd.DataFrame()

@@ -51,13 +51,15 @@ TABLE_TOTAL_GE_ERROR = "c172m vs the climb table's total in ground effect [%]"
 REGULATORY_WIND = False
 
 
-def _keys(cell, weight_lb):
-    return (("mass_kg", weight_lb * units.LB_KG), ("oat_c", float(cell.oat_c)),
-            ("pressure_altitude_m", float(cell.pressure_altitude_m)))
+def cell_case(aircraft, pressure_altitude_m, oat_c, weight_lb):
+    """One cell of a sheet: concrete, no wind, at the chart's weight. The flight manual's sea-level row
+    (``manual``) asks for the same cases, so a flight plan flies each once."""
+    return Case(aircraft, "concrete", 0.0, extra=(("mass_kg", weight_lb * units.LB_KG), ("oat_c", float(oat_c)),
+                                                  ("pressure_altitude_m", float(pressure_altitude_m))))
 
 
 def sheet_cases(aircraft=AIRCRAFT):
-    return [Case(a, "concrete", 0.0, extra=_keys(cell, SHEETS[a][2]))
+    return [cell_case(a, cell.pressure_altitude_m, cell.oat_c, SHEETS[a][2])
             for a in aircraft for cell in SHEETS[a][1]().itertuples()]
 
 

@@ -16,7 +16,7 @@ def add(rep, processes, case_timeout_s, aircraft_root):
         "= 56.4 KCAS by its airspeed calibration: (a) the document's aeroplane and m-file thrust, (b) c172m's polar "
         "and the thrust its propeller produced in that cell. c172m is calibrated on this row's ground rolls, its "
         "totals over 50 ft and the chart's lift-off speed (three constants, aircraft/c172m/README.md). "
-        "c172_roll flies the document's polar (C_D0 = 0.10) and c172p is the jsbsim package's model, both at 1043 kg.")
+        "c172_roll flies the document's polar (C_D0 = 0.10) and c172p is the jsbsim package's model, all three at the chart's 2300 lb (its sea-level cells are the sheets' own below, flown once for both).")
     rep.manual = manual.paragraphs(section)
     add_sheets(rep, processes, case_timeout_s, aircraft_root)
     rep.tables[MANUAL_RULES] = section.rules
