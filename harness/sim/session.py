@@ -567,8 +567,9 @@ class Session:
         except jsbsim.BaseError as exc:
             raise RuntimeError(f"{self.profile.name}: JSBSim failed during the run ({exc})") from None
         latched = {name: fdm[name] for name in LATCHED}
-        result = to_timehistory(np.array(full_rows), self._names, np.array(nose_on), step, latched,
-                                self, c, fdm_mass_kg)
+        # the records laid end to end (a flat list converts several times faster than a list of rows)
+        raw = np.array(full_rows, dtype=float).reshape(-1, len(self._names))
+        result = to_timehistory(raw, self._names, np.array(nose_on), step, latched, self, c, fdm_mass_kg)
         result.engine = engine
         return result
 
@@ -693,7 +694,7 @@ class Session:
         fdm = self.fdm
         full_get, nose_get = self._full_getters, self._nose_getter
         every = max(1, int(round(self.rate_hz / RECORD_HZ)))
-        record, nose_append = full_rows.append, nose_on.append
+        record, nose_append = full_rows.extend, nose_on.append
         phase_i, n_i = CHANNELS.index("takeoff/phase"), CHANNELS.index("position/from-start-neu-n-ft")
         s_limit_ft = S_LIMIT_M / units.FT_M
         steps_limit = int(T_LIMIT_S * self.rate_hz)

@@ -297,7 +297,7 @@ def to_timehistory(raw, names, nose_on, n_steps, latched, session, conditions, f
                                     col["forces/fbz-gear-lbs"], phi, theta, psi)
     prop_n, _, prop_d = body_to_ned(col["forces/fbx-prop-lbs"], col["forces/fby-prop-lbs"],
                                     col["forces/fbz-prop-lbs"], phi, theta, psi)
-    df = pd.DataFrame({
+    columns = {
         "t_s": col["simulation/sim-time-sec"] - t_release,
         "phase": phase,
         "vg_mps": col["velocities/v-north-fps"] * units.FPS_MPS,
@@ -321,18 +321,18 @@ def to_timehistory(raw, names, nose_on, n_steps, latched, session, conditions, f
         "mixture": col["fcs/mixture-cmd-norm"],
         "qbar_pa": col["aero/qbar-psf"] * units.PSF_PA,
         "rho_kgm3": col["atmosphere/rho-slugs_ft3"] * units.SLUGFT3_KGM3,
-    })
+    }
     gear_names = tuple(c.name for c in session.xml.contacts)
-    wow_columns = []
-    for wheel in session.xml.contacts:
-        column = f"wow_{wheel.name.lower().replace(' ', '_')}"
-        df[column] = col[f"gear/unit[{wheel.unit}]/WOW"]
-        wow_columns.append(column)
-    df["wow"] = (df[wow_columns].to_numpy() > 0.5).any(axis=1).astype(float)
+    wows = {f"wow_{wheel.name.lower().replace(' ', '_')}": col[f"gear/unit[{wheel.unit}]/WOW"]
+            for wheel in session.xml.contacts}
+    columns.update(wows)
+    columns["wow"] = (np.column_stack(list(wows.values())) > 0.5).any(axis=1).astype(float) if wows else \
+        np.zeros(len(raw))
     if session.profile.document_aero:
-        df["alpha_wing_deg"] = col["aero/polar/alpha-wing-deg"]
-        df["h_wing_m"] = col["aero/h_b-mac-ft"] * session.model.span_m
-        df["phi_ground"] = col["aero/polar/phi-ground"]
+        columns["alpha_wing_deg"] = col["aero/polar/alpha-wing-deg"]
+        columns["h_wing_m"] = col["aero/h_b-mac-ft"] * session.model.span_m
+        columns["phi_ground"] = col["aero/polar/phi-ground"]
+    df = pd.DataFrame(columns)     # one constructor: a column added at a time costs a copy each
     events = detect_events(df, nose_on, latched, 1.0 / session.rate_hz, conditions.v_lof_cas_mps)
     climb = climb_figure(df, session.model, flown_mass_kg, conditions.v_screen_cas_mps)
     checks = run_checks(df, events, climb)
