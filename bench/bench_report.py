@@ -6,20 +6,30 @@ report is built as ``make report`` builds it (the default matrix and every secti
 given, without writing. Printed: the report's wall time, the same in bare take-offs (target of
 issue 18: <= 160), and each section's share, timed by wrapping the section modules' entry points.
 
-Also the floor its flights set: every JSBSim step the report's runs take (the matrix, the sections'
-cases, the climbs; counted in the workers through a shared counter), at the bare step cost, over
-the processes. The report cannot be faster than that on these cores without flying less; its wall
-time over the floor is what the harness adds (its own step loop, the workers, the hand methods,
-tables and figures). And the CPU time of the parent and of the workers: the report flies all its
-sections in one flight plan (``harness.reconcile.flightplan``) while the parent reconciles and
-draws, so its wall time is bounded below by their sum over the cores. Each section's time is
-then mostly its wait for its flights. Printed, not asserted: this machine is shared and noisy.
+Also the floor its flights set: every run the report's workers fly (the matrix, the sections' cases,
+the climbs) is recorded with its aircraft, case, settings and JSBSim steps, and after the report the
+same runs are flown again bare: the run's own set-up (``Session.run`` with its step loop replaced by
+``fdm.run()`` alone, the recorded number of times, nothing read), their CPU time summed. A step's
+cost depends on the aircraft and the phase (a c172_roll step in a long climb at altitude costs
+about a quarter more than one of its sea-level take-off), so the unit take-off's step cost would
+put the floor too low. The floor is that sum over the processes: the report cannot be faster on
+these cores without flying less. The workers' CPU over it is what the harness adds to each flight
+(its step loop, the records, the time history and its way back to the parent); the report's wall
+time over it also holds the parent's hand methods, tables and figures. And the CPU time of the
+parent and of the workers: the report flies all its sections in one flight plan
+(``harness.reconcile.flightplan``) while the parent reconciles and draws, so its wall time is
+bounded below by their sum over the cores. Each section's time is then mostly its wait for its
+flights. Printed, not asserted: this machine is shared and noisy.
 """
+import json
 import multiprocessing as mp
+import os
 import resource
 import sys
+import tempfile
 import time
 from pathlib import Path
+from types import SimpleNamespace
 
 sys.path.insert(0, str(Path(__file__).parent))
 
@@ -27,6 +37,7 @@ from bench_harness_run import bare_loop  # noqa: E402
 
 from harness.report import (aircraft_classes, all_cases, builtin_figures, build, density_altitude,  # noqa: E402
                             document_example, flight_manual)
+from harness.sim import session as session_module  # noqa: E402
 from harness.sim.session import Session  # noqa: E402
 
 PROCESSES = 2
@@ -44,16 +55,56 @@ def _timed(module, name, spent):
     setattr(module, name, wrapper)
 
 
-def _count_steps(counter):
-    """Every Session.run, in this process and in the workers it forks, adds its steps to ``counter``."""
+def _record_runs(folder):
+    """Every Session.run, in this process and in the workers it forks, appends what it flew to a file of
+    its process in ``folder``: the aircraft, the case, the settings a climb changes, the JSBSim steps."""
     run = Session.run
 
-    def counted(self, *args, **kwargs):
-        result = run(self, *args, **kwargs)
-        with counter.get_lock():
-            counter.value += int(result.n_steps)
+    def recorded(self, keys=None, regulatory_wind=False, conditions=None):
+        result = run(self, keys, regulatory_wind, conditions)
+        line = {"aircraft": self.profile.name, "keys": keys or {}, "regulatory_wind": regulatory_wind,
+                "properties": dict(self.properties), "climb_limit_s": self.climb_limit_s,
+                "n_steps": int(result.n_steps)}
+        with open(Path(folder) / f"{os.getpid()}.jsonl", "a") as f:
+            f.write(json.dumps(line) + "\n")
         return result
-    Session.run = counted
+    Session.run = recorded
+    return run
+
+
+def _runs(folder):
+    return [json.loads(line) for path in sorted(Path(folder).glob("*.jsonl")) for line in path.read_text().splitlines()]
+
+
+_sessions = {}
+
+
+def _bare_run(record):
+    """CPU time [s] of one recorded run flown bare: ``Session.run``'s set-up, then ``fdm.run()`` the recorded
+    number of times and nothing else (no records, no time history)."""
+    session = _sessions.get(record["aircraft"]) or _sessions.setdefault(record["aircraft"], Session(record["aircraft"]))
+    spent = []
+
+    def bare_fly(c, lean, lean_at, full_rows, nose_on):
+        run = session.fdm.run
+        start = time.process_time()
+        for _ in range(record["n_steps"]):
+            run()
+        spent.append(time.process_time() - start)
+        return record["n_steps"]
+
+    session.properties, session.climb_limit_s = record["properties"], record["climb_limit_s"]
+    session._fly = bare_fly
+    stub = SimpleNamespace(checks={}, n_steps=record["n_steps"], engine={})
+    session_module.to_timehistory = lambda *args, **kwargs: stub
+    session.run(record["keys"], regulatory_wind=record["regulatory_wind"])
+    return sum(spent)
+
+
+def bare_cpu_s(records, processes=PROCESSES):
+    """The CPU time [s] of every recorded run flown bare, summed (on ``processes`` workers)."""
+    with mp.get_context("fork").Pool(processes) as pool:
+        return sum(pool.map(_bare_run, sorted(records, key=lambda r: r["aircraft"]), chunksize=4))
 
 
 def _cpu_s():
@@ -66,8 +117,8 @@ def main():
     session = Session("c172_roll")
     n_steps = session.run({}).n_steps
     bare = min(bare_loop(n_steps) for _ in range(5))
-    steps = mp.get_context("fork").Value("q", 0)
-    _count_steps(steps)
+    folder = tempfile.mkdtemp(prefix="bench_report_")
+    unrecorded = _record_runs(folder)
     spent = {}
     for module, name in ((flight_manual, "add"), (density_altitude, "add"), (aircraft_classes, "add"),
                          (all_cases, "add_analysis"), (document_example, "add_builtin_notes"),
@@ -86,11 +137,19 @@ def main():
     print(f"harness report, {PROCESSES} processes          {wall:8.1f} s   ({rep.provenance['cases']} matrix cases, "
           f"{len(rep.failed)} failed)")
     print(f"report in bare take-offs            {wall / bare:8.0f}     (target <= 160)")
-    floor = steps.value * (bare / n_steps) / PROCESSES
-    if floor > 0:      # the counter reaches only workers forked from this process
-        print(f"its flights: {steps.value} JSBSim steps; bare, over {PROCESSES} processes {floor:6.1f} s = "
-              f"{floor / bare:.0f} bare take-offs (the floor)")
-        print(f"report over its floor               {wall / floor:8.2f}")
+    Session.run = unrecorded
+    records = _runs(folder)
+    n_all = sum(r["n_steps"] for r in records)
+    print(f"its flights: {len(records)} runs, {n_all} JSBSim steps; at the unit take-off's step cost, over "
+          f"{PROCESSES} processes {n_all * bare / n_steps / PROCESSES:.1f} s = {n_all / n_steps / PROCESSES:.0f} bare "
+          "take-offs")
+    bare_all = bare_cpu_s(records)
+    floor = bare_all / PROCESSES
+    print(f"the same runs flown bare: {bare_all:.1f} s CPU ({bare_all / n_all * 1e6:.1f} us a step, the unit take-off "
+          f"{bare / n_steps * 1e6:.1f}); over {PROCESSES} processes {floor:.1f} s = {floor / bare:.0f} bare take-offs "
+          "(the floor)")
+    print(f"report over its floor               {wall / floor:8.2f}")
+    print(f"the workers' CPU over the bare runs' {workers_cpu / bare_all:8.2f}")
     print(f"CPU: the workers {workers_cpu:.1f} s, the parent {parent_cpu:.1f} s: on {PROCESSES} cores at least "
           f"{(workers_cpu + parent_cpu) / PROCESSES:.1f} s; the report took {wall / ((workers_cpu + parent_cpu) / PROCESSES):.2f} "
           "times that")
