@@ -8,7 +8,7 @@ issue 18: <= 160), and each section's share, timed by wrapping the section modul
 
 Also the floor its flights set: every run the report's workers fly (the matrix, the sections' cases,
 the climbs) is recorded with its aircraft, case, settings and JSBSim steps, and after the report the
-same runs are flown again bare: the run's own set-up (``Session.run`` with its step loop replaced by
+same runs are flown again bare (``bench/bare_runs.py``): the run's own set-up (``Session.run`` with its step loop replaced by
 ``fdm.run()`` alone, the recorded number of times, nothing read), their CPU time summed. A step's
 cost depends on the aircraft and the phase (a c172_roll step in a long climb at altitude costs
 about a quarter more than one of its sea-level take-off), so the unit take-off's step cost would
@@ -21,23 +21,19 @@ parent and of the workers: the report flies all its sections in one flight plan
 bounded below by their sum over the cores. Each section's time is then mostly its wait for its
 flights. Printed, not asserted: this machine is shared and noisy.
 """
-import json
-import multiprocessing as mp
-import os
 import resource
 import sys
 import tempfile
 import time
 from pathlib import Path
-from types import SimpleNamespace
 
 sys.path.insert(0, str(Path(__file__).parent))
 
+from bare_runs import bare_cpu_s, record_runs, recorded_runs  # noqa: E402
 from bench_harness_run import bare_loop  # noqa: E402
 
 from harness.report import (aircraft_classes, all_cases, builtin_figures, build, density_altitude,  # noqa: E402
                             document_example, flight_manual)
-from harness.sim import session as session_module  # noqa: E402
 from harness.sim.session import Session  # noqa: E402
 
 PROCESSES = 2
@@ -55,58 +51,6 @@ def _timed(module, name, spent):
     setattr(module, name, wrapper)
 
 
-def _record_runs(folder):
-    """Every Session.run, in this process and in the workers it forks, appends what it flew to a file of
-    its process in ``folder``: the aircraft, the case, the settings a climb changes, the JSBSim steps."""
-    run = Session.run
-
-    def recorded(self, keys=None, regulatory_wind=False, conditions=None):
-        result = run(self, keys, regulatory_wind, conditions)
-        line = {"aircraft": self.profile.name, "keys": keys or {}, "regulatory_wind": regulatory_wind,
-                "properties": dict(self.properties), "climb_limit_s": self.climb_limit_s,
-                "n_steps": int(result.n_steps)}
-        with open(Path(folder) / f"{os.getpid()}.jsonl", "a") as f:
-            f.write(json.dumps(line) + "\n")
-        return result
-    Session.run = recorded
-    return run
-
-
-def _runs(folder):
-    return [json.loads(line) for path in sorted(Path(folder).glob("*.jsonl")) for line in path.read_text().splitlines()]
-
-
-_sessions = {}
-
-
-def _bare_run(record):
-    """CPU time [s] of one recorded run flown bare: ``Session.run``'s set-up, then ``fdm.run()`` the recorded
-    number of times and nothing else (no records, no time history)."""
-    session = _sessions.get(record["aircraft"]) or _sessions.setdefault(record["aircraft"], Session(record["aircraft"]))
-    spent = []
-
-    def bare_fly(c, lean, lean_at, full_rows, nose_on):
-        run = session.fdm.run
-        start = time.process_time()
-        for _ in range(record["n_steps"]):
-            run()
-        spent.append(time.process_time() - start)
-        return record["n_steps"]
-
-    session.properties, session.climb_limit_s = record["properties"], record["climb_limit_s"]
-    session._fly = bare_fly
-    stub = SimpleNamespace(checks={}, n_steps=record["n_steps"], engine={})
-    session_module.to_timehistory = lambda *args, **kwargs: stub
-    session.run(record["keys"], regulatory_wind=record["regulatory_wind"])
-    return sum(spent)
-
-
-def bare_cpu_s(records, processes=PROCESSES):
-    """The CPU time [s] of every recorded run flown bare, summed (on ``processes`` workers)."""
-    with mp.get_context("fork").Pool(processes) as pool:
-        return sum(pool.map(_bare_run, sorted(records, key=lambda r: r["aircraft"]), chunksize=4))
-
-
 def _cpu_s():
     """CPU time [s] of this process and of its children that have ended (the report's workers)."""
     me, children = resource.getrusage(resource.RUSAGE_SELF), resource.getrusage(resource.RUSAGE_CHILDREN)
@@ -118,7 +62,7 @@ def main():
     n_steps = session.run({}).n_steps
     bare = min(bare_loop(n_steps) for _ in range(5))
     folder = tempfile.mkdtemp(prefix="bench_report_")
-    unrecorded = _record_runs(folder)
+    unrecorded = record_runs(folder)
     spent = {}
     for module, name in ((flight_manual, "add"), (density_altitude, "add"), (aircraft_classes, "add"),
                          (all_cases, "add_analysis"), (document_example, "add_builtin_notes"),
@@ -138,12 +82,12 @@ def main():
           f"{len(rep.failed)} failed)")
     print(f"report in bare take-offs            {wall / bare:8.0f}     (target <= 160)")
     Session.run = unrecorded
-    records = _runs(folder)
+    records = recorded_runs(folder)
     n_all = sum(r["n_steps"] for r in records)
     print(f"its flights: {len(records)} runs, {n_all} JSBSim steps; at the unit take-off's step cost, over "
           f"{PROCESSES} processes {n_all * bare / n_steps / PROCESSES:.1f} s = {n_all / n_steps / PROCESSES:.0f} bare "
           "take-offs")
-    bare_all = bare_cpu_s(records)
+    bare_all = bare_cpu_s(records, PROCESSES)
     floor = bare_all / PROCESSES
     print(f"the same runs flown bare: {bare_all:.1f} s CPU ({bare_all / n_all * 1e6:.1f} us a step, the unit take-off "
           f"{bare / n_steps * 1e6:.1f}); over {PROCESSES} processes {floor:.1f} s = {floor / bare:.0f} bare take-offs "

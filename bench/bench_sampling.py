@@ -7,11 +7,15 @@ pilot's rotation speed sampled), without the cache, on 2 local worker processes,
 
 - the cases per second and the wall time per case; their ratio at the largest size over the
   smallest (issue 18: the same cost per case at 10 000 as at 500, a ratio near 1);
-- the throughput against bare JSBSim take-offs on the same cores: every case's JSBSim steps
-  (``whatif.csv``'s ``jsbsim_steps``) at the bare step cost of c172m on its own take-off script
-  (a bare ``FGFDMExec.run`` loop, measured in this run), divided by the cores, over the wall
-  time (issue 18 goal: >= 0.8). It holds everything the command costs: the start-up, the
-  workers, the flights, the hand methods, the tables, the bootstrap and the figures;
+- the throughput against bare JSBSim take-offs on the same cores (issue 18 goal: >= 0.8): every
+  case's JSBSim steps at the bare step cost, divided by the cores, over the wall time. It holds
+  everything the command costs: the start-up, the workers, the flights, the hand methods, the
+  tables, the bootstrap and the figures. The bare step cost is measured two ways: c172m's
+  default take-off flown bare (4000 steps from the load, before and after each size: the
+  machine drifts), and the run's own cases flown bare (``bench/bare_runs.py``: ``SAMPLED_BARE``
+  of its runs, drawn at random, through ``Session.run``'s set-up with ``fdm.run()`` alone, just
+  after it), which holds the sampled cases' own mix of phases (the climb to 50 ft, the leaning
+  at altitude), scaled by the drift the default take-off saw between the run and then;
 - the parent's peak resident memory (goal under 1 GB, the what-if issue's bound).
 
 ``--dask`` adds the largest size on a 2-worker local Dask cluster (issue 11: at least 0.9 of
@@ -26,15 +30,21 @@ import tempfile
 import time
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 
-from harness.cli import main as harness
-from harness.sim.quiet import quiet_stdout
-from harness.sim.session import Session
+sys.path.insert(0, str(Path(__file__).parent))
+
+from bare_runs import bare_cpu_s, record_runs, recorded_runs  # noqa: E402
+from harness.cli import main as harness  # noqa: E402
+from harness.sim.quiet import quiet_stdout  # noqa: E402
+from harness.sim.session import Session  # noqa: E402
 
 SAMPLES = ["mass_kg=triangular(900,1000,1043)", "mu=uniform(0.015,0.03)", "headwind_mps=normal(2,1.5)",
            "oat_c=normal(15,8)", "v_lof_mps=normal(24.2,0.5)"]
 PROCESSES = 2
+#: how many of a size's runs are flown again bare to measure its own bare step cost
+SAMPLED_BARE = 200
 
 
 def bare_step_s(aircraft="c172m", n_steps=4000, repeats=5):
@@ -59,14 +69,25 @@ def timed(n, executor):
             "--processes", str(PROCESSES), "--executor", executor]
     for s in SAMPLES:
         args += ["--sample", s]
-    with tempfile.TemporaryDirectory() as out:
+    with tempfile.TemporaryDirectory() as out, tempfile.TemporaryDirectory() as runs:
+        unrecorded = record_runs(runs)
         start = time.perf_counter()
-        with contextlib.redirect_stdout(io.StringIO()):
-            code = harness(args + ["--out", out])
+        try:
+            with contextlib.redirect_stdout(io.StringIO()):
+                code = harness(args + ["--out", out])
+        finally:
+            Session.run = unrecorded
         wall = time.perf_counter() - start
         frame = pd.read_csv(Path(out) / "whatif.csv", usecols=["sample", "jsbsim_steps"]) if code == 0 else None
+        records = recorded_runs(runs)
     steps = float(frame.groupby("sample")["jsbsim_steps"].first().sum()) if frame is not None else float("nan")
-    return wall, code, steps
+    return wall, code, steps, records
+
+
+def own_bare_step_s(records):
+    """The bare cost of one JSBSim step [s] of ``SAMPLED_BARE`` of the runs ``records``, drawn at random."""
+    picked = [records[i] for i in np.random.default_rng(0).permutation(len(records))[:SAMPLED_BARE]]
+    return bare_cpu_s(picked, PROCESSES) / sum(r["n_steps"] for r in picked)
 
 
 def main(argv=None):
@@ -78,20 +99,26 @@ def main(argv=None):
     per_case = {}
     before = bare_step_s()
     for n in sizes:
-        wall, code, steps = timed(n, "local")
+        wall, code, steps, records = timed(n, "local")
         after = bare_step_s()
-        # the machine's speed drifts: the bare step before and after the run, and their mean
+        own = own_bare_step_s(records)
+        # the machine's speed drifts: the bare step before and after the run, and their mean; the run's own
+        # cases, flown bare just after, scaled by the default take-off's drift from the run's mean to then
         step_s = 0.5 * (before + after)
-        bare = steps * step_s / PROCESSES
+        own_s = own * step_s / after
         per_case[n] = wall / n
         print(f"{n:6d} cases, {PROCESSES} processes       {n / wall:8.1f} cases/s  {1e3 * wall / n:7.1f} ms per case "
-              f"({wall:.0f} s, exit {code}); {steps / n:.0f} steps per case; bare c172m step {before * 1e6:.1f} us "
-              f"before, {after * 1e6:.1f} us after; throughput / bare {bare / wall:6.3f} (goal >= 0.8)")
+              f"({wall:.0f} s, exit {code}); {steps / n:.0f} steps per case")
+        print(f"   bare step: c172m's default take-off {before * 1e6:.1f} us before, {after * 1e6:.1f} us after; "
+              f"{min(SAMPLED_BARE, len(records))} of the run's {len(records)} cases flown bare after it "
+              f"{own * 1e6:.1f} us")
+        print(f"   throughput / bare: {steps * step_s / PROCESSES / wall:6.3f} at the default take-off's step, "
+              f"{steps * own_s / PROCESSES / wall:6.3f} at the run's own cases' (goal >= 0.8)")
         before = after
     if len(sizes) > 1:
         print(f"cost per case at {sizes[-1]} / at {sizes[0]}   {per_case[sizes[-1]] / per_case[sizes[0]]:8.3f}   (goal ~1)")
     if args.dask:
-        wall, code, _ = timed(sizes[-1], "dask")
+        wall, code, *_ = timed(sizes[-1], "dask")
         print(f"Dask, 2-worker local cluster     {sizes[-1] / wall:8.1f} cases/s (exit {code}); "
               f"Dask / local {per_case[sizes[-1]] * sizes[-1] / wall:6.3f} (goal >= 0.9)")
     peak_mb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
