@@ -8,12 +8,14 @@ issue 18: <= 160), and each section's share, timed by wrapping the section modul
 
 Also the floor its flights set: every run the report's workers fly (the matrix, the sections' cases,
 the climbs) is recorded with its aircraft, case, settings and JSBSim steps, and after the report the
-same runs are flown again bare (``bench/bare_runs.py``): the run's own set-up (``Session.run`` with its step loop replaced by
-``fdm.run()`` alone, the recorded number of times, nothing read), their CPU time summed. A step's
-cost depends on the aircraft and the phase (a c172_roll step in a long climb at altitude costs
-about a quarter more than one of its sea-level take-off), so the unit take-off's step cost would
-put the floor too low. The floor is that sum over the processes: the report cannot be faster on
-these cores without flying less. The workers' CPU over it is what the harness adds to each flight
+same runs are flown again bare (``bench/bare_runs.py``) on the same cores at once: the run's own
+set-up (``Session.run`` with its step loop replaced by ``fdm.run()`` alone, the recorded number of
+times, nothing read), their CPU time summed and scaled by the drift the unit take-off saw from the
+report to then. A step's cost depends on the aircraft and the phase (a c172_roll step in a long
+climb at altitude costs about a quarter more than one of its sea-level take-off), and two JSBSim
+processes at once each step slower than one alone, so the unit take-off's step cost would put the
+floor too low. The floor is that sum over the processes: the report cannot be faster on these
+cores without flying less. The workers' CPU over it is what the harness adds to each flight
 (its step loop, the records, the time history and its way back to the parent); the report's wall
 time over it also holds the parent's hand methods, tables and figures. And the CPU time of the
 parent and of the workers: the report flies all its sections in one flight plan
@@ -87,7 +89,8 @@ def main():
     print(f"its flights: {len(records)} runs, {n_all} JSBSim steps; at the unit take-off's step cost, over "
           f"{PROCESSES} processes {n_all * bare / n_steps / PROCESSES:.1f} s = {n_all / n_steps / PROCESSES:.0f} bare "
           "take-offs")
-    bare_all = bare_cpu_s(records, PROCESSES)
+    # flown just after the report's "after": scaled by the unit take-off's drift from the report's mean to then
+    bare_all = bare_cpu_s(records, PROCESSES) * bare / after
     floor = bare_all / PROCESSES
     print(f"the same runs flown bare: {bare_all:.1f} s CPU ({bare_all / n_all * 1e6:.1f} us a step, the unit take-off "
           f"{bare / n_steps * 1e6:.1f}); over {PROCESSES} processes {floor:.1f} s = {floor / bare:.0f} bare take-offs "
