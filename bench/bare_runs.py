@@ -62,8 +62,13 @@ def _bare_run(record):
     session.properties, session.climb_limit_s = record["properties"], record["climb_limit_s"]
     session._fly = bare_fly
     stub = SimpleNamespace(checks={}, n_steps=record["n_steps"], engine={})   # what Session.run reads of it
+    convert = session_module.to_timehistory
     session_module.to_timehistory = lambda *args, **kwargs: stub
-    session.run(record["keys"], regulatory_wind=record["regulatory_wind"])
+    try:
+        session.run(record["keys"], regulatory_wind=record["regulatory_wind"])
+    finally:
+        session_module.to_timehistory = convert
+        del session._fly
     return sum(spent)
 
 

@@ -89,4 +89,5 @@ def test_benchmarks_import(path):
     spec = importlib.util.spec_from_file_location(f"bench_{path.stem}", path)
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
-    assert callable(getattr(module, "main", None))
+    if path.name.startswith("bench_"):       # a benchmark; the others are their helpers
+        assert callable(getattr(module, "main", None))
