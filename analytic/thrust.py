@@ -236,6 +236,10 @@ class TabulatedThrusts(_PerCase):
         span = rel[:, -1]
         first = np.concatenate(([0.0], np.cumsum(span + 1.0)[:-1]))
         object.__setattr__(self, "_end_to_end", ((rel + first[:, None]).ravel(), first, span))
+        # each row's last panel of its own (past it, the padding): a query beyond the table takes it, as the
+        # row alone does
+        object.__setattr__(self, "_last_own_panel", np.arange(len(tables)) * width
+                           + np.array([t.airspeed_mps.size for t in tables]) - 2)
 
     @property
     def shape(self):
@@ -272,7 +276,7 @@ class TabulatedThrusts(_PerCase):
         width_i = np.arange(n) * width
         flat, first, last = self._end_to_end
         rel = np.clip(query - self.airspeed_mps[:, 0], 0.0, last) + first
-        last_i = width_i + width - 2
+        last_i = self._last_own_panel
         lo = np.clip(np.searchsorted(flat, rel, side="right") - 1, width_i, last_i)
         knots, values = self.airspeed_mps.ravel(), self.thrust_n.ravel()
         # the shift rounds: a query within a rounding step of a knot may land a panel or more off.

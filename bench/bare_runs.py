@@ -1,17 +1,25 @@
 """The bare cost of the very runs a command flew: each run recorded, then flown again with nothing but
-``fdm.run()`` (for the benches' floors, issue 18).
+``fdm.run()`` and the pilot's own procedure (for the benches' floors, issue 18).
 
-A JSBSim step's cost depends on the aircraft and on the phase of the flight (a c172_roll step
-in a long climb at altitude costs about a quarter more than one of its sea-level take-off,
-measured), so one take-off's step cost put a floor under a command's flights too low or too
-high. Here every ``Session.run`` of a command, in its process and in the workers it forks,
-appends what it flew to a file of its process: the aircraft, the case, the settings a climb
-changes, the JSBSim steps. ``bare_cpu_s`` then flies those runs again through ``Session.run``'s
-own set-up (the reset, the case, the atmosphere), its step loop replaced by ``fdm.run()`` the
-recorded number of times with nothing read, and sums the CPU time of those loops.
+A JSBSim step's cost depends on the aircraft and on the phase of the flight, and two JSBSim
+processes at once each step slower than one alone (shared caches), so one take-off on one core
+put a floor under a command's flights that was too low. Here every ``Session.run`` of a command,
+in its process and in the workers it forks, appends what it flew to a file of its process: the
+aircraft and the session's settings (rate, JSBSim root, aircraft folder), the case, the settings a climb
+changes, the JSBSim steps. ``bare_cpu_s`` then flies those runs again on the cores given,
+through ``Session.run``'s own set-up (the reset, the case, the atmosphere), with its step loop
+replaced by ``fdm.run()`` the recorded number of times and nothing read, and sums the CPU time of
+those loops. The one thing the loop still does is the manual's leaning above 3000 ft
+(``harness.sim.leaning``): it sets the mixture on the brakes and releases them, so without it a
+leaned run would stand on its brakes for all its steps. A jet's retry at idle (two flights,
+``Session.run``) is flown as one flight of both flights' steps.
+
+Not supported, and refused: a run given ``conditions=`` instead of keys, and a user's own script
+(its own step loop). No bench flies either.
 """
 import json
 import multiprocessing as mp
+import multiprocessing.util
 import os
 import time
 from pathlib import Path
@@ -26,12 +34,16 @@ def record_runs(folder):
     run = Session.run
 
     def recorded(self, keys=None, regulatory_wind=False, conditions=None):
+        if conditions is not None or self.user_script:
+            raise ValueError("bench/bare_runs.py: a run given conditions=, or of a user's script, cannot be flown "
+                             "again bare")
         result = run(self, keys, regulatory_wind, conditions)
-        line = {"aircraft": self.profile.name, "keys": keys or {}, "regulatory_wind": regulatory_wind,
-                "properties": dict(self.properties), "climb_limit_s": self.climb_limit_s,
-                "n_steps": int(result.n_steps)}
+        line = {"aircraft": self.profile.name, "rate_hz": self.rate_hz, "root": str(self.root),
+                "aircraft_root": str(self.aircraft_root) if self.aircraft_root is not None else None,
+                "keys": keys or {}, "regulatory_wind": regulatory_wind, "properties": dict(self.properties),
+                "climb_limit_s": self.climb_limit_s, "n_steps": int(result.n_steps)}
         with open(Path(folder) / f"{os.getpid()}.jsonl", "a") as f:
-            f.write(json.dumps(line) + "\n")
+            f.write(json.dumps(line, default=float) + "\n")
         return result
     Session.run = recorded
     return run
@@ -45,17 +57,31 @@ def recorded_runs(folder):
 _sessions = {}
 
 
+def _session(record):
+    key = (record["aircraft"], record["rate_hz"], record["root"], record["aircraft_root"])
+    if key not in _sessions:
+        _sessions[key] = Session(record["aircraft"], rate_hz=record["rate_hz"], root=record["root"],
+                                 aircraft_root=record["aircraft_root"])
+        # a pool's worker ends through multiprocessing's exit: its sandbox goes with it
+        multiprocessing.util.Finalize(_sessions[key], _sessions[key].close, exitpriority=10)
+    return _sessions[key]
+
+
 def _bare_run(record):
     """CPU time [s] of one recorded run's step loop flown bare (see the module's docstring)."""
-    aircraft = record["aircraft"]
-    session = _sessions.get(aircraft) or _sessions.setdefault(aircraft, Session(aircraft))
+    session = _session(record)
     spent = []
 
     def bare_fly(c, lean, lean_at, full_rows, nose_on):
         run = session.fdm.run
         start = time.process_time()
-        for _ in range(record["n_steps"]):
+        for step in range(record["n_steps"]):
             run()
+            if step == lean_at:        # as Session._fly: the leaning's next check, then the release
+                try:
+                    lean_at = step + next(lean)
+                except StopIteration:
+                    lean_at = -1
         spent.append(time.process_time() - start)
         return record["n_steps"]
 
@@ -73,7 +99,11 @@ def _bare_run(record):
 
 
 def bare_cpu_s(records, processes):
-    """The CPU time [s] of the step loops of ``records`` flown bare, summed (on ``processes`` forked workers,
-    so that the command's own process keeps its model of the harness)."""
-    with mp.get_context("fork").Pool(processes) as pool:
+    """The CPU time [s] of the step loops of ``records`` flown bare, summed (on ``processes`` forked workers
+    at once, as the command used its cores)."""
+    pool = mp.get_context("fork").Pool(processes)
+    try:
         return sum(pool.map(_bare_run, sorted(records, key=lambda r: r["aircraft"]), chunksize=4))
+    finally:
+        pool.close()       # not terminate: each worker's finalizers close its sessions
+        pool.join()

@@ -10,11 +10,10 @@ Also the floor its flights set: every run the report's workers fly (the matrix, 
 the climbs) is recorded with its aircraft, case, settings and JSBSim steps, and after the report the
 same runs are flown again bare (``bench/bare_runs.py``) on the same cores at once: the run's own
 set-up (``Session.run`` with its step loop replaced by ``fdm.run()`` alone, the recorded number of
-times, nothing read), their CPU time summed and scaled by the drift the unit take-off saw from the
-report to then. A step's cost depends on the aircraft and the phase (a c172_roll step in a long
-climb at altitude costs about a quarter more than one of its sea-level take-off), and two JSBSim
-processes at once each step slower than one alone, so the unit take-off's step cost would put the
-floor too low. The floor is that sum over the processes: the report cannot be faster on these
+times, nothing read but the manual's leaning above 3000 ft), their CPU time summed and scaled by
+the drift the unit take-off saw from the report to then. A step's cost depends on the aircraft and
+the phase of the flight, and two JSBSim processes at once each step slower than one alone, so the
+unit take-off's step cost on one core would put the floor elsewhere. The floor is that sum over the processes: the report cannot be faster on these
 cores without flying less. The workers' CPU over it is what the harness adds to each flight
 (its step loop, the records, the time history and its way back to the parent); the report's wall
 time over it also holds the parent's hand methods, tables and figures. And the CPU time of the
@@ -24,6 +23,7 @@ bounded below by their sum over the cores. Each section's time is then mostly it
 flights. Printed, not asserted: this machine is shared and noisy.
 """
 import resource
+import shutil
 import sys
 import tempfile
 import time
@@ -72,7 +72,10 @@ def main():
         _timed(module, name, spent)
     start = time.perf_counter()
     cpu0 = _cpu_s()
-    rep = build.build_report(processes=PROCESSES)
+    try:
+        rep = build.build_report(processes=PROCESSES)
+    finally:
+        Session.run = unrecorded
     wall = time.perf_counter() - start
     parent_cpu, workers_cpu = (now - before for now, before in zip(_cpu_s(), cpu0))
     # the machine's speed drifts: the bare take-off before and after the report, and their mean
@@ -83,14 +86,16 @@ def main():
     print(f"harness report, {PROCESSES} processes          {wall:8.1f} s   ({rep.provenance['cases']} matrix cases, "
           f"{len(rep.failed)} failed)")
     print(f"report in bare take-offs            {wall / bare:8.0f}     (target <= 160)")
-    Session.run = unrecorded
     records = recorded_runs(folder)
+    shutil.rmtree(folder)
     n_all = sum(r["n_steps"] for r in records)
     print(f"its flights: {len(records)} runs, {n_all} JSBSim steps; at the unit take-off's step cost, over "
           f"{PROCESSES} processes {n_all * bare / n_steps / PROCESSES:.1f} s = {n_all / n_steps / PROCESSES:.0f} bare "
           "take-offs")
-    # flown just after the report's "after": scaled by the unit take-off's drift from the report's mean to then
-    bare_all = bare_cpu_s(records, PROCESSES) * bare / after
+    # flown after the report: scaled by the unit take-off's drift from the report's mean to the bare flights'
+    bare_all = bare_cpu_s(records, PROCESSES)
+    then = 0.5 * (after + min(bare_loop(n_steps) for _ in range(5)))
+    bare_all *= bare / then
     floor = bare_all / PROCESSES
     print(f"the same runs flown bare: {bare_all:.1f} s CPU ({bare_all / n_all * 1e6:.1f} us a step, the unit take-off "
           f"{bare / n_steps * 1e6:.1f}); over {PROCESSES} processes {floor:.1f} s = {floor / bare:.0f} bare take-offs "

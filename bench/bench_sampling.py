@@ -14,8 +14,8 @@ pilot's rotation speed sampled), without the cache, on 2 local worker processes,
   default take-off flown bare (4000 steps from the load, before and after each size: the
   machine drifts), and the run's own cases flown bare (``bench/bare_runs.py``: ``SAMPLED_BARE``
   of its runs, drawn at random, through ``Session.run``'s set-up with ``fdm.run()`` alone, just
-  after it), which holds the sampled cases' own mix of phases (the climb to 50 ft, the leaning
-  at altitude), scaled by the drift the default take-off saw between the run and then;
+  after it, on both cores at once as the run used them), scaled by the drift the default
+  take-off saw between the run and then;
 - the parent's peak resident memory (goal under 1 GB, the what-if issue's bound).
 
 ``--dask`` adds the largest size on a 2-worker local Dask cluster (issue 11: at least 0.9 of
@@ -102,10 +102,11 @@ def main(argv=None):
         wall, code, steps, records = timed(n, "local")
         after = bare_step_s()
         own = own_bare_step_s(records)
+        then = 0.5 * (after + bare_step_s())
         # the machine's speed drifts: the bare step before and after the run, and their mean; the run's own
-        # cases, flown bare just after, scaled by the default take-off's drift from the run's mean to then
+        # cases, flown bare after it, scaled by the default take-off's drift from the run's mean to then
         step_s = 0.5 * (before + after)
-        own_s = own * step_s / after
+        own_s = own * step_s / then
         per_case[n] = wall / n
         print(f"{n:6d} cases, {PROCESSES} processes       {n / wall:8.1f} cases/s  {1e3 * wall / n:7.1f} ms per case "
               f"({wall:.0f} s, exit {code}); {steps / n:.0f} steps per case")

@@ -105,6 +105,18 @@ def test_tabulated_thrusts_take_each_rows_panel_as_a_search_of_that_row_alone(ro
             assert got[i] == (1.0 - w) * t.thrust_n[lo] + w * t.thrust_n[lo + 1], (i, q[i])
 
 
+def test_tabulated_thrusts_beyond_a_short_rows_end_give_its_last_thrust_to_the_bit():
+    # a short row is padded to the longest's width with its last thrust; a query past its end must take the
+    # row's own last panel (w = 1: the last thrust itself), not a padding panel, where (1 - w) a + w a rounds
+    # (hypothesis found it: 200.97 m/s on a row ending at 190.22 m/s gave -0.9589242746631386 for ...385)
+    short = TabulatedThrust(np.array([0.0, 1.0, 2.0, 3.0, 4.0, 190.21875]), np.sin(np.arange(6.0)))
+    long = TabulatedThrust(np.arange(30.0), np.cos(np.arange(30.0)))
+    stacked = TabulatedThrusts([short, long])
+    for q in (190.21875, 190.5, 200.97469956665392, 1e6):
+        assert stacked(np.array([q, 10.5]), 0.0, 1.225)[0] == short.thrust_n[-1]
+        assert stacked(np.full((8, 2), q), 0.0, 1.225)[0, 0] == short.thrust_n[-1]    # np.interp's branch
+
+
 def test_one_case_that_cannot_lift_off_fails_alone(cases):
     # 1043 kg with a thrust far below the friction of grass (Table 2's 0.08 x m g): no lift-off
     weak = replace(cases[1], thrust=ConstantThrust(300.0))

@@ -16,7 +16,8 @@ def add(rep, processes, case_timeout_s, aircraft_root):
         "= 56.4 KCAS by its airspeed calibration: (a) the document's aeroplane and m-file thrust, (b) c172m's polar "
         "and the thrust its propeller produced in that cell. c172m is calibrated on this row's ground rolls, its "
         "totals over 50 ft and the chart's lift-off speed (three constants, aircraft/c172m/README.md). "
-        "c172_roll flies the document's polar (C_D0 = 0.10) and c172p is the jsbsim package's model, all three at the chart's 2300 lb (its sea-level cells are the sheets' own below, flown once for both).")
+        "c172_roll flies the document's polar (C_D0 = 0.10) and c172p is the jsbsim package's model, all three at the "
+        "chart's 2300 lb (c172m's and c172_roll's cells are their sheets' sea-level cells below, flown once for both).")
     rep.manual = manual.paragraphs(section)
     add_sheets(rep, processes, case_timeout_s, aircraft_root)
     rep.tables[MANUAL_RULES] = section.rules
@@ -35,7 +36,8 @@ SHEET_AIR = "c172m's air segment (lift-off to 50 ft) per cell of the 172M sheet,
 
 def add_sheets(rep, processes, case_timeout_s, aircraft_root):
     section = sheets.build(processes=processes, case_timeout_s=case_timeout_s, aircraft_root=aircraft_root)
-    rep.failed += section.failed
+    # the manual's sea-level row flies c172m's and c172_roll's sea-level cells: a failed one is listed once
+    rep.failed += [f for f in section.failed if f not in rep.failed]
     rep.tables[SHEET_CELLS] = section.cells
     rep.notes[SHEET_CELLS] = (
         "c172m and c172_roll at 2300 lb against the 172M chart (flaps up, lift-off 52 KIAS, 59 KIAS at 50 ft), "

@@ -158,6 +158,7 @@ class Session:
                                  f"not {aircraft} (give no --aircraft with --script)")
             aircraft = self.user_script.aircraft
         self.profile = get_profile(aircraft, aircraft_root, root)
+        self.aircraft_root = aircraft_root          # a user's folder searched first, as given (or None)
         t = self.profile.technique
         self.technique = TECHNIQUES[t]() if isinstance(t, str) else t
         if not (np.isfinite(climb_limit_s) and climb_limit_s > 0.0):
