@@ -17,10 +17,12 @@ leaned run would stand on its brakes for all its steps. A jet's retry at idle (t
 Not supported, and refused: a run given ``conditions=`` instead of keys, and a user's own script
 (its own step loop). No bench flies either.
 """
+import contextlib
 import json
 import multiprocessing as mp
 import multiprocessing.util
 import os
+import tempfile
 import time
 from pathlib import Path
 from types import SimpleNamespace
@@ -29,7 +31,21 @@ from harness.sim import session as session_module
 from harness.sim.session import Session
 
 
-def record_runs(folder):
+@contextlib.contextmanager
+def recording():
+    """``with recording() as runs:`` inside, every ``Session.run`` (here and in the workers forked here) records
+    what it flew; on leaving, ``Session.run`` is itself again and ``runs`` holds the records, as dicts."""
+    runs = []
+    with tempfile.TemporaryDirectory(prefix="bare_runs_") as folder:
+        unrecorded = _record_runs(folder)
+        try:
+            yield runs
+        finally:
+            Session.run = unrecorded
+            runs.extend(_recorded_runs(folder))
+
+
+def _record_runs(folder):
     """From now on every ``Session.run`` appends what it flew to ``folder``; returns the unrecorded ``run``."""
     run = Session.run
 
@@ -49,8 +65,8 @@ def record_runs(folder):
     return run
 
 
-def recorded_runs(folder):
-    """The runs ``record_runs`` wrote to ``folder``, as dicts."""
+def _recorded_runs(folder):
+    """The runs ``_record_runs`` wrote to ``folder``, as dicts."""
     return [json.loads(line) for path in sorted(Path(folder).glob("*.jsonl")) for line in path.read_text().splitlines()]
 
 
@@ -78,10 +94,7 @@ def _bare_run(record):
         for step in range(record["n_steps"]):
             run()
             if step == lean_at:        # as Session._fly: the leaning's next check, then the release
-                try:
-                    lean_at = step + next(lean)
-                except StopIteration:
-                    lean_at = -1
+                lean_at = session_module.next_lean_step(lean, step)
         spent.append(time.process_time() - start)
         return record["n_steps"]
 

@@ -23,15 +23,13 @@ bounded below by their sum over the cores. Each section's time is then mostly it
 flights. Printed, not asserted: this machine is shared and noisy.
 """
 import resource
-import shutil
 import sys
-import tempfile
 import time
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).parent))
 
-from bare_runs import bare_cpu_s, record_runs, recorded_runs  # noqa: E402
+from bare_runs import bare_cpu_s, recording  # noqa: E402
 from bench_harness_run import bare_loop  # noqa: E402
 
 from harness.report import (aircraft_classes, all_cases, builtin_figures, build, density_altitude,  # noqa: E402
@@ -63,8 +61,6 @@ def main():
     session = Session("c172_roll")
     n_steps = session.run({}).n_steps
     bare = min(bare_loop(n_steps) for _ in range(5))
-    folder = tempfile.mkdtemp(prefix="bench_report_")
-    unrecorded = record_runs(folder)
     spent = {}
     for module, name in ((flight_manual, "add"), (density_altitude, "add"), (aircraft_classes, "add"),
                          (all_cases, "add_analysis"), (document_example, "add_builtin_notes"),
@@ -72,10 +68,8 @@ def main():
         _timed(module, name, spent)
     start = time.perf_counter()
     cpu0 = _cpu_s()
-    try:
+    with recording() as records:
         rep = build.build_report(processes=PROCESSES)
-    finally:
-        Session.run = unrecorded
     wall = time.perf_counter() - start
     parent_cpu, workers_cpu = (now - before for now, before in zip(_cpu_s(), cpu0))
     # the machine's speed drifts: the bare take-off before and after the report, and their mean
@@ -86,8 +80,6 @@ def main():
     print(f"harness report, {PROCESSES} processes          {wall:8.1f} s   ({rep.provenance['cases']} matrix cases, "
           f"{len(rep.failed)} failed)")
     print(f"report in bare take-offs            {wall / bare:8.0f}     (target <= 160)")
-    records = recorded_runs(folder)
-    shutil.rmtree(folder)
     n_all = sum(r["n_steps"] for r in records)
     print(f"its flights: {len(records)} runs, {n_all} JSBSim steps; at the unit take-off's step cost, over "
           f"{PROCESSES} processes {n_all * bare / n_steps / PROCESSES:.1f} s = {n_all / n_steps / PROCESSES:.0f} bare "

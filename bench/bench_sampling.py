@@ -35,7 +35,7 @@ import pandas as pd
 
 sys.path.insert(0, str(Path(__file__).parent))
 
-from bare_runs import bare_cpu_s, record_runs, recorded_runs  # noqa: E402
+from bare_runs import bare_cpu_s, recording  # noqa: E402
 from harness.cli import main as harness  # noqa: E402
 from harness.sim.quiet import quiet_stdout  # noqa: E402
 from harness.sim.session import Session  # noqa: E402
@@ -69,17 +69,12 @@ def timed(n, executor):
             "--processes", str(PROCESSES), "--executor", executor]
     for s in SAMPLES:
         args += ["--sample", s]
-    with tempfile.TemporaryDirectory() as out, tempfile.TemporaryDirectory() as runs:
-        unrecorded = record_runs(runs)
+    with tempfile.TemporaryDirectory() as out:
         start = time.perf_counter()
-        try:
-            with contextlib.redirect_stdout(io.StringIO()):
-                code = harness(args + ["--out", out])
-        finally:
-            Session.run = unrecorded
+        with recording() as records, contextlib.redirect_stdout(io.StringIO()):
+            code = harness(args + ["--out", out])
         wall = time.perf_counter() - start
         frame = pd.read_csv(Path(out) / "whatif.csv", usecols=["sample", "jsbsim_steps"]) if code == 0 else None
-        records = recorded_runs(runs)
     steps = float(frame.groupby("sample")["jsbsim_steps"].first().sum()) if frame is not None else float("nan")
     return wall, code, steps, records
 

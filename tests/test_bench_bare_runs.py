@@ -24,15 +24,12 @@ def _bare_runs():
     # above 3000 ft the manual leans on the brakes and then releases them: the re-flight must too
     ("c172m", {"pressure_altitude_m": 1524.0, "oat_c": 10.0}),
 ])
-def test_a_recorded_run_is_flown_again_bare_for_its_steps(tmp_path, aircraft, keys):
+def test_a_recorded_run_is_flown_again_bare_for_its_steps(aircraft, keys):
     bare_runs = _bare_runs()
-    unrecorded = bare_runs.record_runs(tmp_path)
-    try:
-        session = Session(aircraft)
+    session = Session(aircraft)
+    with bare_runs.recording() as records:
         result = session.run(keys)
-    finally:
-        Session.run = unrecorded
-    (record,) = bare_runs.recorded_runs(tmp_path)
+    (record,) = records
     assert record["aircraft"] == aircraft and record["keys"] == keys and record["aircraft_root"] is None
     assert record["n_steps"] == result.n_steps and record["climb_limit_s"] == session.climb_limit_s
     assert bare_runs._bare_run(record) > 0.0
@@ -51,12 +48,10 @@ def test_a_recorded_run_is_flown_again_bare_for_its_steps(tmp_path, aircraft, ke
     assert Session("c172_roll").run({}).timehistory["t_s"].size > 100
 
 
-def test_what_cannot_be_flown_again_is_refused(tmp_path):
+def test_what_cannot_be_flown_again_is_refused():
     bare_runs = _bare_runs()
     session = Session("c172_roll")
-    unrecorded = bare_runs.record_runs(tmp_path)
-    try:
-        with pytest.raises(ValueError, match="conditions="):
-            session.run(conditions=session.conditions({}))
-    finally:
-        Session.run = unrecorded
+    with bare_runs.recording() as records, pytest.raises(ValueError, match="conditions="):
+        session.run(conditions=session.conditions({}))
+    assert records == []
+    assert Session.run.__name__ == "run"        # itself again after a refusal too

@@ -40,13 +40,15 @@ TAILWINDS_KT = (2.0, 6.0, 10.0)
 STANDARD_OAT_C = 15.0
 
 
+#: the 172M chart's weight [lb], the sheets' fact
+CHART_WEIGHT_LB = sheets.SHEETS["c172m"][2]
 #: the rules' cases: the chart's weight, standard temperature at sea level
-RULES_KEYS = (("mass_kg", sheets.SHEETS["c172m"][2] * units.LB_KG), ("oat_c", STANDARD_OAT_C))
+RULES_KEYS = (("mass_kg", CHART_WEIGHT_LB * units.LB_KG), ("oat_c", STANDARD_OAT_C))
 
 
 def _row_case(aircraft, oat_c):
     """The sea-level row's case: the 172M sheet's cell at sea level and ``oat_c``, for any aircraft."""
-    return sheets.cell_case(aircraft, 0.0, oat_c, sheets.SHEETS["c172m"][2])
+    return sheets.cell_case(aircraft, 0.0, oat_c, CHART_WEIGHT_LB)
 
 
 def _cases():
@@ -164,13 +166,12 @@ def manual_factor(headwind_kt=0.0, grass=False, ground_roll=True, s_ground_m=1.0
 
 
 def _rules(by_case, v_lof):
-    std = RULES_KEYS
-    base = by_case[Case("c172m", "concrete", 0.0, extra=std)]
+    base = by_case[Case("c172m", "concrete", 0.0, extra=RULES_KEYS)]
     if not base.ok:
         return pd.DataFrame()
     g0, t0 = base.run.events["liftoff"]["s_m"], base.run.events["screen_50ft"]["s_m"]
     variants = [(w, "concrete") for w in HEADWINDS_KT + tuple(-x for x in TAILWINDS_KT)] + [(0.0, "grass")]
-    flown = [by_case[Case("c172m", surface, w, extra=std)] for w, surface in variants]
+    flown = [by_case[Case("c172m", surface, w, extra=RULES_KEYS)] for w, surface in variants]
     hand0, *hands = _hands([base.run] + [r.run for r in flown if r.ok], v_lof)
     hands = iter(hands)
     rows = []

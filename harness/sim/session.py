@@ -133,6 +133,15 @@ def _c172p_pitch_reference():
     return pitch_capacity(fdm, v_r_kcas), {k: profile.script_parameters[k] for k in PITCH_GAIN_KEYS}
 
 
+def next_lean_step(lean, step):
+    """The step at which the leaning (``lean_for_max_rpm``'s generator) looks again after ``step``; -1 once
+    it is done (the mixture set, the brakes released)."""
+    try:
+        return step + next(lean)
+    except StopIteration:
+        return -1
+
+
 class Session:
     """A JSBSim FDM with one aircraft loaded on the take-off script, reused across cases.
 
@@ -707,10 +716,7 @@ class Session:
         # The other events are latched by the script at their exact step (LATCHED).
         while run():
             if step == lean_at:
-                try:
-                    lean_at = step + next(lean)
-                except StopIteration:
-                    lean_at = -1
+                lean_at = next_lean_step(lean, step)
             if nose_down:
                 # until the nose leaves the ground after brake release: it may hop while the
                 # aircraft settles onto its gear from a start with the lowest wheel just touching

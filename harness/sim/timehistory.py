@@ -326,8 +326,7 @@ def to_timehistory(raw, names, nose_on, n_steps, latched, session, conditions, f
     wows = {f"wow_{wheel.name.lower().replace(' ', '_')}": col[f"gear/unit[{wheel.unit}]/WOW"]
             for wheel in session.xml.contacts}
     columns.update(wows)
-    columns["wow"] = (np.column_stack(list(wows.values())) > 0.5).any(axis=1).astype(float) if wows else \
-        np.zeros(len(raw))
+    columns["wow"] = (np.column_stack(list(wows.values())) > 0.5).any(axis=1).astype(float)
     if session.profile.document_aero:
         columns["alpha_wing_deg"] = col["aero/polar/alpha-wing-deg"]
         columns["h_wing_m"] = col["aero/h_b-mac-ft"] * session.model.span_m
