@@ -5,7 +5,10 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 
-.PHONY: test test-fast report bench clean
+# the suite on every core, a test file to a worker: a module's fixtures (its flights) are built once
+PYTEST := $(BIN)/pytest -q -n auto --dist loadfile
+
+.PHONY: test test-fast browser report bench clean
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -13,11 +16,16 @@ $(STAMP): pyproject.toml
 	$(BIN)/pip install --quiet -e '.[test]'
 	touch $(STAMP)
 
-test: $(STAMP)
-	$(BIN)/pytest -q
+test: $(STAMP) browser
+	$(PYTEST) --durations=15
 
 test-fast: $(STAMP)
-	$(BIN)/pytest -q -m "not jsbsim and not slow"
+	$(PYTEST) -m "not jsbsim and not slow"
+
+# Debian's chromium for the tests that render the pages (apt-get update first: a fresh machine's
+# package lists are empty); where it cannot be installed those tests skip, and fail under CI=true
+browser: $(STAMP)
+	@$(BIN)/python tests/browser.py
 
 report: $(STAMP)
 	$(BIN)/harness report --out results

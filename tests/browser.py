@@ -1,8 +1,11 @@
 """Headless Chromium for the pages the harness writes: the images load, and a screenshot has content.
 
-Debian's ``chromium`` is installed with apt-get where it is missing; where that is impossible the
-test is skipped, saying why.
+The project's set-up (``make test``) installs Debian's ``chromium`` where it is missing; a test that
+still finds none installs it here (``apt-get update`` first: a fresh machine's package lists are
+empty). Where that is impossible the test is skipped, saying why, except under ``CI=true``, where a
+browser test that cannot run fails: CI must not pass without looking at the pages.
 """
+import os
 import re
 import shutil
 import subprocess
@@ -18,16 +21,44 @@ FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-
          "--disable-background-networking", "--disable-component-update", "--disable-sync", "--hide-scrollbars"]
 
 
-def chromium():
+def _cannot(reason):
+    """Skip, saying why; under CI=true fail instead."""
+    if os.environ.get("CI", "").lower() == "true":
+        pytest.fail(f"CI=true and no browser: {reason}", pytrace=False)
+    pytest.skip(reason)
+
+
+def install_commands():
+    """The commands that install Debian's chromium here, or None where apt-get cannot run."""
+    if shutil.which("apt-get") is None:
+        return None
+    sudo = [] if os.geteuid() == 0 else (["sudo", "-n"] if shutil.which("sudo") else None)
+    if sudo is None:
+        return None
+    return [sudo + ["apt-get", "update", "-q"], sudo + ["apt-get", "install", "-y", "-q", "chromium"]]
+
+
+def ensure_installed():
+    """(the path of chromium, None), installing Debian's where it is missing; (None, why not) where impossible."""
     found = shutil.which("chromium")
     if found:
-        return found
-    if shutil.which("apt-get") is None:
-        pytest.skip("no chromium and no apt-get to install Debian's chromium")
-    proc = subprocess.run(["apt-get", "install", "-y", "-q", "chromium"], capture_output=True, text=True, timeout=600)
-    if proc.returncode != 0 or not shutil.which("chromium"):
-        pytest.skip(f"Debian's chromium could not be installed: {proc.stderr.strip()[-300:]}")
-    return shutil.which("chromium")
+        return found, None
+    commands = install_commands()
+    if commands is None:
+        return None, "no chromium, and no apt-get (as root or through sudo) to install Debian's chromium"
+    for command in commands:
+        proc = subprocess.run(command, capture_output=True, text=True, timeout=600)
+        if proc.returncode != 0:
+            return None, f"{' '.join(command)} failed: {proc.stderr.strip()[-300:]}"
+    found = shutil.which("chromium")
+    return (found, None) if found else (None, "apt-get installed chromium, but no chromium is on the PATH")
+
+
+def chromium():
+    found, why_not = ensure_installed()
+    if found is None:
+        _cannot(why_not)
+    return found
 
 
 def images_in_page(page_path, tmp_path):
@@ -80,3 +111,9 @@ def drawn_rows(pixels):
     """How many pixel rows hold more than the background (white): a blank page draws none."""
     rgb = pixels[..., :3]
     return int(((rgb < 0.9).any(axis=2)).any(axis=1).sum())
+
+
+if __name__ == "__main__":       # make test's set-up: install it before the tests need it
+    path, reason = ensure_installed()
+    print(f"chromium: {path}" if path else
+          f"chromium: not installed ({reason}); the browser tests skip, and fail under CI=true")
