@@ -1,10 +1,12 @@
-"""Wall time of ``harness report`` in bare take-offs, and where it goes (issue 18 item 4).
+"""Wall time of ``harness report`` in bare take-offs, and where it goes (issue 18 item 4, issue 26 item 3).
 
 A bare take-off is the bare JSBSim step loop of c172_roll's take-off on scripts/takeoff.xml at
 120 Hz (``bench_harness_run.bare_loop``), measured in this same run just before the report; the
-report is built as ``make report`` builds it (the default matrix and every section) on the cores
-given, without writing. Printed: the report's wall time, the same in bare take-offs (target of
-issue 18: <= 160), and each section's share, timed by wrapping the section modules' entry points.
+report is ``harness report`` as ``make report`` runs it (the default matrix and every section, the
+files written), in this process, on the cores given, first on a fresh cache and then again on the
+same cache and an unchanged tree. Printed: each run's wall time, the same in bare take-offs (issue
+26: the first <= 150, the second <= 30), and each section's share of the first, timed by wrapping
+the section modules' entry points.
 
 Also the floor its flights set: every run the report's workers fly (the matrix, the sections' cases,
 the climbs) is recorded with its aircraft, case, settings and JSBSim steps, and after the report the
@@ -22,8 +24,13 @@ parent and of the workers: the report flies all its sections in one flight plan
 bounded below by their sum over the cores. Each section's time is then mostly its wait for its
 flights. Printed, not asserted: this machine is shared and noisy.
 """
+import contextlib
+import io
+import os
 import resource
+import shutil
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -32,7 +39,9 @@ sys.path.insert(0, str(Path(__file__).parent))
 from bare_runs import bare_cpu_s, recording  # noqa: E402
 from bench_harness_run import bare_loop  # noqa: E402
 
-from harness.report import (aircraft_classes, all_cases, builtin_figures, build, density_altitude,  # noqa: E402
+from harness.cli import main as harness  # noqa: E402
+from harness.commands import report as report_command  # noqa: E402
+from harness.report import (aircraft_classes, all_cases, builtin_figures, density_altitude,  # noqa: E402
                             document_example, flight_manual)
 from harness.sim.session import Session  # noqa: E402
 
@@ -66,20 +75,44 @@ def main():
                          (all_cases, "add_analysis"), (document_example, "add_builtin_notes"),
                          (builtin_figures, "figures_of")):
         _timed(module, name, spent)
-    start = time.perf_counter()
-    cpu0 = _cpu_s()
-    with recording() as records:
-        rep = build.build_report(processes=PROCESSES)
-    wall = time.perf_counter() - start
-    parent_cpu, workers_cpu = (now - before for now, before in zip(_cpu_s(), cpu0))
+    cache_folder = tempfile.mkdtemp(prefix="bench_report_cache_")
+    os.environ["TAKEOFF_HARNESS_CACHE"] = cache_folder     # a fresh cache: the first report flies everything
+    out = tempfile.mkdtemp(prefix="bench_report_out_")
+    built = []
+    real_build = report_command.build_report
+
+    def build_report(**options):
+        built.append(real_build(**options))
+        return built[-1]
+    report_command.build_report = build_report
+    try:
+        start = time.perf_counter()
+        cpu0 = _cpu_s()
+        with recording() as records, contextlib.redirect_stdout(io.StringIO()):
+            code = harness(["report", "--out", out, "--processes", str(PROCESSES)])
+        wall = time.perf_counter() - start
+        parent_cpu, workers_cpu = (now - before for now, before in zip(_cpu_s(), cpu0))
+        # the same command again on the same cache and an unchanged tree
+        start = time.perf_counter()
+        with contextlib.redirect_stdout(io.StringIO()):
+            code_again = harness(["report", "--out", out, "--processes", str(PROCESSES)])
+        wall_again = time.perf_counter() - start
+    finally:
+        report_command.build_report = real_build
+        shutil.rmtree(cache_folder, ignore_errors=True)
+        shutil.rmtree(out, ignore_errors=True)
+    rep, again = built
     # the machine's speed drifts: the bare take-off before and after the report, and their mean
     after = min(bare_loop(n_steps) for _ in range(5))
     print(f"bare take-off before {bare * 1e3:.1f} ms, after {after * 1e3:.1f} ms")
     bare = 0.5 * (bare + after)
     print(f"bare take-off (c172_roll, {n_steps} steps)  {bare * 1e3:8.1f} ms")
-    print(f"harness report, {PROCESSES} processes          {wall:8.1f} s   ({rep.provenance['cases']} matrix cases, "
-          f"{len(rep.failed)} failed)")
-    print(f"report in bare take-offs            {wall / bare:8.0f}     (target <= 160)")
+    print(f"harness report, {PROCESSES} processes          {wall:8.1f} s   (exit {code}; {rep.provenance['cases']} matrix "
+          f"cases, {len(rep.failed)} failed; flights: {rep.provenance['flights']})")
+    print(f"report in bare take-offs            {wall / bare:8.0f}     (issue 26: <= 150 on a fresh cache)")
+    print(f"harness report again, same cache    {wall_again:8.2f} s   (exit {code_again}; flights: "
+          f"{again.provenance['flights']})")
+    print(f"the second in bare take-offs        {wall_again / bare:8.1f}     (issue 26: <= 30)")
     n_all = sum(r["n_steps"] for r in records)
     print(f"its flights: {len(records)} runs, {n_all} JSBSim steps; at the unit take-off's step cost, over "
           f"{PROCESSES} processes {n_all * bare / n_steps / PROCESSES:.1f} s = {n_all / n_steps / PROCESSES:.0f} bare "
@@ -92,7 +125,7 @@ def main():
     print(f"the same runs flown bare: {bare_all:.1f} s CPU ({bare_all / n_all * 1e6:.1f} us a step, the unit take-off "
           f"{bare / n_steps * 1e6:.1f}); over {PROCESSES} processes {floor:.1f} s = {floor / bare:.0f} bare take-offs "
           "(the floor)")
-    print(f"report over its floor               {wall / floor:8.2f}")
+    print(f"report over its floor               {wall / floor:8.2f}     (issue 26: <= 1.25)")
     print(f"the workers' CPU over the bare runs' {workers_cpu / bare_all:8.2f}")
     print(f"CPU: the workers {workers_cpu:.1f} s, the parent {parent_cpu:.1f} s: on {PROCESSES} cores at least "
           f"{(workers_cpu + parent_cpu) / PROCESSES:.1f} s; the report took {wall / ((workers_cpu + parent_cpu) / PROCESSES):.2f} "

@@ -79,6 +79,8 @@ def build_parser():
                      help="a folder of your own aircraft, searched first (or your copy of the project's: c172_roll/, c172m/)")
     rep.add_argument("--case-timeout-s", type=float, default=CASE_TIMEOUT_S,
                      help=f"wall-clock limit of one case [s] (default {CASE_TIMEOUT_S:g})")
+    rep.add_argument("--no-cache", action="store_true",
+                     help="fly every flight and build every table and figure; neither read nor write the cache")
     wi = sub.add_parser("whatif", help="a grid of take-offs (density altitude, mass, wind, surface) against the hand methods")
     _aircraft_options(wi)
     _script_option(wi)

@@ -182,3 +182,25 @@ def test_the_air_segments_candidates_as_measured(section):
     long = air[air[sheets.THRUST_TO_CHART] > 0.0]
     assert len(long) > 0
     assert (long[sheets.GROUND_WITH_THRUST] < -long[sheets.THRUST_TO_CHART]).all()
+
+
+def test_c172_roll_flies_the_sea_level_row_and_the_rest_is_one_whatif_away():
+    # issue 26 item 3: the report flies c172_roll on the 172M chart's sea-level row (5 cells, 0-40 C) only;
+    # the command it prints for the rest asks for every cell the chart prints above sea level
+    # (reference/poh_c172m_takeoff_2300lb.csv: 34 cells on 1000-8000 ft x 0-40 C) at the chart's 2300 lb,
+    # and for nothing outside those rows and columns
+    from harness.reconcile.grid import parse_grid
+    cases = sheets.sheet_cases(("c172_roll", "c172m"))
+    roll = [dict(c.extra) for c in cases if c.aircraft == "c172_roll"]
+    assert sorted((k["pressure_altitude_m"], k["oat_c"]) for k in roll) == [(0.0, t) for t in (0, 10, 20, 30, 40)]
+    assert sum(c.aircraft == "c172m" for c in cases) == 39            # c172m keeps every cell of the sheet
+    words = sheets.rest_of_sheet_command("c172_roll").split()
+    axes = parse_grid([words[i + 1] for i, w in enumerate(words) if w == "--grid"])
+    asked = {(round(h / units.FT_M), t) for h in axes["pressure_altitude_m"] for t in axes["oat_c"]}
+    chart = sheets.SHEETS["c172_roll"][1]()
+    above = chart[chart["pressure_altitude_ft"] > 0]
+    printed = {(round(r.pressure_altitude_ft), r.oat_c) for r in above.itertuples()}
+    assert len(printed) == 34 and printed <= asked
+    assert asked == {(h, t) for h in range(1000, 9000, 1000) for t in (0, 10, 20, 30, 40)}
+    mass = float(words[words.index("--set") + 1].split("=")[1])
+    assert mass == pytest.approx(2300.0 * units.LB_KG, abs=0.005)       # the chart's weight

@@ -6,6 +6,7 @@ fail); the default matrix is what `make report` runs.
 import base64
 import html
 import re
+import shutil
 from html.parser import HTMLParser
 
 import matplotlib.image as mpimg
@@ -31,9 +32,15 @@ CASES = [Case("c172_roll", "concrete", 0.0), Case("c172_roll", "grass", 10.0),
 
 
 @pytest.fixture(scope="module")
-def built(tmp_path_factory):
+def report_cache(tmp_path_factory):
+    """The cache the report below keeps its flights and itself in (issue 26 item 3)."""
+    return tmp_path_factory.mktemp("report-cache")
+
+
+@pytest.fixture(scope="module")
+def built(tmp_path_factory, report_cache):
     out = tmp_path_factory.mktemp("report")
-    rep = build_report(CASES, processes=2)
+    rep = build_report(CASES, processes=2, use_cache=True, cache_folder=report_cache)
     write_report(rep, out)
     return rep, out
 
@@ -92,12 +99,9 @@ def test_documents_figures_appear_in_the_comparison(built):
 
 def test_a_failed_case_is_shown_and_the_others_appear(built):
     rep, out = built
-    # besides the bad case, only c172_roll's hot and high cells of the 172M sheet fail (the document's
-    # C_D0 = 0.10 cannot climb there), each saying why with its excess power or that it found no v_R
-    others = [(label, why) for label, why in rep.failed if label != "c172_roll_concrete_0kt_mass_kg-1"]
-    assert len(others) == len(rep.failed) - 1
-    assert all(label.startswith("c172_roll_concrete_0kt_mass_kg1043.26_") and
-               ("excess power" in why or "no lift-off" in why) for label, why in others), others
+    # only the bad case fails: c172_roll flies the 172M sheet's sea-level row alone (issue 26), where its
+    # C_D0 = 0.10 still climbs to 50 ft; its hot and high cells, which could not, are no longer flown
+    assert [label for label, _ in rep.failed] == ["c172_roll_concrete_0kt_mass_kg-1"], rep.failed
     page = html.unescape((out / "report.html").read_text())
     assert "FAILED" in page and "mass_kg: must be > 0" in page
     cases = pd.read_csv(out / "cases.csv")
@@ -128,6 +132,44 @@ def test_html_is_self_contained(built):
     for src in parser.images:
         png = base64.b64decode(src.split(",", 1)[1], validate=True)
         assert png[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+PROVENANCE_OF_THE_RUN = ("- date (UTC): ", "- git commit: ", "- run time [s]: ", "- flights: ")
+
+
+def _numbers(out):
+    """report.md without the lines that say when and how it was made, and cases.csv."""
+    md = [line for line in (out / "report.md").read_text().splitlines() if not line.startswith(PROVENANCE_OF_THE_RUN)]
+    return md, (out / "cases.csv").read_bytes()
+
+
+def test_a_second_report_on_an_unchanged_tree_flies_nothing_and_says_the_same(built, report_cache, tmp_path):
+    # issue 26 item 3: the same cases, files and code: every flight and the report built from them are read
+    rep, out = built
+    flown = sum(rep.flown.values())
+    assert rep.read == 0 and flown > 100 and set(rep.flown) == {"c172_roll", "c172m", "c172p"}   # a fresh cache
+    again = build_report(CASES, processes=2, use_cache=True, cache_folder=report_cache)
+    assert (again.flown, again.from_cache) == ({}, True)
+    assert again.provenance["flights"].startswith(f"0 flown; the report and its {flown} flights read")
+    assert again.provenance["date (UTC)"] >= rep.provenance["date (UTC)"]     # its own provenance
+    write_report(again, tmp_path)
+    assert _numbers(tmp_path) == _numbers(out)
+
+
+def test_a_report_rebuilt_from_its_kept_flights_gives_the_same_files(built, report_cache, tmp_path):
+    # the flights alone read back (the whole report's entry removed): every table, case and figure is
+    # computed again from them, and agrees with the report that flew them to the byte
+    rep, out = built
+    flights_only = tmp_path / "cache"
+    shutil.copytree(report_cache / "flights", flights_only / "flights")
+    again = build_report(CASES, processes=2, use_cache=True, cache_folder=flights_only)
+    assert (again.flown, again.read, again.from_cache) == ({}, sum(rep.flown.values()), False)
+    write_report(again, tmp_path / "out")
+    assert _numbers(tmp_path / "out") == _numbers(out)
+    for png in (out / "figures").glob("*.png"):
+        assert (tmp_path / "out" / "figures" / png.name).read_bytes() == png.read_bytes(), png.name
+    for run in (out / "runs").rglob("*.csv"):
+        assert (tmp_path / "out" / run.relative_to(out)).read_bytes() == run.read_bytes(), run
 
 
 def test_provenance(built):

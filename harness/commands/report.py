@@ -20,10 +20,10 @@ def main(args):
     for a in aircraft:
         get_profile(a, args.aircraft_root)     # an unknown name or a bad profile: exit 2 before anything flies
     rep = build_report(processes=args.processes, case_timeout_s=args.case_timeout_s, aircraft_root=args.aircraft_root,
-                       class_aircraft=aircraft)
+                       class_aircraft=aircraft, use_cache=not args.no_cache)
     write_report(rep, args.out)
     print(f"report: {Path(args.out) / 'report.html'} ({rep.provenance['cases']} cases, "
-          f"{len(rep.failed)} failed, {rep.provenance['run time [s]']} s)")
+          f"{len(rep.failed)} failed, {rep.provenance['run time [s]']} s; flights: {rep.provenance['flights']})")
     for label, err in rep.failed:
         print(f"  FAILED {label}: {err}", file=sys.stderr)
     print(f"regression: {rep.regression}")

@@ -15,15 +15,18 @@ import numpy as np
 import pandas as pd
 
 
-def atomic_write_bytes(path, data):
+def atomic_write_bytes(path, data, durable=True):
+    """Write ``data`` to ``path`` through a temporary file and a rename. ``durable``: fsync first, so that
+    the file survives a power cut too (a cache entry, which can be flown again, need not)."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
     try:
         with os.fdopen(fd, "wb") as f:
             f.write(data)
-            f.flush()
-            os.fsync(f.fileno())
+            if durable:
+                f.flush()
+                os.fsync(f.fileno())
         os.replace(tmp, path)
     except BaseException:
         if os.path.exists(tmp):

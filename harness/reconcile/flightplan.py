@@ -22,7 +22,7 @@ import copy
 import os
 import pickle
 import threading
-from collections import deque
+from collections import Counter, deque
 from dataclasses import dataclass, field
 
 from harness.reconcile.executor import CASE_TIMEOUT_S, LocalExecutor, ModelLoadError, Outcome
@@ -145,8 +145,12 @@ class FlightPlan:
     plan (``executor``); a case it does not hold joins the plan's queue while the plan is open.
     """
 
-    def __init__(self, flights, processes=None, case_timeout_s=CASE_TIMEOUT_S, load=None):
+    def __init__(self, flights, processes=None, case_timeout_s=CASE_TIMEOUT_S, load=None, flight_cache=None):
         flights = list(flights)
+        self.flight_cache = flight_cache   # a ``flightcache.FlightCache``: kept flights land at once
+        self._cache_keys = []          # the cache key of each flight, by the pool's index
+        self.unsettled = False         # an outcome was a worker's death or time-out (not what the case gives)
+        self.flown = Counter()         # outcomes that came from the pool, by aircraft
         self.load = load or _Sessions     # specs -> a worker's state with ``sessions[spec]``
         self.specs = tuple(dict.fromkeys(f.spec for f in flights))
         self.processes = max(1, int(processes or os.cpu_count() or 1))
@@ -174,17 +178,32 @@ class FlightPlan:
             self._wanted[key] = self._wanted.get(key, 0) + 1
             if key in self._index:
                 continue
-            self._index[key] = len(self._flights)
+            index = len(self._flights)
+            self._index[key] = index
             self._flights.append((f, key))
-            self._feed.put(len(self._flights) - 1, (f.spec, f.case_fn, f.payload))
+            cache_key = self.flight_cache.key(f.spec, f.case_fn, f.payload) if self.flight_cache else None
+            self._cache_keys.append(cache_key)
+            kept = self.flight_cache.load(cache_key) if cache_key is not None else None
+            if kept is None:
+                self._feed.put(index, (f.spec, f.case_fn, f.payload))
+            else:                      # flown before with the same files, case and code: it lands now
+                self._landed_now(Outcome(index, *kept))
+
+    def _landed_now(self, outcome):
+        """(Under the lock.) An outcome is there: its readers may take it, its dependent flights queue."""
+        flight, key = self._flights[outcome.index]
+        self._landed[key] = outcome
+        if flight.then is not None and self._feed.open:
+            self._queue(flight.then(outcome))
+        self._lock.notify_all()
 
     def _land(self, outcome):
+        if self.flight_cache is not None:      # kept before anyone reads it: an interrupted job keeps it
+            self.flight_cache.store(self._cache_keys[outcome.index], outcome.value, outcome.error, outcome.kind)
         with self._lock:
-            flight, key = self._flights[outcome.index]
-            self._landed[key] = outcome
-            if flight.then is not None and self._feed.open:
-                self._queue(flight.then(outcome))
-            self._lock.notify_all()
+            self.flown[self._flights[outcome.index][0].spec.aircraft] += 1
+            self.unsettled = self.unsettled or outcome.kind == "worker"
+            self._landed_now(outcome)
 
     def _pool(self):
         # a worker's death or time-out names the pool; each batch puts its own model's name there
@@ -201,6 +220,10 @@ class FlightPlan:
                 self._lock.notify_all()
 
     def __enter__(self):
+        if not self._feed.pending():
+            self._over = True          # every flight was kept: no worker needs to load anything
+            _CURRENT.append(self)
+            return self
         pool = self._pool()
         try:
             # forked here, before the serving thread starts; only a worker that replaces a lost one

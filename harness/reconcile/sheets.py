@@ -1,7 +1,7 @@
 """Each aircraft against its own flight manual's whole take-off sheet, and the 172M sheet in energy terms.
 
-c172m and c172_roll fly every cell of the 172M chart at 2300 lb (``reference/poh_c172m_takeoff_2300lb.csv``),
-c172p every cell of the 172P chart at 2400 lb, flaps 10 deg (``reference/poh_c172p_takeoff_2400lb.csv``),
+c172m flies every cell of the 172M chart at 2300 lb (``reference/poh_c172m_takeoff_2300lb.csv``), c172_roll
+its sea-level row only (``SEA_LEVEL_ONLY``), c172p every cell of the 172P chart at 2400 lb, flaps 10 deg (``reference/poh_c172p_takeoff_2400lb.csv``),
 each with its manual's technique (``harness.sim.technique``). Evidence only: c172m's three
 constants were fitted on the sea-level row of its sheet and nothing else; c172p is the jsbsim
 package's model as it is.
@@ -40,6 +40,10 @@ SHEETS = {"c172m": ("172M, 2300 lb, flaps up", poh_c172m_sheet, 2300.0),
           "c172_roll": ("172M, 2300 lb, flaps up", poh_c172m_sheet, 2300.0),
           "c172p": ("172P, 2400 lb, flaps 10 deg", poh_c172p_sheet, 2400.0)}
 AIRCRAFT = tuple(SHEETS)
+#: c172_roll, the document's aeroplane, is +42 % long against the chart at sea level, and above it its
+#: C_D0 = 0.10 cannot climb to 50 ft: each of those cells flew 90 s past lift-off to show that, a quarter
+#: of the report's JSBSim steps (issue 26). The report flies its sea-level row and says how to fly the rest.
+SEA_LEVEL_ONLY = ("c172_roll",)
 #: the climb table's rows the energy analysis uses: the chart's altitudes
 CLIMB_TOP_FT = 8000.0
 FPM = 60.0 / units.FT_M
@@ -58,9 +62,28 @@ def cell_case(aircraft, pressure_altitude_m, oat_c, weight_lb):
                                                   ("pressure_altitude_m", float(pressure_altitude_m))))
 
 
+def sheet_of(aircraft):
+    """The chart cells ``aircraft`` flies: its manual's whole sheet, or its sea-level row (``SEA_LEVEL_ONLY``)."""
+    sheet = SHEETS[aircraft][1]()
+    return sheet[sheet["pressure_altitude_m"] == 0.0] if aircraft in SEA_LEVEL_ONLY else sheet
+
+
 def sheet_cases(aircraft=AIRCRAFT):
     return [cell_case(a, cell.pressure_altitude_m, cell.oat_c, SHEETS[a][2])
-            for a in aircraft for cell in SHEETS[a][1]().itertuples()]
+            for a in aircraft for cell in sheet_of(a).itertuples()]
+
+
+def rest_of_sheet_command(aircraft):
+    """The ``harness whatif`` that flies the cells of ``aircraft``'s sheet the report leaves out."""
+    sheet = SHEETS[aircraft][1]()
+    above = sheet[sheet["pressure_altitude_m"] > 0.0]
+    ft = sorted(above["pressure_altitude_ft"].unique())
+    step_ft = float(np.diff(ft).min()) if len(ft) > 1 else ft[0]
+    oat = sorted(above["oat_c"].unique())
+    oat_step = float(np.diff(oat).min()) if len(oat) > 1 else 1.0
+    return (f"harness whatif --aircraft {aircraft} --set mass_kg={SHEETS[aircraft][2] * units.LB_KG:.2f} "
+            f"--grid pressure_altitude_m={ft[0] * units.FT_M:g}:{ft[-1] * units.FT_M:g}:{step_ft * units.FT_M:g} "
+            f"--grid oat_c={oat[0]:g}:{oat[-1]:g}:{oat_step:g} --out DIR")
 
 
 def _climb_case(session, payload):
@@ -268,7 +291,8 @@ def paragraphs(section):
     out = []
     for a in dict.fromkeys(cells["aircraft"]):
         mine = cells[cells["aircraft"] == a]
-        out.append(f"Against its own manual's whole sheet ({mine['manual'].iloc[0]}, {len(mine)} cells): JSBSim {a} "
+        which = "sea-level row" if a in SEA_LEVEL_ONLY else "whole sheet"
+        out.append(f"Against its own manual's {which} ({mine['manual'].iloc[0]}, {len(mine)} cells): JSBSim {a} "
                    f"lifts off {_range(mine['lift-off vs manual [%]'])} from the chart's ground roll and passes 50 ft "
                    f"{_range(mine['over 50 ft vs manual [%]'])} from its total.")
     if not climbs.empty:

@@ -1,13 +1,16 @@
 """The report's sections in order: every number from the reconcile layer, arranged by the section modules."""
+import copy
 import datetime as dt
 import platform
 import time
+from pathlib import Path
 
 import pandas as pd
 
-from harness.io import provenance
+from harness.io import cache, provenance
 from harness.reconcile.executor import CASE_TIMEOUT_S
 from harness.reconcile import classes, manual, matrix, sheets
+from harness.reconcile.flightcache import FlightCache
 from harness.reconcile.flightplan import FlightPlan
 from harness.reconcile.matrix import cases_frame, default_matrix, run_matrix
 from harness.report import (aircraft_classes, all_cases, answer, builtin_figures, density_altitude,
@@ -15,19 +18,70 @@ from harness.report import (aircraft_classes, all_cases, answer, builtin_figures
 from harness.report.core import BUILTIN, Report, find_case
 
 def build_report(cases=None, processes=None, baseline=regression.BASELINE, with_manual=True,
-                 case_timeout_s=CASE_TIMEOUT_S, aircraft_root=None, class_aircraft=aircraft_classes.CLASS_AIRCRAFT):
+                 case_timeout_s=CASE_TIMEOUT_S, aircraft_root=None, class_aircraft=aircraft_classes.CLASS_AIRCRAFT,
+                 use_cache=False, cache_folder=None):
     """Fly the matrix and the sections' own cases; a ``Report`` with every table, note and figure.
 
     All the flights go into one ``FlightPlan`` first: each section below reads its own from it as
     they land, while the workers fly the next section's.
+
+    ``use_cache``: keep each flight (``harness.reconcile.flightcache``) and the report built from them
+    in ``cache_folder`` (default ``harness.io.cache.cache_dir()``). A flight kept with the same files
+    of its aircraft, case and code is read, not flown; a report whose every flight, the baseline and
+    the code are unchanged is read whole, its provenance (date, commit, run time) its own.
     """
     started = dt.datetime.now(dt.timezone.utc)
     t0 = time.perf_counter()
     cases = cases or default_matrix()
-    plan = FlightPlan(flights(cases, with_manual, class_aircraft, aircraft_root), processes, case_timeout_s)
+    planned = flights(cases, with_manual, class_aircraft, aircraft_root)
+    folder = Path(cache_folder) if cache_folder is not None else cache.cache_dir()
+    flight_cache = FlightCache(folder / "flights") if use_cache else None
+    key = (report_key(planned, flight_cache, baseline, cases, with_manual, class_aircraft)
+           if flight_cache is not None else None)
+    kept = cache.load_pickle(key, folder / "reports") if key is not None else None
+    if kept is not None:
+        kept.provenance.update(_when(started, t0), flights=f"0 flown; the report and its {kept.read} flights read "
+                               f"from the cache ({folder})")
+        kept.flown, kept.from_cache = {}, True
+        return kept
+    plan = FlightPlan(planned, processes, case_timeout_s, flight_cache=flight_cache)
     with plan:
-        return _build(cases, started, t0, processes, baseline, with_manual, case_timeout_s, aircraft_root,
-                      class_aircraft)
+        rep = _build(cases, started, t0, processes, baseline, with_manual, case_timeout_s, aircraft_root,
+                     class_aircraft)
+    rep.flown = dict(plan.flown)
+    flown = sum(rep.flown.values())
+    which = f" ({', '.join(f'{a} {n}' for a, n in rep.flown.items())})" if rep.flown else ""
+    if flight_cache is None:
+        rep.provenance["flights"] = f"{flown} flown{which} (no cache)"
+    else:
+        rep.read = flight_cache.read
+        rep.provenance["flights"] = f"{flown} flown{which}, {rep.read} read from the cache ({folder})"
+        if not plan.unsettled and plan.broken is None:    # a worker's death or time-out: not kept
+            kept = copy.copy(rep)
+            kept.read = flown + rep.read      # what a report read from the cache read in all
+            cache.store_pickle(key, kept, folder / "reports")
+    return rep
+
+
+def _when(started, t0):
+    """The provenance of this build, not of the one it was read from."""
+    return {"date (UTC)": started.isoformat(timespec="seconds"), "git commit": provenance.git_commit(),
+            "run time [s]": round(time.perf_counter() - t0, 1)}
+
+
+def report_key(planned, flight_cache, baseline, cases, with_manual, class_aircraft):
+    """A whole report's cache key: every planned flight's key (its aircraft's files, its case, the code),
+    the baseline it is compared with, and the options that choose its sections; None where a flight
+    cannot be kept. The flights that depend on another's outcome (a class aircraft's take-offs) follow
+    from their parent's key."""
+    keys = [flight_cache.key(f.spec, f.case_fn, f.payload) for f in planned]
+    if any(k is None for k in keys):
+        return None
+    baseline = Path(baseline)
+    options = {"cases": [repr(c) for c in cases], "with_manual": bool(with_manual),
+               "class_aircraft": list(class_aircraft or ()),
+               "baseline": cache.files_hash([baseline, baseline.parent / "tolerances.toml"])}
+    return cache.case_key({"code": cache.code_hash(), "versions": cache.versions(), "report": options}, keys)
 
 
 def flights(cases, with_manual, class_aircraft, aircraft_root):

@@ -23,6 +23,9 @@ class Report:
     frames: dict = field(default_factory=dict)      # a section's long frame of cases, for the answer
     answer: pd.DataFrame = None                     # harness.report.answer: the table the report opens with
     answer_sentences: list = field(default_factory=list)
+    flown: dict = field(default_factory=dict)       # flights flown for this report, by aircraft
+    read: int = 0                                   # flights read from the cache (harness.reconcile.flightcache)
+    from_cache: bool = False                        # the whole report was read from the cache
 
 
 def find_case(results, aircraft, surface, headwind_kt):

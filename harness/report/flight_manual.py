@@ -45,7 +45,9 @@ def add_sheets(rep, processes, case_timeout_s, aircraft_root):
         "speeds. c172m's three constants were fitted on the sea-level row of its sheet only; the rows above are "
         "evidence. c172p is the jsbsim package's model as it is: nothing is tuned on it. Its generic pilot "
         "rotates at the manual's lift-off speed to a fixed 8 deg attitude and lifts off about 4-5 kt above the "
-        "manual's speed, which lengthens its ground roll. A cell that failed is empty and listed as failed.")
+        "manual's speed, which lengthens its ground roll. A cell that failed is empty and listed as failed. "
+        f"c172_roll, the document's aeroplane, flies the sea-level row only (above it its C_D0 = 0.10 cannot climb "
+        f"to 50 ft); the rest of its sheet is one `{sheets.rest_of_sheet_command('c172_roll')}` away.")
     rep.tables[SHEET_CLIMB] = section.climbs
     rep.notes[SHEET_CLIMB] = (
         "Steady climbs at the table's speeds (KIAS through the manual's airspeed calibration), measured from 100 to "
