@@ -3,8 +3,8 @@
 What-if cases: one small JSON file per case, written by the worker that flew it.
 
 The key of a case is a hash of everything its rows depend on: the aircraft and the case's
-keys, the rate, every file of the JSBSim root a run can read (aircraft, engines, systems,
-scripts), the versions of Python, jsbsim, numpy, scipy and pandas, and the source of ``analytic/`` and
+keys, the rate, every file a run of that aircraft can read (``aircraft_hash``: its folder and those
+its XML includes, its profile, the root's engines, systems, scripts and reference figures), the versions of Python, jsbsim, numpy, scipy and pandas, and the source of ``analytic/`` and
 ``harness/``. Change any of them and the case is flown again. Each entry is written atomically
 as soon as its case has finished, so an interrupted grid keeps what it flew and its next run
 starts from there. Failed cases are not cached: a worker that died may not die again.
@@ -42,23 +42,6 @@ def cache_dir():
 
 def _digest(hashes):
     return hashlib.sha256(json.dumps(hashes, sort_keys=True).encode()).hexdigest()
-
-
-def model_hash(jsbsim_root, aircraft_root=None):
-    """Every file a run may read: the root's aircraft (or the user's copy), engines, systems, scripts, profiles
-    and the reference figures.
-
-    Built from ``provenance.file_hashes``, the per-file hashes the nightly's provenance records.
-    """
-    root = Path(jsbsim_root)
-    # the profiles of the stock aircraft too (harness.sim.profiles): how an aircraft is flown
-    # and reference/: a manual's speeds and the document's stall ratios are read from it
-    roots = [(root, [d for d in ("engine", "systems", "scripts", "profiles", "reference") if (root / d).is_dir()])]
-    if aircraft_root:
-        roots.append((Path(aircraft_root).parent, [Path(aircraft_root).name]))
-    else:
-        roots.append((root, ["aircraft"]))
-    return _digest(provenance.file_hashes(roots))
 
 
 @lru_cache(maxsize=None)

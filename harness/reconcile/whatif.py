@@ -255,8 +255,7 @@ def run_cases(aircraft, cases, regulatory_wind=False, processes=None, case_timeo
     flown_of = [None] * len(cases)
     if use_cache and keep is None:
         context = {"aircraft": aircraft, "rate_hz": 120.0, "regulatory_wind": bool(regulatory_wind),
-                   "model": cache.model_hash(JSBSIM_ROOT, profile.aircraft_dir.parent if profile.from_package
-                                             else aircraft_root),
+                   "model": cache.aircraft_hash(profile.aircraft_dir, profile.profile_file, JSBSIM_ROOT),
                    "code": cache.code_hash(), "versions": cache.versions()}
         for i, (given, keys) in enumerate(cases):
             keys_of[i] = cache.case_key(context, {"given": given, "keys": keys})
