@@ -1,48 +1,80 @@
-"""Peak memory of a 10 000-case what-if, measured, not extrapolated (issue 8: under 1 GB).
+"""The parent's memory per case of a what-if, measured at two sizes, not extrapolated (issue 8, issue 26 item 4).
 
-Runs ``harness whatif`` in this process (so that this process is the command's parent) on a
-c172m grid of mass x OAT x surface x wind, without the cache, and prints the parent's peak
-resident memory, the largest worker's, the bytes per case they come to, and the wall time.
-``--masses N`` scales the grid (100 masses: 10 000 cases, about 10 minutes on 2 cores).
+Runs ``harness whatif`` without the cache, each size in a fresh process (the peak resident memory
+of a process only grows), on c172m: a grid of mass x OAT x surface x wind, and a Latin hypercube
+sample of mass, OAT, wind and friction. Printed for each: the parent's peak resident memory at
+``--small`` and ``--large`` cases, the bytes per case between them (issue 26: at most 5 kB; the
+parent held every case's payload until the last had flown, 24 kB a case), the largest worker's
+peak, the wall time. At 10 000 cases a grid takes about 10 minutes on 2 cores.
 Printed, not asserted: this machine is shared and noisy.
 """
 import argparse
-import contextlib
-import io
-import resource
+import json
+import subprocess
 import sys
 import tempfile
-import time
-
-from harness.cli import main as harness
 
 OATS_C = "-5:40:5"            # 10
 SURFACES = "concrete,grass"   # 2
 WINDS_MPS = "-2,0,2,4,6"      # 5
+SAMPLED = ("mass_kg=uniform(900,1100)", "oat_c=uniform(-5,40)", "headwind_mps=uniform(-2,6)",
+           "mu=uniform(0.02,0.05)")
+
+
+def whatif_args(kind, n):
+    if kind == "grid":
+        masses = n // 100
+        return ["--grid", f"mass_kg=900:{900 + 2 * (masses - 1)}:2", "--grid", f"oat_c={OATS_C}",
+                "--grid", f"surface={SURFACES}", "--grid", f"headwind_mps={WINDS_MPS}"]
+    return [a for s in SAMPLED for a in ("--sample", s)] + ["--samples", str(n), "--seed", "1"]
+
+
+def measure(kind, n):
+    """Run one what-if in this process and print its figures as JSON (the child's side)."""
+    import contextlib
+    import io
+    import resource
+    import time
+
+    from harness.cli import main as harness
+    before_kb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+    with tempfile.TemporaryDirectory() as out:
+        start = time.perf_counter()
+        with contextlib.redirect_stdout(io.StringIO()), contextlib.redirect_stderr(io.StringIO()):
+            code = harness(["whatif", "--aircraft", "c172m", "--no-cache", "--processes", "2", *whatif_args(kind, n),
+                            "--out", out])
+        wall = time.perf_counter() - start
+    print(json.dumps({"code": code, "wall_s": wall, "before_kb": before_kb,
+                      "parent_kb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss,
+                      "worker_kb": resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss}))
 
 
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__)
-    parser.add_argument("--masses", type=int, default=100, help="masses on the grid (x 100 cases)")
+    parser.add_argument("--small", type=int, default=2000, help="cases of the smaller what-if (a multiple of 100)")
+    parser.add_argument("--large", type=int, default=10000, help="cases of the larger what-if (a multiple of 100)")
+    parser.add_argument("--kinds", default="grid,sampled", help="grid, sampled or both")
+    parser.add_argument("--child", nargs=2, metavar=("KIND", "N"), help=argparse.SUPPRESS)
     args = parser.parse_args(argv)
-    masses = f"900:{900 + 2 * (args.masses - 1)}:2"
-    n = args.masses * 100
-    before_kb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
-    with tempfile.TemporaryDirectory() as out:
-        start = time.perf_counter()
-        with contextlib.redirect_stdout(io.StringIO()):
-            code = harness(["whatif", "--aircraft", "c172m", "--no-cache", "--grid", f"mass_kg={masses}",
-                            "--grid", f"oat_c={OATS_C}", "--grid", f"surface={SURFACES}",
-                            "--grid", f"headwind_mps={WINDS_MPS}", "--out", out])
-        wall = time.perf_counter() - start
-    parent_kb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
-    worker_kb = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
-    print(f"cases                      {n}  (exit code {code})")
-    print(f"wall time                  {wall:8.1f} s  ({1e3 * wall / n:.1f} ms per case)")
-    print(f"parent peak RSS            {parent_kb / 1024:8.1f} MB  (before the grid {before_kb / 1024:.1f} MB; "
-          f"{1024 * (parent_kb - before_kb) / n:.0f} bytes per case)")
-    print(f"largest worker peak RSS    {worker_kb / 1024:8.1f} MB")
-    print("goal: the parent under 1 GB for 10 000 cases")
+    if args.child:
+        measure(args.child[0], int(args.child[1]))
+        return 0
+    for kind in args.kinds.split(","):
+        got = {}
+        for n in (args.small, args.large):
+            proc = subprocess.run([sys.executable, __file__, "--child", kind, str(n)], capture_output=True, text=True)
+            if proc.returncode != 0:
+                print(f"{kind} {n}: failed\n{proc.stderr[-2000:]}")
+                return 1
+            got[n] = json.loads(proc.stdout.strip().splitlines()[-1])
+            g = got[n]
+            print(f"{kind:8s} {n:6d} cases  exit {g['code']}  {g['wall_s']:7.1f} s ({1e3 * g['wall_s'] / n:.1f} ms a case)  "
+                  f"parent peak {g['parent_kb'] / 1024:7.1f} MB (before the what-if {g['before_kb'] / 1024:.1f} MB)  "
+                  f"largest worker {g['worker_kb'] / 1024:6.1f} MB")
+        small, large = got[args.small], got[args.large]
+        per_case = 1024 * (large["parent_kb"] - small["parent_kb"]) / (args.large - args.small)
+        print(f"{kind:8s} parent: {per_case / 1024:.2f} kB more per case from {args.small} to {args.large} cases "
+              "(issue 26: at most 5 kB)")
     return 0
 
 

@@ -61,6 +61,11 @@ def case_key(context, case):
     return hashlib.sha256(text.encode()).hexdigest()
 
 
+def holds(key, folder=None):
+    """Whether the cache has an entry for ``key`` (``load`` reads it)."""
+    return (Path(folder or cache_dir()) / f"{key}.json").is_file()
+
+
 def load(key, folder=None):
     path = Path(folder or cache_dir()) / f"{key}.json"
     try:

@@ -8,6 +8,8 @@ import struct
 import zlib
 
 import matplotlib
+import matplotlib.lines
+import matplotlib.patches
 import matplotlib.text
 import matplotlib.ticker
 
@@ -238,30 +240,109 @@ def distance_vs_density_altitude(frame, title, methods=("eq5", "eq23", "ode"), l
 WHATIF_SERIES = (("jsbsim_liftoff", "jsbsim", "JSBSim lift-off"), ("jsbsim_v_lof_crossing", "jsbsim", "JSBSim v_R crossing"),
                  ("ode", "jsbsim", "ode (b)"), ("eq23", "jsbsim", "eq23 (b)"), ("eq5", "jsbsim", "eq5 (b)"),
                  ("eq23", "document", "eq23 (a)"))
-ALONG = ("pressure_altitude_m", "density_altitude_m")
+#: the axes that set the density: a figure draws the distance against density altitude along them
+ALONG = ("pressure_altitude_m", "density_altitude_m", "oat_c")
 
 
-def _combination_label(keys, values):
-    values = values if isinstance(values, tuple) else (values,)
-    return ", ".join(f"{k} {v:g}" if isinstance(v, (int, float, np.floating)) else f"{k} {v}" for k, v in zip(keys, values))
+#: the most lines of one colour a what-if figure draws: a reader tells about six colours apart
+MOST_LINES = 6
+#: the most panels across of the flight-manual style chart
+MOST_PANELS = 3
 
 
-def whatif_distance_lines(frame, axes, labels):
+def _spread_values(values, most=MOST_LINES):
+    """At most ``most`` of the distinct ``values``, sorted and evenly spaced, the first and the last among them."""
+    values = sorted(set(values))
+    if len(values) <= most:
+        return values
+    return [values[i] for i in np.unique(np.round(np.linspace(0, len(values) - 1, most)).astype(int))]
+
+
+def _held_value(values):
+    """The value an axis not drawn is held at: the middle of its sorted values (the first of names)."""
+    values = sorted(set(values))
+    return values[0] if isinstance(values[0], str) else values[(len(values) - 1) // 2]
+
+
+def _value_text(value):
+    return f"{value:g}" if isinstance(value, (int, float, np.floating, np.integer)) else str(value)
+
+
+def _line_colours(values):
+    """A colour per value, none repeated: a sequential map for numbers, categorical colours for names."""
+    if values and isinstance(values[0], str):
+        return {v: f"C{k}" for k, v in enumerate(values)}
+    cmap = matplotlib.colormaps["viridis"]
+    at = np.linspace(0.0, 0.85, len(values)) if len(values) > 1 else [0.0]
+    return {v: cmap(a) for v, a in zip(values, at)}
+
+
+def _lines_and_bands(frame, x, colour_axis, rest):
+    """What a what-if panel draws: for each value of ``colour_axis`` shown (``_spread_values``), the line at
+    the ``rest`` axes' held values and the band of the distance over the rest, each against ``x``.
+
+    Returns (colour values shown, all its values, {rest axis: held value}, [(value, x, s, x_band, lo, hi)])."""
+    every = sorted(set(frame[colour_axis])) if colour_axis else [None]
+    shown = _spread_values(every) if colour_axis else [None]
+    held = {a: _held_value(frame[a]) for a in rest}
+    out = []
+    for value in shown:
+        part = frame if colour_axis is None else frame[frame[colour_axis] == value]
+        line = part
+        for a, v in held.items():
+            line = line[line[a] == v]
+        line = line.sort_values(x)
+        band = part.groupby(x, sort=True)["s_m"].agg(["min", "max"]) if rest else None
+        out.append((value, line[x].to_numpy(float), line["s_m"].to_numpy(float),
+                    None if band is None else band.index.to_numpy(float),
+                    None if band is None else band["min"].to_numpy(float),
+                    None if band is None else band["max"].to_numpy(float)))
+    return shown, every, held, out
+
+
+def _legend_below(fig, handles, title):
+    """The legend outside the data, under the panels (constrained layout keeps it clear of them)."""
+    fig.legend(handles=handles, loc="outside lower center", ncol=min(len(handles), 4), fontsize=8,
+               title=title, title_fontsize=8, frameon=False)
+
+
+def _colour_title(colour_axis, shown, every):
+    if colour_axis is None:
+        return None
+    return colour_axis + ("" if len(shown) == len(every) else f" ({len(shown)} of its {len(every)} values)")
+
+
+def _held_text(held, band):
+    if not held:
+        return ""
+    return ("lines at " + ", ".join(f"{a} = {_value_text(v)}" for a, v in held.items())
+            + (f"; band: the range over {', '.join(held)}" if band else ""))
+
+
+def whatif_distance_lines_figure(frame, axes, labels):
     """Small multiples, one panel per series (JSBSim and the hand methods): distance against density
-    altitude, a line per combination of the other grid axes (mass, temperature, wind, surface)."""
+    altitude (or the first grid axis), a line per value of the next grid axis (at most ``MOST_LINES``,
+    evenly spaced, a colour each), the other axes held at their middle value, with the band of the
+    distance over them; the legend under the panels. The figure, for a caller that inspects it."""
     ok = frame[frame["status"] == "ok"]
     along = next((a for a in ALONG if a in axes), axes[0] if axes else None)
     x = "density_altitude_m" if along in ALONG else along
     others = [a for a in axes if a != along]
+    colour_axis, rest = (others[0], others[1:]) if others else (None, [])
     names = {m: labels.get(m, m) for m, _, _ in WHATIF_SERIES}
-    fig, panels = plt.subplots(2, 3, figsize=(MAX_WIDTH_IN, 7.0), sharex=True, sharey=True)
+    fig, panels = plt.subplots(2, 3, figsize=(MAX_WIDTH_IN, 7.4), sharex=True, sharey=True, layout="constrained")
+    colours, shown, every, held = {}, [None], [None], {}
     for ax, (method, tm, title) in zip(panels.flat, WHATIF_SERIES):
         rows = ok[(ok["method"] == method) & (ok["thrust_model"] == tm)]
-        groups = rows.groupby(others, sort=True) if others else [((), rows)]
-        for k, (combination, part) in enumerate(groups):
-            part = part.sort_values(x)
-            ax.plot(part[x], part["s_m"], "o-", ms=3, color=f"C{k % 10}",
-                    label=_combination_label(others, combination) if others else None)
+        if rows.empty:
+            ax.set_title(f"{title}: not reached", fontsize=9)
+            continue
+        shown, every, held, drawn = _lines_and_bands(rows, x, colour_axis, rest)
+        colours = _line_colours(shown) if colour_axis else {None: "C0"}
+        for value, xs, s, xb, lo, hi in drawn:
+            if xb is not None:
+                ax.fill_between(xb, lo, hi, color=colours[value], alpha=0.15, lw=0)
+            ax.plot(xs, s, "o-", ms=3, color=colours[value])
         ax.set_title(title.replace(method, names.get(method, method)) if not method.startswith("jsbsim") else title,
                      fontsize=9)
         ax.grid(True, alpha=0.3)
@@ -270,15 +351,27 @@ def whatif_distance_lines(frame, axes, labels):
         ax.set_xlabel(x.replace("_m", " [m]").replace("_", " "), fontsize=9)
     for ax in panels[:, 0]:
         ax.set_ylabel("distance [m]", fontsize=9)
-    if others:
-        panels[0, 0].legend(fontsize=8, loc="upper left", title=", ".join(others), title_fontsize=8)
-    fig.tight_layout()
-    return _png(fig)
+    handles = [matplotlib.lines.Line2D([], [], marker="o", ms=3, color=c, label=_value_text(v))
+               for v, c in colours.items() if v is not None]
+    if rest:
+        handles.append(matplotlib.patches.Patch(color="0.5", alpha=0.3, label=f"range over {', '.join(rest)}"))
+    if handles:
+        _legend_below(fig, handles, _colour_title(colour_axis, shown, every))
+    if held:
+        fig.suptitle(_held_text(held, band=True), fontsize=9)
+    return fig
 
 
-def whatif_manual_chart(frame, axes):
-    """Flight-manual style: JSBSim's ground roll and total over 50 ft against OAT, a line per pressure
-    altitude, a panel per mass (the first value of any other axis); None without both PA and OAT axes."""
+def whatif_distance_lines(frame, axes, labels):
+    """``whatif_distance_lines_figure`` as PNG bytes."""
+    return _png(whatif_distance_lines_figure(frame, axes, labels))
+
+
+def whatif_manual_chart_figure(frame, axes):
+    """Flight-manual style: JSBSim's ground roll and total over 50 ft against OAT, a line per pressure altitude
+    (at most ``MOST_LINES``, evenly spaced), a panel per mass (at most ``MOST_PANELS``: the lightest, the
+    heaviest and one between), any other axis held at its first valid value, stated above; None without both
+    PA and OAT axes."""
     if not {"pressure_altitude_m", "oat_c"} <= set(axes):
         return None
     ok = frame[frame["status"] == "ok"]
@@ -287,30 +380,45 @@ def whatif_manual_chart(frame, axes):
     for a in rest:
         held[a] = sorted(ok[a].unique())[0]          # the value drawn: the first among the valid runs
         ok = ok[ok[a] == held[a]]
-    masses = sorted(ok["mass_kg"].unique()) if "mass_kg" in axes else [None]
-    fig, panels = plt.subplots(2, len(masses), figsize=(min(MAX_WIDTH_IN, 4.0 + 3.2 * len(masses)), 7.0),
-                               sharex=True, sharey="row", squeeze=False)
+    every_mass = sorted(ok["mass_kg"].unique()) if "mass_kg" in axes else [None]
+    masses = _spread_values(every_mass, MOST_PANELS) if "mass_kg" in axes else [None]
+    altitudes = _spread_values(ok["pressure_altitude_m"].unique())
+    every_altitude = sorted(ok["pressure_altitude_m"].unique())
+    colours = _line_colours(altitudes)
+    fig, panels = plt.subplots(2, len(masses), figsize=(min(MAX_WIDTH_IN, 4.0 + 3.2 * len(masses)), 7.4),
+                               sharex=True, sharey="row", squeeze=False, layout="constrained")
     for col, mass in enumerate(masses):
         part = ok if mass is None else ok[ok["mass_kg"] == mass]
         for row, (method, what) in enumerate((("jsbsim_liftoff", "ground roll (lift-off)"),
                                               ("jsbsim_screen_50ft", "total over 50 ft"))):
             ax = panels[row, col]
             rows = part[part["method"] == method]
-            for k, (pa, line) in enumerate(rows.groupby("pressure_altitude_m", sort=True)):
-                line = line.sort_values("oat_c")
-                ax.plot(line["oat_c"], line["s_m"], "o-", ms=3, color=f"C{k % 10}",
-                        label=f"{pa / units.FT_M:.0f} ft" if col == 0 and row == 0 else None)
+            for pa in altitudes:
+                line = rows[rows["pressure_altitude_m"] == pa].sort_values("oat_c")
+                ax.plot(line["oat_c"], line["s_m"], "o-", ms=3, color=colours[pa])
             ax.set_title(what + (f", {mass:g} kg" if mass is not None else ""), fontsize=9)
             ax.grid(True, alpha=0.3)
             ax.tick_params(labelsize=8)
         panels[1, col].set_xlabel("OAT [C]", fontsize=9)
     for row in range(2):
         panels[row, 0].set_ylabel("distance [m]", fontsize=9)
-    panels[0, 0].legend(fontsize=8, title="pressure altitude", title_fontsize=8, loc="upper left")
-    if rest:
-        fig.suptitle(", ".join(f"{a} = {v}" for a, v in held.items()), fontsize=9)
-    fig.tight_layout()
-    return _png(fig)
+    handles = [matplotlib.lines.Line2D([], [], marker="o", ms=3, color=colours[pa], label=f"{pa / units.FT_M:.0f} ft")
+               for pa in altitudes]
+    title = "pressure altitude" + ("" if len(altitudes) == len(every_altitude)
+                                   else f" ({len(altitudes)} of its {len(every_altitude)} values)")
+    _legend_below(fig, handles, title)
+    stated = [f"{a} = {_value_text(v)}" for a, v in held.items()]
+    if len(masses) < len(every_mass):
+        stated.append(f"{len(masses)} of {len(every_mass)} masses")
+    if stated:
+        fig.suptitle(", ".join(stated), fontsize=9)
+    return fig
+
+
+def whatif_manual_chart(frame, axes):
+    """``whatif_manual_chart_figure`` as PNG bytes, or None."""
+    fig = whatif_manual_chart_figure(frame, axes)
+    return None if fig is None else _png(fig)
 
 
 def _thin_ticks(values, most=8):

@@ -97,12 +97,19 @@ class DaskExecutor:
                                    dashboard_address=None, silence_logs=logging.CRITICAL)
         return Client(cluster), cluster
 
-    def map(self, payloads, progress=None):
+    def map(self, payloads, progress=None, done=None):
+        """``LocalExecutor.map``: the outcomes in order, or each handed to ``done`` as it lands."""
         from distributed import as_completed
         payloads = list(payloads)
         outcomes = [None] * len(payloads)
         if not payloads:
-            return []
+            return [] if done is None else None
+
+        def land(outcome):
+            if done is None:
+                outcomes[outcome.index] = outcome
+            else:
+                done(outcome)
         client, cluster = self._client()
         try:
             workers = max(1, len(client.scheduler_info()["workers"]))
@@ -114,21 +121,20 @@ class DaskExecutor:
             for future in as_completed(futures):
                 chunk = futures[future]
                 try:
-                    done = future.result()
+                    flown = future.result()
                 except Exception as exc:      # KilledWorker: its worker died twice with this chunk
                     for index, _ in chunk:
-                        outcomes[index] = Outcome(index, error=f"worker died: the Dask worker was lost running "
-                                                               f"this case ({type(exc).__name__}; {self.what})",
-                                                  kind="worker")
+                        land(Outcome(index, error=f"worker died: the Dask worker was lost running this case "
+                                                  f"({type(exc).__name__}; {self.what})", kind="worker"))
                 else:
-                    if done and done[0][0] == "load-error":
-                        raise ModelLoadError(done[0][1])
-                    for index, value, error, kind in done:
-                        outcomes[index] = Outcome(index, value, error, kind)
+                    if flown and flown[0][0] == "load-error":
+                        raise ModelLoadError(flown[0][1])
+                    for index, value, error, kind in flown:
+                        land(Outcome(index, value, error, kind))
                 if progress:
                     progress(len(chunk))
         finally:
             client.close()
             if cluster is not None:
                 cluster.close()
-        return outcomes
+        return outcomes if done is None else None

@@ -202,17 +202,24 @@ class LocalExecutor:
             raise
         self.workers += started
 
-    def map(self, payloads, progress=None):
-        """One ``Outcome`` per payload, in order; ``progress(n)`` is called as n more cases finish."""
-        payloads = list(payloads)
-        outcomes = [None] * len(payloads)
+    def map(self, payloads, progress=None, done=None):
+        """One ``Outcome`` per payload, in order; ``progress(n)`` is called as n more cases finish.
 
-        def done(outcome):
-            outcomes[outcome.index] = outcome
+        ``done(outcome)``: each outcome handed over as it lands, and not kept (``map`` returns None), so
+        that a caller reducing them as they come holds no more than it needs (a what-if of 100 000 cases).
+        """
+        payloads = list(payloads)
+        outcomes = [None] * len(payloads) if done is None else None
+
+        def landed(outcome):
+            if done is None:
+                outcomes[outcome.index] = outcome
+            else:
+                done(outcome)
             if progress:
                 progress(1)
         if payloads:
-            self.serve(ListFeed(payloads), done)
+            self.serve(ListFeed(payloads), landed)
         return outcomes
 
     def serve(self, feed, done):

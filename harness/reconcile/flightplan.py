@@ -295,7 +295,7 @@ class _PlanExecutor:
     def __init__(self, plan, spec, case_fn, what, fallback):
         self.plan, self.spec, self.case_fn, self.what, self.fallback = plan, spec, case_fn, what, fallback
 
-    def map(self, payloads, progress=None):
+    def map(self, payloads, progress=None, done=None):
         payloads = list(payloads)
         outcomes = [o if o is None or o.kind != "worker" else
                     Outcome(o.index, o.value, o.error.replace(POOL_WHAT, self.what), o.kind)
@@ -305,7 +305,11 @@ class _PlanExecutor:
             flown = self.fallback().map([payloads[i] for i in missing], progress)
             for i, o in zip(missing, flown):
                 outcomes[i] = Outcome(i, o.value, o.error, o.kind)
-        return outcomes
+        if done is None:
+            return outcomes
+        for o in outcomes:             # a plan's batches are a report section's: small, handed over at once
+            done(o)
+        return None
 
     def close(self):
         pass

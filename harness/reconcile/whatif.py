@@ -246,39 +246,80 @@ def run_cases(aircraft, cases, regulatory_wind=False, processes=None, case_timeo
     cases are flown, not taken from the cache). ``use_cache``: take the cases the cache holds
     (``harness.io.cache``) and store the others as they finish. ``frame.attrs["n_flown"]`` says
     how many were flown.
+
+    The cases are reconciled ``RECONCILE_CHUNK`` at a time as they land, in grid order, and what a
+    worker sent back is let go once its chunk's rows are made: the parent holds the rows, a few kB
+    a case, not every case's payload until the last has flown (issue 26 item 4).
     """
     profile = get_profile(aircraft, aircraft_root)
     keep = Path(keep_timehistories) if keep_timehistories else None
     if script is not None:
         use_cache = False         # a user's script is not in the cache's model hash
     keys_of = [None] * len(cases)
-    flown_of = [None] * len(cases)
+    todo = list(range(len(cases)))
     if use_cache and keep is None:
         context = {"aircraft": aircraft, "rate_hz": 120.0, "regulatory_wind": bool(regulatory_wind),
                    "model": cache.aircraft_hash(profile.aircraft_dir, profile.profile_file, JSBSIM_ROOT),
                    "code": cache.code_hash(), "versions": cache.versions()}
-        for i, (given, keys) in enumerate(cases):
-            keys_of[i] = cache.case_key(context, {"given": given, "keys": keys})
-            flown_of[i] = _compact(cache.load(keys_of[i], cache_folder))
-    todo = [i for i in range(len(cases)) if flown_of[i] is None]
+        keys_of = [cache.case_key(context, {"given": given, "keys": keys}) for given, keys in cases]
+        todo = [i for i in todo if not cache.holds(keys_of[i], cache_folder)]
+    rows = _ChunkedRows(cases, {i for i in range(len(cases))} - set(todo), keys_of, cache_folder)
+    rows.advance()                 # the chunks the cache holds whole, at once
     if todo:
         runner = executor_for(aircraft, len(todo), fly_and_reconcile, processes, aircraft_root=aircraft_root, script=script,
                               case_timeout_s=case_timeout_s, executor=executor, scheduler=scheduler)
         # a progress bar on stderr for grids that take more than a few seconds; silent off a terminal
         with tqdm(total=len(todo), desc=f"{aircraft} what-if", unit="case", delay=PROGRESS_AFTER_S,
                   disable=not sys.stderr.isatty(), file=sys.stderr) as bar:
-            outcomes = runner.map([_payload(*cases[i], regulatory_wind, keep / f"case{i:05d}" if keep else None,
-                                            keys_of[i], cache_folder) for i in todo], progress=bar.update)
-        for i, outcome in zip(todo, outcomes):
-            flown_of[i] = outcome.value if outcome.ok else outcome.error
-    frames = []
-    for first in range(0, len(cases), RECONCILE_CHUNK):   # rows as dicts for a chunk at a time, not all
-        chunk = range(first, min(first + RECONCILE_CHUNK, len(cases)))
-        ok = [i for i in chunk if isinstance(flown_of[i], dict)]
-        rows_of = dict(zip(ok, reconcile([flown_of[i] for i in ok])))
-        frames.append(pd.DataFrame([row for i in chunk for row in
-                                    (rows_of[i] if i in rows_of else failed_rows(*cases[i], flown_of[i]))]))
-    frame = pd.concat(frames, ignore_index=True) if frames else pd.DataFrame()
+            runner.map([_payload(*cases[i], regulatory_wind, keep / f"case{i:05d}" if keep else None,
+                                 keys_of[i], cache_folder) for i in todo], progress=bar.update,
+                       done=lambda outcome: rows.land(todo[outcome.index],
+                                                      outcome.value if outcome.ok else outcome.error))
+    frame = rows.frame()
     frame.attrs.update(axes=sorted({k for given, _ in cases for k in given}), n_cases=len(cases),
                        n_flown=len(todo))
     return frame
+
+
+class _ChunkedRows:
+    """The rows of a what-if, made a chunk of ``RECONCILE_CHUNK`` cases at a time in grid order as its cases land.
+
+    A landed case is its worker's payload (a dict) or its error (a string); a case the cache holds is
+    read when its chunk is made. Once a chunk's rows are made its payloads are let go.
+    """
+
+    def __init__(self, cases, cached, keys_of, cache_folder):
+        self.cases, self.cached, self.keys_of, self.cache_folder = cases, cached, keys_of, cache_folder
+        self.landed = {}
+        self.frames = []
+        self.first = 0                 # the first case of the chunk to be made next
+
+    def land(self, i, flown):
+        self.landed[i] = flown
+        self.advance()
+
+    def advance(self):
+        while self.first < len(self.cases):
+            chunk = range(self.first, min(self.first + RECONCILE_CHUNK, len(self.cases)))
+            if not all(i in self.landed or i in self.cached for i in chunk):
+                return
+            self.frames.append(self._rows(chunk))
+            for i in chunk:
+                self.landed.pop(i, None)
+            self.first = chunk.stop
+
+    def _flown(self, i):
+        if i in self.landed:
+            return self.landed[i]
+        kept = _compact(cache.load(self.keys_of[i], self.cache_folder))
+        return kept if kept is not None else "the cache lost this case while the grid flew: run the what-if again"
+
+    def _rows(self, chunk):
+        flown_of = {i: self._flown(i) for i in chunk}
+        ok = [i for i in chunk if isinstance(flown_of[i], dict)]
+        rows_of = dict(zip(ok, reconcile([flown_of[i] for i in ok])))
+        return pd.DataFrame([row for i in chunk for row in
+                             (rows_of[i] if i in rows_of else failed_rows(*self.cases[i], flown_of[i]))])
+
+    def frame(self):
+        return pd.concat(self.frames, ignore_index=True) if self.frames else pd.DataFrame()
