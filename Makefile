@@ -5,8 +5,9 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 
-# the suite on every core, a test file to a worker: a module's fixtures (its flights) are built once
-PYTEST := $(BIN)/pytest -q -n auto --dist loadfile
+# the suite on every core, a test file to a worker (files that share flights together, tests/conftest.py):
+# a module's fixtures (its flights) are built once
+PYTEST := $(BIN)/pytest -q -n auto --dist loadgroup
 
 .PHONY: test test-fast browser report bench clean
 

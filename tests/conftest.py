@@ -16,3 +16,30 @@ def _private_cache(tmp_path_factory):
     import os
     os.environ["TAKEOFF_HARNESS_CACHE"] = str(tmp_path_factory.mktemp("cache"))
     yield
+
+
+#: test files that read the same flights: one xdist group, so that one worker flies them once for both
+#: (``make test`` runs ``--dist loadgroup``; every other file is a group of its own, as ``--dist loadfile``)
+SHARED_FLIGHTS = {"test_c172m_sheets.py": "sheets", "test_install.py": "sheets"}
+
+
+def pytest_collection_modifyitems(items):
+    for item in items:
+        item.add_marker(pytest.mark.xdist_group(SHARED_FLIGHTS.get(item.path.name, item.path.name)))
+
+
+@pytest.fixture(scope="session")
+def sheet_flights(tmp_path_factory):
+    """c172m's and c172p's whole manual sheets (``harness.reconcile.sheets``), flown once into a cache that
+    the tests which fly the same cells read (the report's sheet section flies them too).
+
+    Returns (the section, the cache folder: its flights under ``flights/``, as ``harness report`` keeps them).
+    """
+    from harness.reconcile import sheets
+    from harness.reconcile.flightcache import FlightCache
+    from harness.reconcile.flightplan import FlightPlan
+    folder = tmp_path_factory.mktemp("sheet-flights")
+    aircraft = ("c172m", "c172p")
+    with FlightPlan(sheets.flights(aircraft=aircraft), processes=2, flight_cache=FlightCache(folder / "flights")):
+        section = sheets.build(aircraft=aircraft)
+    return section, folder

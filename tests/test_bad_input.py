@@ -97,10 +97,8 @@ def test_an_unreachable_scheduler_is_one_line_exit_2_within_40_s(tmp_path):
 
 
 def test_processes_below_one_exit_2():
-    import subprocess
-    import sys
+    import clirun
     for command in (["whatif", "--grid", "mass_kg=1000", "--out", "x"], ["report", "--out", "x"],
                     ["nightly"]):
-        got = subprocess.run([sys.executable, "-m", "harness.cli", *command, "--processes", "0"],
-                             capture_output=True, text=True, timeout=60)
+        got = clirun.run([*command, "--processes", "0"])
         assert got.returncode == 2 and "--processes: must be at least 1, got 0" in got.stderr, command

@@ -72,8 +72,8 @@ def test_a_case_that_cannot_climb_to_50_ft_says_so_with_its_excess_power():
 
 
 @pytest.fixture(scope="module")
-def section():
-    return sheets.build(aircraft=("c172m", "c172p"))
+def section(sheet_flights):
+    return sheet_flights[0]
 
 
 def test_every_cell_of_both_sheets_flew(section):

@@ -1,4 +1,5 @@
-"""``harness hand``: table, JSON, --set, --case, exit codes (through the real console entry point)."""
+"""``harness hand``: table, JSON, --set, --case, exit codes (the command run in this process, ``tests/clirun.py``;
+the closed pipe through ``python -m harness.cli`` of its own)."""
 import json
 import subprocess
 import sys
@@ -6,13 +7,14 @@ import sys
 import pytest
 
 import analytic
+import clirun
 from analytic.inputs import KEYS, build_case
 
 REQUIRED_METHODS = ("eq15", "eq5", "eq23", "euler", "ode")
 
 
 def run(*args):
-    proc = subprocess.run([sys.executable, "-m", "harness.cli", "hand", *args], capture_output=True, text=True)
+    proc = clirun.run(["hand", *args])
     return proc.returncode, proc.stdout, proc.stderr
 
 

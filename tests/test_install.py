@@ -2,8 +2,11 @@
 
 Builds the wheel, installs it (no dependencies: those come from the test's own environment,
 added by a .pth file, so no download is needed) into a fresh venv, and runs ``harness run``
-and ``harness report`` from a directory outside the checkout.
+and ``harness report`` from a directory outside the checkout; the report reads the sheet cells that
+the checkout's tests flew from the cache, which proves the wheel's aircraft files are the checkout's.
 """
+import os
+import re
 import site
 import subprocess
 import sys
@@ -21,16 +24,18 @@ def _run(*args, **kw):
     return subprocess.run(args, capture_output=True, text=True, **kw)
 
 
-def test_wheel_runs_outside_the_checkout(tmp_path):
+def test_wheel_runs_outside_the_checkout(tmp_path, sheet_flights):
     dist = tmp_path / "dist"
     got = _run(sys.executable, "-m", "pip", "wheel", "--no-deps", "-q", "-w", str(dist),
                str(REPO_ROOT))
     assert got.returncode == 0, got.stderr
     [wheel] = dist.glob("takeoff_harness-*.whl")
     venv = tmp_path / "venv"
-    assert _run(sys.executable, "-m", "venv", str(venv)).returncode == 0
+    # a venv without its own pip (ensurepip costs seconds); this environment's pip installs into it
+    assert _run(sys.executable, "-m", "venv", "--without-pip", str(venv)).returncode == 0
     python = venv / "bin" / "python"
-    got = _run(str(python), "-m", "pip", "install", "-q", "--no-deps", "--no-index", str(wheel))
+    got = _run(sys.executable, "-m", "pip", "--python", str(python), "install", "-q", "--no-deps", "--no-index",
+               str(wheel))
     assert got.returncode == 0, got.stderr
     purelib = Path(_run(str(python), "-c", "import sysconfig; print(sysconfig.get_paths()['purelib'])").stdout.strip())
     (purelib / "deps.pth").write_text("\n".join(site.getsitepackages() + [sysconfig.get_paths()["purelib"]]) + "\n")
@@ -42,7 +47,17 @@ def test_wheel_runs_outside_the_checkout(tmp_path):
     got = _run(harness, "run", "--aircraft", "c172m", "--out", "out", cwd=away)
     assert got.returncode == 0, got.stderr
     assert (away / "out" / "run.json").is_file()
-    got = _run(harness, "report", "--out", "rep", "--processes", "2", cwd=away, timeout=600)
+    # the report from the wheel reads the sheet cells that the checkout flew (tests/conftest.py): a flight's
+    # key holds every file its aircraft's runs read, so they are read only if the wheel's files are the
+    # checkout's, byte for byte; the rest of the report flies from the wheel
+    _, flights = sheet_flights
+    env = dict(os.environ, TAKEOFF_HARNESS_CACHE=str(flights))
+    got = _run(harness, "report", "--out", "rep", "--processes", "2", cwd=away, timeout=600, env=env)
     assert got.returncode == 0, got.stderr
     assert (away / "rep" / "report.html").is_file()
-    assert "Against the flight manual" in (away / "rep" / "report.md").read_text()
+    md = (away / "rep" / "report.md").read_text()
+    assert "Against the flight manual" in md
+    [line] = [x for x in md.splitlines() if "read from the cache" in x]
+    flown, read = (int(n) for n in re.search(r"(\d+) flown.*?, (\d+) read from the cache", line).groups())
+    from harness.reconcile import sheets
+    assert read == len(sheets.flights(aircraft=("c172m", "c172p"))) and flown > 0, line   # those, and only those

@@ -4,12 +4,11 @@ Directions (document section 8): s_G grows with mass, friction, uphill slope, te
 pressure altitude, v_LOF and tailwind; it shrinks with headwind. Flown as one batch on all
 cores, which also checks that a batch returns what single runs return.
 """
-import subprocess
-import sys
 
 import numpy as np
 import pytest
 
+import clirun
 from analytic.atmosphere import density_kgm3
 from harness.reconcile.batch import run_batch
 from harness.sim.session import Session
@@ -66,7 +65,7 @@ def test_jsbsim_air_is_the_isa_at_the_pressure_altitude(batch):
 
 
 def harness(*args):
-    proc = subprocess.run([sys.executable, "-m", "harness.cli", *args], capture_output=True, text=True)
+    proc = clirun.run(args)
     return proc.returncode, proc.stdout, proc.stderr
 
 

@@ -4,20 +4,19 @@ Verified the only way that counts: by flying JSBSim at the answer (it fits) and 
 does not), and by evaluating each hand method at its own answer (it gives the runway).
 """
 import json
-import subprocess
-import sys
 
 import pytest
+
+import clirun
 
 from analytic import METHODS, build_case
 from harness.reconcile.batch import run_batch
 
 pytestmark = pytest.mark.jsbsim
-CLI = [sys.executable, "-m", "harness.cli"]
 
 
 def _limit(*args):
-    got = subprocess.run(CLI + ["limit", *args], capture_output=True, text=True, timeout=300)
+    got = clirun.run(["limit", *args])
     return got.returncode, got.stdout, got.stderr
 
 

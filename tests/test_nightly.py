@@ -18,6 +18,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
+import clirun
 from harness.io import history
 from harness.io.junit import junit_xml
 from harness.reconcile.nightly import Check, what_changed
@@ -36,9 +37,9 @@ grid = { surface = "concrete,grass" }
 
 
 def nightly(tmp, *extra, env=None):
-    args = CLI + ["nightly", "--suite", str(tmp / "suite.toml"), "--baseline", str(tmp / "baseline"),
+    args = ["nightly", "--suite", str(tmp / "suite.toml"), "--baseline", str(tmp / "baseline"),
                   "--history", str(tmp / "history.sqlite"), "--out", str(tmp / "out"), *extra]
-    return subprocess.run(args, capture_output=True, text=True, env=env, timeout=600)
+    return clirun.run(args, env=env)
 
 
 def junit_failures(path):
@@ -83,7 +84,7 @@ def test_a_malformed_or_missing_suite_exits_2_naming_it(tmp_path):
     (tmp_path / "suite.toml").write_text("[[group]]\nname = 'x'\naircraft = ['c172m']\ngrid = { oat_c = '0:x:1' }\n")
     got = nightly(tmp_path, "--update-baseline", "--reason", "r")
     assert got.returncode == 2 and "suite.toml" in got.stderr and "oat_c" in got.stderr
-    got = subprocess.run(CLI + ["nightly", "--suite", str(tmp_path / "none.toml")], capture_output=True, text=True)
+    got = clirun.run(["nightly", "--suite", str(tmp_path / "none.toml")])
     assert got.returncode == 2 and "none.toml" in got.stderr
 
 
@@ -301,9 +302,8 @@ def test_a_nightly_killed_halfway_leaves_the_history_unchanged(small, tmp_path):
 @pytest.mark.jsbsim
 def test_history_prints_and_plots_a_figure(small, tmp_path):
     nightly(small)
-    got = subprocess.run(CLI + ["history", "--history", str(small / "history.sqlite"), "--figure",
-                                "jsbsim_liftoff.s_m", "--plot", str(tmp_path / "h.png")],
-                         capture_output=True, text=True)
+    got = clirun.run(["history", "--history", str(small / "history.sqlite"), "--figure",
+                                "jsbsim_liftoff.s_m", "--plot", str(tmp_path / "h.png")])
     assert got.returncode == 0, got.stderr
     assert "c172m, surface grass jsbsim_liftoff.s_m" in got.stdout
     assert (tmp_path / "h.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
@@ -313,8 +313,8 @@ def test_history_prints_and_plots_a_figure(small, tmp_path):
 
 @pytest.mark.jsbsim
 def test_the_committed_suite_passes_on_the_committed_baseline(tmp_path):
-    got = subprocess.run(CLI + ["nightly", "--history", str(tmp_path / "h.sqlite"), "--out", str(tmp_path / "out"),
-                                "--junit", str(tmp_path / "j.xml")], capture_output=True, text=True, timeout=900)
+    got = clirun.run(["nightly", "--history", str(tmp_path / "h.sqlite"), "--out", str(tmp_path / "out"),
+                                "--junit", str(tmp_path / "j.xml")], timeout=900)
     assert got.returncode == 0, got.stderr[-3000:]
     tests, failures, _ = junit_failures(tmp_path / "j.xml")
     assert failures == 0 and tests > 1000

@@ -5,26 +5,22 @@ number with its source in a comment), the model files (contact points, point mas
 the measured senses that the project had typed by hand before (c172p: rudder -1, steering +1,
 from a yaw-rate test at 16 kt, issue 7), and statics (the wheels that carry weight at rest).
 """
-import re
 import shutil
-import subprocess
-import sys
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
-import numpy as np
 import pytest
 
-from harness.sim.aircraft import (JSBSIM_ROOT, PACKAGE_ROOT, find_aircraft, get_profile, known_aircraft)
+import clirun
+from harness.sim.aircraft import (PACKAGE_ROOT, find_aircraft, get_profile, known_aircraft)
 from harness.sim.profiles import ProfileError, keys_markdown, read_profile
 
 REPO = Path(__file__).resolve().parents[1]
-CLI = [sys.executable, "-m", "harness.cli"]
 PROJECT_PROFILES = sorted(REPO.glob("aircraft/*/takeoff.toml")) + sorted(REPO.glob("profiles/*.toml"))
 
 
 def _cli(*args, timeout=300):
-    got = subprocess.run(CLI + list(args), capture_output=True, text=True, timeout=timeout)
+    got = clirun.run(args, timeout=timeout)
     return got.returncode, got.stdout, got.stderr
 
 

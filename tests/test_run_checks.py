@@ -72,8 +72,7 @@ def test_reversed_ground_speed_touch_down_and_event_order():
 def test_cli_says_why_and_exits_1(tmp_path):
     # the same fault in a user's modified copy of the model (--root): one line, exit 1
     import shutil
-    import subprocess
-    import sys
+    import clirun
     from harness.sim.aircraft import REPO_ROOT
     root = tmp_path / "root"
     for folder in ("aircraft", "engine", "systems", "scripts"):
@@ -81,8 +80,7 @@ def test_cli_says_why_and_exits_1(tmp_path):
     xml = root / "aircraft" / "c172_roll" / "c172_roll.xml"
     xml.write_text(xml.read_text().replace('<system file="takeoff_pilot">',
                    '<system file="takeoff_pilot">\n    <property value="40.0"> ap/pilot/psi-cmd-deg </property>', 1))
-    got = subprocess.run([sys.executable, "-m", "harness.cli", "run", "--aircraft", "c172_roll", "--out",
-                          str(tmp_path / "out"), "--root", str(root)], capture_output=True, text=True)
+    got = clirun.run(["run", "--aircraft", "c172_roll", "--out", tmp_path / "out", "--root", root])
     assert got.returncode == 1, got.stderr
     lines = got.stderr.strip().splitlines()
     assert len(lines) == 1 and lines[0].startswith("harness run: not a take-off: ") and "Traceback" not in got.stderr

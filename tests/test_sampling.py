@@ -7,19 +7,17 @@ a linear function of uniform inputs (S1 = a_i^2 / sum a^2), and ``--executor loc
 the equality of the engines.
 """
 import os
-import subprocess
-import sys
 
 import numpy as np
 import pandas as pd
 import pytest
 from scipy import stats
 
+import clirun
 from analytic import build_case, eq5
 from harness.reconcile import spread
 from harness.reconcile.sampling import check_ranges, draw, parse_dist, parse_samples, unit_samples
 
-CLI = [sys.executable, "-m", "harness.cli"]
 
 
 @pytest.mark.parametrize("key, text, message", [
@@ -132,15 +130,15 @@ def test_conservative_share_and_rank_correlation():
 # --- flown ---------------------------------------------------------------------------------------
 
 def _whatif(out, *extra, env=None):
-    return subprocess.run(CLI + ["whatif", "--aircraft", "c172m", "--no-cache", "--sample", "mass_kg=uniform(950,1100)",
+    return clirun.run(["whatif", "--aircraft", "c172m", "--no-cache", "--sample", "mass_kg=uniform(950,1100)",
                                  "--sample", "mu=triangular(0.02,0.03,0.05)", "--samples", "8", "--seed", "42",
-                                 "--out", str(out), *extra], capture_output=True, text=True, env=env, timeout=600)
+                                 "--out", str(out), *extra], env=env, timeout=600)
 
 
 @pytest.mark.jsbsim
 def test_a_sample_outside_the_physical_range_exits_2_naming_the_key(tmp_path):
-    got = subprocess.run(CLI + ["whatif", "--sample", "mass_kg=normal(1000,600)", "--samples", "50",
-                                "--out", str(tmp_path)], capture_output=True, text=True)
+    got = clirun.run(["whatif", "--sample", "mass_kg=normal(1000,600)", "--samples", "50",
+                                "--out", str(tmp_path)])
     assert got.returncode == 2
     assert "--sample mass_kg" in got.stderr and "physical range" in got.stderr
     assert not (tmp_path / "whatif.csv").exists()
@@ -184,9 +182,9 @@ def test_a_dask_worker_killed_mid_run_costs_only_its_cases(tmp_path):
 def test_samples_on_a_grid_give_each_cell_its_spread(tmp_path):
     got = _whatif(tmp_path / "g", "--grid", "surface=concrete,grass")
     assert got.returncode == 2 and "mu and surface both given" in got.stderr      # refused before flying
-    got = subprocess.run(CLI + ["whatif", "--no-cache", "--grid", "surface=concrete,grass", "--sample",
+    got = clirun.run(["whatif", "--no-cache", "--grid", "surface=concrete,grass", "--sample",
                                 "mass_kg=uniform(950,1100)", "--sample", "oat_c=normal(15,8)", "--samples", "6",
-                                "--out", str(tmp_path / "g")], capture_output=True, text=True, timeout=600)
+                                "--out", str(tmp_path / "g")], timeout=600)
     assert got.returncode == 0, got.stderr[-2000:]
     frame = pd.read_csv(tmp_path / "g" / "whatif.csv")
     assert frame.groupby("surface")["sample"].nunique().to_dict() == {"concrete": 6, "grass": 6}
@@ -195,6 +193,6 @@ def test_samples_on_a_grid_give_each_cell_its_spread(tmp_path):
 
 
 def test_a_density_altitude_grid_with_a_sampled_oat_is_refused(tmp_path):
-    got = subprocess.run(CLI + ["whatif", "--grid", "density_altitude_m=0,1500", "--sample", "oat_c=uniform(0,30)",
-                                "--samples", "4", "--out", str(tmp_path)], capture_output=True, text=True)
+    got = clirun.run(["whatif", "--grid", "density_altitude_m=0,1500", "--sample", "oat_c=uniform(0,30)",
+                                "--samples", "4", "--out", str(tmp_path)])
     assert got.returncode == 2 and "density-altitude grid" in got.stderr

@@ -181,10 +181,8 @@ def test_the_report_section_per_aircraft_class():
 
 
 def test_report_refuses_an_unknown_aircraft_before_it_flies():
-    import subprocess
-    import sys
-    got = subprocess.run([sys.executable, "-m", "harness.cli", "report", "--aircraft", "c172m,nope", "--out", "x"],
-                         capture_output=True, text=True, timeout=60)
+    import clirun
+    got = clirun.run(["report", "--aircraft", "c172m,nope", "--out", "x"])
     assert got.returncode == 2 and "unknown aircraft 'nope'" in got.stderr and "Traceback" not in got.stderr
 
 

@@ -6,21 +6,20 @@ and an output file). Sources: the run checks of issue 7, the code-to-code bound 
 issue's rules (keys the script decides are refused by name; nothing written outside --out).
 """
 import shutil
-import subprocess
-import sys
 from pathlib import Path
 
 import pandas as pd
 import pytest
 
+import clirun
+
 pytestmark = pytest.mark.jsbsim
 
 SCRIPT = Path(__file__).resolve().parent / "data" / "own_takeoff_c172x.xml"
-CLI = [sys.executable, "-m", "harness.cli"]
 
 
 def _cli(*args, cwd=None):
-    got = subprocess.run(CLI + [str(a) for a in args], capture_output=True, text=True, timeout=300, cwd=cwd)
+    got = clirun.run(args, cwd=cwd)
     return got.returncode, got.stdout, got.stderr
 
 

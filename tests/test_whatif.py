@@ -5,7 +5,6 @@ that density), the document's section 8 trends (the roll grows with pressure alt
 and mass), and `harness run` itself for the equality of a grid with single runs.
 """
 import json
-import subprocess
 import sys
 
 import numpy as np
@@ -13,10 +12,10 @@ import pandas as pd
 import pytest
 from hypothesis import given, settings, strategies as st
 
+import clirun
 from analytic import atmosphere
 from harness.reconcile.grid import grid_cases, parse_grid, parse_spec
 
-CLI = [sys.executable, "-m", "harness.cli"]
 
 
 @pytest.mark.parametrize("spec, values", [
@@ -40,7 +39,7 @@ def test_grid_specs(spec, values):
     ("oat_c", "expected KEY=SPEC"),
 ])
 def test_bad_grid_exits_2_naming_the_axis(tmp_path, item, message):
-    got = subprocess.run(CLI + ["whatif", "--grid", item, "--out", str(tmp_path)], capture_output=True, text=True)
+    got = clirun.run(["whatif", "--grid", item, "--out", str(tmp_path)])
     assert got.returncode == 2 and message in got.stderr and "Traceback" not in got.stderr
 
 
@@ -80,15 +79,15 @@ def test_density_altitude_reaches_jsbsim(tmp_path):
 
 @pytest.mark.jsbsim
 def test_a_2x2_grid_equals_four_runs(tmp_path):
-    got = subprocess.run(CLI + ["whatif", "--grid", "mass_kg=950,1043", "--grid", "surface=concrete,grass",
-                                "--out", str(tmp_path / "wi")], capture_output=True, text=True)
+    got = clirun.run(["whatif", "--grid", "mass_kg=950,1043", "--grid", "surface=concrete,grass",
+                                "--out", str(tmp_path / "wi")])
     assert got.returncode == 0, got.stderr
     frame = pd.read_csv(tmp_path / "wi" / "whatif.csv")
     for mass in (950, 1043):
         for surface in ("concrete", "grass"):
             out = tmp_path / f"run_{mass}_{surface}"
-            single = subprocess.run(CLI + ["run", "--aircraft", "c172m", "--set", f"mass_kg={mass}", "--set",
-                                           f"surface={surface}", "--out", str(out)], capture_output=True, text=True)
+            single = clirun.run(["run", "--aircraft", "c172m", "--set", f"mass_kg={mass}", "--set",
+                                           f"surface={surface}", "--out", str(out)])
             assert single.returncode == 0, single.stderr
             events = json.loads((out / "events.json").read_text())
             row = frame[(frame.mass_kg == mass) & (frame.surface == surface) & (frame.method == "jsbsim_liftoff")]
@@ -102,9 +101,8 @@ def test_a_2x2_grid_equals_four_runs(tmp_path):
 @pytest.mark.jsbsim
 def test_trends_and_flight_manual_tables(tmp_path):
     # section 8: the roll grows with pressure altitude, OAT and mass
-    got = subprocess.run(CLI + ["whatif", "--grid", "pressure_altitude_m=0:1200:1200", "--grid", "oat_c=0,30",
-                                "--grid", "mass_kg=950,1043", "--units", "us", "--out", str(tmp_path)],
-                         capture_output=True, text=True)
+    got = clirun.run(["whatif", "--grid", "pressure_altitude_m=0:1200:1200", "--grid", "oat_c=0,30",
+                                "--grid", "mass_kg=950,1043", "--units", "us", "--out", str(tmp_path)])
     assert got.returncode == 0, got.stderr
     f = pd.read_csv(tmp_path / "whatif.csv")
     lof = f[f.method == "jsbsim_liftoff"].set_index(["pressure_altitude_m", "oat_c", "mass_kg"])["s_m"]
@@ -152,8 +150,7 @@ def test_trends_and_flight_manual_tables(tmp_path):
 @pytest.mark.jsbsim
 def test_a_grid_that_cannot_all_fly_writes_every_case(tmp_path):
     # 400 kg does not fly (below the empty aircraft); mu 0.4 flies but never lifts off
-    got = subprocess.run(CLI + ["whatif", "--grid", "mass_kg=400,1043", "--grid", "mu=0.02,0.4", "--out", str(tmp_path)],
-                         capture_output=True, text=True)
+    got = clirun.run(["whatif", "--grid", "mass_kg=400,1043", "--grid", "mu=0.02,0.4", "--out", str(tmp_path)])
     assert got.returncode == 1
     f = pd.read_csv(tmp_path / "whatif.csv")
     assert len(f[f.method.isin(["failed", "jsbsim_liftoff"])]) == 4          # every case has its row
@@ -185,8 +182,7 @@ def test_sensitivities_beside_the_rules_of_thumb(tmp_path):
 
 @pytest.mark.jsbsim
 def test_keep_timehistories_writes_each_case(tmp_path):
-    got = subprocess.run(CLI + ["whatif", "--grid", "mass_kg=950,1043", "--keep-timehistories", "--out", str(tmp_path)],
-                         capture_output=True, text=True)
+    got = clirun.run(["whatif", "--grid", "mass_kg=950,1043", "--keep-timehistories", "--out", str(tmp_path)])
     assert got.returncode == 0, got.stderr
     for i, mass in enumerate((950.0, 1043.0)):
         run = json.loads((tmp_path / "runs" / f"case{i:05d}" / "run.json").read_text())
