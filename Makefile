@@ -38,6 +38,7 @@ bench: $(STAMP)
 	$(BIN)/python bench/bench_whatif_memory.py
 	$(BIN)/python bench/bench_sampling.py --dask
 	$(BIN)/python bench/bench_report.py
+	$(BIN)/python bench/bench_suite.py
 
 clean:
 	rm -rf $(VENV) build *.egg-info

@@ -38,6 +38,7 @@ sys.path.insert(0, str(Path(__file__).parent))
 
 from bare_runs import bare_cpu_s, recording  # noqa: E402
 from bench_harness_run import bare_loop  # noqa: E402
+from readme_block import write_block  # noqa: E402
 
 from harness.cli import main as harness  # noqa: E402
 from harness.commands import report as report_command  # noqa: E402
@@ -66,7 +67,9 @@ def _cpu_s():
     return me.ru_utime + me.ru_stime, children.ru_utime + children.ru_stime
 
 
-def main():
+def main(argv=()):
+    """``--readme``: write the lines it prints into the README's block (``bench/readme_block.py``)."""
+    readme = "--readme" in argv
     session = Session("c172_roll")
     n_steps = session.run({}).n_steps
     bare = min(bare_loop(n_steps) for _ in range(5))
@@ -102,39 +105,47 @@ def main():
         shutil.rmtree(cache_folder, ignore_errors=True)
         shutil.rmtree(out, ignore_errors=True)
     rep, again = built
+    lines = []
+
+    def say(line):
+        print(line)
+        lines.append(line)
+
     # the machine's speed drifts: the bare take-off before and after the report, and their mean
     after = min(bare_loop(n_steps) for _ in range(5))
-    print(f"bare take-off before {bare * 1e3:.1f} ms, after {after * 1e3:.1f} ms")
+    say(f"bare take-off before {bare * 1e3:.1f} ms, after {after * 1e3:.1f} ms")
     bare = 0.5 * (bare + after)
-    print(f"bare take-off (c172_roll, {n_steps} steps)  {bare * 1e3:8.1f} ms")
-    print(f"harness report, {PROCESSES} processes          {wall:8.1f} s   (exit {code}; {rep.provenance['cases']} matrix "
-          f"cases, {len(rep.failed)} failed; flights: {rep.provenance['flights']})")
-    print(f"report in bare take-offs            {wall / bare:8.0f}     (issue 26: <= 150 on a fresh cache)")
-    print(f"harness report again, same cache    {wall_again:8.2f} s   (exit {code_again}; flights: "
-          f"{again.provenance['flights']})")
-    print(f"the second in bare take-offs        {wall_again / bare:8.1f}     (issue 26: <= 30)")
+    say(f"bare take-off (c172_roll, {n_steps} steps)  {bare * 1e3:8.1f} ms")
+    say(f"harness report, {PROCESSES} processes          {wall:8.1f} s   (exit {code}; {rep.provenance['cases']} matrix "
+        f"cases, {len(rep.failed)} failed; flights: {rep.provenance['flights']})")
+    say(f"report in bare take-offs            {wall / bare:8.0f}     (issue 26: <= 150 on a fresh cache)")
+    say(f"harness report again, same cache    {wall_again:8.2f} s   (exit {code_again}; flights: "
+        f"{again.provenance['flights']})")
+    say(f"the second in bare take-offs        {wall_again / bare:8.1f}     (issue 26: <= 30)")
     n_all = sum(r["n_steps"] for r in records)
-    print(f"its flights: {len(records)} runs, {n_all} JSBSim steps; at the unit take-off's step cost, over "
-          f"{PROCESSES} processes {n_all * bare / n_steps / PROCESSES:.1f} s = {n_all / n_steps / PROCESSES:.0f} bare "
-          "take-offs")
+    say(f"its flights: {len(records)} runs, {n_all} JSBSim steps; at the unit take-off's step cost, over "
+        f"{PROCESSES} processes {n_all * bare / n_steps / PROCESSES:.1f} s = {n_all / n_steps / PROCESSES:.0f} bare "
+        "take-offs")
     # flown after the report: scaled by the unit take-off's drift from the report's mean to the bare flights'
     bare_all = bare_cpu_s(records, PROCESSES)
     then = 0.5 * (after + min(bare_loop(n_steps) for _ in range(5)))
     bare_all *= bare / then
     floor = bare_all / PROCESSES
-    print(f"the same runs flown bare: {bare_all:.1f} s CPU ({bare_all / n_all * 1e6:.1f} us a step, the unit take-off "
-          f"{bare / n_steps * 1e6:.1f}); over {PROCESSES} processes {floor:.1f} s = {floor / bare:.0f} bare take-offs "
-          "(the floor)")
-    print(f"report over its floor               {wall / floor:8.2f}     (issue 26: <= 1.25)")
-    print(f"the workers' CPU over the bare runs' {workers_cpu / bare_all:8.2f}")
-    print(f"CPU: the workers {workers_cpu:.1f} s, the parent {parent_cpu:.1f} s: on {PROCESSES} cores at least "
-          f"{(workers_cpu + parent_cpu) / PROCESSES:.1f} s; the report took {wall / ((workers_cpu + parent_cpu) / PROCESSES):.2f} "
-          "times that")
+    say(f"the same runs flown bare: {bare_all:.1f} s CPU ({bare_all / n_all * 1e6:.1f} us a step, the unit take-off "
+        f"{bare / n_steps * 1e6:.1f}); over {PROCESSES} processes {floor:.1f} s = {floor / bare:.0f} bare take-offs "
+        "(the floor)")
+    say(f"report over its floor               {wall / floor:8.2f}     (issue 26: <= 1.25)")
+    say(f"the workers' CPU over the bare runs' {workers_cpu / bare_all:8.2f}")
+    say(f"CPU: the workers {workers_cpu:.1f} s, the parent {parent_cpu:.1f} s: on {PROCESSES} cores at least "
+        f"{(workers_cpu + parent_cpu) / PROCESSES:.1f} s; the report took {wall / ((workers_cpu + parent_cpu) / PROCESSES):.2f} "
+        "times that")
     matrix = wall - sum(spent.values())
-    print(f"  matrix and the rest               {matrix:8.1f} s")
+    say(f"  matrix and the rest               {matrix:8.1f} s")
     for name, seconds in spent.items():
-        print(f"  {name:<32}  {seconds:8.1f} s")
+        say(f"  {name:<32}  {seconds:8.1f} s")
+    if readme and code == 0 and code_again == 0:
+        write_block("bench_report", "\n".join(lines))
 
 
 if __name__ == "__main__":
-    main()
+    main(sys.argv[1:])

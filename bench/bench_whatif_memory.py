@@ -13,6 +13,10 @@ import json
 import subprocess
 import sys
 import tempfile
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from readme_block import write_block  # noqa: E402
 
 OATS_C = "-5:40:5"            # 10
 SURFACES = "concrete,grass"   # 2
@@ -54,11 +58,18 @@ def main(argv=None):
     parser.add_argument("--small", type=int, default=2000, help="cases of the smaller what-if (a multiple of 100)")
     parser.add_argument("--large", type=int, default=10000, help="cases of the larger what-if (a multiple of 100)")
     parser.add_argument("--kinds", default="grid,sampled", help="grid, sampled or both")
+    parser.add_argument("--readme", action="store_true", help="write what it printed into the README's block")
     parser.add_argument("--child", nargs=2, metavar=("KIND", "N"), help=argparse.SUPPRESS)
     args = parser.parse_args(argv)
     if args.child:
         measure(args.child[0], int(args.child[1]))
         return 0
+    lines = []
+
+    def say(line):
+        print(line, flush=True)
+        lines.append(line)
+
     for kind in args.kinds.split(","):
         got = {}
         for n in (args.small, args.large):
@@ -68,13 +79,15 @@ def main(argv=None):
                 return 1
             got[n] = json.loads(proc.stdout.strip().splitlines()[-1])
             g = got[n]
-            print(f"{kind:8s} {n:6d} cases  exit {g['code']}  {g['wall_s']:7.1f} s ({1e3 * g['wall_s'] / n:.1f} ms a case)  "
+            say(f"{kind:8s} {n:6d} cases  exit {g['code']}  {g['wall_s']:7.1f} s ({1e3 * g['wall_s'] / n:.1f} ms a case)  "
                   f"parent peak {g['parent_kb'] / 1024:7.1f} MB (before the what-if {g['before_kb'] / 1024:.1f} MB)  "
                   f"largest worker {g['worker_kb'] / 1024:6.1f} MB")
         small, large = got[args.small], got[args.large]
         per_case = 1024 * (large["parent_kb"] - small["parent_kb"]) / (args.large - args.small)
-        print(f"{kind:8s} parent: {per_case / 1024:.2f} kB more per case from {args.small} to {args.large} cases "
-              "(issue 26: at most 5 kB)")
+        say(f"{kind:8s} parent: {per_case / 1024:.2f} kB more per case from {args.small} to {args.large} cases "
+            "(issue 26: at most 5 kB)")
+    if args.readme:
+        write_block("bench_whatif_memory", "\n".join(lines))
     return 0
 
 

@@ -1,0 +1,28 @@
+"""A benchmark's own block of the README, rewritten from what it measured (``--readme``).
+
+The README quotes no benchmark figure by hand: each bench that it quotes prints its lines, and with
+``--readme`` writes them between ``<!-- bench:NAME -->`` and ``<!-- /bench:NAME -->``, with the date
+and the commit they were measured at. A run without ``--readme`` changes nothing.
+"""
+import datetime as dt
+import re
+import subprocess
+from pathlib import Path
+
+README = Path(__file__).resolve().parents[1] / "README.md"
+
+
+def _commit():
+    got = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=README.parent, capture_output=True, text=True)
+    return got.stdout.strip() or "unknown"
+
+
+def write_block(name, lines, readme=README):
+    """Put ``lines`` (text, no trailing newline needed) as the block ``name`` of the README, fenced as code."""
+    start, end = f"<!-- bench:{name} -->", f"<!-- /bench:{name} -->"
+    text = readme.read_text()
+    if start not in text or end not in text:
+        raise ValueError(f"README.md: no block {start} ... {end} to write bench/{name}'s figures into")
+    stamp = f"measured {dt.date.today().isoformat()} at commit {_commit()} by `python bench/{name}.py --readme`"
+    body = f"{start}\n{stamp}:\n\n```\n{lines.rstrip()}\n```\n{end}"
+    readme.write_text(re.sub(re.escape(start) + ".*?" + re.escape(end), lambda _: body, text, flags=re.S))
