@@ -9,16 +9,20 @@ STAMP  := $(VENV)/.installed
 # a module's fixtures (its flights) are built once
 PYTEST := $(BIN)/pytest -q -n auto --dist loadgroup
 
-.PHONY: test test-fast browser report bench clean
+.PHONY: test test-fast lint browser report bench clean
 
-$(STAMP): pyproject.toml
+$(STAMP): pyproject.toml setup.py
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/pip install --quiet --upgrade pip
 	$(BIN)/pip install --quiet -e '.[test]'
 	touch $(STAMP)
 
-test: $(STAMP) browser
+test: $(STAMP) lint browser
 	$(PYTEST) --durations=15
+
+# ruff (pycodestyle, pyflakes, import order) on the whole tree, configured in pyproject.toml
+lint: $(STAMP)
+	$(BIN)/ruff check .
 
 test-fast: $(STAMP)
 	$(PYTEST) -m "not jsbsim and not slow"

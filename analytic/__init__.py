@@ -11,8 +11,13 @@ test (``tests/test_purity.py``) enforces it.
 from analytic.case import Takeoff
 from analytic.inputs import KEYS, build_case, builtin_case
 from analytic.methods import (
-    GroundRoll,
+    HAND,
+    LABELS,
     METHODS,
+    REFERENCE,
+    REGISTRY,
+    GroundRoll,
+    HandMethod,
     eq4_quadrature,
     eq5,
     eq15,
@@ -25,7 +30,8 @@ from analytic.methods import (
 )
 
 __all__ = [
-    "Takeoff", "KEYS", "build_case", "builtin_case", "GroundRoll", "METHODS",
+    "Takeoff", "KEYS", "build_case", "builtin_case", "GroundRoll", "METHODS", "LABELS", "HAND", "REFERENCE",
+    "REGISTRY", "HandMethod",
     "eq4_quadrature", "eq5", "eq15", "eq23", "euler", "euler_table", "ode",
     "ode_reference", "run_all",
 ]

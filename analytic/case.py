@@ -13,7 +13,10 @@ import numpy as np
 from analytic import aero
 from analytic.atmosphere import tas_from_cas_mps
 from analytic.validation import (
-    require_finite, require_in_range, require_non_negative, require_positive,
+    require_finite,
+    require_in_range,
+    require_non_negative,
+    require_positive,
 )
 
 #: g of the document's m-file [m/s^2]

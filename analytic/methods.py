@@ -351,7 +351,8 @@ def ode(case, method="RK23", rtol=1e-5, atol=1e-6):
     The default is ``RK23`` (Bogacki-Shampine 3(2), the method of MATLAB's ode23)
     with rtol 1e-5: at ode23's default rtol 1e-3 the distance of the built-in case is
     0.25 % short of the converged value (304.9 m against 305.7 m); 1e-5 keeps RK23
-    within 0.1 % of it across the property-test ranges, long rolls included. Returns arrays shaped like the sweep; cases are integrated one by one.
+    within 0.1 % of it across the property-test ranges, long rolls included. Returns arrays
+    shaped like the sweep; cases are integrated one by one.
     """
     check_reaches_lift_off(case, "ode")
     s = np.empty(case.shape)
@@ -388,21 +389,38 @@ def eq4_quadrature(case):
     t = np.empty(case.shape)
     for index, one in case.cases():
         v1 = float(one.v_ground_lof_mps)
-        excess = lambda v, c=one: float(c.forces(v).excess_n)
+        def excess(v, c=one):
+            return float(c.forces(v).excess_n)
         s[index] = one.mass_kg * quad(lambda v: v / excess(v), 0.0, v1, epsabs=0, epsrel=1e-12, limit=200)[0]
         t[index] = one.mass_kg * quad(lambda v: 1.0 / excess(v), 0.0, v1, epsabs=0, epsrel=1e-12, limit=200)[0]
     return GroundRoll(s[()], t[()])
 
 
-#: The methods of the document, in the order the report lists them.
-METHODS = {
-    "eq15": eq15,
-    "eq5": eq5,
-    "eq23": eq23,
-    "euler": euler,
-    "ode23": ode,
-    "ode": ode_reference,
-}
+class HandMethod(NamedTuple):
+    """One method of the document as every table, figure and report names it."""
+
+    id: str           # the name in every frame and file: ``method`` columns, JSON keys
+    label: str        # how a table or figure names it
+    source: str       # where the document gives it
+    role: str         # "estimate" (trends only), "hand" (what the issue tests) or "reference" (an adaptive ODE)
+    function: Any     # ``function(case) -> GroundRoll``
+
+
+#: The methods of the document, in the order the report lists them: the one registry tables and figures read.
+REGISTRY = (
+    HandMethod("eq15", "Eq. (15) estimate", "Eq. (15), v_LOF = 1.2 v_S", "estimate", eq15),
+    HandMethod("eq5", "Eq. (5) mean forces", "Eq. (5), the forces at v_av = v_LOF / sqrt(2)", "hand", eq5),
+    HandMethod("eq23", "Eq. (23) log formula", "Eq. (23)", "hand", eq23),
+    HandMethod("euler", "Euler, Table 3", "Table 3, Euler steps of dt", "hand", euler),
+    HandMethod("ode23", "ODE RK23 (ode23)", "the m-file's ode23 of Eq. (2)", "reference", ode),
+    HandMethod("ode", "ODE DOP853 reference", "Eq. (2) to 1e-10, the converged solution", "reference", ode_reference),
+)
+METHODS = {m.id: m.function for m in REGISTRY}
+LABELS = {m.id: m.label for m in REGISTRY}
+#: the hand methods proper (the estimate and the hand calculations; the ODEs are references)
+HAND = tuple(m.id for m in REGISTRY if m.role != "reference")
+#: the converged solution the others are judged by
+REFERENCE = "ode"
 
 
 def run_all(case, euler_dt_s=EULER_DT_S):

@@ -9,7 +9,8 @@ from types import MappingProxyType
 
 #: surface name -> (mu preset [-], (low, high) range of Table 2, note)
 SURFACES = MappingProxyType({
-    "concrete": (0.02, (0.008, 0.05), "concrete or asphalt, dry or wet; 0.02 per TORENBEEK 88 and the document's example"),
+    "concrete": (0.02, (0.008, 0.05),
+                 "concrete or asphalt, dry or wet; 0.02 per TORENBEEK 88 and the document's example"),
     "asphalt": (0.02, (0.008, 0.05), "as concrete (Table 2 groups them)"),
     "firm_snow": (0.02, (0.02, 0.02), "firm snow, KOHLMAN 92"),
     "ice": (0.02, (0.02, 0.02), "ice, KOHLMAN 92"),

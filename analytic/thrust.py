@@ -126,7 +126,8 @@ class MFilePropellerThrust(_PerCase):
     def efficiency(j_rel):
         """Propeller efficiency eta(J_rel) [-] of the m-file, with its clamp below J_rel = 0.2."""
         if isinstance(j_rel, float):  # scalar fast path for the ODE's right-hand side
-            return 0.3361 if j_rel < 0.2 else ((((-7.982 * j_rel + 25.93) * j_rel - 31.6) * j_rel + 17.0) * j_rel - 3.0) * j_rel + 0.47
+            return (0.3361 if j_rel < 0.2
+                    else ((((-7.982 * j_rel + 25.93) * j_rel - 31.6) * j_rel + 17.0) * j_rel - 3.0) * j_rel + 0.47)
         j = np.asarray(j_rel, dtype=float)
         eta = ((((-7.982 * j + 25.93) * j - 31.6) * j + 17.0) * j - 3.0) * j + 0.47
         return np.where(j < 0.2, 0.3361, eta)

@@ -6,8 +6,8 @@ with its own 400-knot thrust table as a JSBSim run gives it, integrated all at o
 the scalar ODEs on the first 40 of them (goal: at most 0.2 ms per case with the same answers
 to 1e-6, issue 8). Ratios are taken within this one run.
 """
-from dataclasses import replace
 import time
+from dataclasses import replace
 
 import numpy as np
 
@@ -61,7 +61,8 @@ def _tabulated(case):
 
 def grid_odes(rng):
     cases = [_tabulated(build_case(mass_kg=m, headwind_mps=w, oat_c=t).case)
-             for m, w, t in zip(rng.uniform(850, 1100, N_GRID), rng.uniform(-3, 6, N_GRID), rng.uniform(-10, 35, N_GRID))]
+             for m, w, t in zip(rng.uniform(850, 1100, N_GRID), rng.uniform(-3, 6, N_GRID),
+                                rng.uniform(-10, 35, N_GRID))]
     sweep = stack_cases(cases)
     print(f"\nwhat-if grid: {N_GRID} cases with {KNOTS}-knot thrust tables")
     print(f"{'method':<38}{'all at once':>14}{'one by one':>14}{'ratio':>8}{'max rel diff':>14}")

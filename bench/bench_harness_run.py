@@ -17,7 +17,7 @@ import time
 
 import jsbsim
 
-from harness.reconcile.batch import executor_for
+from harness.runner.batch import executor_for
 from harness.sim.aircraft import JSBSIM_ROOT, script_path
 from harness.sim.quiet import quiet_stdout
 from harness.sim.session import Session

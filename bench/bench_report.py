@@ -15,12 +15,13 @@ set-up (``Session.run`` with its step loop replaced by ``fdm.run()`` alone, the 
 times, nothing read but the manual's leaning above 3000 ft), their CPU time summed and scaled by
 the drift the unit take-off saw from the report to then. A step's cost depends on the aircraft and
 the phase of the flight, and two JSBSim processes at once each step slower than one alone, so the
-unit take-off's step cost on one core would put the floor elsewhere. The floor is that sum over the processes: the report cannot be faster on these
+unit take-off's step cost on one core would put the floor elsewhere. The floor is that sum over
+the processes: the report cannot be faster on these
 cores without flying less. The workers' CPU over it is what the harness adds to each flight
 (its step loop, the records, the time history and its way back to the parent); the report's wall
 time over it also holds the parent's hand methods, tables and figures. And the CPU time of the
 parent and of the workers: the report flies all its sections in one flight plan
-(``harness.reconcile.flightplan``) while the parent reconciles and draws, so its wall time is
+(``harness.runner.flightplan``) while the parent reconciles and draws, so its wall time is
 bounded below by their sum over the cores. Each section's time is then mostly its wait for its
 flights. Printed, not asserted: this machine is shared and noisy.
 """
@@ -42,8 +43,14 @@ from readme_block import write_block  # noqa: E402
 
 from harness.cli import main as harness  # noqa: E402
 from harness.commands import report as report_command  # noqa: E402
-from harness.report import (aircraft_classes, all_cases, builtin_figures, density_altitude,  # noqa: E402
-                            document_example, flight_manual)
+from harness.report import (  # noqa: E402
+    aircraft_classes,
+    all_cases,
+    builtin_figures,
+    density_altitude,
+    document_example,
+    flight_manual,
+)
 from harness.sim.session import Session  # noqa: E402
 
 PROCESSES = 2
@@ -116,8 +123,8 @@ def main(argv=()):
     say(f"bare take-off before {bare * 1e3:.1f} ms, after {after * 1e3:.1f} ms")
     bare = 0.5 * (bare + after)
     say(f"bare take-off (c172_roll, {n_steps} steps)  {bare * 1e3:8.1f} ms")
-    say(f"harness report, {PROCESSES} processes          {wall:8.1f} s   (exit {code}; {rep.provenance['cases']} matrix "
-        f"cases, {len(rep.failed)} failed; flights: {rep.provenance['flights']})")
+    say(f"harness report, {PROCESSES} processes          {wall:8.1f} s   (exit {code}; "
+        f"{rep.provenance['cases']} matrix cases, {len(rep.failed)} failed; flights: {rep.provenance['flights']})")
     say(f"report in bare take-offs            {wall / bare:8.0f}     (issue 26: <= 150 on a fresh cache)")
     say(f"harness report again, same cache    {wall_again:8.2f} s   (exit {code_again}; flights: "
         f"{again.provenance['flights']})")
@@ -137,8 +144,8 @@ def main(argv=()):
     say(f"report over its floor               {wall / floor:8.2f}     (issue 26: <= 1.25)")
     say(f"the workers' CPU over the bare runs' {workers_cpu / bare_all:8.2f}")
     say(f"CPU: the workers {workers_cpu:.1f} s, the parent {parent_cpu:.1f} s: on {PROCESSES} cores at least "
-        f"{(workers_cpu + parent_cpu) / PROCESSES:.1f} s; the report took {wall / ((workers_cpu + parent_cpu) / PROCESSES):.2f} "
-        "times that")
+        f"{(workers_cpu + parent_cpu) / PROCESSES:.1f} s; the report took "
+        f"{wall / ((workers_cpu + parent_cpu) / PROCESSES):.2f} times that")
     matrix = wall - sum(spent.values())
     say(f"  matrix and the rest               {matrix:8.1f} s")
     for name, seconds in spent.items():

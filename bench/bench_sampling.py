@@ -36,6 +36,7 @@ import pandas as pd
 sys.path.insert(0, str(Path(__file__).parent))
 
 from bare_runs import bare_cpu_s, recording  # noqa: E402
+
 from harness.cli import main as harness  # noqa: E402
 from harness.sim.quiet import quiet_stdout  # noqa: E402
 from harness.sim.session import Session  # noqa: E402
@@ -112,7 +113,8 @@ def main(argv=None):
               f"{steps * own_s / PROCESSES / wall:6.3f} at the run's own cases' (goal >= 0.8)")
         before = after
     if len(sizes) > 1:
-        print(f"cost per case at {sizes[-1]} / at {sizes[0]}   {per_case[sizes[-1]] / per_case[sizes[0]]:8.3f}   (goal ~1)")
+        print(f"cost per case at {sizes[-1]} / at {sizes[0]}   "
+              f"{per_case[sizes[-1]] / per_case[sizes[0]]:8.3f}   (goal ~1)")
     if args.dask:
         wall, code, *_ = timed(sizes[-1], "dask")
         print(f"Dask, 2-worker local cluster     {sizes[-1] / wall:8.1f} cases/s (exit {code}); "

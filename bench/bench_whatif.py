@@ -19,7 +19,7 @@ import tempfile
 import time
 
 from harness.cli import main as harness
-from harness.reconcile.whatif import run_grid
+from harness.studies.whatif import run_grid
 
 N_MASSES = 60   # x 2 surfaces = 120 cases
 

@@ -79,7 +79,8 @@ def main(argv=None):
                 return 1
             got[n] = json.loads(proc.stdout.strip().splitlines()[-1])
             g = got[n]
-            say(f"{kind:8s} {n:6d} cases  exit {g['code']}  {g['wall_s']:7.1f} s ({1e3 * g['wall_s'] / n:.1f} ms a case)  "
+            say(f"{kind:8s} {n:6d} cases  exit {g['code']}  {g['wall_s']:7.1f} s "
+                f"({1e3 * g['wall_s'] / n:.1f} ms a case)  "
                   f"parent peak {g['parent_kb'] / 1024:7.1f} MB (before the what-if {g['before_kb'] / 1024:.1f} MB)  "
                   f"largest worker {g['worker_kb'] / 1024:6.1f} MB")
         small, large = got[args.small], got[args.large]

@@ -18,8 +18,8 @@
     - C_T = T/(rho n^2 D^4), C_P = P/(rho n^3 D^5), n in rev/s.
   The chord factor 1.000 was the one free parameter: it was set so that the JSBSim
   engine model (engine/eng_O-320-E2D.xml) turns this propeller at a plausible full-
-  throttle static rpm at sea level (C172M POH full-throttle static run-up range, as
-  quoted for the type: about 2300 .. 2420 rpm).
+  throttle static rpm at sea level (the full-throttle static run-up range the 172P
+  handbook prints, 2300 .. 2420 rpm; the 172M's was not found).
   Checks: static (J = 0) C_T = 0.1197, C_P = 0.0526, figure of merit
   C_T^1.5/(C_P sqrt(pi/2)) = 0.63 (fixed-pitch propellers at J = 0: roughly 0.5 .. 0.7,
   e.g. McCormick, Aerodynamics, Aeronautics and Flight Mechanics, ch. 6); zero thrust near

@@ -7,7 +7,8 @@ import argparse
 import os
 import sys
 
-from harness.reconcile.executor import CASE_TIMEOUT_S
+from harness.commands.defaults import DEFAULT_AIRCRAFT
+from harness.runner.executor import CASE_TIMEOUT_S
 
 
 def _processes(text):
@@ -25,9 +26,6 @@ def _case_options(p):
     p.add_argument("--case", metavar="FILE.toml", help="case file with the keys of the README")
     p.add_argument("--set", metavar="KEY=VALUE", action="append", default=[],
                    help="override one case key (repeatable)")
-
-
-from harness.commands.defaults import DEFAULT_AIRCRAFT
 
 
 def _script_option(p):
@@ -76,12 +74,14 @@ def build_parser():
                      help="the aircraft of the section per aircraft class, comma-separated (default "
                           "c172_roll,c172m,c172p); the default matrix keeps its cases")
     rep.add_argument("--aircraft-root", default=None, metavar="DIR",
-                     help="a folder of your own aircraft, searched first (or your copy of the project's: c172_roll/, c172m/)")
+                     help="a folder of your own aircraft, searched first (or your copy of the project's: "
+                          "c172_roll/, c172m/)")
     rep.add_argument("--case-timeout-s", type=float, default=CASE_TIMEOUT_S,
                      help=f"wall-clock limit of one case [s] (default {CASE_TIMEOUT_S:g})")
     rep.add_argument("--no-cache", action="store_true",
                      help="fly every flight and build every table and figure; neither read nor write the cache")
-    wi = sub.add_parser("whatif", help="a grid of take-offs (density altitude, mass, wind, surface) against the hand methods")
+    wi = sub.add_parser("whatif",
+                        help="a grid of take-offs (density altitude, mass, wind, surface) against the hand methods")
     _aircraft_options(wi)
     _script_option(wi)
     _case_options(wi)

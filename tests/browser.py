@@ -78,7 +78,8 @@ WIDTH_PROBE = ("<script>window.addEventListener('load', function () {"
                "var wide = [], els = document.querySelectorAll('table, img, pre, figure');"
                "for (var i = 0; i < els.length; i++) { var r = els[i].getBoundingClientRect();"
                "  if (r.right > window.innerWidth + 0.5) { var h = els[i].previousElementSibling;"
-               "    wide.push(els[i].tagName + ' ' + Math.round(r.width) + ' px' + (h ? ' after: ' + h.textContent.slice(0, 80) : '')); } }"
+               "    wide.push(els[i].tagName + ' ' + Math.round(r.width) + ' px'"
+               " + (h ? ' after: ' + h.textContent.slice(0, 80) : '')); } }"
                "document.body.setAttribute('data-page-width', document.documentElement.scrollWidth);"
                "document.body.setAttribute('data-wide', wide.join(' | ')); });</script>")
 

@@ -36,8 +36,8 @@ def sheet_flights(tmp_path_factory):
     Returns (the section, the cache folder: its flights under ``flights/``, as ``harness report`` keeps them).
     """
     from harness.reconcile import sheets
-    from harness.reconcile.flightcache import FlightCache
-    from harness.reconcile.flightplan import FlightPlan
+    from harness.runner.flightcache import FlightCache
+    from harness.runner.flightplan import FlightPlan
     folder = tmp_path_factory.mktemp("sheet-flights")
     aircraft = ("c172m", "c172p")
     with FlightPlan(sheets.flights(aircraft=aircraft), processes=2, flight_cache=FlightCache(folder / "flights")):

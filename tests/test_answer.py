@@ -5,7 +5,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from harness.reconcile.compare import LABELS
+from analytic import LABELS
 from harness.report import answer
 
 

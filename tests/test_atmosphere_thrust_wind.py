@@ -1,6 +1,7 @@
 """Atmosphere, thrust models and wind factors against independent references."""
 import numpy as np
 import pytest
+from scipy.integrate import trapezoid
 from scipy.optimize import brentq
 
 from analytic import atmosphere
@@ -89,12 +90,29 @@ def test_regulatory_wind_factors():
     np.testing.assert_allclose(regulatory_wind_mps([10.0, -4.0, 0.0]), [5.0, -6.0, 0.0])
 
 
-def test_eq12_wind_ratio():
-    # Eq. (12) evaluated by hand with v_LOF = 28.6, v_W = 2.57: (1 - 2.57/28.6)^2 = 0.82834.
-    # (The document's Bild 7 prints 0.82 and 0.65 for 10 and 20 kt; with its own v_LOF these
-    # evaluate to 0.828 and 0.673, so its printed figures are not reproduced to the digit.)
-    assert float(eq12_wind_ratio(2.57, 28.6)) == pytest.approx((1 - 2.57 / 28.6) ** 2, rel=1e-12)
-    assert float(eq12_wind_ratio(-2.0, 28.6)) > 1.0
+def test_eq12_wind_ratio_is_the_constant_acceleration_roll_with_wind():
+    # independent: a roll at constant acceleration a to the air speed v_LOF, into a headwind v_W,
+    # covers the ground from ground speed 0 to v_LOF - v_W; integrated numerically here, over the
+    # roll without wind it is Eq. (12)'s ratio (the law Eq. (12) states, not its formula)
+    a_mps2, v_lof_mps = 2.0, 28.6
+    for v_w in (2.57, 5.14, -2.0):
+        t = np.linspace(0.0, (v_lof_mps - v_w) / a_mps2, 20001)
+        with_wind = trapezoid(a_mps2 * t, t)
+        t0 = np.linspace(0.0, v_lof_mps / a_mps2, 20001)
+        assert float(eq12_wind_ratio(v_w, v_lof_mps)) == pytest.approx(with_wind / trapezoid(a_mps2 * t0, t0),
+                                                                      rel=1e-9)
+
+
+def test_eq12_against_the_ratios_bild_7_prints():
+    # Bild 7 prints Eq. (12)'s ratios as 0.82 and 0.65 for 10 and 20 kt counted at 50 % (2.57 and 5.14 m/s)
+    # with v_LOF = 28.6 m/s (section 11); reference/document_figures.csv holds them. Eq. (12) gives 0.828 and
+    # 0.673: 10 kt agrees to the print's two digits, 20 kt does not (0.023 off, more than its rounding);
+    # the document's 0.65 is not reproduced by its own equation at its own v_LOF (README, deviations)
+    from harness.io.reference import document_table
+    printed = document_table("wind_ratio", "eq12")
+    assert abs(float(eq12_wind_ratio(2.57, 28.6)) - printed[("concrete", 10.0)]) < 0.01
+    off = float(eq12_wind_ratio(5.14, 28.6)) - printed[("concrete", 20.0)]
+    assert 0.015 < off < 0.03, off
 
 
 def test_table2_surfaces():

@@ -1,7 +1,6 @@
 """Where no browser can be had, a browser test skips, except under CI=true, where it fails (issue 26 item 2)."""
-import pytest
-
 import browser
+import pytest
 
 
 @pytest.fixture

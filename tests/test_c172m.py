@@ -10,9 +10,9 @@ and the static run-up are not fitted.
 import numpy as np
 import pytest
 
-from harness.sim import units
-from harness.reconcile.compare import compare, gap_budget
 from harness.io.reference import kias_to_kcas, poh_c172m_figures, poh_c172m_sea_level
+from harness.reconcile.compare import compare, gap_budget
+from harness.sim import units
 from harness.sim.session import Session
 
 pytestmark = pytest.mark.jsbsim
@@ -51,7 +51,8 @@ def test_total_over_50ft_on_the_sea_level_row_within_5_percent(sea_level_row, i)
 
 def test_air_distance_is_longer_than_the_charts(sea_level_row):
     # the tension the fit leaves (README): at the best fit the model's air distance, lift-off to
-    # 50 ft, stays 8-11 % longer than the chart's (total - ground roll), on every cell (measured)
+    # 50 ft, is longer than the chart's (total - ground roll) on every cell: measured 5.3-6.3 %
+    # since the lifting-line ground effect and its refit (issue 16; 8-11 % before); held within 15 %
     air = np.array([sea_level_row[oat].events["screen_50ft"]["s_m"] - sea_level_row[oat].events["liftoff"]["s_m"]
                     for oat in ROW["oat_c"]])
     ratio = air / (ROW["total_50ft_m"] - ROW["ground_roll_m"]).to_numpy()
@@ -77,7 +78,7 @@ def test_speed_at_50ft_is_the_manuals(sea_level_row):
 @pytest.mark.parametrize("pressure_altitude_ft", [3000.0, 6000.0, 8000.0])
 def test_speed_at_50ft_is_the_manuals_at_altitude(pressure_altitude_ft):
     # the chart header's speeds hold for every row of the chart: 59 KIAS = 61.3 KCAS at 50 ft, hot
-    # and cold (only the speeds are used here; the chart's distances above sea level stay withheld)
+    # and cold (only the speeds are used here; nothing is fitted to the chart's distances above sea level)
     expected_kcas = kias_to_kcas(FIGURES["speed_50ft_kias"])
     session = Session("c172m")
     for oat in (0.0, 20.0, 40.0):
@@ -99,7 +100,8 @@ def test_static_run_up_rpm_in_the_published_range(sea_level_row):
     df = result.timehistory
     before = df.iloc[int(np.searchsorted(df["t_s"].to_numpy(), 0.0)) - 1]
     assert FIGURES["static_rpm_min"] <= before["rpm"] <= FIGURES["static_rpm_max"]
-    # installed static thrust: the BEM propeller's static thrust times k_T (0.8358, calibration constant 2), about 2.6 kN
+    # installed static thrust: the BEM propeller's static thrust times k_T (0.8358, calibration constant 2),
+    # about 2.6 kN
     assert 2450.0 < before["thrust_n"] < 2750.0
 
 

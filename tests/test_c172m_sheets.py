@@ -9,9 +9,9 @@ s ~ m^2 / (rho T_excess)), and a climb gains at most its excess power in energy 
 import numpy as np
 import pytest
 
-from analytic.energy import energy_height_gain_m, SCREEN_HEIGHT_M
+from analytic.energy import SCREEN_HEIGHT_M, energy_height_gain_m
 from harness.reconcile import sheets
-from harness.reconcile.batch import run_batch
+from harness.runner.batch import run_batch
 from harness.sim import units
 from harness.sim.session import Session
 
@@ -48,13 +48,19 @@ def test_the_speeds_follow_the_manual_by_weight():
     # chart headers: lift-off 52/50/47 KIAS and 59/56/54 KIAS at 50 ft at 2300/2100/1900 lb; c172m's
     # rotation keeps the calibrated v_R's fraction of the lift-off speed (calibration constant 1, read from
     # the model file, of 56.4 KCAS at 2300 lb)
+    # (the chart's KIAS through the 172M's airspeed calibration, reference/airspeed_calibration.csv)
     session = Session("c172m")
     v_r_kcas = session.model.v_rotate_cas_mps / units.KT_MPS
+    fractions = []
     for lb, v_lof_kcas, v50_kcas in ((2300.0, 56.4, 61.3), (2100.0, 55.0, 59.2), (1900.0, 53.2, 57.8)):
         c = session.conditions({"mass_kg": lb * units.LB_KG})
         assert c.v_screen_cas_mps / units.KT_MPS == pytest.approx(v50_kcas, abs=0.01)
-        assert c.v_lof_cas_mps / units.KT_MPS == pytest.approx(v_r_kcas * v_lof_kcas / 56.4, abs=0.02)
+        fractions.append(c.v_lof_cas_mps / units.KT_MPS / v_lof_kcas)
     session.close()
+    # the rotation is the same fraction of the chart's lift-off speed at every weight, the calibrated
+    # v_R's at 2300 lb (the chart's speeds are printed to 0.1 kt: the fractions agree to that)
+    assert fractions[0] == pytest.approx(v_r_kcas / 56.4, rel=0.05 / 56.4)
+    assert max(fractions) - min(fractions) < 0.1 / 53.2
 
 
 def test_a_case_that_cannot_climb_to_50_ft_says_so_with_its_excess_power():
@@ -189,7 +195,7 @@ def test_c172_roll_flies_the_sea_level_row_and_the_rest_is_one_whatif_away():
     # the command it prints for the rest asks for every cell the chart prints above sea level
     # (reference/poh_c172m_takeoff_2300lb.csv: 34 cells on 1000-8000 ft x 0-40 C) at the chart's 2300 lb,
     # and for nothing outside those rows and columns
-    from harness.reconcile.grid import parse_grid
+    from harness.studies.grid import parse_grid
     cases = sheets.sheet_cases(("c172_roll", "c172m"))
     roll = [dict(c.extra) for c in cases if c.aircraft == "c172_roll"]
     assert sorted((k["pressure_altitude_m"], k["oat_c"]) for k in roll) == [(0.0, t) for t in (0, 10, 20, 30, 40)]

@@ -5,9 +5,9 @@ import shutil
 import pandas as pd
 import pytest
 
-from harness.reconcile.executor import HANG_HOOK
-from harness.reconcile.whatif import run_grid
+from harness.runner.executor import HANG_HOOK
 from harness.sim.aircraft import REPO_ROOT
+from harness.studies.whatif import run_grid
 
 pytestmark = pytest.mark.jsbsim
 AXES = {"mass_kg": [950.0, 1000.0], "surface": ["concrete", "grass"]}

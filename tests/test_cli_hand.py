@@ -4,10 +4,10 @@ import json
 import subprocess
 import sys
 
+import clirun
 import pytest
 
 import analytic
-import clirun
 from analytic.inputs import KEYS, build_case
 
 REQUIRED_METHODS = ("eq15", "eq5", "eq23", "euler", "ode")

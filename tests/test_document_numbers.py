@@ -77,9 +77,22 @@ def test_mfile_static_thrust_is_6_9_kn():
     assert float(case.thrust(0.0, 0.0, 1.225)) == pytest.approx(0.3361 * 0.92 * 111855 / 5.0, rel=1e-12)
 
 
-def test_eq14_stall_speed_of_default_cl_max_is_25_5():
-    # m-file comment: vS = 25.5 m/s at MTOW; the default C_L,max is Eq. (14) solved for it
+def test_default_cl_max_is_eq14_solved_by_hand_for_the_m_files_stall_speed():
+    # independent: Eq. (14) solved for C_L,max by hand, with the m-file's own inputs (REFERENCE.md,
+    # the worked example: m = 1043 kg, S = 16.3 m^2, rho = 1.225 kg/m^3, g = 9.81, v_S = 25.5 m/s)
+    cl_max = 2.0 * 9.81 * (1043.0 / 16.3) / (1.225 * 25.5 ** 2)           # = 1.5762
+    case = analytic.builtin_case()
+    assert case.cl_max == pytest.approx(cl_max, rel=1e-12)
+    # and the m-file's 25.5 m/s is its comment's 57 mph (1 mph = 0.44704 m/s exactly): 25.48 m/s
+    assert 57 * 0.44704 == pytest.approx(25.5, abs=0.05)
+
+
+def test_eq14_gives_back_the_stall_speed_it_was_solved_for():
+    # Eq. (14) forwards, at the C_L,max the test above solved for: v_S = 25.5 m/s at 1043 kg; at 1.21 times
+    # the mass (a heavier case), 1.1 times the speed (v_S ~ sqrt(m/S), Eq. (14))
     from analytic.aero import stall_speed_mps
     case = analytic.builtin_case()
-    v_s = stall_speed_mps(case.mass_kg, case.wing_area_m2, 1.225, case.cl_max, case.g_mps2)
-    assert float(v_s) == pytest.approx(25.5, rel=1e-12)
+    v_s = float(stall_speed_mps(case.mass_kg, case.wing_area_m2, 1.225, case.cl_max, case.g_mps2))
+    assert v_s == pytest.approx(25.5, rel=1e-12)
+    assert float(stall_speed_mps(1.21 * case.mass_kg, case.wing_area_m2, 1.225, case.cl_max, case.g_mps2)) == \
+        pytest.approx(1.1 * v_s, rel=1e-12)

@@ -6,12 +6,13 @@ the manual's figures (``reference/poh_c172m_figures.csv``).
 """
 import numpy as np
 import pytest
-from hypothesis import given, strategies as st
+from hypothesis import given
+from hypothesis import strategies as st
 
 from analytic.energy import SCREEN_HEIGHT_M, energy_height_gain_m, mean_specific_excess_power_mps
 from harness.io.reference import kias_to_kcas, poh_c172m_figures, poh_c172m_sea_level
-from harness.sim.units import FT_M, KT_MPS
 from harness.reconcile.manual import chart_excess_power_fpm
+from harness.sim.units import FT_M, KT_MPS
 
 speeds = st.floats(20.0, 60.0)
 distances = st.floats(50.0, 2000.0)

@@ -1,4 +1,4 @@
-"""One pool for a whole job's flights (harness.reconcile.flightplan; issue 18 item 4).
+"""One pool for a whole job's flights (harness.runner.flightplan; issue 18 item 4).
 
 The plan's own rules are tested with stand-in loads and case functions (no JSBSim): each
 batch gets exactly what a batch of its own would have given, one pool serves them all, a
@@ -13,10 +13,11 @@ from pathlib import Path
 
 import pytest
 
-from harness.reconcile import batch
-from harness.reconcile.executor import LocalExecutor
-from harness.reconcile.flightplan import Flight, FlightPlan, Spec, current_plan
 from harness.reconcile.matrix import Case, run_matrix
+from harness.runner import batch
+from harness.runner.executor import LocalExecutor
+from harness.runner.flightplan import FlightPlan, current_plan
+from harness.runner.worker import Flight, Spec
 
 A, B = Spec("a"), Spec("b")
 

@@ -90,7 +90,8 @@ def test_the_model_files_table_is_the_law_and_jsbsims_interpolation_of_it_holds(
     finally:
         sys.path.pop(0)
     table = _polar_table()
-    assert np.allclose(table, np.array(table_rows()), atol=1.0e-6), "rerun aircraft/c172_roll/ground_effect_table.py --write"
+    assert np.allclose(table, np.array(table_rows()), atol=1.0e-6), \
+        "rerun aircraft/c172_roll/ground_effect_table.py --write"
     # JSBSim interpolates the rows linearly; between them it stays within 0.001 of the law
     fine = np.geomspace(table[0, 0], table[-1, 0], 2000)
     assert np.max(np.abs(np.interp(fine, table[:, 0], table[:, 1])

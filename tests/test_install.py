@@ -20,8 +20,10 @@ from harness.sim.aircraft import REPO_ROOT
 pytestmark = [pytest.mark.slow, pytest.mark.jsbsim]
 
 
-def _run(*args, **kw):
-    return subprocess.run(args, capture_output=True, text=True, **kw)
+def _run(*args, env=None, **kw):
+    # the installed wheel alone: a PYTHONPATH that names the checkout would import it instead
+    env = {k: v for k, v in (env or os.environ).items() if k != "PYTHONPATH"}
+    return subprocess.run(args, capture_output=True, text=True, env=env, **kw)
 
 
 def test_wheel_runs_outside_the_checkout(tmp_path, sheet_flights):

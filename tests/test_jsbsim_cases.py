@@ -5,12 +5,12 @@ pressure altitude, v_LOF and tailwind; it shrinks with headwind. Flown as one ba
 cores, which also checks that a batch returns what single runs return.
 """
 
+import clirun
 import numpy as np
 import pytest
 
-import clirun
 from analytic.atmosphere import density_kgm3
-from harness.reconcile.batch import run_batch
+from harness.runner.batch import run_batch
 from harness.sim.session import Session
 
 pytestmark = pytest.mark.jsbsim
@@ -71,6 +71,7 @@ def harness(*args):
 
 def test_cli_run_writes_the_time_history_and_events(tmp_path):
     import json
+
     import pandas as pd
     code, out, err = harness("run", "--out", str(tmp_path), "--set", "surface=grass")
     assert code == 0, err
@@ -119,7 +120,8 @@ def test_stock_output_files_are_never_opened(tmp_path, monkeypatch):
     # issue 7, point 5: bad run conditions, one line and exit 2 before JSBSim runs
     (("run", "--out", "{tmp}", "--set", "oat_c=200"), 2, "oat_c: must lie in [-60, 60], got 200"),
     (("run", "--out", "{tmp}", "--set", "oat_c=-90"), 2, "oat_c: must lie in [-60, 60], got -90"),
-    (("run", "--out", "{tmp}", "--set", "headwind_mps=-30"), 2, "headwind_mps: a tailwind of 30.00 m/s is at or beyond v_LOF"),
+    (("run", "--out", "{tmp}", "--set", "headwind_mps=-30"), 2,
+     "headwind_mps: a tailwind of 30.00 m/s is at or beyond v_LOF"),
     (("run", "--out", "{tmp}", "--set", "slope_deg=30"), 2, "slope_deg: must lie in [-10, 10], got 30"),
     (("run", "--out", "{tmp}", "--aircraft", "c172m", "--set", "mass_kg=400"), 2,
      "mass_kg: 400 kg is below the empty aircraft with a pilot (715.3 kg)"),   # 1387 + 190 lb
@@ -136,6 +138,7 @@ def test_cli_bad_input(tmp_path, args, code, message):
 
 def _copy_root(tmp_path):
     import shutil
+
     from harness.sim.aircraft import REPO_ROOT
     root = tmp_path / "root"
     for folder in ("aircraft", "engine", "systems", "scripts"):
@@ -177,3 +180,18 @@ def test_compare_hot_high_heavy_uphill_tailwind_grass():
     assert np.isnan(doc_ode.s_m) and "never lifts off" in doc_ode.note
     ode_b = table[(table.method == "ode") & (table.thrust_model == "jsbsim")].iloc[0]
     assert abs(ode_b.ds_vs_crossing_pct) < 1.0
+
+
+def test_a_session_is_a_context_manager_that_removes_its_sandbox():
+    # the loaded model's files live in a sandbox folder of its own (JSBSim's output, a user's script copy):
+    # gone when the block ends, normally or by an exception
+    from pathlib import Path
+    with Session("c172_roll") as session:
+        sandbox = Path(session._sandbox.name)
+        assert sandbox.is_dir()
+    assert not sandbox.exists()
+    with pytest.raises(RuntimeError, match="inside"):
+        with Session("c172_roll") as session:
+            sandbox = Path(session._sandbox.name)
+            raise RuntimeError("inside")
+    assert not sandbox.exists()

@@ -83,7 +83,8 @@ def test_distance_is_along_the_runway_from_brake_release(base_run):
     df = base_run.timehistory
     roll = df[df["t_s"] >= 0]
     # s is the integral of the ground speed (trapezoid), not a geodesic distance from the start
-    s_int = np.concatenate([[0.0], np.cumsum(np.diff(roll["t_s"]) * 0.5 * (roll["vg_mps"].values[1:] + roll["vg_mps"].values[:-1]))])
+    s_int = np.concatenate([[0.0], np.cumsum(np.diff(roll["t_s"]) * 0.5
+                                             * (roll["vg_mps"].values[1:] + roll["vg_mps"].values[:-1]))])
     np.testing.assert_allclose(roll["s_m"], s_int, atol=0.05)
     assert abs(roll[roll["wow"] > 0.5]["lateral_m"]).max() < 0.5   # straight down the centre line
 
@@ -146,11 +147,14 @@ def test_stock_aircraft_fly_the_same_script(aircraft):
 
 
 def test_static_run_up_is_plausible(base_run):
-    # C172M POH full-throttle static run-up 2300-2420 rpm (as cited in the propeller file); the
-    # static thrust of a 150 hp fixed-pitch installation about 2.5-3.2 kN, not the m-file's 6.9 kN
+    # full-throttle static run-up 2300-2420 rpm: the 172P handbook's range, the 172M's not found
+    # (reference/poh_c172m_figures.csv says so); the static thrust of a 150 hp fixed-pitch
+    # installation about 2.5-3.2 kN, not the m-file's 6.9 kN
+    from harness.io.reference import poh_c172m_figures
+    figures = poh_c172m_figures()
     df = base_run.timehistory
     settled = df[(df["phase"] == 1) & (df["t_s"] > -1.0)]
-    assert 2300.0 <= settled["rpm"].mean() <= 2420.0
+    assert figures["static_rpm_min"] <= settled["rpm"].mean() <= figures["static_rpm_max"]
     assert 2500.0 <= settled["thrust_n"].mean() <= 3200.0
     assert abs(settled["vg_mps"]).max() < 0.05        # the brakes hold
 

@@ -5,12 +5,11 @@ does not), and by evaluating each hand method at its own answer (it gives the ru
 """
 import json
 
+import clirun
 import pytest
 
-import clirun
-
 from analytic import METHODS, build_case
-from harness.reconcile.batch import run_batch
+from harness.runner.batch import run_batch
 
 pytestmark = pytest.mark.jsbsim
 
@@ -66,7 +65,7 @@ def test_largest_tailwind():
 
 
 def test_hand_method_answers_solve_their_own_equation():
-    from harness.reconcile.limit import hand_answers
+    from harness.studies.limit import hand_answers
     [o] = run_batch("c172m", [{"mass_kg": 1000.0}], processes=1)
     answers = hand_answers(o.result, "mass_kg", 280.0, 700.0, 1500.0)
     df = o.result.timehistory
@@ -102,8 +101,11 @@ def test_bad_arguments_exit_2(args, message):
 
 def test_largest_tailwind_on_a_stock_model():
     # the stock c172p carries no v_R of its own: the tailwind range comes from the rotation speed its run used
+    # (its no-wind roll is about half of 420 m, so a tailwind of some 14 m/s fills the runway)
     code, out, err = _limit("--aircraft", "c172p", "--available-m", "420", "--solve", "headwind_mps", "--json")
-    assert code in (0, 1) and "Traceback" not in err, err
-    if code == 0:
-        wind = json.loads(out)["value"]
-        assert _liftoff({"headwind_mps": wind}, "c172p") <= 420.0
+    assert code == 0, err
+    wind = json.loads(out)["value"]
+    assert wind < 0.0                                         # a tailwind
+    assert _liftoff({"headwind_mps": wind}, "c172p") <= 420.0
+    # as test_largest_tailwind: 2 % more does not fit
+    assert _liftoff({"headwind_mps": wind * 1.02}, "c172p") > 420.0

@@ -46,7 +46,8 @@ def test_compare_many_is_the_scalar_methods_on_every_aircraft():
                 [got] = table[(table.method == method) & (table.thrust_model == model)].itertuples()
                 assert got.s_m == pytest.approx(float(want.s_m), rel=tolerance.get(method, 1e-12))
                 assert got.t_s == pytest.approx(float(want.t_s), rel=tolerance.get(method, 1e-12))
-                assert got.ds_vs_crossing_pct == pytest.approx(100 * (got.s_m / run.events["v_lof_crossing"]["s_m"] - 1))
+                assert got.ds_vs_crossing_pct == pytest.approx(
+                    100 * (got.s_m / run.events["v_lof_crossing"]["s_m"] - 1))
 
 
 @pytest.mark.jsbsim
@@ -64,7 +65,8 @@ def test_the_gap_budget_integrates_the_recorded_forces_as_the_dop853_ode_does():
     table, cases = compare(run)
     matched = cases["jsbsim"]
     budget = gap_budget(run, matched)
-    assert gap_budget(run, matched, s_model_m=matched_ode_m(table)) == pytest.approx(budget, abs=1e-5)   # the sweep ODE: 1e-9 of it
+    # the sweep ODE: 1e-9 of it
+    assert gap_budget(run, matched, s_model_m=matched_ode_m(table)) == pytest.approx(budget, abs=1e-5)
     from analytic import ode_reference
     assert budget["ode_matched_m"] == pytest.approx(float(ode_reference(matched).s_m), rel=1e-6)   # scalar DOP853
     w, c = roll_window(run), run.conditions
@@ -72,9 +74,12 @@ def test_the_gap_budget_integrates_the_recorded_forces_as_the_dop853_ode_does():
         w["vg_mps"].to_numpy(), effective_thrust(w, c.mu), w["thrust_along_n"].to_numpy(),
         w["drag_n"].to_numpy(), w["lift_n"].to_numpy(), w["gear_fx_n"].to_numpy())
     m, weight = matched.mass_kg, matched.mass_kg * matched.g_mps2
-    aero = lambda v: float(np.interp(v, vg, (t_eff - drag - c.mu * (weight * np.cos(matched.slope_rad) - lift)
-                                             - weight * np.sin(matched.slope_rad)) / m))
-    gear_all = lambda v: float(np.interp(v, vg, (t_along - drag + gear - weight * np.sin(matched.slope_rad)) / m))
+    def aero(v):
+        return float(np.interp(v, vg, (t_eff - drag - c.mu * (weight * np.cos(matched.slope_rad) - lift)
+                                       - weight * np.sin(matched.slope_rad)) / m))
+
+    def gear_all(v):
+        return float(np.interp(v, vg, (t_along - drag + gear - weight * np.sin(matched.slope_rad)) / m))
     v1 = float(matched.v_ground_lof_mps)
     assert budget["aero_recorded_m"] == pytest.approx(integrate_to_speed(aero, v1)[0], abs=1e-4)
     assert budget["all_forces_recorded_m"] == pytest.approx(integrate_to_speed(gear_all, v1)[0], abs=1e-4)

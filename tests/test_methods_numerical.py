@@ -37,7 +37,8 @@ def test_euler_time_converges_too(case):
     np.testing.assert_allclose(ratios, 2.0, atol=0.3)
 
 
-@pytest.mark.parametrize("keys", [{}, {"surface": "grass", "headwind_mps": 5.14}, {"pressure_altitude_m": 1500.0, "oat_c": 30.0}])
+@pytest.mark.parametrize("keys", [{}, {"surface": "grass", "headwind_mps": 5.14},
+                                  {"pressure_altitude_m": 1500.0, "oat_c": 30.0}])
 def test_rk23_agrees_with_reference_ode(keys):
     # issue 2: RK23 (ode23) and the tight ODE agree within 0.1 %
     c = build_case(**keys).case
@@ -76,7 +77,8 @@ def test_eq23_wind_extension_reduces_to_document_form_at_zero_wind(case):
     cd, cl = float(case.drag_coefficient), float(case.lift_coefficient)
     t_w = _mean_thrust(case) / float(case.weight_n)
     v = float(case.v_lof_tas_mps)
-    printed = m_s / (rho * (cd - mu * cl)) * np.log(1.0 / (1.0 - 0.5 * rho * (cd - mu * cl) * v ** 2 / (g * m_s * (t_w - mu))))
+    printed = m_s / (rho * (cd - mu * cl)) * np.log(1.0 / (1.0 - 0.5 * rho * (cd - mu * cl) * v ** 2
+                                                          / (g * m_s * (t_w - mu))))
     assert float(analytic.eq23(case).s_m) == pytest.approx(printed, rel=1e-12)
     a, b = eq23_coefficients(case)
     t_closed = float(case.mass_kg) / np.sqrt(a * b) * np.arctanh(v * np.sqrt(b / a))

@@ -14,15 +14,15 @@ import sys
 import time
 import xml.etree.ElementTree as ET
 
+import clirun
 import numpy as np
 import pandas as pd
 import pytest
 
-import clirun
 from harness.io import history
 from harness.io.junit import junit_xml
-from harness.reconcile.nightly import Check, what_changed
-from harness.reconcile.suite import SuiteError, Tolerance, load_suite, load_tolerances
+from harness.regression.nightly import Check, what_changed
+from harness.regression.suite import SuiteError, Tolerance, load_suite, load_tolerances
 
 CLI = [sys.executable, "-m", "harness.cli"]
 
@@ -157,7 +157,8 @@ conn = history._connect(sys.argv[1])
 conn.execute("BEGIN IMMEDIATE")
 conn.execute("INSERT INTO runs (time_utc, versions, file_hashes, suite, suite_hash, exit_code, kind) "
              "VALUES ('t', '{}', '{}', 's', 'h', 0, 'nightly')")
-conn.executemany("INSERT INTO results (run_id, grp, case_id, figure, value, status) VALUES (99, 'g', 'c', 'f', ?, 'ok')",
+conn.executemany("INSERT INTO results (run_id, grp, case_id, figure, value, status) "
+                 "VALUES (99, 'g', 'c', 'f', ?, 'ok')",
                  [(float(i),) for i in range(20000)])
 print("inside", flush=True)
 time.sleep(60)
@@ -235,20 +236,22 @@ def test_a_baseline_value_moved_by_5_percent_exits_1_and_names_that_case(small, 
 @pytest.mark.jsbsim
 def test_a_changed_aircraft_file_exits_1_and_names_exactly_the_figures_that_moved(small, tmp_path):
     import shutil
+
     from harness.sim.aircraft import JSBSIM_ROOT
     copy = tmp_path / "aircraft"
     shutil.copytree(JSBSIM_ROOT / "aircraft", copy)
     xml = copy / "c172m" / "c172m.xml"
     text = xml.read_text()
     assert '<property value="0.031">   aero/polar/cd0' in text
-    xml.write_text(text.replace('<property value="0.031">   aero/polar/cd0', '<property value="0.045">   aero/polar/cd0'))
+    xml.write_text(text.replace('<property value="0.031">   aero/polar/cd0',
+                                '<property value="0.045">   aero/polar/cd0'))
     got = nightly(small, "--aircraft-root", str(copy), "--junit", str(tmp_path / "j.xml"),
                   "--out", str(tmp_path / "out"))
     assert got.returncode == 1
     _, _, failed = junit_failures(tmp_path / "j.xml")
     named = {(n.split(": ")[0], n.split(": ")[1]) for c, n, _ in failed if c.endswith(".baseline")}
     # what moved, from the two runs' own figures and the baseline's tolerances
-    from harness.reconcile.suite import tolerance_for
+    from harness.regression.suite import tolerance_for
     before = pd.read_csv(small / "baseline" / "cases.csv")
     now = pd.read_csv(tmp_path / "out" / "figures.csv")
     both = before.merge(now, on=["group", "case", "figure"], suffixes=("_b", "_n"))
@@ -319,7 +322,8 @@ def test_the_committed_suite_passes_on_the_committed_baseline(tmp_path):
     tests, failures, _ = junit_failures(tmp_path / "j.xml")
     assert failures == 0 and tests > 1000
     root = ET.parse(tmp_path / "j.xml").getroot()
-    assert int(root.find("testsuite").get("skipped")) == 0      # no known failure is left in the suite (issue 7 closed its 50 ft band)
+    # no known failure is left in the suite (issue 7 closed its 50 ft band)
+    assert int(root.find("testsuite").get("skipped")) == 0
 
 
 @pytest.mark.jsbsim
@@ -341,7 +345,9 @@ def test_the_nightly_page_renders_in_headless_chromium(small, tmp_path):
 def test_the_trend_axis_counts_whole_runs_and_shows_their_dates():
     # with one run the axis had read 0.945 ... 1.050; each tick is now a run: its id and its date
     import io
+
     import matplotlib.image
+
     from harness.io import figures
     captured = {}
     real = figures._png
@@ -392,8 +398,7 @@ def test_headwind_in_knots_in_a_set_is_converted(tmp_path):
 
 
 def test_names_that_look_like_numbers_stay_names(tmp_path):
-    from harness.commands.nightly import load_baseline
-    from harness.commands.nightly import DEFAULT_BASELINE
+    from harness.commands.nightly import DEFAULT_BASELINE, load_baseline
     pd.DataFrame([("2024", "NA", "c172m", "{}", "static_rpm", 2350.0)],
                  columns=["group", "case", "aircraft", "given", "figure", "value"]).to_csv(tmp_path / "cases.csv",
                                                                                           index=False)
@@ -403,7 +408,7 @@ def test_names_that_look_like_numbers_stay_names(tmp_path):
 
 
 def test_a_figure_moved_from_zero_says_so():
-    from harness.reconcile.nightly import baseline_checks
+    from harness.regression.nightly import baseline_checks
     now = pd.DataFrame([("g", "c", "a", "{}", "static_thrust_n", 5.0)],
                        columns=["group", "case", "aircraft", "given", "figure", "value"])
     check = baseline_checks(now, now.assign(value=0.0), [Tolerance("*", 0.0, 0.5, "r")], "t")[0]

@@ -9,10 +9,10 @@ import shutil
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
+import clirun
 import pytest
 
-import clirun
-from harness.sim.aircraft import (PACKAGE_ROOT, find_aircraft, get_profile, known_aircraft)
+from harness.sim.aircraft import PACKAGE_ROOT, find_aircraft, get_profile, known_aircraft
 from harness.sim.profiles import ProfileError, keys_markdown, read_profile
 
 REPO = Path(__file__).resolve().parents[1]
@@ -64,13 +64,15 @@ def _bad(tmp_path, text):
     ('[aircraft]\npilot = "generic"\nmtow_kg = -5\n', "[aircraft] mtow: must be > 0"),
     ('[aircraft]\npilot = "generic"\nmass_pointmasses = [1.5]\n', "[aircraft] mass_pointmasses: expected a list"),
     ('[aircraft]\npilot = "generic"\n[technique]\nliftoff_kias = 50\n', "[technique] at_50ft: missing"),
-    ('[aircraft]\npilot = "generic"\n[technique]\nflaps_cmd_norm = 2\n', "[technique] flaps_cmd_norm: must lie in [0, 1]"),
+    ('[aircraft]\npilot = "generic"\n[technique]\nflaps_cmd_norm = 2\n',
+     "[technique] flaps_cmd_norm: must lie in [0, 1]"),
     ('[aircraft]\npilot = "generic"\n[pilot]\nrudder_sense = 2\n', "[pilot] rudder_sense: expected +1 or -1"),
     ('[aircraft]\npilot = "generic"\n[engine]\nx = 1\n', "unknown section(s) [engine]"),
     ('[aircraft]\npilot = "generic"\n[set]\n"takeoff/vr-kcas" = 1\n', "[set] takeoff/vr-kcas: not a model property"),
     ('[aircraft\n', "not valid TOML"),
     ('[aircraft]\npilot = "generic"\n[technique]\nstall_ratios = [1.3, 1.1]\n', "[technique] stall_ratios: expected "),
-    ('[aircraft]\npilot = "generic"\n[technique]\nstall_ratios = "regulation"\n', "[technique] stall_ratios: expected "),
+    ('[aircraft]\npilot = "generic"\n[technique]\nstall_ratios = "regulation"\n',
+     "[technique] stall_ratios: expected "),
     ('[aircraft]\npilot = "generic"\n[technique]\nstall_ratios = "document"\nmanual = "c172m"\n',
      "[technique] stall_ratios: give one of manual, the speeds, or stall_ratios"),
 ])

@@ -7,7 +7,8 @@ stay exactly unchanged.
 """
 import numpy as np
 import pytest
-from hypothesis import assume, given, settings, strategies as st
+from hypothesis import assume, given, settings
+from hypothesis import strategies as st
 
 import analytic
 from analytic.inputs import build_case

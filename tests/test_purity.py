@@ -43,9 +43,12 @@ def test_the_rule_catches_a_violation(tmp_path):
 
 
 # harness/ by layer (a floor may import only the floors below it and itself): the layout shows
-# the architecture, and an import that runs back up fails here
+# the architecture, and an import that runs back up fails here. sim: the JSBSim boundary; io: files
+# in and out; runner: flying many cases; reconcile: one run against the hand methods and a manual;
+# studies: what-ifs, samples, the runway limit (each reconciles its cases); regression: the nightly
+# suite (its cases are a what-if's); report: the sections; commands: the CLI's subcommands
 HARNESS = Path(__file__).resolve().parents[1] / "harness"
-FLOORS = ["sim", "io", "reconcile", "report", "commands"]
+FLOORS = ["sim", "io", "runner", "reconcile", "studies", "regression", "report", "commands"]
 
 
 def _harness_imports(path):
@@ -91,3 +94,88 @@ def test_benchmarks_import(path):
     spec.loader.exec_module(module)
     if path.name.startswith("bench_"):       # a benchmark; the others are their helpers
         assert callable(getattr(module, "main", None))
+
+
+def test_every_harness_folder_is_a_floor():
+    folders = {p.name for p in HARNESS.iterdir() if p.is_dir() and (p / "__init__.py").is_file()}
+    assert folders - {"jsbsim_root"} == set(FLOORS)
+
+
+def _module_graph(package_root):
+    """{module: the harness modules it imports, at the top or inside a function}."""
+    graph = {}
+    for path in sorted(package_root.rglob("*.py")):
+        name = ".".join(path.relative_to(package_root.parent).with_suffix("").parts).removesuffix(".__init__")
+        found = set()
+        for node in ast.walk(ast.parse(path.read_text(), filename=str(path))):
+            if isinstance(node, ast.ImportFrom) and (node.module or "").startswith("harness"):
+                found.add(node.module)
+                found.update(f"{node.module}.{a.name}" for a in node.names)
+            elif isinstance(node, ast.Import):
+                found.update(a.name for a in node.names if a.name.startswith("harness"))
+        graph[name] = found
+    return {m: {d for d in deps if d in graph and d != m} for m, deps in graph.items()}
+
+
+def _cycles(graph):
+    """The import circles of ``graph``, each as the list of its modules (a depth-first search)."""
+    state, stack, out = {}, [], []
+
+    def visit(m):
+        state[m] = "open"
+        stack.append(m)
+        for d in sorted(graph[m]):
+            if state.get(d) == "open":
+                out.append(stack[stack.index(d):] + [d])
+            elif d not in state:
+                visit(d)
+        stack.pop()
+        state[m] = "done"
+
+    for m in sorted(graph):
+        if m not in state:
+            visit(m)
+    return out
+
+
+def test_no_harness_module_imports_itself_back_through_another():
+    # a function-level import counts: it is how a circle hides (batch and flightplan had one, issue 27)
+    packages = {m for m in _module_graph(HARNESS) if m.count(".") == 1 and (HARNESS / m.split(".")[1]).is_dir()}
+    graph = {m: deps - packages for m, deps in _module_graph(HARNESS).items()}   # a package's __init__ is no edge
+    assert _cycles(graph) == []
+
+
+def test_the_circle_rule_catches_a_circle(tmp_path):
+    pkg = tmp_path / "harness"
+    (pkg / "runner").mkdir(parents=True)
+    (pkg / "runner" / "a.py").write_text("from harness.runner.b import x\n")
+    (pkg / "runner" / "b.py").write_text("def f():\n    from harness.runner import a\n")
+    assert _cycles(_module_graph(pkg)) == [["harness.runner.a", "harness.runner.b", "harness.runner.a"]]
+
+
+def _method_lists(path, ids):
+    """Literal tuples, lists and sets in ``path`` that spell out ``ids`` (or all but the ODE RK23)."""
+    wanted = {frozenset(ids), frozenset(ids) - {"ode23"}, frozenset(i for i in ids if not i.startswith("ode"))}
+    for node in ast.walk(ast.parse(path.read_text(), filename=str(path))):
+        if isinstance(node, (ast.Tuple, ast.List, ast.Set)) and node.elts and all(
+                isinstance(e, ast.Constant) and isinstance(e.value, str) for e in node.elts):
+            if frozenset(e.value for e in node.elts) in wanted:
+                yield f"{path.name}:{node.lineno}"
+
+
+def test_the_hand_methods_are_listed_once():
+    # issue 27: analytic.methods.REGISTRY is the one list (id, label, source, role) that every table and
+    # figure reads; the list typed again elsewhere (it was, six times) drifts from it. A subset with a
+    # reason of its own (the closed forms the document prints, a figure's three lines) is no such list.
+    import analytic
+    ids = tuple(analytic.METHODS)
+    assert ids == ("eq15", "eq5", "eq23", "euler", "ode23", "ode")        # the document's, in its order
+    typed = [v for root in (HARNESS, ANALYTIC) for p in sorted(root.rglob("*.py")) for v in _method_lists(p, ids)]
+    assert typed == []
+
+
+def test_the_list_rule_catches_a_typed_list(tmp_path):
+    bad = tmp_path / "bad.py"
+    bad.write_text('M = ("eq15", "eq5", "eq23", "euler", "ode23", "ode")\nH = ["eq15", "eq5", "eq23", "euler"]\n'
+                   'ok = ("eq5", "eq23", "ode")\n')
+    assert list(_method_lists(bad, ("eq15", "eq5", "eq23", "euler", "ode23", "ode"))) == ["bad.py:1", "bad.py:2"]

@@ -9,20 +9,19 @@ import re
 import shutil
 from html.parser import HTMLParser
 
+import browser
 import matplotlib.image as mpimg
 import numpy as np
 import pandas as pd
 import pytest
 
-import browser
-
+from analytic import LABELS
 from harness.io import output
-from harness.reconcile.compare import LABELS
+from harness.reconcile.compare import compare
+from harness.reconcile.matrix import Case
 from harness.report import density_altitude, flight_manual
 from harness.report.build import build_report
 from harness.report.render import write_report
-from harness.reconcile.compare import compare
-from harness.reconcile.matrix import Case
 from harness.sim.session import Session
 
 pytestmark = pytest.mark.jsbsim
@@ -92,9 +91,17 @@ def test_documents_figures_appear_in_the_comparison(built):
     bild7 = rep.tables["Bild 7: ground roll with wind (50 % counted) on concrete and grass"]
     assert list(bild7["concrete: document [m]"]) == [306.0, 223.0, 157.0]             # Bild 7
     assert list(bild7["grass: document [m]"]) == [359.0, 254.0, 176.0]
+    ratios = rep.tables["Bild 7: grass add-on and ratios to no wind"]
+    assert list(ratios["Eq. (12): document"].iloc[1:]) == [0.82, 0.65]                  # Bild 7, as printed
+    # and each printed figure stands in its own table of report.md, not merely somewhere on the page
     md = (out / "report.md").read_text()
-    for figure in ("232.0", "298.0", "309.0", "306.0", "264.0", "359.0", "0.82", "0.65"):
-        assert figure in md
+    for title, figures in (("Section 11: the document's example against this project",
+                            ("232.0", "298.0", "309.0", "306.0", "264.0")),
+                           ("Bild 7: ground roll with wind (50 % counted) on concrete and grass", ("306.0", "359.0")),
+                           ("Bild 7: grass add-on and ratios to no wind", ("0.82", "0.65"))):
+        table = md.split(f"## {title}\n", 1)[1].split("\n## ", 1)[0]
+        for figure in figures:
+            assert f"| {figure} |" in table, (title, figure)
 
 
 def test_a_failed_case_is_shown_and_the_others_appear(built):
@@ -241,8 +248,8 @@ def test_against_the_flight_manual_section(built):
     # issue 7, point 3: c172m, c172_roll, c172p and every hand method (a), (b) against the sea-level row,
     # and the manual's wind and grass rules beside c172m and the methods
     from analytic import METHODS
-    from harness.sim import units
     from harness.io.reference import poh_c172m_sea_level
+    from harness.sim import units
     rep, out = built
     row, rules = rep.tables[flight_manual.MANUAL_ROW], rep.tables[flight_manual.MANUAL_RULES]
     assert list(row["manual: ground roll [m]"]) == list(poh_c172m_sea_level()["ground_roll_m"])

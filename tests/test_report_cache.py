@@ -10,10 +10,10 @@ import shutil
 import pytest
 
 from harness.io import cache
-from harness.reconcile.flightcache import FlightCache
-from harness.reconcile.flightplan import Spec
 from harness.reconcile.matrix import Case
 from harness.report.build import build_report
+from harness.runner.flightcache import FlightCache
+from harness.runner.worker import Spec
 from harness.sim.aircraft import JSBSIM_ROOT
 
 CASES = [Case(a, "concrete", 0.0) for a in ("c172_roll", "c172m", "c172p")]

@@ -16,9 +16,10 @@ from pathlib import Path
 
 import pytest
 
+from harness.runner.batch import run_batch
+from harness.runner.executor import HANG_HOOK, LocalExecutor, ModelLoadError
+from harness.runner.worker import describe, fly_case, load_session
 from harness.sim.aircraft import REPO_ROOT
-from harness.reconcile.batch import describe, fly_case, load_session, run_batch
-from harness.reconcile.executor import HANG_HOOK, LocalExecutor, ModelLoadError
 
 pytestmark = pytest.mark.jsbsim
 CLI = [sys.executable, "-m", "harness.cli"]

@@ -1,6 +1,6 @@
 """A run that says it took off has taken off (issue 7, point 4).
 
-Each check of ``harness.timehistory.run_checks`` on a forced failure and on a clean run:
+Each check of ``harness.sim.timehistory.run_checks`` on a forced failure and on a clean run:
 a steering fault (the heading hold commanded 40 deg off the runway) drives c172_roll off
 the runway; it must come back as "not a take-off" with the reason, exit 1 from the CLI,
 and as a failed case in a batch. The bounds are the runway's (ICAO Annex 14: an 18 m code 1
@@ -72,7 +72,9 @@ def test_reversed_ground_speed_touch_down_and_event_order():
 def test_cli_says_why_and_exits_1(tmp_path):
     # the same fault in a user's modified copy of the model (--root): one line, exit 1
     import shutil
+
     import clirun
+
     from harness.sim.aircraft import REPO_ROOT
     root = tmp_path / "root"
     for folder in ("aircraft", "engine", "systems", "scripts"):
@@ -88,7 +90,7 @@ def test_cli_says_why_and_exits_1(tmp_path):
 
 def test_batch_shows_it_failed_with_the_reason(veered_off, monkeypatch):
     from harness.reconcile import matrix
-    from harness.reconcile.batch import CaseOutcome
+    from harness.runner.batch import CaseOutcome
     monkeypatch.setattr(matrix, "run_batch", lambda aircraft, cases, **kw: [CaseOutcome(0, cases[0], veered_off)])
     results = matrix.run_matrix([matrix.Case("c172_roll", "concrete", 0.0)], processes=1)
     assert not results[0].ok and results[0].error == veered_off.status

@@ -8,16 +8,15 @@ the equality of the engines.
 """
 import os
 
+import clirun
 import numpy as np
 import pandas as pd
 import pytest
 from scipy import stats
 
-import clirun
 from analytic import build_case, eq5
-from harness.reconcile import spread
-from harness.reconcile.sampling import check_ranges, draw, parse_dist, parse_samples, unit_samples
-
+from harness.studies import spread
+from harness.studies.sampling import check_ranges, draw, parse_dist, parse_samples, unit_samples
 
 
 @pytest.mark.parametrize("key, text, message", [
@@ -118,7 +117,8 @@ def test_sobol_indices_of_a_linear_function_are_its_variance_shares():
 def test_conservative_share_and_rank_correlation():
     x = np.linspace(0.0, 1.0, 50)
     jsbsim = 300.0 + 50.0 * x
-    frame = pd.concat([_frame("jsbsim_liftoff", jsbsim, "jsbsim"), _frame("jsbsim_v_lof_crossing", jsbsim - 40, "jsbsim"),
+    frame = pd.concat([_frame("jsbsim_liftoff", jsbsim, "jsbsim"),
+                       _frame("jsbsim_v_lof_crossing", jsbsim - 40, "jsbsim"),
                        _frame("eq5", jsbsim - 45.0 + 10.0 * (x > 0.5), "jsbsim")]).assign(mass_kg=np.tile(x, 3))
     share = spread.conservative_share(frame).iloc[0]
     assert share["longer than JSBSim's lift-off [%]"] == 0.0
@@ -164,7 +164,7 @@ def test_the_same_seed_gives_the_same_results_on_1_2_4_workers_and_dask(tmp_path
 
 @pytest.mark.jsbsim
 def test_a_dask_worker_killed_mid_run_costs_only_its_cases(tmp_path):
-    from harness.reconcile.whatif import run_cases
+    from harness.studies.whatif import run_cases
     cases = [({"sample": i}, {"mass_kg": 950.0 + 10.0 * i}) for i in range(12)]
     os.environ["TAKEOFF_HARNESS_TEST_KILL_CASE"] = "5"
     try:

@@ -2,14 +2,16 @@
 
 Sources: the scalar methods themselves (``analytic.methods.ode``, scipy's RK23, and
 ``ode_reference``, DOP853 at rtol 1e-11), numpy's ``interp`` for each table, and
-the scalar methods on ``harness.reconcile.compare``'s cases for what a grid row must say about a flown case. The issue asks
+the scalar methods on ``harness.reconcile.compare``'s cases for what a grid row must say about a
+flown case. The issue asks
 the vectorised ODE to give the scalar answers to 1e-6.
 """
 from dataclasses import replace
 
 import numpy as np
 import pytest
-from hypothesis import given, settings, strategies as st
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from analytic import build_case, eq5, eq15, eq23, euler, ode, ode_reference
 from analytic.sweep import ode23_many, ode_reference_many, run_many, stack_cases
@@ -142,8 +144,8 @@ def test_grid_rows_equal_the_scalar_methods_case_by_case():
     scipy's RK23 and DOP853 one case at a time on the cases ``compare`` builds, (a) and (b)."""
     from analytic import METHODS
     from harness.reconcile.compare import document_case, matched_case
-    from harness.reconcile.whatif import flown_payload, reconcile
     from harness.sim.session import Session
+    from harness.studies.whatif import flown_payload, reconcile
 
     session = Session("c172m")
     keys_list = [{}, {"surface": "grass", "headwind_mps": -2.0}, {"pressure_altitude_m": 1500.0, "oat_c": 30.0}]
@@ -168,8 +170,8 @@ def test_a_case_whose_inputs_do_not_build_fails_alone_in_a_grid():
     have without it."""
     import copy
 
-    from harness.reconcile.whatif import flown_payload, reconcile
     from harness.sim.session import Session
+    from harness.studies.whatif import flown_payload, reconcile
 
     session = Session("c172m")
     keys_list = [{}, {"surface": "grass"}, {"headwind_mps": 3.0}]
@@ -180,7 +182,8 @@ def test_a_case_whose_inputs_do_not_build_fails_alone_in_a_grid():
     rows = reconcile(payloads)
     [bad] = [r for r in rows[1] if r["method"] == "compare"]
     assert bad["status"].startswith("comparison failed: mass_kg")
-    assert not [r for r in rows[1] if r["thrust_model"] in ("document", "jsbsim") and not r["method"].startswith("jsbsim")]
+    assert not [r for r in rows[1]
+                if r["thrust_model"] in ("document", "jsbsim") and not r["method"].startswith("jsbsim")]
     for got, want in zip((rows[0], rows[2]), alone):
         assert [(r["method"], r["thrust_model"], r["s_m"], r["t_s"]) for r in got] == \
                [(r["method"], r["thrust_model"], r["s_m"], r["t_s"]) for r in want]

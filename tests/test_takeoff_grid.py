@@ -10,9 +10,8 @@ import itertools
 import pytest
 
 from analytic.energy import SCREEN_HEIGHT_M
-
+from harness.runner.batch import run_batch
 from harness.sim import units
-from harness.reconcile.batch import run_batch
 
 pytestmark = pytest.mark.jsbsim
 

@@ -7,7 +7,8 @@ Eq. (14) for the stall speed); the 172M chart headers' speeds by weight
 """
 import numpy as np
 import pytest
-from hypothesis import given, strategies as st
+from hypothesis import given
+from hypothesis import strategies as st
 
 from analytic.technique import scaled_speed, speeds_for_weight
 from harness.sim import units
@@ -40,11 +41,18 @@ def test_a_heavier_aircraft_never_flies_slower(a, b):
     assert speeds_for_weight(lo, W, V) <= speeds_for_weight(hi, W, V) + 1e-12
 
 
-@given(m=st.floats(600.0, 1400.0))
-def test_the_rotation_keeps_its_fraction_of_the_lift_off_speed(m):
-    # v_R(W) / v_LOF(W) = v_R(W_ref) / v_LOF(W_ref): the same rotation relative to the lift-off
-    v_r = scaled_speed(m, 1043.0, 50.48, W, V)
-    assert v_r / speeds_for_weight(m, W, V) == pytest.approx(50.48 / speeds_for_weight(1043.0, W, V), rel=1e-12)
+def test_the_rotation_keeps_its_fraction_of_the_printed_lift_off_speeds():
+    # at the chart's three weights, v_R over the chart's own lift-off speed (V, printed) stays what it is
+    # at 2300 lb: c172m's calibrated 50.48 kt over the printed 56.4 kt
+    v_r = scaled_speed(W, W[-1], 50.48, W, V)
+    assert v_r / V == pytest.approx(np.full(3, 50.48 / 56.4), rel=1e-12)
+    assert scaled_speed(W[-1], W[-1], 50.48, W, V) == pytest.approx(50.48, rel=1e-12)   # at its own mass, itself
+
+
+@given(a=st.floats(600.0, 1400.0), b=st.floats(600.0, 1400.0))
+def test_a_heavier_aircraft_never_rotates_slower(a, b):
+    lo, hi = sorted((a, b))
+    assert scaled_speed(lo, 1043.0, 50.48, W, V) <= scaled_speed(hi, 1043.0, 50.48, W, V) + 1e-12
 
 
 @pytest.mark.parametrize("bad, field", [((-1.0, W, V), "mass_kg"), ((900.0, W, -V), "table_speed"),

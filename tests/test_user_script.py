@@ -8,10 +8,9 @@ issue's rules (keys the script decides are refused by name; nothing written outs
 import shutil
 from pathlib import Path
 
+import clirun
 import pandas as pd
 import pytest
-
-import clirun
 
 pytestmark = pytest.mark.jsbsim
 
@@ -55,7 +54,8 @@ def test_a_key_whose_property_the_script_sets_is_refused(tmp_path):
     windy = tmp_path / "windy.xml"
     windy.write_text(SCRIPT.read_text().replace(
         '<set name="fcs/throttle-cmd-norm" value="1.0"/>',
-        '<set name="fcs/throttle-cmd-norm" value="1.0"/>\n      <set name="atmosphere/wind-north-fps" value="-10"/>', 1))
+        '<set name="fcs/throttle-cmd-norm" value="1.0"/>\n'
+        '      <set name="atmosphere/wind-north-fps" value="-10"/>', 1))
     code, out, err = _cli("compare", "--script", windy, "--set", "headwind_mps=3")
     assert code == 2 and "headwind_mps: the script windy.xml sets it itself (atmosphere/wind-north-fps)" in err
 

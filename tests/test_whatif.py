@@ -7,15 +7,15 @@ and mass), and `harness run` itself for the equality of a grid with single runs.
 import json
 import sys
 
+import clirun
 import numpy as np
 import pandas as pd
 import pytest
-from hypothesis import given, settings, strategies as st
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
-import clirun
 from analytic import atmosphere
-from harness.reconcile.grid import grid_cases, parse_grid, parse_spec
-
+from harness.studies.grid import grid_cases, parse_grid, parse_spec
 
 
 @pytest.mark.parametrize("spec, values", [
@@ -69,7 +69,7 @@ def test_density_altitude_alone_is_isa():
 @pytest.mark.jsbsim
 def test_density_altitude_reaches_jsbsim(tmp_path):
     # JSBSim's air at brake release has the ISA density of the grid's density altitude, within 0.1 %
-    from harness.reconcile.whatif import run_grid
+    from harness.studies.whatif import run_grid
     frame = run_grid("c172m", {"density_altitude_m": [0.0, 1500.0, 2400.0]}, {"oat_c": 30.0}, processes=2)
     rows = frame[frame.method == "jsbsim_liftoff"]
     for rho, da in zip(rows.rho_kgm3, (0.0, 1500.0, 2400.0)):     # JSBSim's air at brake release
@@ -122,6 +122,7 @@ def test_trends_and_flight_manual_tables(tmp_path):
     page = (tmp_path / "whatif.html").read_text()
     assert "<table>" in page and page.count("<img") == 3 and "http" not in page
     import matplotlib.image as mpimg
+
     from harness.io.figures import SHOWN_WIDTH_PX, png_text_size
     # the distance against density altitude (small multiples), the flight-manual chart, the error maps:
     # each drawn, and its smallest text at least 9 pt as the page shows it (issue 18 item 3)
@@ -130,7 +131,7 @@ def test_trends_and_flight_manual_tables(tmp_path):
         width, _, shown_pt = png_text_size((tmp_path / f"whatif_{i}.png").read_bytes())
         assert width <= SHOWN_WIDTH_PX and shown_pt >= 9.0, (i, width, shown_pt)
     # the page opens with the answer (issue 18 item 2): its bands are whatif.csv's, recomputed here
-    from harness.reconcile.compare import LABELS
+    from analytic import LABELS
     from harness.report import answer
     assert md.split("\n## ")[1].startswith(answer.TITLE)
     axes = ["pressure_altitude_m", "oat_c", "mass_kg"]
@@ -168,7 +169,7 @@ def test_sensitivities_beside_the_rules_of_thumb(tmp_path):
     # fitted over the grid: the distance grows with density altitude and mass, falls with headwind;
     # the matched ODE (b) follows JSBSim's distance to v_R within a tenth of each sensitivity
     from harness.commands.whatif import sensitivities
-    from harness.reconcile.whatif import run_grid
+    from harness.studies.whatif import run_grid
     frame = run_grid("c172m", {"density_altitude_m": [0.0, 1200.0, 2400.0], "mass_kg": [950.0, 1043.0],
                                "headwind_mps": [0.0, 2.57]}, {}, processes=2)
     s = sensitivities(frame).set_index("axis")
@@ -209,7 +210,7 @@ class _Terminal:
 @pytest.mark.jsbsim
 @pytest.mark.parametrize("tty", [True, False])
 def test_progress_bar_on_a_terminal_only(monkeypatch, tty):
-    from harness.reconcile import whatif
+    from harness.studies import whatif
     terminal = _Terminal(tty)
     monkeypatch.setattr(sys, "stderr", terminal)
     monkeypatch.setattr(whatif, "PROGRESS_AFTER_S", 0.0)
@@ -219,3 +220,4 @@ def test_progress_bar_on_a_terminal_only(monkeypatch, tty):
         assert "c172m what-if" in shown and "3/3" in shown
     else:
         assert shown == ""
+

@@ -17,9 +17,11 @@ import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 import pytest  # noqa: E402
 
-from analytic import atmosphere  # noqa: E402
+from analytic import (
+    LABELS,  # noqa: E402
+    atmosphere,  # noqa: E402
+)
 from harness.io import figures  # noqa: E402
-from harness.reconcile.compare import LABELS  # noqa: E402
 
 SERIES = [(m, tm) for m, tm, _ in figures.WHATIF_SERIES] + [("jsbsim_screen_50ft", "jsbsim")]
 
@@ -74,7 +76,8 @@ def test_the_issues_four_axis_grid_draws_few_lines_a_colour_each_and_a_legend_ou
     assert len(legend.get_texts()) <= figures.MOST_LINES + 1
     assert legend_over_data(fig) == []
     # what is not drawn is stated: the held values and what the band spans
-    assert fig.get_suptitle() == "lines at surface = concrete, headwind_mps = 3; band: the range over surface, headwind_mps"
+    assert fig.get_suptitle() == ("lines at surface = concrete, headwind_mps = 3; "
+                                  "band: the range over surface, headwind_mps")
     assert legend.get_title().get_text() == "mass_kg"
     plt.close(fig)
 

@@ -17,7 +17,7 @@ import numpy as np
 REPO = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(REPO))
 
-from analytic.aero import ground_effect_factor_lifting_line   # noqa: E402
+from analytic.aero import ground_effect_factor_lifting_line  # noqa: E402
 
 POLAR = REPO / "aircraft" / "c172_roll" / "polar.xml"
 #: h/b rows: 40 geometric from 0.05 (the wheels are 1.3 m below the wing) to 5, then 10 and 20

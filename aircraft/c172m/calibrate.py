@@ -44,10 +44,9 @@ from scipy.optimize import minimize
 REPO = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(REPO))
 
-from harness.sim import units                 # noqa: E402
-from harness.sim.session import Session           # noqa: E402
-
-from harness.io.reference import kias_to_kcas, poh_c172m_figures, poh_c172m_sea_level   # noqa: E402
+from harness.io.reference import kias_to_kcas, poh_c172m_figures, poh_c172m_sea_level  # noqa: E402
+from harness.sim import units  # noqa: E402
+from harness.sim.session import Session  # noqa: E402
 
 ROW = poh_c172m_sea_level()                                    # reference/poh_c172m_takeoff_sea_level.csv
 LIFTOFF_KCAS = kias_to_kcas(poh_c172m_figures()["liftoff_kias"])   # 52 KIAS -> 56.4 KCAS
@@ -127,8 +126,8 @@ def write(k_t, v_r_kcas, rate_degps):
     _set_ct_factor(PROP, k_t, 4)
     model = MODEL.read_text()
     model = re.sub(r'<property value="[0-9.]+">(\s*ap/pilot/vr-kcas )', rf'<property value="{v_r_kcas:.2f}">\1', model)
-    model = re.sub(r'<property value="[0-9.]+">(\s*ap/pilot/rotate-rate-degps )', rf'<property value="{rate_degps:.2f}">\1',
-                   model)
+    model = re.sub(r'<property value="[0-9.]+">(\s*ap/pilot/rotate-rate-degps )',
+                   rf'<property value="{rate_degps:.2f}">\1', model)
     MODEL.write_text(model)
 
 
@@ -138,7 +137,8 @@ def main():
     args = parser.parse_args()
     x = fit()
     ground, total, speed = residuals(fly_row(*x))
-    print(", ".join(f"{name} = {value:.4g}" for name, value in zip(NAMES, x)) + f"; worst error {worst(x):.3f} of its tolerance")
+    print(", ".join(f"{name} = {value:.4g}" for name, value in zip(NAMES, x))
+          + f"; worst error {worst(x):.3f} of its tolerance")
     for oat, g, t, v in zip(ROW["oat_c"], ground, total, speed):
         print(f"  {oat:4.0f} C: ground roll {100 * g:+5.1f} %, over 50 ft {100 * t:+5.1f} %, "
               f"lift-off {v + LIFTOFF_KCAS:5.1f} kt CAS (chart {LIFTOFF_KCAS:.1f})")

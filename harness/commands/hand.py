@@ -1,10 +1,9 @@
 """``harness hand``: every hand method of the document on one case, as a table or JSON."""
 import numpy as np
 
-from analytic import METHODS, build_case, run_all
+from analytic import LABELS, METHODS, build_case, run_all
 from analytic.atmosphere import density_altitude_m
 from harness.io import output
-from harness.reconcile.compare import LABELS
 
 
 def hand_results(keys, regulatory_wind=False):

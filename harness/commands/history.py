@@ -21,7 +21,8 @@ def main(args):
     print(markdown_table(table))
     updates = history.updates(path)
     if len(updates):
-        print(f"\nbaseline updates: {', '.join(f'run {r} ({why})' for r, why in updates.groupby('run_id').reason.first().items())}")
+        print(f"\nbaseline updates: "
+              f"{', '.join(f'run {r} ({why})' for r, why in updates.groupby('run_id').reason.first().items())}")
     if args.plot:
         output.atomic_write_bytes(args.plot, figures.nightly_trends(s, f"{args.figure}, nightly history"))
         print(f"plot: {args.plot}")

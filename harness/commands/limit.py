@@ -1,9 +1,9 @@
 """``harness limit``: the largest mass (or pressure altitude, OAT, tailwind) a runway allows."""
+from analytic import LABELS
 from harness.commands.defaults import DEFAULT_AIRCRAFT
 from harness.io import output
 from harness.io.caseio import gather
-from harness.reconcile.compare import LABELS
-from harness.reconcile.limit import NoAnswer, solve
+from harness.studies.limit import NoAnswer, solve
 
 EXIT_NO_ANSWER = 1
 
@@ -11,8 +11,8 @@ EXIT_NO_ANSWER = 1
 def main(args):
     fixed = gather(args.case, args.set)
     try:
-        answer = solve(args.aircraft or DEFAULT_AIRCRAFT, args.solve, args.available_m, args.distance, args.factor, fixed,
-                       case_timeout_s=args.case_timeout_s, aircraft_root=args.aircraft_root)
+        answer = solve(args.aircraft or DEFAULT_AIRCRAFT, args.solve, args.available_m, args.distance, args.factor,
+                       fixed, case_timeout_s=args.case_timeout_s, aircraft_root=args.aircraft_root)
     except NoAnswer as exc:
         print(f"harness limit: {exc}", flush=True)
         return EXIT_NO_ANSWER
@@ -20,8 +20,9 @@ def main(args):
         print(output.to_json(answer))
         return 0
     a = answer
-    print(f"{args.aircraft or DEFAULT_AIRCRAFT}: the largest {a['solve']} for a {a['distance']} distance x {a['factor']:g} within "
-          f"{a['available_m']:g} m: {a['value']:.2f} (JSBSim: {a['s_m']:.1f} m, {len(a['runs'])} runs)")
+    print(f"{args.aircraft or DEFAULT_AIRCRAFT}: the largest {a['solve']} for a {a['distance']} distance x "
+          f"{a['factor']:g} within {a['available_m']:g} m: {a['value']:.2f} (JSBSim: {a['s_m']:.1f} m, "
+          f"{len(a['runs'])} runs)")
     methods = a["methods"]
     if "note" in methods:
         print(methods["note"])

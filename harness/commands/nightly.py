@@ -22,10 +22,17 @@ from harness.io import figures as plots
 from harness.io import history, output, provenance
 from harness.io.junit import write_junit
 from harness.io.render import CSS, html_table, markdown_table
-from harness.reconcile.nightly import (
-    FIGURE_NAMES, baseline_checks, case_id, change_pct, figures_and_status, fly_suite, invariant_checks, what_changed,
+from harness.regression.nightly import (
+    FIGURE_NAMES,
+    baseline_checks,
+    case_id,
+    change_pct,
+    figures_and_status,
+    fly_suite,
+    invariant_checks,
+    what_changed,
 )
-from harness.reconcile.suite import DEFAULT_SUITE, SuiteError, load_suite, load_tolerances, tolerance_for
+from harness.regression.suite import DEFAULT_SUITE, SuiteError, load_suite, load_tolerances, tolerance_for
 from harness.sim.aircraft import JSBSIM_ROOT, get_profile
 from harness.sim.paths import CHECKOUT
 
@@ -130,7 +137,8 @@ def render(checks, changes, trend_png, prov, exit_code, update_reason=None):
                                 tolerance=c.tolerance, message=c.message) for c in moved])
         tables.append(("What moved", df))
     if moved and changes:
-        md += ["## Why it moved", "", "Between the baseline's run and this one:", ""] + [f"- {c}" for c in changes] + [""]
+        md += (["## Why it moved", "", "Between the baseline's run and this one:", ""] + [f"- {c}" for c in changes]
+               + [""])
     elif moved:
         md += ["## Why it moved", "", "Nothing in the hashed files, packages or commit changed: the machine or "
                "JSBSim's own nondeterminism moved it.", ""]

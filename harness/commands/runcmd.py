@@ -4,11 +4,12 @@ from pathlib import Path
 
 import numpy as np
 
+from analytic import LABELS
 from harness.commands.defaults import DEFAULT_AIRCRAFT
 from harness.io import output
 from harness.io.caseio import gather
-from harness.reconcile.compare import LABELS, NO_PROPELLER, compare, gap_budget, matched_ode_m
-from harness.reconcile.batch import run_batch
+from harness.reconcile.compare import NO_PROPELLER, compare, gap_budget, matched_ode_m
+from harness.runner.batch import run_batch
 
 EXIT_NO_LIFT_OFF = 1
 
@@ -49,7 +50,8 @@ def comparison_table(result, table, budget):
     ev = result.events
     lines = [result.summary(), "",
              f"JSBSim: v_LOF crossing s = {ev['v_lof_crossing']['s_m']:.1f} m, t = {ev['v_lof_crossing']['t_s']:.2f} s"
-             + (f"; lift-off s = {ev['liftoff']['s_m']:.1f} m, t = {ev['liftoff']['t_s']:.2f} s" if ev["liftoff"] else ""),
+             + (f"; lift-off s = {ev['liftoff']['s_m']:.1f} m, t = {ev['liftoff']['t_s']:.2f} s"
+                if ev["liftoff"] else ""),
              "", f"{'method':<24}{'thrust':<10}{'s_G [m]':>9}{'t [s]':>8}{'ds cross':>10}{'dt cross':>10}"
              f"{'ds LOF':>9}{'dt LOF':>9}"]
     for _, r in table.iterrows():

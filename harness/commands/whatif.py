@@ -13,16 +13,16 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from harness.io.render import CSS, html_table, markdown_table
-from harness.io import cache, figures, output
-from harness.reconcile import spread
+from analytic import LABELS
 from harness.commands.defaults import DEFAULT_AIRCRAFT
+from harness.io import cache, figures, output
 from harness.io.caseio import gather
-from harness.reconcile.compare import LABELS
-from harness.reconcile.grid import parse_grid
-from harness.reconcile.whatif import run_grid
+from harness.io.render import CSS, html_table, markdown_table
 from harness.report import answer
 from harness.sim import units
+from harness.studies import spread
+from harness.studies.grid import parse_grid
+from harness.studies.whatif import run_grid
 
 EXIT_SOME_FAILED = 1
 UNITS = {"si": ("m", 1.0), "us": ("ft", 1.0 / units.FT_M)}
@@ -242,9 +242,9 @@ def sampled_sections(frame, dists, grid_axes, sampler, n_base, seed):
 
 
 def _sampled_cases(args, fixed, axes):
-    from harness.reconcile.grid import grid_cases
-    from harness.reconcile.sampling import check_ranges, draw, parse_samples, sample_cases
-    from harness.reconcile.whatif import aircraft_limits
+    from harness.studies.grid import grid_cases
+    from harness.studies.sampling import check_ranges, draw, parse_samples, sample_cases
+    from harness.studies.whatif import aircraft_limits
     dists = parse_samples(args.sample)
     if args.samples is None:
         raise ValueError("--samples: give the number of samples N with --sample")
@@ -263,8 +263,8 @@ def _sampled_cases(args, fixed, axes):
 
 
 def main(args):
-    from harness.reconcile.whatif import run_cases
     from harness.sim import userscript
+    from harness.studies.whatif import run_cases
     if args.script:
         script_aircraft = userscript.read(args.script).aircraft
         if args.aircraft not in (None, script_aircraft):

@@ -4,12 +4,13 @@ What-if cases: one small JSON file per case, written by the worker that flew it.
 
 The key of a case is a hash of everything its rows depend on: the aircraft and the case's
 keys, the rate, every file a run of that aircraft can read (``aircraft_hash``: its folder and those
-its XML includes, its profile, the root's engines, systems, scripts and reference figures), the versions of Python, jsbsim, numpy, scipy and pandas, and the source of ``analytic/`` and
+its XML includes, its profile, the root's engines, systems, scripts and reference figures), the
+versions of Python, jsbsim, numpy, scipy and pandas, and the source of ``analytic/`` and
 ``harness/``. Change any of them and the case is flown again. Each entry is written atomically
 as soon as its case has finished, so an interrupted grid keeps what it flew and its next run
 starts from there. Failed cases are not cached: a worker that died may not die again.
 
-The report's flights (``harness.reconcile.flightcache``): one pickle per flight under ``flights/``, keyed by
+The report's flights (``harness.runner.flightcache``): one pickle per flight under ``flights/``, keyed by
 the files of its aircraft alone (``aircraft_hash``), its case, the case function and the harness's
 version, so that a change to one aircraft's files or profile flies that aircraft again and nothing
 else. A whole report under ``reports/``, keyed by every flight's key and what else it reads (the

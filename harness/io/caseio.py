@@ -6,7 +6,7 @@ names the key (or the file) and the reason.
 import tomllib
 from pathlib import Path
 
-from analytic.inputs import KEYS, _STRING_KEYS
+from analytic.inputs import _STRING_KEYS, KEYS
 
 
 def parse_set(items):

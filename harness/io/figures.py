@@ -18,8 +18,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from analytic import euler, ode_reference  # noqa: E402
-from harness.sim import units  # noqa: E402
 from analytic.methods import ode_time_history  # noqa: E402
+from harness.sim import units  # noqa: E402
 
 EVENT_STYLE = {"v_lof_crossing": ("v_LOF crossing", "tab:red"), "nose_off": ("nose-off", "tab:purple"),
                "liftoff": ("lift-off", "tab:green"), "screen_50ft": ("50 ft", "tab:gray")}
@@ -207,7 +207,7 @@ def euler_convergence_figure(case, steps_s):
 def distance_vs_density_altitude(frame, title, methods=("eq5", "eq23", "ode"), labels=None):
     """Distance against density altitude, one panel per OAT offset: JSBSim and hand methods (a), (b).
 
-    ``frame`` is a what-if frame (``harness.reconcile.whatif``): rows per case x method with
+    ``frame`` is a what-if frame (``harness.studies.whatif``): rows per case x method with
     ``density_altitude_m``, ``method``, ``thrust_model``, ``s_m``, ``status`` and an ``isa_offset_k``
     column that names the panel.
     """
@@ -237,7 +237,8 @@ def distance_vs_density_altitude(frame, title, methods=("eq5", "eq23", "ode"), l
 
 
 #: the series of the what-if's small multiples: (method, thrust model, panel title)
-WHATIF_SERIES = (("jsbsim_liftoff", "jsbsim", "JSBSim lift-off"), ("jsbsim_v_lof_crossing", "jsbsim", "JSBSim v_R crossing"),
+WHATIF_SERIES = (("jsbsim_liftoff", "jsbsim", "JSBSim lift-off"),
+                 ("jsbsim_v_lof_crossing", "jsbsim", "JSBSim v_R crossing"),
                  ("ode", "jsbsim", "ode (b)"), ("eq23", "jsbsim", "eq23 (b)"), ("eq5", "jsbsim", "eq5 (b)"),
                  ("eq23", "document", "eq23 (a)"))
 #: the axes that set the density: a figure draws the distance against density altitude along them

@@ -95,7 +95,8 @@ def record_run(path, run, results, updates=()):
                 " VALUES (?, ?, ?, ?, ?, ?, ?, ?)",
                 [(run_id, g, c, f, _real(v), _real(b), _real(t), s) for g, c, f, v, b, t, s in results])
             conn.executemany(
-                "INSERT INTO baseline_updates (run_id, grp, case_id, figure, old, new, reason) VALUES (?, ?, ?, ?, ?, ?, ?)",
+                "INSERT INTO baseline_updates (run_id, grp, case_id, figure, old, new, reason)"
+                " VALUES (?, ?, ?, ?, ?, ?, ?)",
                 [(run_id, g, c, f, _real(o), _real(n), run.get("reason") or "") for g, c, f, o, n in updates])
             conn.execute("COMMIT")
         except BaseException:

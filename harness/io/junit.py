@@ -5,7 +5,7 @@ from harness.io.output import atomic_write_bytes
 
 
 def junit_xml(checks, suite_name="harness nightly", time_s=0.0):
-    """The XML of a list of ``harness.reconcile.nightly.Check`` (bytes).
+    """The XML of a list of ``harness.regression.nightly.Check`` (bytes).
 
     A testcase is named by the case and the figure; its class is ``nightly.<group>.<kind>``.
     A failed check carries baseline, now and tolerance in its message; a known failure is

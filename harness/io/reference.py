@@ -8,7 +8,7 @@ import pandas as pd
 
 from harness.sim import units
 from harness.sim.paths import JSBSIM_ROOT
-from harness.sim.technique import kias_to_kcas   # noqa: F401  (the manuals' airspeed calibration, one place)
+from harness.sim.technique import kias_to_kcas  # noqa: F401  (the manuals' airspeed calibration, one place)
 
 FOLDER = JSBSIM_ROOT / "reference"
 
@@ -32,7 +32,8 @@ def poh_c172m_figures():
 
 @lru_cache(maxsize=None)
 def poh_c172m_sheet():
-    """The 172M take-off chart, 2300 lb, every cell it prints: ``pressure_altitude_m, oat_c, ground_roll_m, total_50ft_m``.
+    """The 172M take-off chart, 2300 lb, every cell it prints:
+    ``pressure_altitude_m, oat_c, ground_roll_m, total_50ft_m``.
 
     ``pressure_altitude_ft`` is kept beside, as the chart prints it. Evidence only: nothing is
     fitted to the rows above sea level.
@@ -58,7 +59,8 @@ def _sheet(name):
 
 @lru_cache(maxsize=None)
 def poh_c172m_climb():
-    """The 172M climb table, 2300 lb, standard temperature: ``pressure_altitude_m, oat_c, climb_kias, rate_of_climb_mps``."""
+    """The 172M climb table, 2300 lb, standard temperature:
+    ``pressure_altitude_m, oat_c, climb_kias, rate_of_climb_mps``."""
     df = pd.read_csv(FOLDER / "poh_c172m_climb.csv")
     return pd.DataFrame({"pressure_altitude_ft": df["pressure_altitude_ft"].astype(float),
                          "pressure_altitude_m": df["pressure_altitude_ft"] * units.FT_M,

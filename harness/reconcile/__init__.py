@@ -1,1 +1,2 @@
-"""Hand methods against JSBSim runs: the executor seam, batches, comparison, the case matrices."""
+"""One run against the hand methods and against a flight manual: the comparison, the report's case
+matrix, the manual's row and rules, its sheets, and the aircraft classes."""

@@ -11,18 +11,19 @@ files say (engines, propeller or jet, fixed or variable pitch) and the profile's
 import numpy as np
 import pandas as pd
 
-from harness.reconcile.batch import executor_for
-from harness.reconcile.compare import LABELS
-from harness.reconcile.executor import CASE_TIMEOUT_S
+import analytic
+from analytic import LABELS
 from harness.reconcile import matrix
-from harness.reconcile.flightplan import Flight, Spec
 from harness.reconcile.matrix import Case, cases_frame, run_matrix
+from harness.runner.batch import executor_for
+from harness.runner.executor import CASE_TIMEOUT_S
+from harness.runner.worker import Flight, Spec
 from harness.sim.units import KT_MPS
 
 SURFACES = ("concrete", "grass")
 HEADWINDS_KT = (0.0, 10.0)
 #: the hand methods of the table, in the document's order (compare()'s names)
-METHODS = ("eq15", "eq5", "eq23", "euler", "ode23", "ode")
+METHODS = tuple(analytic.METHODS)
 
 
 def describe(session, _payload=None):

@@ -23,17 +23,6 @@ from analytic.methods import integrate_table_to_speed
 from analytic.sweep import ode_reference_many, run_many, stack_cases
 from analytic.thrust import TabulatedThrust
 
-#: how tables and reports name each hand method
-LABELS = {
-    "eq15": "Eq. (15) estimate",
-    "eq5": "Eq. (5) mean forces",
-    "eq23": "Eq. (23) log formula",
-    "euler": "Euler, Table 3",
-    "ode23": "ODE RK23 (ode23)",
-    "ode": "ODE DOP853 reference",
-}
-
-
 #: samples (1/30 s each) the thrust table reaches past the lift-off speed
 THRUST_TABLE_MARGIN = 30
 

@@ -23,18 +23,21 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
+import analytic
+from analytic import LABELS
 from analytic.atmosphere import density_kgm3, tas_from_cas_mps
 from analytic.energy import mean_specific_excess_power_mps
-from harness.sim import units
-from harness.reconcile.compare import document_case, hand_methods_many, matched_case
-from harness.reconcile.executor import CASE_TIMEOUT_S
-from harness.reconcile.compare import LABELS
-from harness.reconcile import matrix, sheets
-from harness.reconcile.matrix import Case, run_matrix
 from harness.io.reference import kias_to_kcas, poh_c172m_figures, poh_c172m_sea_level
+from harness.reconcile import matrix, sheets
+from harness.reconcile.compare import document_case, hand_methods_many, matched_case
+from harness.reconcile.matrix import Case, run_matrix
+from harness.reconcile.sheets import span_pct
+from harness.runner.executor import CASE_TIMEOUT_S
+from harness.sim import units
 
 AIRCRAFT = ("c172m", "c172_roll", "c172p")
-HAND = ("eq15", "eq5", "eq23", "euler", "ode")
+#: the hand methods and the converged ODE they are judged by
+HAND = analytic.HAND + (analytic.REFERENCE,)
 HEADWINDS_KT = (9.0, 18.0)
 TAILWINDS_KT = (2.0, 6.0, 10.0)
 STANDARD_OAT_C = 15.0
@@ -159,7 +162,8 @@ def manual_factor(headwind_kt=0.0, grass=False, ground_roll=True, s_ground_m=1.0
     if headwind_kt >= 0.0:
         wind = 1.0 + f["headwind_rule_pct"] / 100.0 * headwind_kt / f["headwind_rule_kt"]
     else:
-        wind = 1.0 + f["tailwind_rule_pct"] / 100.0 * min(-headwind_kt, f["tailwind_rule_max_kt"]) / f["tailwind_rule_kt"]
+        wind = (1.0 + f["tailwind_rule_pct"] / 100.0 * min(-headwind_kt, f["tailwind_rule_max_kt"])
+                / f["tailwind_rule_kt"])
     grass_add = f["grass_rule_pct_of_ground_roll"] / 100.0 * s_ground_m if grass else 0.0
     base = s_ground_m if ground_roll else s_total_m
     return wind * (base + grass_add) / base
@@ -190,11 +194,6 @@ def _rules(by_case, v_lof):
     return pd.DataFrame(rows)
 
 
-def _range(x):
-    x = np.asarray(x, dtype=float)
-    return f"{np.nanmin(x):+.1f} to {np.nanmax(x):+.1f} %"
-
-
 def paragraphs(section):
     """The section in sentences, written from its numbers."""
     row, rules = section.row, section.rules
@@ -202,9 +201,9 @@ def paragraphs(section):
         return []
     manual_g = row["manual: ground roll [m]"]
     out = ["Against the flight manual's sea-level row (2300 lb, short field): "
-           + "; ".join(f"JSBSim {a} lifts off {_range(row[f'JSBSim {a}: lift-off vs manual [%]'])} from the chart's "
-                       f"ground roll and passes 50 ft {_range(row[f'JSBSim {a}: over 50 ft vs manual [%]'])} from its total"
-                       for a in AIRCRAFT) + "."]
+           + "; ".join(f"JSBSim {a} lifts off {span_pct(row[f'JSBSim {a}: lift-off vs manual [%]'])} from the chart's "
+                       f"ground roll and passes 50 ft {span_pct(row[f'JSBSim {a}: over 50 ft vs manual [%]'])} "
+                       f"from its total" for a in AIRCRAFT) + "."]
     if "manual: air distance needs (T-D)v/W [ft/min]" in row:
         need = row["manual: air distance needs (T-D)v/W [ft/min]"]
         oat, air = row["OAT [C]"].to_numpy(dtype=float), row["manual: air distance [m]"].to_numpy(dtype=float)
@@ -214,13 +213,13 @@ def paragraphs(section):
                    f"(T - D) v / W of {at_standard:.0f} ft/min at {STANDARD_OAT_C:g} C (the row: {need.min():.0f} to "
                    f"{need.max():.0f} ft/min from 0 to 40 C), from {f['liftoff_kias']:g} KIAS at lift-off to "
                    f"{f['speed_50ft_kias']:g} KIAS at 50 ft. The manual's maximum rate of climb at sea level and "
-                   f"{STANDARD_OAT_C:g} C, {f['max_climb_sl_fpm']:g} ft/min at {f['max_climb_sl_kias']:g} KIAS, is the most "
-                   f"the aircraft has out of ground effect at any speed. c172m's air distance is "
-                   f"{_range(row['JSBSim c172m: air distance vs manual [%]'])} from the chart's.")
+                   f"{STANDARD_OAT_C:g} C, {f['max_climb_sl_fpm']:g} ft/min at {f['max_climb_sl_kias']:g} KIAS, "
+                   f"is the most the aircraft has out of ground effect at any speed. c172m's air distance is "
+                   f"{span_pct(row['JSBSim c172m: air distance vs manual [%]'])} from the chart's.")
     methods = [c for c in row.columns if c.endswith(") [m]")]
     if methods:
         out.append("The hand methods, ending at the manual's lift-off speed, against the chart's ground roll: "
-                   + "; ".join(f"{c[:-4]} {_range(100.0 * (row[c] / manual_g - 1.0))}" for c in methods) + ".")
+                   + "; ".join(f"{c[:-4]} {span_pct(100.0 * (row[c] / manual_g - 1.0))}" for c in methods) + ".")
     if not rules.empty:
         wind = rules[rules["case (15 C, sea level)"] != "dry grass"]
         flown = wind[np.isfinite(wind["JSBSim c172m: lift-off factor"].to_numpy(dtype=float))]
@@ -231,6 +230,7 @@ def paragraphs(section):
                                for c, m, j in zip(rules["case (15 C, sea level)"], rules["manual: ground roll factor"],
                                                   rules["JSBSim c172m: lift-off factor"]))
                    + f". The rule is on the safe side (longer than c172m) in {int(safe.sum())} of {len(flown)} wind "
-                     f"cases flown" + (f" ({', '.join(missing)}: not a take-off, see the failed cases)" if missing else "")
+                     f"cases flown"
+                   + (f" ({', '.join(missing)}: not a take-off, see the failed cases)" if missing else "")
                    + ".")
     return out

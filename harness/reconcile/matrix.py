@@ -9,12 +9,12 @@ from dataclasses import dataclass, field
 import numpy as np
 import pandas as pd
 
-from harness.sim import units
-from harness.reconcile import batch
-from harness.reconcile.batch import run_batch
-from harness.reconcile.executor import CASE_TIMEOUT_S
-from harness.reconcile.compare import compare_many, gap_budget, matched_ode_m
 from harness.io.reference import document_table, document_value
+from harness.reconcile.compare import compare_many, gap_budget, matched_ode_m
+from harness.runner import batch
+from harness.runner.batch import run_batch
+from harness.runner.executor import CASE_TIMEOUT_S
+from harness.sim import units
 
 AIRCRAFT = ("c172_roll", "c172m", "c172p")
 SURFACES = ("concrete", "grass")
@@ -61,7 +61,7 @@ class CaseResult:
 
 
 def flights(cases, regulatory_wind=True, aircraft_root=None):
-    """The flights ``run_matrix`` asks for, for a flight plan (``harness.reconcile.flightplan``)."""
+    """The flights ``run_matrix`` asks for, for a flight plan (``harness.runner.flightplan``)."""
     return [f for aircraft in dict.fromkeys(c.aircraft for c in cases)
             for f in batch.flights(aircraft, [c.keys for c in cases if c.aircraft == aircraft], regulatory_wind,
                                    aircraft_root=aircraft_root)]

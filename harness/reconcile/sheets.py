@@ -1,7 +1,8 @@
 """Each aircraft against its own flight manual's whole take-off sheet, and the 172M sheet in energy terms.
 
 c172m flies every cell of the 172M chart at 2300 lb (``reference/poh_c172m_takeoff_2300lb.csv``), c172_roll
-its sea-level row only (``SEA_LEVEL_ONLY``), c172p every cell of the 172P chart at 2400 lb, flaps 10 deg (``reference/poh_c172p_takeoff_2400lb.csv``),
+its sea-level row only (``SEA_LEVEL_ONLY``), c172p every cell of the 172P chart at 2400 lb, flaps 10 deg
+(``reference/poh_c172p_takeoff_2400lb.csv``),
 each with its manual's technique (``harness.sim.technique``). Evidence only: c172m's three
 constants were fitted on the sea-level row of its sheet and nothing else; c172p is the jsbsim
 package's model as it is.
@@ -25,11 +26,11 @@ import pandas as pd
 from analytic.atmosphere import density_altitude_m, density_kgm3, isa_temperature_c, tas_from_cas_mps
 from analytic.energy import constant_cas_climb_factor, energy_height_gain_m, mean_specific_excess_power_mps
 from harness.io.reference import kias_to_kcas, poh_c172m_climb, poh_c172m_sheet, poh_c172p_sheet
-from harness.reconcile.batch import executor_for
-from harness.reconcile.executor import CASE_TIMEOUT_S
 from harness.reconcile import matrix
-from harness.reconcile.flightplan import Flight, Spec
 from harness.reconcile.matrix import Case, run_matrix
+from harness.runner.batch import executor_for
+from harness.runner.executor import CASE_TIMEOUT_S
+from harness.runner.worker import Flight, Spec
 from harness.sim import units
 from harness.sim.air_segment import air_budget, share_of_air
 from harness.sim.climb import excess_power_between, measure_climb
@@ -281,7 +282,8 @@ def energy_table(cells, climbs):
     return pd.DataFrame(out)
 
 
-def _range(x):
+def span_pct(x):
+    """The span of errors in % as prose: "-1.2 to +3.4 %" (NaN ignored)."""
     x = np.asarray(x, dtype=float)
     return f"{np.nanmin(x):+.1f} to {np.nanmax(x):+.1f} %"
 
@@ -293,32 +295,33 @@ def paragraphs(section):
         mine = cells[cells["aircraft"] == a]
         which = "sea-level row" if a in SEA_LEVEL_ONLY else "whole sheet"
         out.append(f"Against its own manual's {which} ({mine['manual'].iloc[0]}, {len(mine)} cells): JSBSim {a} "
-                   f"lifts off {_range(mine['lift-off vs manual [%]'])} from the chart's ground roll and passes 50 ft "
-                   f"{_range(mine['over 50 ft vs manual [%]'])} from its total.")
+                   f"lifts off {span_pct(mine['lift-off vs manual [%]'])} from the chart's ground roll and passes "
+                   f"50 ft {span_pct(mine['over 50 ft vs manual [%]'])} from its total.")
     if not climbs.empty:
         out.append(f"c172m's rate of climb at the 172M climb table's speeds, standard temperature, sea level to "
-                   f"{CLIMB_TOP_FT:g} ft: {_range(climbs['c172m vs table [%]'])} from the table.")
+                   f"{CLIMB_TOP_FT:g} ft: {span_pct(climbs['c172m vs table [%]'])} from the table.")
     if not energy.empty:
         asks = energy["chart asks / climb table"]
-        out.append(f"The 172M chart's air distance asks for {asks.min():.2f} to {asks.max():.2f} times the excess power "
-                   f"the climb table gives at the chart's speeds ({int((asks > 1.0).sum())} of {len(asks)} cells ask "
-                   f"for more). c172m's total over 50 ft is {_range(energy[TABLE_TOTAL_ERROR])} "
+        out.append(f"The 172M chart's air distance asks for {asks.min():.2f} to {asks.max():.2f} times the excess "
+                   f"power the climb table gives at the chart's speeds ({int((asks > 1.0).sum())} of {len(asks)} "
+                   f"cells ask for more). c172m's total over 50 ft is {span_pct(energy[TABLE_TOTAL_ERROR])} "
                    f"from the total the climb table gives (the chart's ground roll plus the air distance at the climb "
-                   f"table's excess power, out of ground effect), and {_range(energy[TABLE_TOTAL_GE_ERROR])} from "
+                   f"table's excess power, out of ground effect), and {span_pct(energy[TABLE_TOTAL_GE_ERROR])} from "
                    f"that total in ground effect (the climb table's excess power carried to the chart's speeds by "
                    f"c172m's air segment as flown).")
     air = section.air
     if air is not None and not air.empty:
-        out.append(f"c172m's air distance (lift-off to 50 ft) is {_range(air[AIR_VS_CHART])} from the chart's. "
-                   f"Its energy budget closes to {_range(air['energy closure [%]'])} (work of thrust and drag "
+        out.append(f"c172m's air distance (lift-off to 50 ft) is {span_pct(air[AIR_VS_CHART])} from the chart's. "
+                   f"Its energy budget closes to {span_pct(air['energy closure [%]'])} (work of thrust and drag "
                    f"against the energy height gained). The candidates for the rest, measured on each run: "
-                   f"its lifting-line ground effect shortens the air distance by {_range(air[GROUND_EFFECT_SHARE])} "
-                   f"(the document's Eq. (10) would have lengthened it by {_range(air[EQ10_SHARE])}); flying a lift "
-                   f"other than the weight (the pull-up, the climb angle) lengthens it by {_range(air[LIFT_SHARE])}; "
-                   f"the engine's power changes by {_range(air['engine power, lift-off to 50 ft [%]'])} from lift-off "
-                   f"to 50 ft (the mixture set for the field holds); a thrust {_range(air[THRUST_TO_CHART])} higher "
+                   f"its lifting-line ground effect shortens the air distance by {span_pct(air[GROUND_EFFECT_SHARE])} "
+                   f"(the document's Eq. (10) would have lengthened it by {span_pct(air[EQ10_SHARE])}); flying a lift "
+                   f"other than the weight (the pull-up, the climb angle) lengthens it by {span_pct(air[LIFT_SHARE])}; "
+                   f"the engine's power changes by {span_pct(air['engine power, lift-off to 50 ft [%]'])} from "
+                   f"lift-off to 50 ft (the mixture set for the field holds); a thrust "
+                   f"{span_pct(air[THRUST_TO_CHART])} higher "
                    f"would fly the chart's air distance but would also change the ground roll by "
-                   f"{_range(air[GROUND_WITH_THRUST])}, where c172m's ground roll now lies within "
-                   f"{_range(section.cells.loc[section.cells['aircraft'] == 'c172m', 'lift-off vs manual [%]'])} "
+                   f"{span_pct(air[GROUND_WITH_THRUST])}, where c172m's ground roll now lies within "
+                   f"{span_pct(section.cells.loc[section.cells['aircraft'] == 'c172m', 'lift-off vs manual [%]'])} "
                    f"of the chart's.")
     return out

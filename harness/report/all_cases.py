@@ -5,11 +5,11 @@ from dataclasses import replace
 import numpy as np
 import pandas as pd
 
-from analytic import ode_reference
-from harness.reconcile.compare import LABELS
+from analytic import LABELS, ode_reference
 from harness.reconcile.matrix import DOCUMENT_NUMERICAL_M, POH_M
 from harness.report.core import BUILTIN, HAND, find_case, jsbsim_s, method_s
 from harness.report.document_example import BILD7_RATIOS, wind_paragraph
+
 
 def matrix_table(cases, quantity="s_m"):
     """Every case, JSBSim's crossing and lift-off beside each hand method (b) and (a): ``quantity`` s_m or t_s."""
@@ -141,17 +141,21 @@ def explanation(report, waterfall, spread, closest):
     out.append(
         "Method approximation, isolated by the matched thrust (b) over the "
         f"{n_cases} cases: " + "; ".join(
-            f"{LABELS[m]} {b.loc[m, 'distance min [%]']:+.1f} to {b.loc[m, 'distance max [%]']:+.1f} %" for m in HAND if m in b.index)
-        + f"; the ODE {b.loc['ode', 'distance min [%]']:+.2f} to {b.loc['ode', 'distance max [%]']:+.2f} %. With the m-file thrust (a) "
+            f"{LABELS[m]} {b.loc[m, 'distance min [%]']:+.1f} to {b.loc[m, 'distance max [%]']:+.1f} %"
+            for m in HAND if m in b.index)
+        + f"; the ODE {b.loc['ode', 'distance min [%]']:+.2f} to {b.loc['ode', 'distance max [%]']:+.2f} %. "
+        "With the m-file thrust (a) "
         "the same methods are off by " + "; ".join(
-            f"{LABELS[m]} {a.loc[m, 'distance min [%]']:+.0f} to {a.loc[m, 'distance max [%]']:+.0f} %" for m in HAND if m in a.index)
+            f"{LABELS[m]} {a.loc[m, 'distance min [%]']:+.0f} to {a.loc[m, 'distance max [%]']:+.0f} %"
+            for m in HAND if m in a.index)
         + ": there the thrust model, not the method, decides.")
     wind = wind_paragraph(report.tables[BILD7_RATIOS])
     if wind:
         out.append(wind)
     for tag in ("(a)", "(b)"):
         counts = closest[f"closest {tag}"].str.extract(r"^(.*) \(")[0].dropna().value_counts()
-        out.append(f"Closest hand method to JSBSim's v_LOF crossing with {'the m-file thrust' if tag == '(a)' else 'matched thrust'} "
+        out.append(f"Closest hand method to JSBSim's v_LOF crossing with "
+                   f"{'the m-file thrust' if tag == '(a)' else 'matched thrust'} "
                    f"{tag}: " + ", ".join(f"{name} in {n} of {len(closest)} cases" for name, n in counts.items()) + ".")
     return out
 

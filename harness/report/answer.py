@@ -12,10 +12,11 @@ The frames read are long, one row per case x method (``cases.csv``, a what-if's 
 import numpy as np
 import pandas as pd
 
-from harness.reconcile.compare import LABELS
+import analytic
+from analytic import LABELS
 
 #: the hand methods in the document's order, then the references (compare()'s names)
-METHODS = ("eq15", "eq5", "eq23", "euler", "ode23", "ode")
+METHODS = tuple(analytic.METHODS)
 CROSSING = "jsbsim_v_lof_crossing"
 TITLE = "The answer: how far each hand method can be trusted (error bands against JSBSim and the flight manual)"
 NOT_FLOWN = "-"
@@ -79,7 +80,8 @@ def sentences(answer, n_cases, manual_name="the flight manual"):
                      f"{b_t} % from JSBSim's v_LOF crossing")
         a_d = r["(a) distance vs JSBSim [%]"]
         if a_d != NOT_FLOWN:
-            text += f"; with the document's propeller model (a) {a_d} % in distance and {r['(a) time vs JSBSim [%]']} % in time"
+            text += (f"; with the document's propeller model (a) {a_d} % in distance and "
+                     f"{r['(a) time vs JSBSim [%]']} % in time")
         manual = r.get(f"(b) vs {manual_name} [%]")
         if manual and manual != NOT_FLOWN:
             text += f"; against {manual_name}'s ground roll {manual} % (b), {r[f'(a) vs {manual_name} [%]']} % (a)"

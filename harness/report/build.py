@@ -8,14 +8,23 @@ from pathlib import Path
 import pandas as pd
 
 from harness.io import cache, provenance
-from harness.reconcile.executor import CASE_TIMEOUT_S
 from harness.reconcile import classes, manual, matrix, sheets
-from harness.reconcile.flightcache import FlightCache
-from harness.reconcile.flightplan import FlightPlan
 from harness.reconcile.matrix import cases_frame, default_matrix, run_matrix
-from harness.report import (aircraft_classes, all_cases, answer, builtin_figures, density_altitude,
-                            document_example, flight_manual, regression)
+from harness.report import (
+    aircraft_classes,
+    all_cases,
+    answer,
+    builtin_figures,
+    density_altitude,
+    document_example,
+    flight_manual,
+    regression,
+)
 from harness.report.core import BUILTIN, Report, find_case
+from harness.runner.executor import CASE_TIMEOUT_S
+from harness.runner.flightcache import FlightCache
+from harness.runner.flightplan import FlightPlan
+
 
 def build_report(cases=None, processes=None, baseline=regression.BASELINE, with_manual=True,
                  case_timeout_s=CASE_TIMEOUT_S, aircraft_root=None, class_aircraft=aircraft_classes.CLASS_AIRCRAFT,
@@ -25,7 +34,7 @@ def build_report(cases=None, processes=None, baseline=regression.BASELINE, with_
     All the flights go into one ``FlightPlan`` first: each section below reads its own from it as
     they land, while the workers fly the next section's.
 
-    ``use_cache``: keep each flight (``harness.reconcile.flightcache``) and the report built from them
+    ``use_cache``: keep each flight (``harness.runner.flightcache``) and the report built from them
     in ``cache_folder`` (default ``harness.io.cache.cache_dir()``). A flight kept with the same files
     of its aircraft, case and code is read, not flown; a report whose every flight, the baseline and
     the code are unchanged is read whole, its provenance (date, commit, run time) its own.

@@ -1,10 +1,10 @@
 """The built-in case's figures: time histories, forces, thrust curves, ground roll bars, Euler convergence."""
-from analytic import METHODS
+from analytic import LABELS, METHODS
 from harness.io import figures
-from harness.reconcile.compare import LABELS
 from harness.reconcile.matrix import POH_M
 from harness.report.core import jsbsim_s, method_s
 from harness.report.document_example import EULER_DT_S, EULER_STEPS_S
+
 
 def figures_of(builtin, results):
     """The built-in case's figures: {name: (caption, PNG bytes)}."""

@@ -4,7 +4,9 @@ from dataclasses import dataclass, field
 import numpy as np
 import pandas as pd
 
-HAND = ("eq15", "eq5", "eq23", "euler")          # the hand methods proper (the ODEs are references)
+import analytic
+
+HAND = analytic.HAND          # the hand methods proper (the ODEs are references)
 BUILTIN = ("c172_roll", "concrete", 0.0)
 
 
@@ -24,7 +26,7 @@ class Report:
     answer: pd.DataFrame = None                     # harness.report.answer: the table the report opens with
     answer_sentences: list = field(default_factory=list)
     flown: dict = field(default_factory=dict)       # flights flown for this report, by aircraft
-    read: int = 0                                   # flights read from the cache (harness.reconcile.flightcache)
+    read: int = 0                                   # flights read from the cache (harness.runner.flightcache)
     from_cache: bool = False                        # the whole report was read from the cache
 
 

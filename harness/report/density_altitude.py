@@ -1,11 +1,10 @@
 """Density altitude: c172m from sea level to 8000 ft at ISA and ISA+20, JSBSim and the hand methods."""
 import numpy as np
 
-from analytic import atmosphere
+from analytic import LABELS, atmosphere
 from harness.io import figures
-from harness.reconcile import whatif
-from harness.reconcile.compare import LABELS
 from harness.sim import units
+from harness.studies import whatif
 
 DENSITY_ALTITUDE = "Density altitude: c172m from sea level to 8000 ft at ISA and ISA+20, JSBSim and the hand methods"
 AIRCRAFT = "c172m"
@@ -57,8 +56,8 @@ def add(rep, processes, case_timeout_s, aircraft_root):
     rep.notes[DENSITY_ALTITUDE] = (
         "Distances in m. The hand methods end at c172m's v_R (the matched thrust (b) is each run's own), so they "
         "compare with JSBSim's v_LOF crossing; JSBSim's lift-off and 50 ft are the flight-manual figures. Above "
-        "3000 ft each run leans for maximum rpm. The chart's rows above sea level are withheld from this project "
-        "and serve as the independent check of this trend.")
+        "3000 ft each run leans for maximum rpm. c172m was fitted on the chart's sea-level row alone; its rows "
+        "above sea level, which nothing was fitted to, check this trend in the sheet section.")
     rep.tables[DENSITY_ALTITUDE_TIME] = _pivot(frame, "t_s", TIME_COLUMNS)
     rep.notes[DENSITY_ALTITUDE_TIME] = (
         "Seconds from brake release, the same runs: JSBSim's to its v_LOF crossing and to lift-off, each hand "

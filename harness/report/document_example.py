@@ -35,10 +35,10 @@ def section11_table(results):
                      "matched to JSBSim c172_roll (b) [m]": method_s(r, method, "jsbsim"),
                      "(b) t [s]": method_t(r, method, "jsbsim")})
     rows.append({"method": "flight manual (POH)", "document [m]": POH_M[("concrete", 0.0)]})
-    rows.append({"method": "JSBSim c172_roll, to the v_LOF crossing", "matched to JSBSim c172_roll (b) [m]": jsbsim_s(r),
-                 "(b) t [s]": jsbsim_t(r)})
-    rows.append({"method": "JSBSim c172_roll, to lift-off", "matched to JSBSim c172_roll (b) [m]": jsbsim_s(r, "liftoff"),
-                 "(b) t [s]": jsbsim_t(r, "liftoff")})
+    rows.append({"method": "JSBSim c172_roll, to the v_LOF crossing",
+                 "matched to JSBSim c172_roll (b) [m]": jsbsim_s(r), "(b) t [s]": jsbsim_t(r)})
+    rows.append({"method": "JSBSim c172_roll, to lift-off",
+                 "matched to JSBSim c172_roll (b) [m]": jsbsim_s(r, "liftoff"), "(b) t [s]": jsbsim_t(r, "liftoff")})
     return pd.DataFrame(rows)
 
 
@@ -48,21 +48,24 @@ def bild7_tables(results):
         row = {"headwind [kt] (50 % counted)": w}
         for surface in ("concrete", "grass"):
             row[f"{surface}: document [m]"] = DOCUMENT_NUMERICAL_M[(surface, w)]
-            row[f"{surface}: project ODE (a) [m]"] = method_s(find_case(results, "c172_roll", surface, w), "ode", "document")
+            row[f"{surface}: project ODE (a) [m]"] = method_s(find_case(results, "c172_roll", surface, w), "ode",
+                                                              "document")
             row[f"{surface}: JSBSim c172_roll [m]"] = jsbsim_s(find_case(results, "c172_roll", surface, w))
             row[f"{surface}: JSBSim c172p [m]"] = jsbsim_s(find_case(results, "c172p", surface, w))
             row[f"{surface}: POH [m]"] = POH_M[(surface, w)]
         dist.append(row)
     for w in HEADWINDS_KT:
         row = {"headwind [kt] (50 % counted)": w, "grass add-on: document [%]": DOC_GRASS_ADD[w]}
-        for tag, get in (("project (a)", lambda s, w_: method_s(find_case(results, "c172_roll", s, w_), "ode", "document")),
+        for tag, get in (("project (a)",
+                          lambda s, w_: method_s(find_case(results, "c172_roll", s, w_), "ode", "document")),
                          ("JSBSim c172_roll", lambda s, w_: jsbsim_s(find_case(results, "c172_roll", s, w_)))):
             row[f"grass add-on: {tag} [%]"] = 100.0 * (get("grass", w) / get("concrete", w) - 1.0)
         row["grass add-on: POH [%]"] = 100.0 * (POH_M[("grass", w)] / POH_M[("concrete", w)] - 1.0)
         if w > 0:
             row["ratio to no wind: document"] = DOC_RATIO[w]
             row["ratio: project (a)"] = (method_s(find_case(results, "c172_roll", "concrete", w), "ode", "document")
-                                         / method_s(find_case(results, "c172_roll", "concrete", 0.0), "ode", "document"))
+                                         / method_s(find_case(results, "c172_roll", "concrete", 0.0), "ode",
+                                                    "document"))
             row["ratio: JSBSim c172_roll"] = (jsbsim_s(find_case(results, "c172_roll", "concrete", w))
                                               / jsbsim_s(find_case(results, "c172_roll", "concrete", 0.0)))
             row["ratio: POH"] = POH_RATIO[w]
@@ -117,7 +120,8 @@ def add_builtin_notes(rep, builtin):
     rep.notes[SECTION11] = (
         f"Mean airspeed of Eq. (7): document {document_value('mean_airspeed', 'eq7'):g} m/s, this project "
         f"{float(builtin.document.v_mean_air_mps):.2f} m/s. "
-        f"Mean thrust at v_av: document {document_value('mean_thrust', 'mfile'):g} N, m-file model {float(mean_a.thrust_n):.0f} N, JSBSim's propeller "
+        f"Mean thrust at v_av: document {document_value('mean_thrust', 'mfile'):g} N, "
+        f"m-file model {float(mean_a.thrust_n):.0f} N, JSBSim's propeller "
         f"{float(mean_b.thrust_n):.0f} N. The ground roll s_G ends at v_LOF (document section 3); JSBSim "
         f"lifts off later, after rotating at v_R = v_LOF.")
     table3 = euler_table(builtin.document, dt_s=EULER_DT_S)

@@ -19,7 +19,7 @@ REPORT_METHODS = ("jsbsim_v_lof_crossing", "jsbsim_liftoff") + tuple(METHODS)
 def baseline_matrix(baseline_path):
     """The matrix group of the nightly baseline (long: one row per case x figure) as report rows,
     with each row's tolerance on s and t from the baseline's ``tolerances.toml``."""
-    from harness.reconcile.suite import load_tolerances, tolerance_for
+    from harness.regression.suite import load_tolerances, tolerance_for
     path = Path(baseline_path)
     base = pd.read_csv(path)
     if "figure" not in base.columns:

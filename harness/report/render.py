@@ -8,6 +8,7 @@ from harness.io.render import CSS, html_table, markdown_table
 from harness.report.answer import TITLE, shown
 from harness.report.deviations import DEVIATIONS
 
+
 def render_markdown(rep):
     lines = ["# Take-off ground roll: hand methods against JSBSim", "",
              "Reconciliation of the reference document's hand methods with JSBSim take-offs of a Cessna 172 "
@@ -40,7 +41,8 @@ def render_html(rep):
         parts += [f"<h2>{e(TITLE)}</h2>" + html_table(shown(rep.answer)),
                   "<ul>" + "".join(f"<li>{e(p)}</li>" for p in rep.answer_sentences) + "</ul>",
                   f"<p>{e(rep.notes.get(TITLE, ''))}</p>"]
-    parts += ["<h2>Provenance</h2><ul>" + "".join(f"<li>{e(k)}: {e(str(v))}</li>" for k, v in rep.provenance.items()) + "</ul>",
+    parts += ["<h2>Provenance</h2><ul>" + "".join(f"<li>{e(k)}: {e(str(v))}</li>" for k, v in rep.provenance.items())
+              + "</ul>",
               "<h2>What explains the differences</h2>" + "".join(f"<p>{e(p)}</p>" for p in rep.explanation)]
     if rep.failed:
         parts.append("<h2>Failed cases</h2><ul>" + "".join(

@@ -8,7 +8,7 @@ installed package (never copied) as independent second opinions. All fly
 What a profile holds is only what the model files cannot say: which point mass takes
 a change of take-off mass, where the wheels touch at the start, and the gains of the
 script's pitch pilot for aircraft without pilot aids of their own. Everything physical
-(mass, S, b, mu, aerodynamics) is read from the loaded model (``harness.model``).
+(mass, S, b, mu, aerodynamics) is read from the loaded model (``harness.sim.model``).
 """
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
@@ -196,7 +196,8 @@ def get_profile(name, aircraft_root=None, root=None):
     pilot = take(a, "pilot", "generic")
     technique = take(t, "manual", None)
     if technique is not None and technique not in TECHNIQUES:
-        raise ProfileError(f"{path}: [technique] manual: unknown technique {technique!r}; known: {', '.join(TECHNIQUES)}")
+        raise ProfileError(f"{path}: [technique] manual: unknown technique {technique!r}; "
+                           f"known: {', '.join(TECHNIQUES)}")
     if "liftoff" in t:
         # the file's own speeds: one weight, the stall speed's sqrt(W) beyond it (analytic.technique)
         kias = t.get("liftoff:unit") == "kias" or t.get("at_50ft:unit") == "kias"
@@ -227,6 +228,7 @@ def get_profile(name, aircraft_root=None, root=None):
         mass_pointmasses=take(a, "mass_pointmasses", ()), signed_ballast=take(a, "signed_ballast", False),
         mass_tanks=take(a, "mass_tanks", ()), model_settings=dict(data["set"]),
         pilot=pilot, wing=take(a, "wing", None), script_parameters=params, document_aero=document_aero,
-        mtow_kg=take(a, "mtow", None), empty_mass_kg=take(a, "empty_mass", None, "model files (inertia/empty-weight-lbs)"),
+        mtow_kg=take(a, "mtow", None),
+        empty_mass_kg=take(a, "empty_mass", None, "model files (inertia/empty-weight-lbs)"),
         technique=technique, flap_cmd_norm=take(t, "flaps_cmd_norm", 0.0), sources=sources,
         runup_throttle=take(t, "runup_throttle", None, "default: full, idle where the brakes do not hold full power"))

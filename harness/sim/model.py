@@ -25,7 +25,8 @@ class AircraftXml:
     """The part of an aircraft file the harness uses: its wheels."""
 
     contacts: tuple          # the wheels (BOGEY contacts), in file order
-    engines: tuple = ()      # (engine kind, thruster kind, pitch) per engine, e.g. ("piston_engine", "propeller", "fixed")
+    engines: tuple = ()      # (engine kind, thruster kind, pitch) per engine,
+    #                          e.g. ("piston_engine", "propeller", "fixed")
 
     @property
     def propeller_driven(self):
@@ -115,7 +116,8 @@ def read_xml(path, jsbsim_root):
             raise ValueError(f"aircraft file {path}: contact {c.get('name')!r} has no usable <location>") from None
     if not contacts:
         raise ValueError(f"aircraft file {path}: no BOGEY contacts (no landing gear)")
-    return AircraftXml(tuple(contacts), _engines(path, jsbsim_root, included.get("propulsion", root.find("propulsion"))))
+    return AircraftXml(tuple(contacts),
+                       _engines(path, jsbsim_root, included.get("propulsion", root.find("propulsion"))))
 
 
 def _engines(path, jsbsim_root, propulsion):

@@ -6,7 +6,8 @@ of rudder and nose-wheel steering, and the generic pilot's pitch gains.
   (``gear/unit[i]/z-position``) and the loaded CG (``inertia/cg-z-in``). The script's ground
   trim then settles the aircraft on its gear.
 - Senses: a short probe on the runway, engine idle, each control at +0.3 for 1 s, the rudder at
-  60 kt and the nose-wheel steering at 20 kt (``PROBE_KT``): the sign of the yaw rate it gives is the sense the script's heading pilot needs (it
+  60 kt and the nose-wheel steering at 20 kt (``PROBE_KT``): the sign of the yaw rate it gives is
+  the sense the script's heading pilot needs (it
   commands "nose right"); a control that moves the yaw rate by less than ``NO_EFFECT_DEGPS``
   has no effect and keeps +1.
 - C_L,max at the take-off flaps (``measure_cl_max``): where a profile gives its speeds as multiples
@@ -90,7 +91,8 @@ def probe_senses(paths, name, units_index):
     ``paths``: (JSBSim root, aircraft folder, engine folder, systems folder).
     """
     out = {}
-    for key, control in (("takeoff/rudder-sense", "fcs/rudder-cmd-norm"), ("takeoff/steer-sense", "fcs/steer-cmd-norm")):
+    for key, control in (("takeoff/rudder-sense", "fcs/rudder-cmd-norm"),
+                         ("takeoff/steer-sense", "fcs/steer-cmd-norm")):
         fdm = _on_runway(paths, name, units_index, PROBE_KT[key])
         with quiet_stdout():
             steps = int(round(1.0 / fdm.get_delta_t()))

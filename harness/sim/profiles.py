@@ -191,7 +191,8 @@ def read_profile(path):
         if key not in out[section]:
             raise ProfileError(f"{path}: [{section}] {key}: missing (one of {', '.join(SECTIONS[section][key][1])})")
     if out["aircraft"].get("signed_ballast") and not out["aircraft"].get("mass_pointmasses"):
-        raise ProfileError(f"{path}: [aircraft] signed_ballast: needs mass_pointmasses (which point mass is the ballast)")
+        raise ProfileError(f"{path}: [aircraft] signed_ballast: needs mass_pointmasses "
+                           "(which point mass is the ballast)")
     if "mtow" in out["aircraft"] and "empty_mass" in out["aircraft"] and \
             not out["aircraft"]["empty_mass"] < out["aircraft"]["mtow"]:
         raise ProfileError(f"{path}: [aircraft] empty_mass: must be below mtow")

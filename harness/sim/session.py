@@ -4,7 +4,7 @@ A ``Session`` loads the model once; each ``run`` resets it to the initial condit
 applies the case (mass, surface, wind, runway elevation and temperature, slope,
 rotation speed), steps JSBSim to the end of the script and returns the time history
 in SI with the take-off events. JSBSim's units are converted here and in
-``harness.timehistory`` only, through ``harness.units``.
+``harness.sim.timehistory`` only, through ``harness.sim.units``.
 """
 import copy
 import tempfile
@@ -21,19 +21,36 @@ from analytic.inputs import KEYS, check_keys
 from analytic.surfaces import surface_mu
 from analytic.validation import require_finite, require_non_negative, require_positive
 from analytic.wind import regulatory_wind_mps
-from harness.sim import units
+from harness.sim import units, userscript
 from harness.sim.aircraft import JSBSIM_ROOT, PACKAGE_ROOT, get_profile, runway_ic_path, script_path
-from harness.sim.probe import (GENERIC_PILOT, NO_EFFECT_DEGPS, PITCH_GAIN_KEYS, PROBE_INPUT, PROBE_KT, pitch_capacity,
-                               SETTLE_S, measure_cl_max, probe_senses, scaled_pitch_gains, start_height_ft,
-                               wheels_at_rest)
 from harness.sim.climb import CLIMB_RUN_LIMIT_S
 from harness.sim.leaning import lean_for_max_rpm, needs_leaning
 from harness.sim.model import ModelParameters, read_xml
+from harness.sim.probe import (
+    GENERIC_PILOT,
+    NO_EFFECT_DEGPS,
+    PITCH_GAIN_KEYS,
+    PROBE_INPUT,
+    PROBE_KT,
+    SETTLE_S,
+    measure_cl_max,
+    pitch_capacity,
+    probe_senses,
+    scaled_pitch_gains,
+    start_height_ft,
+    wheels_at_rest,
+)
 from harness.sim.quiet import quiet_stdout
-from harness.sim import userscript
 from harness.sim.technique import TECHNIQUES, StallRatios
-from harness.sim.timehistory import (CHANNELS, ENGINE_POWER, ENGINE_RPM, HELD_SPEED_MPS, LATCHED, RECORD_HZ,
-                                    to_timehistory)
+from harness.sim.timehistory import (
+    CHANNELS,
+    ENGINE_POWER,
+    ENGINE_RPM,
+    HELD_SPEED_MPS,
+    LATCHED,
+    RECORD_HZ,
+    to_timehistory,
+)
 
 #: FGFDMExec::ResetToInitialConditions's mode bits
 START_NEW_OUTPUT, DONT_EXECUTE_RUN_IC = 1, 2
@@ -348,7 +365,8 @@ class Session:
             # the harness's own limits end a run (no lift-off, no climb); the script's end time must
             # not come first: a run-up of minutes while leaning, the roll, then the climb
             end = float(run.get("end", "0"))
-            run.set("end", f"{max(end, LEAN_RUNUP_LIMIT_S + T_LIMIT_S + max(self.climb_limit_s, CLIMB_RUN_LIMIT_S)):.1f}")
+            run.set("end",
+                    f"{max(end, LEAN_RUNUP_LIMIT_S + T_LIMIT_S + max(self.climb_limit_s, CLIMB_RUN_LIMIT_S)):.1f}")
         path = Path(self._sandbox.name) / self.script.name
         tree.write(path)
         return path
@@ -371,7 +389,8 @@ class Session:
                         event.insert(at + i, twin)
             condition = event.find("condition")
             if condition is not None and "propulsion/engine/set-running" in (condition.text or ""):
-                condition.text += "".join(f"  propulsion/engine[{i}]/set-running eq 1\n" for i in range(1, len(engines)))
+                condition.text += "".join(f"  propulsion/engine[{i}]/set-running eq 1\n"
+                                          for i in range(1, len(engines)))
             if event.get("name") == "Set-up" and any(kind.startswith("turb") for kind, *_ in engines):
                 cutoff = ET.SubElement(event, "set", {"name": "propulsion/cutoff_cmd", "value": "0"})
                 cutoff.tail = "\n"
@@ -510,7 +529,7 @@ class Session:
         return mass
 
     def run(self, keys=None, regulatory_wind=False, conditions=None):
-        """Fly one case; returns a ``RunResult`` (``harness.timehistory``).
+        """Fly one case; returns a ``RunResult`` (``harness.sim.timehistory``).
 
         The first run of a session flies the freshly loaded model and is reproducible bit
         for bit. Later runs reset JSBSim to the initial conditions, which is not bit-exact:
@@ -760,3 +779,10 @@ class Session:
 
     def close(self):
         self._sandbox.cleanup()
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc_info):
+        # ``with Session("c172m") as s:``: the sandbox of the loaded model goes however the block ends
+        self.close()

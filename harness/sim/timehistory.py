@@ -1,7 +1,7 @@
 """A JSBSim take-off as a DataFrame in SI, and its events.
 
 The raw JSBSim channels (feet, pounds, knots, radians in body axes) are converted
-here, once, through ``harness.units``. Forces along the runway: the runway points
+here, once, through ``harness.sim.units``. Forces along the runway: the runway points
 north (the initial heading), so a body-axis force is rotated into the local NED
 frame with the Euler angles and its north component is the along-runway force;
 the gear's normal force is minus its down component.
@@ -11,7 +11,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import pandas as pd
 
-from analytic.energy import SCREEN_HEIGHT_M    # CS/FAR 23.53 screen height, 50 ft
+from analytic.energy import SCREEN_HEIGHT_M  # CS/FAR 23.53 screen height, 50 ft
 from harness.sim import units
 from harness.sim.climb import climb_figure, describe
 
@@ -261,7 +261,8 @@ def run_checks(df, events, climb=None):
                 broken.append(f"a wheel touched the runway again after lift-off (it rose {risen:.2f} m, "
                               f"then settled back, its angle of attack up to {alpha:.1f} deg; {describe(climb)})")
         elif not screen:
-            broken.append(f"no climb to the screen height: {float(df['h_agl_m'].max() - np.interp(0.0, t, df['h_agl_m'])):.1f} m "
+            broken.append(f"no climb to the screen height: "
+                          f"{float(df['h_agl_m'].max() - np.interp(0.0, t, df['h_agl_m'])):.1f} m "
                           f"above the runway {t[-1] - liftoff['t_s']:.0f} s after lift-off; {describe(climb)}")
     order = [n for n in ("brake_release", "v_lof_crossing", "liftoff", "screen_50ft") if events.get(n)]
     # events found in the 30 Hz record may fall a record step from those latched every step

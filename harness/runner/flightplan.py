@@ -20,12 +20,11 @@ reset runs agree with a fresh load to about 1e-8 relative (``Session.run``).
 """
 import copy
 import os
-import pickle
 import threading
 from collections import Counter, deque
-from dataclasses import dataclass, field
 
-from harness.reconcile.executor import CASE_TIMEOUT_S, LocalExecutor, ModelLoadError, Outcome
+from harness.runner.executor import CASE_TIMEOUT_S, LocalExecutor, ModelLoadError, Outcome
+from harness.runner.worker import Flight, flight_key, load_session
 
 #: how the plan's pool signs a worker's death or time-out, until the batch names its model instead
 POOL_WHAT = "the flight plan's pool"
@@ -37,50 +36,10 @@ def current_plan():
     return _CURRENT[-1] if _CURRENT else None
 
 
-@dataclass(frozen=True)
-class Spec:
-    """What a worker loads: ``batch.load_session``'s arguments."""
-
-    aircraft: str
-    rate_hz: float = 120.0
-    root: object = None
-    aircraft_root: object = None
-    script: object = None
-
-
-@dataclass(frozen=True)
-class Flight:
-    """One case of a section: ``case_fn(session of spec, payload)`` in a worker.
-
-    ``then(outcome)``: the flights that depend on this one's outcome (a class aircraft's take-offs
-    on the mass its description gives), queued as it lands.
-    """
-
-    spec: Spec
-    case_fn: object
-    payload: object
-    then: object = field(default=None, compare=False)
-
-    @property
-    def key(self):
-        return flight_key(self.spec, self.case_fn, self.payload)
-
-
-def flight_key(spec, case_fn, payload):
-    """A flight's identity: its spec, its case function and its payload's pickle.
-
-    The pickle tells apart what equality would merge (0.0 and -0.0, 1 and 1.0, a numpy float and a
-    Python one) and takes any payload a worker can be sent. Two equal payloads built in another
-    order (a dict's keys) are two flights: the second flies again, never the wrong case.
-    """
-    return (spec, case_fn, pickle.dumps(payload, protocol=pickle.HIGHEST_PROTOCOL))
-
-
 class _Sessions:
     """A plan worker's state: a loaded ``Session`` per spec of the plan."""
 
     def __init__(self, specs):
-        from harness.reconcile.batch import load_session
         self.sessions = {}
         try:
             for spec in specs:
@@ -284,7 +243,7 @@ class FlightPlan:
     def executor(self, spec, case_fn, what, fallback):
         """A batch's executor that takes its cases from the plan; ``fallback()`` flies what the plan cannot.
 
-        ``what``: the batch's model as its messages name it (``batch.describe``).
+        ``what``: the batch's model as its messages name it (``worker.describe``).
         """
         return _PlanExecutor(self, spec, case_fn, what, fallback)
 

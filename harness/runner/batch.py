@@ -1,17 +1,17 @@
 """Many take-offs: one loaded model per worker process, reset between cases, all cores busy.
 
-The cases go through ``harness.executor.LocalExecutor``: a case that fails (bad input, JSBSim
+The cases go through ``harness.runner.executor.LocalExecutor``: a case that fails (bad input, JSBSim
 refusing it, a worker that dies or hangs) comes back as an error record and the other cases go
 on; a model that does not load stops the batch at once (``ModelLoadError``, exit 2).
 """
 import os
 from dataclasses import dataclass
 
-from harness.sim.aircraft import get_profile
-from harness.reconcile.executor import CASE_TIMEOUT_S, LocalExecutor
-from harness.reconcile.flightplan import Flight, Spec, current_plan
+from harness.runner.executor import CASE_TIMEOUT_S, LocalExecutor
+from harness.runner.flightplan import current_plan
+from harness.runner.worker import Flight, Spec, describe, fly_case, load_session
 from harness.sim import userscript
-from harness.sim.session import Session
+from harness.sim.aircraft import get_profile
 
 
 @dataclass
@@ -20,26 +20,11 @@ class CaseOutcome:
     keys: dict
     result: object = None      # RunResult
     error: str | None = None
-    kind: str = ""             # of an error: "input", "run" or "worker" (harness.executor.Outcome)
+    kind: str = ""             # of an error: "input", "run" or "worker" (harness.runner.executor.Outcome)
 
     @property
     def ok(self):
         return self.error is None
-
-
-def load_session(aircraft, rate_hz, root, aircraft_root, script=None):
-    return Session(aircraft, rate_hz=rate_hz, root=root, aircraft_root=aircraft_root, script=script)
-
-
-def fly_case(session, payload):
-    keys, regulatory_wind = payload
-    return session.run(keys, regulatory_wind=regulatory_wind)
-
-
-def describe(aircraft, root=None, aircraft_root=None, script=None):
-    """How a message names the model: the aircraft and where its files are."""
-    where = f" from {aircraft_root}" if aircraft_root else f" in {root}" if root else ""
-    return f"aircraft {aircraft}{where}, script {script or 'scripts/takeoff.xml'}"
 
 
 EXECUTORS = ("local", "dask")
@@ -67,7 +52,7 @@ def executor_for(aircraft, n_cases, case_fn=fly_case, processes=None, rate_hz=12
         # a job flying all its cases in one pool (the report): this batch reads them from it
         return plan.executor(spec, case_fn, what, local)
     if executor == "dask":
-        from harness.reconcile.dask_executor import DaskExecutor
+        from harness.runner.dask_executor import DaskExecutor
         return DaskExecutor(load_session, load_args, case_fn, what, processes, scheduler)
     if executor != "local":
         raise ValueError(f"--executor: {executor!r}; choose one of {', '.join(EXECUTORS)}")
@@ -77,7 +62,7 @@ def executor_for(aircraft, n_cases, case_fn=fly_case, processes=None, rate_hz=12
 
 
 def flights(aircraft, cases, regulatory_wind=False, rate_hz=120.0, root=None, aircraft_root=None):
-    """``run_batch``'s cases as a flight plan's flights (``harness.reconcile.flightplan``)."""
+    """``run_batch``'s cases as a flight plan's flights (``harness.runner.flightplan``)."""
     spec = Spec(aircraft, rate_hz, root, aircraft_root, None)
     return [Flight(spec, fly_case, (dict(keys), regulatory_wind)) for keys in cases]
 

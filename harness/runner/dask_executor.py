@@ -19,7 +19,7 @@ import importlib.util
 import os
 import signal
 
-from harness.reconcile.executor import ModelLoadError, Outcome
+from harness.runner.executor import ModelLoadError, Outcome
 
 #: test hook (environment): a Dask worker given the case of this index kills itself (SIGKILL)
 KILL_HOOK = "TAKEOFF_HARNESS_TEST_KILL_CASE"

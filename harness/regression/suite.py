@@ -9,10 +9,10 @@ import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from harness.reconcile.grid import parse_spec
 from harness.sim import units
 from harness.sim.aircraft import JSBSIM_ROOT, get_profile
 from harness.sim.session import RUN_KEYS
+from harness.studies.grid import parse_spec
 
 DEFAULT_SUITE = JSBSIM_ROOT / "suites" / "nightly.toml"
 #: chart columns a band may refer to (reference/poh_c172m_takeoff_sea_level.csv)

@@ -22,11 +22,11 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
-from harness.io.reference import poh_c172m_sea_level
-from harness.reconcile.executor import CASE_TIMEOUT_S
-from harness.reconcile.suite import tolerance_for
 from analytic import METHODS
-from harness.reconcile.whatif import JSBSIM_EVENTS, run_cases
+from harness.io.reference import poh_c172m_sea_level
+from harness.regression.suite import tolerance_for
+from harness.runner.executor import CASE_TIMEOUT_S
+from harness.studies.whatif import JSBSIM_EVENTS, run_cases
 
 FIGURE_COLUMNS = ["group", "case", "aircraft", "given", "figure", "value"]
 #: every figure a flown case gives: JSBSim's events, each hand method (a) and (b), the run-up

@@ -17,8 +17,8 @@ from scipy.stats import qmc
 
 from analytic.inputs import PHYSICAL_RANGES
 from analytic.surfaces import SURFACES
-from harness.reconcile.grid import parse_keyed
 from harness.sim.session import RUN_KEYS
+from harness.studies.grid import parse_keyed
 
 SAMPLERS = ("lhs", "random", "saltelli")
 #: where a sampled key is refused before anything runs (besides the aircraft's mass limits and

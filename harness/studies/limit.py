@@ -18,9 +18,9 @@ import numpy as np
 from scipy.optimize import brentq
 
 from analytic import METHODS, atmosphere, build_case
-from harness.reconcile.batch import run_batch
 from harness.reconcile.compare import matched_case
-from harness.reconcile.executor import CASE_TIMEOUT_S
+from harness.runner.batch import run_batch
+from harness.runner.executor import CASE_TIMEOUT_S
 
 TOLERANCE = 1e-3          # of the available distance
 EVENTS = {"liftoff": "liftoff", "50ft": "screen_50ft"}

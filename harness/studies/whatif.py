@@ -23,13 +23,13 @@ from analytic import atmosphere, build_case
 from analytic.sweep import run_many, stack_cases
 from analytic.thrust import TabulatedThrust, TabulatedThrusts
 from harness.io import cache, output
-from harness.reconcile.batch import executor_for
-from harness.reconcile.flightplan import Flight, Spec
 from harness.reconcile.compare import document_inputs, matched_case, matched_inputs
-from harness.reconcile.executor import CASE_TIMEOUT_S
-from harness.reconcile.grid import grid_cases
+from harness.runner.batch import executor_for
+from harness.runner.executor import CASE_TIMEOUT_S
+from harness.runner.worker import Flight, Spec
 from harness.sim.aircraft import JSBSIM_ROOT, get_profile
 from harness.sim.session import V_ROTATE_DOCUMENT_MPS
+from harness.studies.grid import grid_cases
 
 PROGRESS_AFTER_S = 3.0   # the bar shows only once a grid has run this long
 RECONCILE_CHUNK = 2000   # cases reconciled at once: vectorised enough, and their rows stay small
@@ -266,8 +266,8 @@ def run_cases(aircraft, cases, regulatory_wind=False, processes=None, case_timeo
     rows = _ChunkedRows(cases, {i for i in range(len(cases))} - set(todo), keys_of, cache_folder)
     rows.advance()                 # the chunks the cache holds whole, at once
     if todo:
-        runner = executor_for(aircraft, len(todo), fly_and_reconcile, processes, aircraft_root=aircraft_root, script=script,
-                              case_timeout_s=case_timeout_s, executor=executor, scheduler=scheduler)
+        runner = executor_for(aircraft, len(todo), fly_and_reconcile, processes, aircraft_root=aircraft_root,
+                              script=script, case_timeout_s=case_timeout_s, executor=executor, scheduler=scheduler)
         # a progress bar on stderr for grids that take more than a few seconds; silent off a terminal
         with tqdm(total=len(todo), desc=f"{aircraft} what-if", unit="case", delay=PROGRESS_AFTER_S,
                   disable=not sys.stderr.isatty(), file=sys.stderr) as bar:

@@ -226,7 +226,7 @@ class LocalExecutor:
         """Fly what ``feed`` hands out until it is closed and empty; ``done(outcome)`` as each case finishes.
 
         ``feed``: a ``ListFeed`` (``map``), or a queue that grows while the workers fly (a flight plan,
-        ``harness.reconcile.flightplan``), which may also abort: then the busy workers are killed.
+        ``harness.runner.flightplan``), which may also abort: then the busy workers are killed.
         """
         try:
             if not self.workers:

@@ -1,0 +1,1 @@
+"""The nightly regression: its suite of cases and their comparison with the committed baseline."""

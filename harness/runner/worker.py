@@ -1,0 +1,63 @@
+"""What a worker process loads and flies: the leaf that batches and the flight plan both build on.
+
+A ``Spec`` names a model as a worker loads it (``load_session``'s arguments); a ``Flight`` is one
+case of it, ``case_fn(session, payload)``; ``fly_case`` is the take-off case of a batch.
+"""
+import pickle
+from dataclasses import dataclass, field
+
+from harness.sim.session import Session
+
+
+@dataclass(frozen=True)
+class Spec:
+    """What a worker loads: ``load_session``'s arguments."""
+
+    aircraft: str
+    rate_hz: float = 120.0
+    root: object = None
+    aircraft_root: object = None
+    script: object = None
+
+
+@dataclass(frozen=True)
+class Flight:
+    """One case of a section: ``case_fn(session of spec, payload)`` in a worker.
+
+    ``then(outcome)``: the flights that depend on this one's outcome (a class aircraft's take-offs
+    on the mass its description gives), queued as it lands.
+    """
+
+    spec: Spec
+    case_fn: object
+    payload: object
+    then: object = field(default=None, compare=False)
+
+    @property
+    def key(self):
+        return flight_key(self.spec, self.case_fn, self.payload)
+
+
+def flight_key(spec, case_fn, payload):
+    """A flight's identity: its spec, its case function and its payload's pickle.
+
+    The pickle tells apart what equality would merge (0.0 and -0.0, 1 and 1.0, a numpy float and a
+    Python one) and takes any payload a worker can be sent. Two equal payloads built in another
+    order (a dict's keys) are two flights: the second flies again, never the wrong case.
+    """
+    return (spec, case_fn, pickle.dumps(payload, protocol=pickle.HIGHEST_PROTOCOL))
+
+
+def load_session(aircraft, rate_hz, root, aircraft_root, script=None):
+    return Session(aircraft, rate_hz=rate_hz, root=root, aircraft_root=aircraft_root, script=script)
+
+
+def fly_case(session, payload):
+    keys, regulatory_wind = payload
+    return session.run(keys, regulatory_wind=regulatory_wind)
+
+
+def describe(aircraft, root=None, aircraft_root=None, script=None):
+    """How a message names the model: the aircraft and where its files are."""
+    where = f" from {aircraft_root}" if aircraft_root else f" in {root}" if root else ""
+    return f"aircraft {aircraft}{where}, script {script or 'scripts/takeoff.xml'}"
