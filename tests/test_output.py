@@ -5,6 +5,7 @@ independent reference it must equal, for any numbers, missing ones and names inc
 """
 import numpy as np
 import pandas as pd
+import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from hypothesis.extra import numpy as hnp
@@ -45,3 +46,36 @@ def test_csv_text_leaves_nullable_sparse_and_odd_names_to_pandas():
     two_rows = pd.DataFrame([[1.0, 2.0]], columns=pd.MultiIndex.from_tuples([("x", "a"), ("x", "b")]))
     for df in (nullable, sparse, float_names, two_rows):
         assert csv_text(df) == _pandas(df)
+
+
+def test_write_csv_in_blocks_is_the_whole_frames_text(tmp_path, monkeypatch):
+    # issue 26 item 4: the CSV goes out a block of rows at a time; the file is what pandas writes whole
+    from harness.io import output
+    monkeypatch.setattr(output, "CSV_BLOCK_ROWS", 7)
+    words = pd.DataFrame({"mass_kg": np.linspace(900.0, 1100.0, 23),
+                          "method": pd.Categorical(["eq5", "ode"] * 11 + [None]),
+                          "s_m": np.r_[np.nan, np.arange(22.0) * 1.25],
+                          "status": ["ok"] * 22 + ["failed, it says why"]})
+    numbers = pd.DataFrame({"t_s": np.arange(30) / 120.0, "n": np.arange(30)})
+    for name, df in (("words", words), ("numbers", numbers), ("empty", words.iloc[:0])):
+        output.write_csv(tmp_path / f"{name}.csv", df)
+        assert (tmp_path / f"{name}.csv").read_text() == df.to_csv(index=False, float_format=CSV_FLOAT_FORMAT), name
+    assert [p.name for p in tmp_path.iterdir() if p.name.startswith(".")] == []     # no temporary file left
+
+
+def test_an_interrupted_write_csv_leaves_the_previous_file(tmp_path, monkeypatch):
+    from harness.io import output
+    path = tmp_path / "w.csv"
+    path.write_text("before\n")
+    monkeypatch.setattr(output, "CSV_BLOCK_ROWS", 2)
+    calls = []
+
+    def failing(df, float_format=CSV_FLOAT_FORMAT, header=True):
+        calls.append(len(df))
+        if len(calls) == 2:
+            raise KeyboardInterrupt
+        return csv_text(df, float_format, header)
+    monkeypatch.setattr(output, "csv_text", failing)
+    with pytest.raises(KeyboardInterrupt):
+        output.write_csv(path, pd.DataFrame({"a": np.arange(5.0), "b": np.arange(5)}))
+    assert path.read_text() == "before\n" and len(list(tmp_path.iterdir())) == 1

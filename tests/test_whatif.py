@@ -221,3 +221,20 @@ def test_progress_bar_on_a_terminal_only(monkeypatch, tty):
     else:
         assert shown == ""
 
+
+def test_the_chunks_rows_join_as_pd_concat_would_with_their_words_as_categories():
+    # issue 26 item 4: a chunk's words are categories (a byte a row); joined, the values are pd.concat's
+    from harness.studies.whatif import _ChunkedRows
+    rows = _ChunkedRows([], set(), [], None)
+    a = pd.DataFrame({"mass_kg": [900.0, 950.0], "method": ["eq5", "ode"], "status": ["ok", "ok"]})
+    b = pd.DataFrame({"mass_kg": [1000.0], "method": ["failed"], "status": ["no lift-off"], "s_m": [np.nan]})
+    c = pd.DataFrame({"mass_kg": [1050.0], "method": ["eq5"], "status": ["ok"], "s_m": [301.5]})
+    rows.frames = [f.astype({"method": "category", "status": "category"}) for f in (a, b, c)]
+    got = rows.frame()
+    want = pd.concat([a, b, c], ignore_index=True)
+    assert list(got.columns) == list(want.columns)
+    assert all(isinstance(got[n].dtype, pd.CategoricalDtype) for n in ("method", "status"))
+    for name in want.columns:
+        assert got[name].astype(object).where(got[name].notna(), None).tolist() == \
+            want[name].astype(object).where(want[name].notna(), None).tolist(), name
+    assert rows.frames == []          # let go: the joined frame is all that is held

@@ -41,7 +41,7 @@ def manual_tables(frame, unit="si"):
     tables = {}
     for method, what in (("jsbsim_liftoff", "ground roll (lift-off)"), ("jsbsim_screen_50ft", "total over 50 ft")):
         rows = frame[frame.method == method]
-        groups = rows.groupby(others, sort=False) if others else [((), rows)]
+        groups = rows.groupby(others, sort=False, observed=True) if others else [((), rows)]
         for label, group in groups:
             label = label if isinstance(label, tuple) else (label,)
             pa_label = "pressure altitude [ft]" if unit == "us" else "pressure altitude [m]"
@@ -66,7 +66,7 @@ def method_errors(frame):
     out = {}
     for quantity, what in (("s_m", "distance"), ("t_s", "time")):
         hand[what] = 100.0 * (hand[quantity].to_numpy() / at[quantity].to_numpy() - 1.0)
-        g = hand.groupby(["method", "thrust_model"], sort=False)[what]
+        g = hand.groupby(["method", "thrust_model"], sort=False, observed=True)[what]
         out[f"{what} min [%]"] = g.min()
         out[f"{what} max [%]"] = g.max()
         out[f"{what} mean |error| [%]"] = g.apply(lambda x: x.abs().mean())
@@ -136,7 +136,7 @@ def sensitivities(frame):
                                  ("eq23", "document", "Eq. (23) (a) [%]")):
             rows_m = ok[(ok.method == method) & (ok.thrust_model == tm)]
             slopes = []
-            for _, g in (rows_m.groupby(others, sort=False) if others else [((), rows_m)]):
+            for _, g in (rows_m.groupby(others, sort=False, observed=True) if others else [((), rows_m)]):
                 if g[axis].nunique() >= 2:
                     slopes.append(np.polyfit(g[axis].astype(float), np.log(g["s_m"].astype(float)), 1)[0])
             line[name] = 100.0 * (np.exp(np.mean(slopes) * unit) - 1.0) if slopes else np.nan
@@ -209,7 +209,7 @@ def sampled_sections(frame, dists, grid_axes, sampler, n_base, seed):
     With grid axes, every statistic is per grid cell.
     """
     sections, warnings = {}, []
-    cells = frame.groupby(grid_axes, sort=False) if grid_axes else [((), frame)]
+    cells = frame.groupby(grid_axes, sort=False, observed=True) if grid_axes else [((), frame)]
     numeric = [k for k in dists if k != "surface"] + (["surface"] if "surface" in dists else [])
     for label, cell in cells:
         label = label if isinstance(label, tuple) else (label,)

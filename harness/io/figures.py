@@ -293,7 +293,7 @@ def _lines_and_bands(frame, x, colour_axis, rest):
         for a, v in held.items():
             line = line[line[a] == v]
         line = line.sort_values(x)
-        band = part.groupby(x, sort=True)["s_m"].agg(["min", "max"]) if rest else None
+        band = part.groupby(x, sort=True, observed=True)["s_m"].agg(["min", "max"]) if rest else None
         out.append((value, line[x].to_numpy(float), line["s_m"].to_numpy(float),
                     None if band is None else band.index.to_numpy(float),
                     None if band is None else band["min"].to_numpy(float),
@@ -436,10 +436,10 @@ def whatif_error_map(frame, axes, labels, methods=(("ode", "jsbsim"), ("eq23", "
     ok = frame[frame["status"] == "ok"]
     x_axis, y_axis = axes[0], axes[1] if len(axes) > 1 else None
     keys = [x_axis] + ([y_axis] if y_axis else [])
-    cross = ok[ok["method"] == "jsbsim_v_lof_crossing"].groupby(keys)["s_m"].mean()
+    cross = ok[ok["method"] == "jsbsim_v_lof_crossing"].groupby(keys, observed=True)["s_m"].mean()
     fig, panels = plt.subplots(2, 2, figsize=(MAX_WIDTH_IN, 7.6), squeeze=False)
     for ax, (m, tm) in zip(panels.flat, methods):
-        s = ok[(ok["method"] == m) & (ok["thrust_model"] == tm)].groupby(keys)["s_m"].mean()
+        s = ok[(ok["method"] == m) & (ok["thrust_model"] == tm)].groupby(keys, observed=True)["s_m"].mean()
         err = 100.0 * (s / cross.reindex(s.index) - 1.0)
         if y_axis:
             grid = err.unstack(y_axis)

@@ -3,6 +3,7 @@
 An interrupted run therefore leaves either the previous file or the new one, never
 a half-written one.
 """
+import contextlib
 import csv
 import io
 import json
@@ -15,15 +16,18 @@ import numpy as np
 import pandas as pd
 
 
-def atomic_write_bytes(path, data, durable=True):
-    """Write ``data`` to ``path`` through a temporary file and a rename. ``durable``: fsync first, so that
-    the file survives a power cut too (a cache entry, which can be flown again, need not)."""
+@contextlib.contextmanager
+def atomic_file(path, mode="wb", durable=True):
+    """``with atomic_file(path) as f:`` writes go to a temporary file beside ``path``, renamed to it when
+    the block ends without an error; on an error the temporary file goes and ``path`` is as it was.
+    ``durable``: fsync first, so that the file survives a power cut too (a cache entry, which can be
+    flown again, need not). ``mode``: "wb", or "w" for text (UTF-8, newlines as written)."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
     try:
-        with os.fdopen(fd, "wb") as f:
-            f.write(data)
+        with (os.fdopen(fd, mode) if "b" in mode else os.fdopen(fd, mode, encoding="utf-8", newline="")) as f:
+            yield f
             if durable:
                 f.flush()
                 os.fsync(f.fileno())
@@ -32,6 +36,12 @@ def atomic_write_bytes(path, data, durable=True):
         if os.path.exists(tmp):
             os.unlink(tmp)
         raise
+
+
+def atomic_write_bytes(path, data, durable=True):
+    """Write ``data`` to ``path`` through a temporary file and a rename (``atomic_file``)."""
+    with atomic_file(path, "wb", durable) as f:
+        f.write(data)
 
 
 def atomic_write_text(path, text):
@@ -61,7 +71,7 @@ def write_json(path, data):
 CSV_FLOAT_FORMAT = "%.12g"
 
 
-def csv_text(df, float_format=CSV_FLOAT_FORMAT):
+def csv_text(df, float_format=CSV_FLOAT_FORMAT, header=True):
     """``df.to_csv(index=False, float_format=float_format)``, character for character, formatted a row at a
     time where every column holds numbers: a run's time history (30 columns, a thousand rows or more) then
     takes a fraction of the time pandas' formatter takes, value by value."""
@@ -70,20 +80,29 @@ def csv_text(df, float_format=CSV_FLOAT_FORMAT):
     plain = all(isinstance(dtype, np.dtype) and dtype.kind in "fiu" for dtype in df.dtypes)
     if (len(df.columns) < 2 or not plain or isinstance(df.columns, pd.MultiIndex)
             or not all(isinstance(name, str) for name in df.columns)):
-        return df.to_csv(index=False, float_format=float_format)
+        return df.to_csv(index=False, float_format=float_format, header=header)
     row = ",".join(float_format if dtype.kind == "f" else "%d" for dtype in df.dtypes) + "\n"
-    header = io.StringIO()
-    csv.writer(header, lineterminator="\n").writerow(df.columns)
+    names = io.StringIO()
+    if header:
+        csv.writer(names, lineterminator="\n").writerow(df.columns)
     body = "".join(row % values for values in df.itertuples(index=False, name=None))
     # pandas writes a missing value as nothing (its na_rep); % writes "nan", only ever as a whole field
-    return header.getvalue() + _NAN_FIELD.sub("", body)
+    return names.getvalue() + _NAN_FIELD.sub("", body)
 
 
 _NAN_FIELD = re.compile(r"(?<![^,\n])nan(?![^,\n])")
 
 
+#: rows formatted at once by ``write_csv``: the text of a block, not of the whole frame, is in memory
+CSV_BLOCK_ROWS = 20_000
+
+
 def write_csv(path, df):
-    atomic_write_text(path, csv_text(df))
+    """``csv_text(df)`` written atomically, a block of ``CSV_BLOCK_ROWS`` rows at a time: a 100 000-case
+    what-if's rows are some 250 MB of text, which a parent that keeps a few kB a case must not hold at once."""
+    with atomic_file(path, "w") as f:
+        for start in range(0, max(len(df), 1), CSV_BLOCK_ROWS):
+            f.write(csv_text(df.iloc[start:start + CSV_BLOCK_ROWS], header=start == 0))
 
 
 def write_run(result, out_dir):

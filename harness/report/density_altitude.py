@@ -22,8 +22,9 @@ def _pivot(frame, quantity, columns):
     """One row per point flown, one column per JSBSim event and hand method (b), (a): ``quantity`` s_m or t_s."""
     jsbsim = [c for c in columns if c.startswith("jsbsim")]
     keep = frame[frame.method.isin(jsbsim + ["eq5", "eq23", "euler", "ode"])]
-    keep = keep.assign(column=np.where(keep.method.str.startswith("jsbsim"), keep.method,
-                                       keep.method + np.where(keep.thrust_model == "jsbsim", " (b)", " (a)")))
+    method = keep.method.astype(str)         # a what-if's words are categories, which do not add
+    keep = keep.assign(column=np.where(method.str.startswith("jsbsim"), method,
+                                       method + np.where(keep.thrust_model == "jsbsim", " (b)", " (a)")))
     table = keep.pivot_table(index=INDEX, columns="column", values=quantity, sort=False).reset_index()
     table["density_altitude_m"] = table["density_altitude_m"].round(1) + 0.0     # no negative zero at sea level
     return table[INDEX + [c for c in columns if c in table.columns]]

@@ -17,6 +17,7 @@ from pathlib import Path
 
 import numpy as np
 import pandas as pd
+from pandas.api.types import union_categoricals
 from tqdm import tqdm
 
 from analytic import atmosphere, build_case
@@ -318,8 +319,26 @@ class _ChunkedRows:
         flown_of = {i: self._flown(i) for i in chunk}
         ok = [i for i in chunk if isinstance(flown_of[i], dict)]
         rows_of = dict(zip(ok, reconcile([flown_of[i] for i in ok])))
-        return pd.DataFrame([row for i in chunk for row in
+        rows = pd.DataFrame([row for i in chunk for row in
                              (rows_of[i] if i in rows_of else failed_rows(*self.cases[i], flown_of[i]))])
+        # a word per row (the method, its thrust model, the surface, the status) is a Python string of some
+        # 60 bytes, 17 rows a case: as categories it is a byte (issue 26 item 4: the parent's memory per case)
+        for name in rows.columns:
+            if not pd.api.types.is_numeric_dtype(rows[name]):
+                rows[name] = rows[name].astype("category")
+        return rows
 
     def frame(self):
-        return pd.concat(self.frames, ignore_index=True) if self.frames else pd.DataFrame()
+        """The chunks' rows as one frame, the words still categories (``pd.concat`` would make them strings)."""
+        if not self.frames:
+            return pd.DataFrame()
+        frames, self.frames = self.frames, []
+        names = list(dict.fromkeys(name for f in frames for name in f.columns))
+        columns = {}
+        for name in names:
+            words = any(isinstance(f[name].dtype, pd.CategoricalDtype) for f in frames if name in f)
+            parts = [f[name] if name in f else
+                     pd.Series(pd.Categorical([None] * len(f)) if words else np.full(len(f), np.nan)) for f in frames]
+            columns[name] = (pd.Series(union_categoricals(parts, ignore_order=True)) if words
+                             else pd.concat(parts, ignore_index=True))
+        return pd.DataFrame(columns)
