@@ -49,6 +49,7 @@ from harness.sim.timehistory import (
     HELD_SPEED_MPS,
     LATCHED,
     RECORD_HZ,
+    Flown,
     to_timehistory,
 )
 
@@ -598,7 +599,7 @@ class Session:
         latched = {name: fdm[name] for name in LATCHED}
         # the records laid end to end (a flat list converts several times faster than a list of rows)
         raw = np.array(full_rows, dtype=float).reshape(-1, len(self._names))
-        result = to_timehistory(raw, self._names, np.array(nose_on), step, latched, self, c, fdm_mass_kg)
+        result = to_timehistory(raw, self._names, np.array(nose_on), step, latched, self._flown(), c, fdm_mass_kg)
         result.engine = engine
         return result
 
@@ -647,7 +648,8 @@ class Session:
             # never airborne: the highest airspeed it reached stands in (the run is not a take-off)
             v_lof = float(np.nanmax(np.array(rows)[:, self._names.index("velocities/vc-kts")])) * units.KT_MPS
         c = replace(c, v_lof_cas_mps=float(v_lof), v_screen_cas_mps=None)
-        result = to_timehistory(np.array(rows), self._names, np.array(nose_on), step, latched, self, c, mass_kg)
+        result = to_timehistory(np.array(rows), self._names, np.array(nose_on), step, latched, self._flown(), c,
+                                mass_kg)
         if latched["takeoff/liftoff-time-sec"] < 0.0:
             top = float(result.timehistory["vcas_mps"].max()) / units.KT_MPS
             result.checks["broken"].append(
@@ -776,6 +778,10 @@ class Session:
             names.append(channel)
         self._names = names
         self._nose_getter = pm.get_node(nose).get_double_value
+
+    def _flown(self):
+        return Flown(self.profile.name, self.model, tuple(self.xml.contacts), bool(self.profile.document_aero),
+                     self.rate_hz, self.runway_heading_rad)
 
     def close(self):
         self._sandbox.cleanup()

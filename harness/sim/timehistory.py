@@ -278,11 +278,23 @@ def run_checks(df, events, climb=None):
     return out
 
 
-def to_timehistory(raw, names, nose_on, n_steps, latched, session, conditions, flown_mass_kg):
-    """Convert the raw records of a run into a ``RunResult``."""
+@dataclass(frozen=True)
+class Flown:
+    """What ``to_timehistory`` reads of the ``Session`` that flew a run."""
+
+    aircraft: str               # the profile's name
+    model: object               # ``harness.sim.model``'s measured figures of the aircraft
+    contacts: tuple             # the model's gear contacts (``name``, ``unit``), as its XML lists them
+    document_aero: bool         # the model flies the document's polar (its aero/polar/* channels exist)
+    rate_hz: float
+    runway_heading_rad: float = 0.0   # scripts/takeoff.xml rolls north; a user's script its own heading
+
+
+def to_timehistory(raw, names, nose_on, n_steps, latched, flown, conditions, flown_mass_kg):
+    """Convert the raw records of a run into a ``RunResult``; ``flown``: its ``Flown``."""
     col = {n: raw[:, i] for i, n in enumerate(names)}
     # along and across the runway: scripts/takeoff.xml rolls north; a user's script along its own heading
-    heading = getattr(session, "runway_heading_rad", 0.0)
+    heading = flown.runway_heading_rad
     if heading:
         n, e = col["position/from-start-neu-n-ft"], col["position/from-start-neu-e-ft"]
         vn, ve = col["velocities/v-north-fps"], col["velocities/v-east-fps"]
@@ -323,20 +335,20 @@ def to_timehistory(raw, names, nose_on, n_steps, latched, session, conditions, f
         "qbar_pa": col["aero/qbar-psf"] * units.PSF_PA,
         "rho_kgm3": col["atmosphere/rho-slugs_ft3"] * units.SLUGFT3_KGM3,
     }
-    gear_names = tuple(c.name for c in session.xml.contacts)
+    gear_names = tuple(c.name for c in flown.contacts)
     wows = {f"wow_{wheel.name.lower().replace(' ', '_')}": col[f"gear/unit[{wheel.unit}]/WOW"]
-            for wheel in session.xml.contacts}
+            for wheel in flown.contacts}
     columns.update(wows)
     columns["wow"] = (np.column_stack(list(wows.values())) > 0.5).any(axis=1).astype(float)
-    if session.profile.document_aero:
+    if flown.document_aero:
         columns["alpha_wing_deg"] = col["aero/polar/alpha-wing-deg"]
-        columns["h_wing_m"] = col["aero/h_b-mac-ft"] * session.model.span_m
+        columns["h_wing_m"] = col["aero/h_b-mac-ft"] * flown.model.span_m
         columns["phi_ground"] = col["aero/polar/phi-ground"]
     df = pd.DataFrame(columns)     # one constructor: a column added at a time costs a copy each
-    events = detect_events(df, nose_on, latched, 1.0 / session.rate_hz, conditions.v_lof_cas_mps)
-    climb = climb_figure(df, session.model, flown_mass_kg, conditions.v_screen_cas_mps)
+    events = detect_events(df, nose_on, latched, 1.0 / flown.rate_hz, conditions.v_lof_cas_mps)
+    climb = climb_figure(df, flown.model, flown_mass_kg, conditions.v_screen_cas_mps)
     checks = run_checks(df, events, climb)
     if checks.get("touched_again") and events.get("first_liftoff"):
         events["liftoff"] = events["first_liftoff"]   # a climb lost: its lift-off is where it first left
-    return RunResult(session.profile.name, conditions, session.model, df, events, session.rate_hz,
+    return RunResult(flown.aircraft, conditions, flown.model, df, events, flown.rate_hz,
                      flown_mass_kg, n_steps, gear_names, checks=checks)
