@@ -57,7 +57,8 @@ def manual_tables(frame, unit="si"):
 def method_errors(frame):
     """Each hand method's error against JSBSim's v_LOF crossing over the grid: distance and time [%]."""
     axes = list(frame.attrs.get("axes", ()))
-    ok = frame[frame.status == "ok"]
+    # the columns it reads, not every column of every row: a copy of the rows is a copy per case
+    ok = frame.loc[frame.status == "ok", list(dict.fromkeys(axes + ["method", "thrust_model", "s_m", "t_s"]))]
     cross = ok[ok.method == "jsbsim_v_lof_crossing"].set_index(axes)[["s_m", "t_s"]]
     hand = ok[ok.method.isin(LABELS)].copy()
     if hand.empty or cross.empty:
@@ -80,7 +81,7 @@ def answer_section(frame, case_columns):
     columns = [c for c in case_columns if c in frame.columns]
     if not columns or not (frame["method"] == answer.CROSSING).any():
         return None
-    jsbsim = answer.errors(frame[frame["status"] == "ok"], columns)
+    jsbsim = answer.errors(frame.loc[frame["status"] == "ok", answer.columns_read(columns)], columns)
     table = answer.table(jsbsim)
     n_cases = int((frame["method"] == answer.CROSSING).sum())
     note = (f"Over the {n_cases} cases of this what-if: each hand method's distance and time to v_LOF against "

@@ -320,12 +320,23 @@ def _held_text(held, band):
             + (f"; band: the range over {', '.join(held)}" if band else ""))
 
 
+#: what the what-if figures read of a row besides its grid axes
+WHATIF_FIGURE_COLUMNS = ("method", "thrust_model", "s_m", "density_altitude_m", "pressure_altitude_m", "oat_c",
+                         "mass_kg")
+
+
+def _valid_rows(frame, axes):
+    """The valid runs' rows, only the columns the figures read: a copy per case, not of every column."""
+    columns = [c for c in dict.fromkeys([*axes, *WHATIF_FIGURE_COLUMNS]) if c in frame.columns]
+    return frame.loc[frame["status"] == "ok", columns]
+
+
 def whatif_distance_lines_figure(frame, axes, labels):
     """Small multiples, one panel per series (JSBSim and the hand methods): distance against density
     altitude (or the first grid axis), a line per value of the next grid axis (at most ``MOST_LINES``,
     evenly spaced, a colour each), the other axes held at their middle value, with the band of the
     distance over them; the legend under the panels. The figure, for a caller that inspects it."""
-    ok = frame[frame["status"] == "ok"]
+    ok = _valid_rows(frame, axes)
     along = next((a for a in ALONG if a in axes), axes[0] if axes else None)
     x = "density_altitude_m" if along in ALONG else along
     others = [a for a in axes if a != along]
@@ -375,7 +386,7 @@ def whatif_manual_chart_figure(frame, axes):
     PA and OAT axes."""
     if not {"pressure_altitude_m", "oat_c"} <= set(axes):
         return None
-    ok = frame[frame["status"] == "ok"]
+    ok = _valid_rows(frame, axes)
     rest = [a for a in axes if a not in ("pressure_altitude_m", "oat_c", "mass_kg")]
     held = {}
     for a in rest:
@@ -433,7 +444,7 @@ def whatif_error_map(frame, axes, labels, methods=(("ode", "jsbsim"), ("eq23", "
                                                    ("eq23", "document"))):
     """Each method's error against JSBSim's distance to v_R over the first two grid axes (mean over the rest),
     two by two."""
-    ok = frame[frame["status"] == "ok"]
+    ok = _valid_rows(frame, axes)
     x_axis, y_axis = axes[0], axes[1] if len(axes) > 1 else None
     keys = [x_axis] + ([y_axis] if y_axis else [])
     cross = ok[ok["method"] == "jsbsim_v_lof_crossing"].groupby(keys, observed=True)["s_m"].mean()

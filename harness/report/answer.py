@@ -22,12 +22,17 @@ TITLE = "The answer: how far each hand method can be trusted (error bands agains
 NOT_FLOWN = "-"
 
 
+def columns_read(case_columns):
+    """The columns ``errors`` reads: a what-if of 100 000 cases copies these, not every column."""
+    return list(dict.fromkeys(list(case_columns) + ["method", "thrust_model", "s_m", "t_s"]))
+
+
 def errors(frame, case_columns):
     """Per case and hand method: ``ds_pct`` and ``dt_pct`` against the JSBSim v_LOF crossing of that case.
 
     Failed cases and methods that did not lift off are left out (they have no number to band).
     """
-    ok = frame[frame["method"].isin(METHODS + (CROSSING,))]
+    ok = frame.loc[frame["method"].isin(METHODS + (CROSSING,)), columns_read(case_columns)]
     crossing = ok[ok["method"] == CROSSING][list(case_columns) + ["s_m", "t_s"]]
     hand = ok[ok["method"].isin(METHODS)].merge(crossing, on=list(case_columns), suffixes=("", "_jsbsim"))
     hand = hand.assign(ds_pct=100.0 * (hand["s_m"] / hand["s_m_jsbsim"] - 1.0),
