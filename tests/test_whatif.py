@@ -229,7 +229,9 @@ def test_the_chunks_rows_join_as_pd_concat_would_with_their_words_as_categories(
     a = pd.DataFrame({"mass_kg": [900.0, 950.0], "method": ["eq5", "ode"], "status": ["ok", "ok"]})
     b = pd.DataFrame({"mass_kg": [1000.0], "method": ["failed"], "status": ["no lift-off"], "s_m": [np.nan]})
     c = pd.DataFrame({"mass_kg": [1050.0], "method": ["eq5"], "status": ["ok"], "s_m": [301.5]})
-    rows.frames = [f.astype({"method": "category", "status": "category"}) for f in (a, b, c)]
+    chunks = [{name: column for name, column in f.astype({"method": "category", "status": "category"}).items()}
+              for f in (a, b, c)]
+    rows.frames = list(chunks)
     got = rows.frame()
     want = pd.concat([a, b, c], ignore_index=True)
     assert list(got.columns) == list(want.columns)
@@ -238,3 +240,4 @@ def test_the_chunks_rows_join_as_pd_concat_would_with_their_words_as_categories(
         assert got[name].astype(object).where(got[name].notna(), None).tolist() == \
             want[name].astype(object).where(want[name].notna(), None).tolist(), name
     assert rows.frames == []          # let go: the joined frame is all that is held
+    assert chunks == [{}, {}, {}]     # each chunk's column let go as its joined column was made

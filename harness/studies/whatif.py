@@ -33,7 +33,9 @@ from harness.sim.session import V_ROTATE_DOCUMENT_MPS
 from harness.studies.grid import grid_cases
 
 PROGRESS_AFTER_S = 3.0   # the bar shows only once a grid has run this long
-RECONCILE_CHUNK = 2000   # cases reconciled at once: vectorised enough, and their rows stay small
+#: cases reconciled at once: the hand methods' fixed cost of a call (~0.1 s) spread thin enough (0.8 ms a
+#: case, measured), while a chunk's payloads and sweeps (~36 kB a case while reconciled) stay a few MB
+RECONCILE_CHUNK = 500
 JSBSIM_EVENTS = {"jsbsim_v_lof_crossing": "v_lof_crossing", "jsbsim_rotation": "rotation",
                  "jsbsim_nose_off": "nose_off", "jsbsim_liftoff": "liftoff", "jsbsim_screen_50ft": "screen_50ft"}
 
@@ -316,6 +318,7 @@ class _ChunkedRows:
         return kept if kept is not None else "the cache lost this case while the grid flew: run the what-if again"
 
     def _rows(self, chunk):
+        """The chunk's rows as columns (name -> Series), which ``frame`` joins a column at a time."""
         flown_of = {i: self._flown(i) for i in chunk}
         ok = [i for i in chunk if isinstance(flown_of[i], dict)]
         rows_of = dict(zip(ok, reconcile([flown_of[i] for i in ok])))
@@ -323,22 +326,27 @@ class _ChunkedRows:
                              (rows_of[i] if i in rows_of else failed_rows(*self.cases[i], flown_of[i]))])
         # a word per row (the method, its thrust model, the surface, the status) is a Python string of some
         # 60 bytes, 17 rows a case: as categories it is a byte (issue 26 item 4: the parent's memory per case)
-        for name in rows.columns:
-            if not pd.api.types.is_numeric_dtype(rows[name]):
-                rows[name] = rows[name].astype("category")
-        return rows
+        return {name: (rows[name] if pd.api.types.is_numeric_dtype(rows[name]) else rows[name].astype("category"))
+                .reset_index(drop=True) for name in rows.columns}
 
     def frame(self):
-        """The chunks' rows as one frame, the words still categories (``pd.concat`` would make them strings)."""
+        """The chunks' rows as one frame, the words still categories (``pd.concat`` would make them strings).
+
+        Joined a column at a time, each chunk's part let go as its column is made, so that the rows are
+        never held twice (issue 26 item 4).
+        """
         if not self.frames:
             return pd.DataFrame()
-        frames, self.frames = self.frames, []
-        names = list(dict.fromkeys(name for f in frames for name in f.columns))
+        chunks, self.frames = self.frames, []
+        lengths = [len(next(iter(c.values()))) if c else 0 for c in chunks]
+        names = list(dict.fromkeys(name for c in chunks for name in c))
         columns = {}
         for name in names:
-            words = any(isinstance(f[name].dtype, pd.CategoricalDtype) for f in frames if name in f)
-            parts = [f[name] if name in f else
-                     pd.Series(pd.Categorical([None] * len(f)) if words else np.full(len(f), np.nan)) for f in frames]
+            words = any(isinstance(c[name].dtype, pd.CategoricalDtype) for c in chunks if name in c)
+            parts = [c.pop(name) if name in c else
+                     pd.Series(pd.Categorical([None] * n) if words else np.full(n, np.nan))
+                     for c, n in zip(chunks, lengths)]
             columns[name] = (pd.Series(union_categoricals(parts, ignore_order=True)) if words
                              else pd.concat(parts, ignore_index=True))
-        return pd.DataFrame(columns)
+            del parts
+        return pd.DataFrame(columns, copy=False)
