@@ -28,6 +28,7 @@ from pathlib import Path
 from types import SimpleNamespace
 
 from harness.sim import session as session_module
+from harness.sim.recorder import Recorder, next_lean_step
 from harness.sim.session import Session
 
 
@@ -88,26 +89,25 @@ def _bare_run(record):
     session = _session(record)
     spent = []
 
-    def bare_fly(c, lean, lean_at, full_rows, nose_on):
-        run = session.fdm.run
+    def bare_fly(recorder, lean, lean_at, climb_limit_s):
+        run = recorder.fdm.run
         start = time.process_time()
         for step in range(record["n_steps"]):
             run()
-            if step == lean_at:        # as Session._fly: the leaning's next check, then the release
-                lean_at = session_module.next_lean_step(lean, step)
+            if step == lean_at:        # as Recorder.fly_takeoff: the leaning's next check, then the release
+                lean_at = next_lean_step(lean, step)
         spent.append(time.process_time() - start)
-        return record["n_steps"]
+        return None, None, record["n_steps"]
 
     session.properties, session.climb_limit_s = record["properties"], record["climb_limit_s"]
-    session._fly = bare_fly
     stub = SimpleNamespace(checks={}, n_steps=record["n_steps"], engine={})   # what Session.run reads of it
-    convert = session_module.to_timehistory
+    fly, convert = Recorder.fly_takeoff, session_module.to_timehistory
+    Recorder.fly_takeoff = bare_fly
     session_module.to_timehistory = lambda *args, **kwargs: stub
     try:
         session.run(record["keys"], regulatory_wind=record["regulatory_wind"])
     finally:
-        session_module.to_timehistory = convert
-        del session._fly
+        Recorder.fly_takeoff, session_module.to_timehistory = fly, convert
     return sum(spent)
 
 

@@ -55,7 +55,7 @@ def bare_step_s(aircraft="c172m", n_steps=4000, repeats=5):
     best = float("inf")
     for _ in range(repeats):
         with quiet_stdout():
-            fdm = session._load(*session._load_from)     # the script and IC a run of this session flies
+            fdm = session.load_fdm()     # the script and IC a run of this session flies
             fdm.run_ic()
         start = time.perf_counter()
         for _ in range(n_steps):

@@ -42,8 +42,7 @@ def test_bsfc_follows_the_lycoming_temperature_correction(c172m, pa_m, isa_offse
     # ISFC_std sqrt(T_std/T) makes the indicated power go with 1/sqrt(T) instead of JSBSim's 1/T
     oat_c = float(atmosphere.isa_temperature_c(pa_m)) + isa_offset_k
     c = c172m.conditions({"pressure_altitude_m": pa_m, "oat_c": oat_c})
-    c172m._apply(c)
-    c172m._set_atmosphere(c)
+    c172m.prepare(c)
     fdm = c172m.fdm
     fdm.run()
     t_std_k = float(atmosphere.isa_temperature_c(fdm["atmosphere/pressure-altitude"] * units.FT_M)) + 273.15
@@ -83,12 +82,7 @@ def test_leaning_finds_the_rpm_maximum(aircraft, pa_ft):
     c = session.conditions(keys)
     coarse = {}
     for mixture in np.arange(1.0, 0.55, -0.05):
-        fdm.reset_to_initial_conditions(0)
-        fdm["simulation/terminate"] = 0
-        for name, value in session.pilot_parameters.items():
-            fdm[name] = value
-        session._apply(c)
-        session._set_atmosphere(c)
+        session.prepare(c)          # reset, the case, the atmosphere: as a run starts
         fdm["takeoff/release-at-sec"] = 1e9
         while fdm["simulation/sim-time-sec"] < 2.0:
             fdm.run()
@@ -142,11 +136,7 @@ def governed(tmp_path_factory):
 def _best_power_at_2400_rpm(session, pa_m, oat_c):
     """Full throttle on the brakes, 2400 rpm held, the mixture of most power (swept as the harness leans)."""
     fdm = session.fdm
-    fdm.reset_to_initial_conditions(0)
-    fdm["simulation/terminate"] = 0
-    c = session.conditions({"pressure_altitude_m": pa_m, "oat_c": oat_c})
-    session._apply(c)
-    session._set_atmosphere(c)
+    session.prepare(session.conditions({"pressure_altitude_m": pa_m, "oat_c": oat_c}))
     fdm["takeoff/release-at-sec"] = 1e9
     while fdm["simulation/sim-time-sec"] < 20.0:
         fdm.run()

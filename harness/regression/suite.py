@@ -11,7 +11,7 @@ from pathlib import Path
 
 from harness.sim import units
 from harness.sim.aircraft import JSBSIM_ROOT, get_profile
-from harness.sim.session import RUN_KEYS
+from harness.sim.conditions import RUN_KEYS
 from harness.studies.grid import parse_spec
 
 DEFAULT_SUITE = JSBSIM_ROOT / "suites" / "nightly.toml"

@@ -6,6 +6,7 @@ case of it, ``case_fn(session, payload)``; ``fly_case`` is the take-off case of 
 import pickle
 from dataclasses import dataclass, field
 
+from harness.sim.script_session import ScriptSession
 from harness.sim.session import Session
 
 
@@ -49,7 +50,10 @@ def flight_key(spec, case_fn, payload):
 
 
 def load_session(aircraft, rate_hz, root, aircraft_root, script=None):
-    return Session(aircraft, rate_hz=rate_hz, root=root, aircraft_root=aircraft_root, script=script)
+    """The session a worker flies: on the harness's take-off script, or on a user's own (``script``)."""
+    if script:
+        return ScriptSession(script, aircraft, rate_hz=rate_hz, root=root, aircraft_root=aircraft_root)
+    return Session(aircraft, rate_hz=rate_hz, root=root, aircraft_root=aircraft_root)
 
 
 def fly_case(session, payload):

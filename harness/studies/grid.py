@@ -11,7 +11,7 @@ import numpy as np
 
 from analytic import atmosphere
 from analytic.surfaces import SURFACES
-from harness.sim.session import RUN_KEYS
+from harness.sim.conditions import RUN_KEYS
 
 GRID_KEYS = RUN_KEYS + ("density_altitude_m",)
 #: a grid larger than this is refused before anything runs (a typo in a step, most likely)

@@ -17,7 +17,7 @@ from scipy.stats import qmc
 
 from analytic.inputs import PHYSICAL_RANGES
 from analytic.surfaces import SURFACES
-from harness.sim.session import RUN_KEYS
+from harness.sim.conditions import RUN_KEYS
 from harness.studies.grid import parse_keyed
 
 SAMPLERS = ("lhs", "random", "saltelli")

@@ -29,7 +29,7 @@ from harness.runner.batch import executor_for
 from harness.runner.executor import CASE_TIMEOUT_S
 from harness.runner.worker import Flight, Spec
 from harness.sim.aircraft import JSBSIM_ROOT, get_profile
-from harness.sim.session import V_ROTATE_DOCUMENT_MPS
+from harness.sim.conditions import V_ROTATE_DOCUMENT_MPS
 from harness.studies.grid import grid_cases
 
 PROGRESS_AFTER_S = 3.0   # the bar shows only once a grid has run this long

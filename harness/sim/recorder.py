@@ -1,0 +1,187 @@
+"""The step loops: JSBSim stepped to the end of a take-off, its channels recorded on the way.
+
+A ``Recorder`` binds once to a loaded FDM the channels a time history holds (``CHANNELS``, every
+contact's weight-on-wheels, every engine's thrust, engine 0's rpm and power, and c172_roll's polar
+channels) and flies either loop:
+
+- ``fly_takeoff``: the harness's script, whose events latch themselves at their exact step
+  (``LATCHED``); the loop records every ``rate_hz / RECORD_HZ`` steps, watches only the nose wheel
+  in between, and ends the run at the harness's limits (``T_LIMIT_S``, ``S_LIMIT_M`` after brake
+  release, ``climb_limit_s`` after lift-off);
+- ``fly_script``: a user's script run to its own end, its events found here per step (it latches none).
+
+The hot loop is what the harness costs over bare stepping (issue 3: at most 25 %), hence the
+bound getters and the flat record list.
+"""
+from __future__ import annotations
+
+from collections.abc import Callable, Iterator
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from harness.sim import units, userscript
+from harness.sim.conditions import S_LIMIT_M, T_LIMIT_S
+from harness.sim.timehistory import CHANNELS, ENGINE_POWER, ENGINE_RPM, LATCHED, RECORD_HZ
+
+if TYPE_CHECKING:
+    import jsbsim
+
+    from harness.sim.model import AircraftXml
+
+
+def next_lean_step(lean: Iterator[int], step: int) -> int:
+    """The step at which the leaning (``lean_for_max_rpm``'s generator) looks again after ``step``; -1 once
+    it is done (the mixture set, the brakes released)."""
+    try:
+        return step + next(lean)
+    except StopIteration:
+        return -1
+
+
+class Recorder:
+    """The recorded channels of one loaded FDM, and the loops that fly it.
+
+    Parameters
+    ----------
+    fdm : the loaded FDM (after its first ``run_ic``)
+    xml : the model's contacts and engines (``harness.sim.model.read_xml``)
+    document_aero : the model carries the document's polar (c172_roll): its channels are recorded
+    rate_hz : the integration rate [Hz]
+    """
+
+    def __init__(self, fdm: jsbsim.FGFDMExec, xml: AircraftXml, document_aero: bool, rate_hz: float) -> None:
+        self.fdm, self.rate_hz = fdm, rate_hz
+        pm = fdm.get_property_manager()
+        names = CHANNELS + [f"gear/unit[{w.unit}]/WOW" for w in xml.contacts]
+        if document_aero:
+            names = names + ["aero/polar/alpha-wing-deg", "aero/h_b-mac-ft", "aero/polar/phi-ground"]
+        # every engine's thrust; the rpm and power of engine 0 (a turbine: N1 [%], no shaft power)
+        names += [f"propulsion/engine[{i}]/thrust-lbs" for i in range(max(len(xml.engines), 1))]
+        engine_channels = {ENGINE_RPM: ("propulsion/engine/engine-rpm", "propulsion/engine/n1"),
+                           ENGINE_POWER: ("propulsion/engine/power-hp",)}
+        nose = f"gear/unit[{xml.contacts[xml.nose_index].unit}]/WOW"
+        self.getters: list[Callable[[], float]] = [pm.get_node(n).get_double_value for n in names]
+        for channel, candidates in engine_channels.items():
+            node = next((pm.get_node(c) for c in candidates if pm.hasNode(c)), None)
+            self.getters.append(node.get_double_value if node is not None else (lambda: float("nan")))
+            names.append(channel)
+        #: the record's columns, JSBSim's property names (and ENGINE_RPM, ENGINE_POWER)
+        self.names: list[str] = names
+        self.nose_getter: Callable[[], float] = pm.get_node(nose).get_double_value
+
+    @property
+    def every(self) -> int:
+        """Steps between two records."""
+        return max(1, int(round(self.rate_hz / RECORD_HZ)))
+
+    def fly_takeoff(self, lean: Iterator[int] | None, lean_at: int,
+                    climb_limit_s: float) -> tuple[np.ndarray, np.ndarray, int]:
+        """Fly the harness's script: the records (a row per record), the nose wheel's WOW per step, the steps.
+
+        ``lean``: the leaning's generator (``lean_for_max_rpm``), checked at step ``lean_at``; None
+        and -1 when the mixture stays full rich.
+        """
+        full_get, nose_get = self.getters, self.nose_getter
+        every = self.every
+        full_rows: list[float] = []
+        nose_on: list[bool] = []
+        record, nose_append = full_rows.extend, nose_on.append
+        phase_i, n_i = CHANNELS.index("takeoff/phase"), CHANNELS.index("position/from-start-neu-n-ft")
+        s_limit_ft = S_LIMIT_M / units.FT_M
+        steps_limit = int(T_LIMIT_S * self.rate_hz)
+        climb_steps = int(climb_limit_s * self.rate_hz)
+        run = self.fdm.run
+        step, nose_down, release_step, liftoff_step = 0, True, None, None
+        n_released = 0.0
+        # the full record every `every` steps; every step only the nose wheel until it leaves the
+        # ground. The other events are latched by the script at their exact step (LATCHED).
+        while run():
+            if step == lean_at and lean is not None:
+                lean_at = next_lean_step(lean, step)
+            if nose_down:
+                # until the nose leaves the ground after brake release: it may hop while the
+                # aircraft settles onto its gear from a start with the lowest wheel just touching
+                on = nose_get() > 0.5
+                nose_append(on)
+                nose_down = on or release_step is None
+            if step % every == 0:
+                row = [g() for g in full_get]
+                record(row)
+                if release_step is None:
+                    if row[phase_i] >= 2:
+                        release_step, n_released = step, row[n_i]
+                elif liftoff_step is None:
+                    if row[phase_i] >= 4:
+                        liftoff_step = step
+                    elif step - release_step > steps_limit or row[n_i] - n_released > s_limit_ft:
+                        break
+                elif step - liftoff_step > climb_steps:
+                    break
+            step += 1
+        # the records laid end to end (a flat list converts several times faster than a list of rows)
+        return np.array(full_rows, dtype=float).reshape(-1, len(self.names)), np.array(nose_on), step
+
+    def fly_script(self, runway_heading_rad: float) -> tuple[np.ndarray, np.ndarray, int, dict, float]:
+        """Step a user's script to its end, latching here per step the events it does not latch.
+
+        Returns the records, the nose wheel's WOW per step, the steps, the latched events (``LATCHED``
+        plus ``"vcas at lift-off"`` [m/s] and, for a script that starts in the air, ``"airborne
+        start"``: its height [m] and CAS [kt]), and the script's end time [s].
+        """
+        fdm = self.fdm
+        full_get, nose_get = self.getters, self.nose_getter
+        every = self.every
+        rows: list[list[float]] = []
+        nose_on: list[bool] = []
+        pm = fdm.get_property_manager()
+        wow = pm.get_node("gear/wow").get_double_value
+        vg = pm.get_node("velocities/vg-fps").get_double_value
+        t_node = pm.get_node("simulation/sim-time-sec").get_double_value
+        north = pm.get_node("position/from-start-neu-n-ft").get_double_value
+        east = pm.get_node("position/from-start-neu-e-ft").get_double_value
+        cos_h, sin_h = np.cos(runway_heading_rad), np.sin(runway_heading_rad)
+
+        def n_node() -> float:           # along the runway, the script's initial heading
+            return north() * cos_h + east() * sin_h
+        vc = pm.get_node("velocities/vc-kts").get_double_value
+        latched: dict = {name: -1.0 for name in LATCHED}
+        latched["takeoff/release-n-ft"] = latched["takeoff/liftoff-n-ft"] = latched["takeoff/rotation-n-ft"] = 0.0
+        latched["vcas at lift-off"] = np.nan
+        still = (t_node(), n_node())
+        rolling, airborne, step, nose_down = False, False, 0, True
+        rolling_fps, still_fps = userscript.ROLLING_MPS / units.FPS_MPS, userscript.STILL_MPS / units.FPS_MPS
+        h_agl = pm.get_node("position/h-agl-ft").get_double_value
+        first = True
+        while fdm.run():
+            if first:
+                first = False
+                if wow() < 0.5 and h_agl() * units.FT_M > userscript.AIRBORNE_START_M:
+                    latched["airborne start"] = (h_agl() * units.FT_M, vc())
+                    rows.append([g() for g in full_get])
+                    nose_on.append(False)
+                    break
+            if nose_down:
+                on = nose_get() > 0.5
+                nose_on.append(on)
+                nose_down = on or not rolling
+            if not rolling:
+                speed = vg()
+                if speed <= still_fps:
+                    still = (t_node(), n_node())
+                elif speed > rolling_fps:
+                    rolling = True
+                    latched["takeoff/release-time-sec"], latched["takeoff/release-n-ft"] = still
+            elif wow() < 0.5 and not airborne:
+                airborne = True
+                latched["takeoff/liftoff-time-sec"], latched["takeoff/liftoff-n-ft"] = t_node(), n_node()
+                latched["vcas at lift-off"] = vc() * units.KT_MPS
+                if latched["takeoff/first-liftoff-time-sec"] < 0.0:
+                    latched["takeoff/first-liftoff-time-sec"] = t_node()
+            elif wow() > 0.5 and airborne:
+                airborne = False
+                latched["takeoff/touch-time-sec"] = t_node()
+            if step % every == 0:
+                rows.append([g() for g in full_get])
+            step += 1
+        return np.array(rows), np.array(nose_on), step, latched, t_node()

@@ -1,0 +1,106 @@
+"""The XML a session loads, prepared in its sandbox: functions of the tree and the profile, no JSBSim.
+
+Two rewrites, each into the session's sandbox and never in place: a stock aircraft's main file
+without the ``<input>`` sockets and ``<output>`` files JSBSim would open whatever
+``disable_output`` says (``without_output``), and the harness's take-off script naming another
+aircraft, its IC, every engine's levers and an end time the harness's own limits come before
+(``takeoff_script``).
+"""
+from __future__ import annotations
+
+import copy
+import xml.etree.ElementTree as ET
+from pathlib import Path
+from typing import Sequence
+
+from harness.sim import userscript
+from harness.sim.climb import CLIMB_RUN_LIMIT_S
+from harness.sim.conditions import LEAN_RUNUP_LIMIT_S, T_LIMIT_S
+
+#: the levers the script sets for engine 0, repeated for every other engine
+ENGINE_LEVERS = ("fcs/throttle-cmd-norm", "fcs/mixture-cmd-norm", "fcs/advance-cmd-norm")
+
+
+def without_output(package_dir: Path, name: str, sandbox: Path, outputs_to: Path | None = None) -> Path:
+    """The stock aircraft ``name`` as a sandbox folder whose main file has no ``<output>`` or ``<input>``.
+
+    JSBSim opens a model's output files at load and at every reset, whatever ``disable_output``
+    says (c172x's ``JSBout172B.csv`` in the working directory). The folder links to the
+    package's files; only the aircraft file is rewritten, in ``sandbox/aircraft/<name>/``, which
+    the session deletes when it closes. ``outputs_to``: a user's script flies the aircraft; its
+    ``<output>`` files are kept, written into that folder (its events may set their properties,
+    as c1723.xml sets simulation/output/log_rate_hz); the ``<input>`` sockets go all the same
+    (the 737 listens on a TCP and a UDP port).
+    """
+    folder = Path(sandbox) / "aircraft" / name
+    folder.mkdir(parents=True)
+    for entry in package_dir.iterdir():
+        if entry.name != f"{name}.xml":
+            (folder / entry.name).symlink_to(entry)
+    tree = ET.parse(package_dir / f"{name}.xml")
+    root = tree.getroot()
+    dropped = root.findall("input") + ([] if outputs_to is not None else root.findall("output"))
+    for element in dropped:
+        root.remove(element)
+    if outputs_to is not None:
+        userscript.redirect_outputs(root, outputs_to)
+    tree.write(folder / f"{name}.xml")
+    return folder
+
+
+def takeoff_script(script: Path, aircraft: str, initialize: str | None, engines: Sequence[tuple],
+                   climb_limit_s: float, sandbox: Path) -> Path:
+    """A sandbox copy of the take-off script ``script`` flying ``aircraft`` from ``initialize``.
+
+    ``initialize``: the profile's IC file, or None for the harness's runway IC. The script's end
+    time is pushed past the harness's own limits (a run-up of minutes while leaning, the roll, then
+    the climb), so that they, not the script, end a run. ``engines``: the model's
+    (``AircraftXml.engines``), each ``(kind, ...)``.
+    """
+    try:
+        tree = ET.parse(script)
+    except ET.ParseError as exc:
+        raise ValueError(f"script file {script}: malformed XML ({exc})") from None
+    use = tree.getroot().find("use")
+    if use is None:
+        raise ValueError(f"script file {script}: no <use> element (the aircraft and IC it flies)")
+    use.set("aircraft", aircraft)
+    use.set("initialize", initialize or "runway")
+    all_engines(tree, engines)
+    run = tree.getroot().find("run")
+    if run is not None:
+        end = float(run.get("end", "0"))
+        run.set("end", f"{max(end, LEAN_RUNUP_LIMIT_S + T_LIMIT_S + max(climb_limit_s, CLIMB_RUN_LIMIT_S)):.1f}")
+    path = Path(sandbox) / Path(script).name
+    tree.write(path)
+    return path
+
+
+def all_engines(tree: ET.ElementTree, engines: Sequence[tuple]) -> None:
+    """Every engine of a twin (or more) gets the script's levers and must run before the run-up;
+    turbines get their fuel cutoff off and no magnetos (each property exists only with its engine).
+
+    ``engines``: ``(kind, ...)`` per engine, ``kind`` a JSBSim engine element (``piston_engine``,
+    ``turbine_engine``, ``turboprop_engine``). The tree is changed in place.
+    """
+    for event in tree.getroot().iter("event"):
+        sets = list(event.findall("set"))
+        for element in sets:
+            if element.get("name") in ENGINE_LEVERS:
+                at = list(event).index(element)
+                for i in range(1, len(engines)):
+                    twin = copy.deepcopy(element)      # with its <function>, if it has one
+                    twin.set("name", f"{element.get('name')}[{i}]")
+                    event.insert(at + i, twin)
+        condition = event.find("condition")
+        if condition is not None and "propulsion/engine/set-running" in (condition.text or ""):
+            condition.text = (condition.text or "") + "".join(f"  propulsion/engine[{i}]/set-running eq 1\n"
+                                                              for i in range(1, len(engines)))
+        if event.get("name") == "Set-up" and any(kind.startswith("turb") for kind, *_ in engines):
+            cutoff = ET.SubElement(event, "set", {"name": "propulsion/cutoff_cmd", "value": "0"})
+            cutoff.tail = "\n"
+        if engines and not any(kind == "piston_engine" for kind, *_ in engines):
+            # magnetos exist only where a piston engine has them
+            for element in event.findall("set"):
+                if element.get("name") == "propulsion/magneto_cmd":
+                    event.remove(element)
