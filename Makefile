@@ -20,9 +20,11 @@ $(STAMP): pyproject.toml setup.py
 test: $(STAMP) lint browser
 	$(PYTEST) --durations=15
 
-# ruff (pycodestyle, pyflakes, import order) on the whole tree, configured in pyproject.toml
+# ruff (pycodestyle, pyflakes, import order) on the whole tree, and mypy on the packages that
+# [tool.mypy] lists (files = ...), both configured in pyproject.toml
 lint: $(STAMP)
 	$(BIN)/ruff check .
+	$(BIN)/mypy
 
 test-fast: $(STAMP)
 	$(PYTEST) -m "not jsbsim and not slow"

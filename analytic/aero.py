@@ -5,21 +5,24 @@ The lift curve is the document's thin-aerofoil line C_L = C_L0 + 2 pi alpha
 through McCormick's factor phi (Eq. 10); lift is not corrected, as in the document.
 """
 import numpy as np
+from numpy.typing import ArrayLike
+
+from analytic._types import FloatArray, FloatOrArray
 
 TWO_PI = 2.0 * np.pi
 
 
-def aspect_ratio(span_m, wing_area_m2):
+def aspect_ratio(span_m: ArrayLike, wing_area_m2: ArrayLike) -> FloatOrArray:
     """Aspect ratio Lambda = b^2 / S [-] (document, after Eq. 10)."""
     return np.asarray(span_m) ** 2 / np.asarray(wing_area_m2)
 
 
-def lift_coefficient(alpha_rad, cl0):
+def lift_coefficient(alpha_rad: ArrayLike, cl0: FloatOrArray) -> FloatOrArray:
     """C_L = C_L0 + 2 pi alpha [-], alpha [rad] (document section 8, item 4)."""
     return cl0 + TWO_PI * np.asarray(alpha_rad)
 
 
-def ground_effect_factor(wing_height_m, span_m):
+def ground_effect_factor(wing_height_m: ArrayLike, span_m: ArrayLike) -> FloatOrArray:
     """phi = (16 h/b)^2 / (1 + (16 h/b)^2) [-], Eq. (10) after McCormick (1979).
 
     Parameters
@@ -35,7 +38,7 @@ def ground_effect_factor(wing_height_m, span_m):
 GROUND_EFFECT_LAWS = ("eq10", "lifting-line")
 
 
-def ground_effect_factor_lifting_line(wing_height_m, span_m, nodes=100):
+def ground_effect_factor_lifting_line(wing_height_m: ArrayLike, span_m: ArrayLike, nodes: int = 100) -> FloatArray:
     """phi(h/b) of an elliptically loaded wing above a flat ground, by lifting-line theory [-].
 
     Not the document's law: the replacement of Eq. (10) that c172m uses (its README says why).
@@ -79,7 +82,7 @@ def ground_effect_factor_lifting_line(wing_height_m, span_m, nodes=100):
     return (1.0 - mutual / (0.5 * np.pi ** 2))[inverse].reshape(hb.shape)
 
 
-def ground_effect(law, wing_height_m, span_m):
+def ground_effect(law: str, wing_height_m: ArrayLike, span_m: ArrayLike) -> FloatOrArray:
     """phi by the law named (``GROUND_EFFECT_LAWS``): ``eq10`` Eq. (10), ``lifting-line``."""
     if law == "eq10":
         return ground_effect_factor(wing_height_m, span_m)
@@ -88,23 +91,26 @@ def ground_effect(law, wing_height_m, span_m):
     raise ValueError(f"ground_effect: unknown law {law!r}; known: {', '.join(GROUND_EFFECT_LAWS)}")
 
 
-def drag_coefficient(cl, cd0, oswald_e, aspect_ratio, phi):
+def drag_coefficient(cl: ArrayLike, cd0: FloatOrArray, oswald_e: FloatOrArray, aspect_ratio: FloatOrArray,
+                     phi: FloatOrArray) -> FloatOrArray:
     """C_D,G = C_D0 + phi C_L^2 / (pi e Lambda) [-], Eq. (9)."""
     return cd0 + phi * np.asarray(cl) ** 2 / (np.pi * oswald_e * aspect_ratio)
 
 
-def dynamic_pressure_pa(rho_kgm3, airspeed_mps):
+def dynamic_pressure_pa(rho_kgm3: FloatOrArray, airspeed_mps: FloatOrArray) -> FloatOrArray:
     """q = rho/2 v^2 [Pa], v the (true) airspeed v_G + v_W."""
     return 0.5 * rho_kgm3 * airspeed_mps * airspeed_mps
 
 
-def lift_and_drag_n(airspeed_mps, rho_kgm3, wing_area_m2, cl, cd):
+def lift_and_drag_n(airspeed_mps: FloatOrArray, rho_kgm3: FloatOrArray, wing_area_m2: FloatOrArray, cl: FloatOrArray,
+                    cd: FloatOrArray) -> tuple[FloatOrArray, FloatOrArray]:
     """Lift and drag [N], Eq. (8): L = q C_L,G S, D = q C_D,G S with q at airspeed v = v_G + v_W."""
     qs = dynamic_pressure_pa(rho_kgm3, airspeed_mps) * wing_area_m2
     return qs * cl, qs * cd
 
 
-def alpha_opt_rad(mu, oswald_e, aspect_ratio, phi, cl0):
+def alpha_opt_rad(mu: ArrayLike, oswald_e: FloatOrArray, aspect_ratio: FloatOrArray, phi: FloatOrArray,
+                  cl0: FloatOrArray) -> FloatOrArray:
     """Attitude that minimises D + mu (m g - L) during the roll [rad], Eq. (13).
 
     alpha_opt = mu e Lambda / (4 phi) - C_L0 / (2 pi). The document warns that it
@@ -113,11 +119,13 @@ def alpha_opt_rad(mu, oswald_e, aspect_ratio, phi, cl0):
     return np.asarray(mu) * oswald_e * aspect_ratio / (4.0 * phi) - cl0 / TWO_PI
 
 
-def stall_speed_mps(mass_kg, wing_area_m2, rho_kgm3, cl_max, g_mps2):
+def stall_speed_mps(mass_kg: ArrayLike, wing_area_m2: FloatOrArray, rho_kgm3: ArrayLike, cl_max: FloatOrArray,
+                    g_mps2: FloatOrArray) -> FloatOrArray:
     """v_S = sqrt(2 g (m/S) / (rho C_L,max)) [m/s], Eq. (14) (true airspeed at rho)."""
     return np.sqrt(2.0 * g_mps2 * np.asarray(mass_kg) / wing_area_m2 / (np.asarray(rho_kgm3) * cl_max))
 
 
-def cl_max_from_stall_speed(v_stall_mps, mass_kg, wing_area_m2, rho_kgm3, g_mps2):
+def cl_max_from_stall_speed(v_stall_mps: ArrayLike, mass_kg: ArrayLike, wing_area_m2: FloatOrArray, rho_kgm3: ArrayLike,
+                            g_mps2: FloatOrArray) -> FloatOrArray:
     """C_L,max [-] that gives the stall speed ``v_stall_mps``: Eq. (14) solved for C_L,max."""
     return 2.0 * g_mps2 * np.asarray(mass_kg) / wing_area_m2 / (np.asarray(rho_kgm3) * np.asarray(v_stall_mps) ** 2)

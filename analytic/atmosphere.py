@@ -6,7 +6,9 @@ R = 287.052 87 J/(kg K), g0 = 9.806 65 m/s^2. Only the troposphere is needed for
 aerodrome elevations; heights outside [-610 m, 11 000 m] are refused.
 """
 import numpy as np
+from numpy.typing import ArrayLike
 
+from analytic._types import FloatArray, FloatOrArray
 from analytic.validation import require_finite, require_in_range, require_positive
 
 P_SL_PA = 101_325.0
@@ -21,19 +23,19 @@ _EXPONENT = G0_MPS2 / (R_AIR_JPKGK * LAPSE_RATE_K_PER_M)  # 5.2559
 _H_MIN_M, _H_MAX_M = -610.0, 11_000.0
 
 
-def isa_temperature_c(pressure_altitude_m):
+def isa_temperature_c(pressure_altitude_m: ArrayLike) -> FloatOrArray:
     """ISA temperature [degC] at a pressure altitude [m] (troposphere)."""
     h = require_in_range("pressure_altitude_m", pressure_altitude_m, _H_MIN_M, _H_MAX_M)
     return T_SL_K - LAPSE_RATE_K_PER_M * h - ZERO_CELSIUS_K
 
 
-def pressure_pa(pressure_altitude_m):
+def pressure_pa(pressure_altitude_m: ArrayLike) -> FloatOrArray:
     """Static pressure [Pa] at a pressure altitude [m]; ICAO Doc 7488 eq. for the troposphere."""
     h = require_in_range("pressure_altitude_m", pressure_altitude_m, _H_MIN_M, _H_MAX_M)
     return P_SL_PA * (1.0 - LAPSE_RATE_K_PER_M * h / T_SL_K) ** _EXPONENT
 
 
-def density_kgm3(pressure_altitude_m=0.0, oat_c=None):
+def density_kgm3(pressure_altitude_m: ArrayLike = 0.0, oat_c: ArrayLike | None = None) -> FloatOrArray:
     """Air density [kg/m^3] from pressure altitude [m] and outside air temperature [degC].
 
     rho = p(H) / (R T), the ideal gas law with the ISA pressure at the pressure
@@ -44,7 +46,7 @@ def density_kgm3(pressure_altitude_m=0.0, oat_c=None):
     return pressure_pa(pressure_altitude_m) / (R_AIR_JPKGK * t_k)
 
 
-def density_altitude_m(rho_kgm3):
+def density_altitude_m(rho_kgm3: ArrayLike) -> FloatOrArray:
     """Density altitude [m]: the ISA height whose density is ``rho_kgm3``.
 
     Inverts rho/rho0 = (T/T0)^(g0/(R L) - 1) of the ISA troposphere.
@@ -54,12 +56,12 @@ def density_altitude_m(rho_kgm3):
     return T_SL_K / LAPSE_RATE_K_PER_M * (1.0 - sigma ** (1.0 / (_EXPONENT - 1.0)))
 
 
-def isa_density_kgm3(density_altitude_m):
+def isa_density_kgm3(density_altitude_m: ArrayLike) -> FloatOrArray:
     """ISA density [kg/m^3] at a height [m]: the density a density altitude stands for."""
     return density_kgm3(density_altitude_m)
 
 
-def pressure_altitude_for_density_m(density_altitude_m, oat_c=None):
+def pressure_altitude_for_density_m(density_altitude_m: ArrayLike, oat_c: ArrayLike | None = None) -> FloatArray:
     """The pressure altitude [m] at which air of ``oat_c`` has the density of ``density_altitude_m``.
 
     Closed form: the ideal gas gives the pressure p = rho R T of that density at that
@@ -76,7 +78,7 @@ def pressure_altitude_for_density_m(density_altitude_m, oat_c=None):
     return require_in_range("pressure_altitude_m (from density_altitude_m and oat_c)", h, _H_MIN_M, _H_MAX_M)
 
 
-def tas_from_cas_mps(v_cas_mps, rho_kgm3):
+def tas_from_cas_mps(v_cas_mps: ArrayLike, rho_kgm3: ArrayLike) -> FloatOrArray:
     """True airspeed [m/s] for a calibrated airspeed [m/s] at density ``rho_kgm3``.
 
     Incompressible: CAS is taken equal to EAS, so TAS = CAS sqrt(rho0 / rho).

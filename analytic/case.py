@@ -4,14 +4,18 @@
 only differ in how they integrate Eq. (4). Every numeric field may be an array; the
 fields broadcast together.
 """
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass, replace
 from functools import cached_property
 from typing import Any, NamedTuple
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from analytic import aero
+from analytic._types import FloatArray, FloatOrArray
 from analytic.atmosphere import tas_from_cas_mps
+from analytic.thrust import ThrustModel
 from analytic.validation import (
     require_finite,
     require_in_range,
@@ -32,12 +36,12 @@ _NUMERIC = _POSITIVE + _NON_NEGATIVE + _FINITE + ("slope_rad",)
 class Forces(NamedTuple):
     """Forces along the runway at one ground speed [N] (Eqs. 1-3, 8)."""
 
-    thrust_n: Any
-    drag_n: Any
-    lift_n: Any
-    friction_n: Any
-    slope_n: Any       # m g sin(gamma), > 0 uphill
-    excess_n: Any      # T - D - F_f - m g sin(gamma), Eq. (1) left-hand side
+    thrust_n: FloatOrArray
+    drag_n: FloatOrArray
+    lift_n: FloatOrArray
+    friction_n: FloatOrArray
+    slope_n: FloatOrArray       # m g sin(gamma), > 0 uphill
+    excess_n: FloatOrArray      # T - D - F_f - m g sin(gamma), Eq. (1) left-hand side
 
 
 @dataclass(frozen=True)
@@ -73,29 +77,31 @@ class Takeoff:
     (The m-file also passes gamma in degrees to sin and cos; here it is radians.)
     """
 
-    mass_kg: Any
-    wing_area_m2: Any
-    span_m: Any
-    wing_height_m: Any
-    alpha_rad: Any
-    cd0: Any
-    cl0: Any
-    oswald_e: Any
-    v_lof_mps: Any
-    cl_max: Any
-    mu: Any
-    slope_rad: Any
-    headwind_mps: Any
-    rho_kgm3: Any
-    thrust: Any
-    g_mps2: Any = G_DOCUMENT_MPS2
+    # each numeric field is stored as a float (a single case) or a float array (__post_init__)
+    mass_kg: FloatOrArray
+    wing_area_m2: FloatOrArray
+    span_m: FloatOrArray
+    wing_height_m: FloatOrArray
+    alpha_rad: FloatOrArray
+    cd0: FloatOrArray
+    cl0: FloatOrArray
+    oswald_e: FloatOrArray
+    v_lof_mps: FloatOrArray
+    cl_max: FloatOrArray
+    mu: FloatOrArray
+    slope_rad: FloatOrArray
+    headwind_mps: FloatOrArray
+    rho_kgm3: FloatOrArray
+    thrust: ThrustModel
+    g_mps2: FloatOrArray = G_DOCUMENT_MPS2
     ground_effect: str = "eq10"
 
-    def __post_init__(self):
+    def __post_init__(self) -> None:
         if self.ground_effect not in aero.GROUND_EFFECT_LAWS:
             raise ValueError(f"ground_effect: unknown law {self.ground_effect!r}; "
                              f"known: {', '.join(aero.GROUND_EFFECT_LAWS)}")
-        checks = [(n, require_positive) for n in _POSITIVE] + [(n, require_non_negative) for n in _NON_NEGATIVE]
+        checks: list[tuple[str, Callable[[str, ArrayLike], FloatArray]]] = [(n, require_positive) for n in _POSITIVE]
+        checks += [(n, require_non_negative) for n in _NON_NEGATIVE]
         checks += [(n, require_finite) for n in _FINITE]
         checks.append(("slope_rad", lambda n, x: require_in_range(n, x, -0.5, 0.5)))
         for name, check in checks:
@@ -123,48 +129,48 @@ class Takeoff:
 
     # derived quantities, one place each
     @cached_property
-    def shape(self):
+    def shape(self) -> tuple[int, ...]:
         return np.broadcast_shapes(self.thrust.shape, *(np.shape(getattr(self, n)) for n in _NUMERIC))
 
     @cached_property
-    def aspect_ratio(self):
+    def aspect_ratio(self) -> FloatOrArray:
         return aero.aspect_ratio(self.span_m, self.wing_area_m2)
 
     @cached_property
-    def phi(self):
+    def phi(self) -> FloatOrArray:
         """Ground-effect factor: Eq. (10), or the lifting-line law (``ground_effect``)."""
         return aero.ground_effect(self.ground_effect, self.wing_height_m, self.span_m)
 
     @cached_property
-    def lift_coefficient(self):
+    def lift_coefficient(self) -> FloatOrArray:
         return aero.lift_coefficient(self.alpha_rad, self.cl0)
 
     @cached_property
-    def drag_coefficient(self):
+    def drag_coefficient(self) -> FloatOrArray:
         """C_D,G of Eq. (9) at the roll attitude."""
         return aero.drag_coefficient(self.lift_coefficient, self.cd0, self.oswald_e, self.aspect_ratio, self.phi)
 
     @cached_property
-    def weight_n(self):
+    def weight_n(self) -> FloatOrArray:
         return self.mass_kg * self.g_mps2
 
     @cached_property
-    def v_lof_tas_mps(self):
+    def v_lof_tas_mps(self) -> FloatOrArray:
         """Lift-off true airspeed [m/s]: v_LOF is calibrated (see ``tas_from_cas_mps``)."""
         return tas_from_cas_mps(self.v_lof_mps, self.rho_kgm3)
 
     @cached_property
-    def v_ground_lof_mps(self):
+    def v_ground_lof_mps(self) -> FloatOrArray:
         """Ground speed at lift-off, v_LOF - v_W [m/s] (section 5), true airspeed basis."""
         return self.v_lof_tas_mps - self.headwind_mps
 
     @cached_property
-    def v_mean_air_mps(self):
+    def v_mean_air_mps(self) -> FloatOrArray:
         """Mean airspeed of the roll, Eq. (7): v_av = v_LOF sqrt((1 + (v_W/v_LOF)^2) / 2)."""
         v_lof = self.v_lof_tas_mps
         return v_lof * np.sqrt(0.5 * (1.0 + (self.headwind_mps / v_lof) ** 2))
 
-    def forces(self, v_ground_mps, thrust_n=None):
+    def forces(self, v_ground_mps: float | ArrayLike, thrust_n: FloatOrArray | None = None) -> Forces:
         """Forces along the runway at ground speed v_G [N]; thrust from the model unless given."""
         v_ground = v_ground_mps if isinstance(v_ground_mps, float) else np.asarray(v_ground_mps, dtype=float)
         thrust = self.thrust(v_ground, self.headwind_mps, self.rho_kgm3) if thrust_n is None else thrust_n
@@ -175,20 +181,20 @@ class Takeoff:
         return Forces(thrust, drag, lift, friction, slope, thrust - drag - friction - slope)
 
     @cached_property
-    def _weight_normal_n(self):
+    def _weight_normal_n(self) -> FloatOrArray:
         return self.weight_n * np.cos(self.slope_rad)
 
     @cached_property
-    def _weight_along_n(self):
+    def _weight_along_n(self) -> FloatOrArray:
         return self.weight_n * np.sin(self.slope_rad)
 
-    def at(self, index):
+    def at(self, index: tuple[int, ...]) -> "Takeoff":
         """The single case at ``index`` of a broadcast sweep (scalars throughout)."""
         shape = self.shape
-        picked = {n: float(np.broadcast_to(getattr(self, n), shape)[index]) for n in _NUMERIC}
+        picked: dict[str, Any] = {n: float(np.broadcast_to(getattr(self, n), shape)[index]) for n in _NUMERIC}
         return replace(self, thrust=self.thrust.at(index, shape), **picked)
 
-    def cases(self):
+    def cases(self) -> Iterator[tuple[tuple[int, ...], "Takeoff"]]:
         """Iterate over (index, single case) of a sweep, in C order."""
         for index in np.ndindex(*self.shape):
             yield index, self.at(index)

@@ -14,13 +14,17 @@ Anderson, J. D., *Aircraft Performance and Design*, McGraw-Hill 1999, section 5.
 (energy height and specific excess power).
 """
 import numpy as np
+from numpy.typing import ArrayLike
 
+from analytic._types import FloatOrArray
 from analytic.atmosphere import G0_MPS2
 
 SCREEN_HEIGHT_M = 50.0 * 0.3048     # CS/FAR 23.53 take-off screen height, 50 ft [m] (1 ft = 0.3048 m exactly)
 
 
-def energy_height_gain_m(v_liftoff_mps, v_screen_mps, screen_height_m=SCREEN_HEIGHT_M, g_mps2=G0_MPS2):
+def energy_height_gain_m(v_liftoff_mps: ArrayLike, v_screen_mps: ArrayLike,
+                         screen_height_m: FloatOrArray = SCREEN_HEIGHT_M,
+                         g_mps2: FloatOrArray = G0_MPS2) -> FloatOrArray:
     """Gain of energy height from lift-off (on the runway) to the screen height [m].
 
     Parameters
@@ -34,8 +38,9 @@ def energy_height_gain_m(v_liftoff_mps, v_screen_mps, screen_height_m=SCREEN_HEI
     return screen_height_m + (v2 ** 2 - v1 ** 2) / (2.0 * g_mps2)
 
 
-def mean_specific_excess_power_mps(air_distance_m, v_liftoff_mps, v_screen_mps, screen_height_m=SCREEN_HEIGHT_M,
-                                   g_mps2=G0_MPS2):
+def mean_specific_excess_power_mps(air_distance_m: ArrayLike, v_liftoff_mps: ArrayLike, v_screen_mps: ArrayLike,
+                                   screen_height_m: FloatOrArray = SCREEN_HEIGHT_M,
+                                   g_mps2: FloatOrArray = G0_MPS2) -> FloatOrArray:
     """Mean specific excess power (T - D) v / W that an air distance needs [m/s].
 
     The energy height to gain (``energy_height_gain_m``) over the time of the air distance.
@@ -63,7 +68,9 @@ def mean_specific_excess_power_mps(air_distance_m, v_liftoff_mps, v_screen_mps, 
     return energy_height_gain_m(v1, v2, screen_height_m, g_mps2) / time_s
 
 
-def polar_drag_n(mass_kg, tas_mps, rho_kgm3, wing_area_m2, cd0, oswald_e, aspect_ratio, g_mps2=G0_MPS2):
+def polar_drag_n(mass_kg: ArrayLike, tas_mps: ArrayLike, rho_kgm3: ArrayLike, wing_area_m2: FloatOrArray,
+                 cd0: FloatOrArray, oswald_e: FloatOrArray, aspect_ratio: FloatOrArray,
+                 g_mps2: FloatOrArray = G0_MPS2) -> FloatOrArray:
     """Drag in level flight out of ground effect, lift = weight, of a parabolic polar [N].
 
     D = q S (C_D0 + C_L^2 / (pi e Lambda)), C_L = m g / (q S): Eq. (9) with phi = 1 (no ground
@@ -86,7 +93,8 @@ def polar_drag_n(mass_kg, tas_mps, rho_kgm3, wing_area_m2, cd0, oswald_e, aspect
     return q * wing_area_m2 * (cd0 + cl ** 2 / (np.pi * oswald_e * aspect_ratio))
 
 
-def specific_excess_power_mps(thrust_n, drag_n, tas_mps, mass_kg, g_mps2=G0_MPS2):
+def specific_excess_power_mps(thrust_n: ArrayLike, drag_n: FloatOrArray, tas_mps: ArrayLike, mass_kg: ArrayLike,
+                              g_mps2: FloatOrArray = G0_MPS2) -> FloatOrArray:
     """Specific excess power P_s = (T - D) v / (m g) [m/s]: the rate of climb at constant speed.
 
     Parameters
@@ -102,7 +110,8 @@ def specific_excess_power_mps(thrust_n, drag_n, tas_mps, mass_kg, g_mps2=G0_MPS2
         np.asarray(mass_kg, dtype=float) * g_mps2)
 
 
-def constant_cas_climb_factor(tas_mps, dtas_dh_per_s, g_mps2=G0_MPS2):
+def constant_cas_climb_factor(tas_mps: ArrayLike, dtas_dh_per_s: FloatOrArray,
+                              g_mps2: FloatOrArray = G0_MPS2) -> FloatOrArray:
     """P_s / (dh/dt) in a climb at constant calibrated airspeed [-]: 1 + (v / g) dv/dh.
 
     At constant CAS the true airspeed grows with height, so part of the excess power goes into

@@ -4,15 +4,17 @@ One table (``KEYS``) names every key with its unit, default and meaning; the CLI
 the README's key table (checked by a test) and ``build_case`` all read it. The
 built-in case is the document's Cessna 172 at MTOW from its m-file ``fsG.m``.
 """
+from collections.abc import Mapping
 from types import MappingProxyType
 from typing import Any, NamedTuple
 
 import numpy as np
 
 from analytic import aero, atmosphere
+from analytic._types import FloatArray
 from analytic.case import G_DOCUMENT_MPS2, Takeoff
 from analytic.surfaces import SURFACES, surface_mu
-from analytic.thrust import POWER_LAPSE_LAWS, ConstantThrust, MFilePropellerThrust
+from analytic.thrust import POWER_LAPSE_LAWS, ConstantThrust, MFilePropellerThrust, ThrustModel
 from analytic.validation import require_in_range
 from analytic.wind import regulatory_wind_mps
 
@@ -22,7 +24,7 @@ V_STALL_DOCUMENT_MPS = 25.5
 
 class Key(NamedTuple):
     unit: str
-    default: Any
+    default: Any     # each key's own: a float, a name (str), or None (derived from other keys, or unset)
     help: str
 
 
@@ -72,10 +74,10 @@ class Inputs(NamedTuple):
 
     case: Takeoff
     euler_dt_s: float
-    values: dict
+    values: dict[str, Any]
 
 
-def _number(name, value):
+def _number(name: str, value: object) -> FloatArray:
     if isinstance(value, bool) or not isinstance(value, (int, float, np.ndarray, list, tuple, np.number)):
         raise ValueError(f"{name}: expected a number [{KEYS[name].unit}], got {value!r}")
     return np.asarray(value, dtype=float)
@@ -87,7 +89,7 @@ def _number(name, value):
 PHYSICAL_RANGES = {"oat_c": (-60.0, 60.0), "slope_deg": (-10.0, 10.0)}
 
 
-def check_keys(given):
+def check_keys(given: Mapping[str, Any]) -> None:
     """Refuse unknown keys, the one conflict every consumer shares (mu and surface both given),
     and values outside ``PHYSICAL_RANGES``."""
     unknown = sorted(set(given) - set(KEYS))
@@ -100,7 +102,7 @@ def check_keys(given):
             require_in_range(name, _number(name, given[name]), low, high)
 
 
-def build_case(regulatory_wind=False, **given):
+def build_case(regulatory_wind: bool = False, **given: Any) -> Inputs:
     """Resolve case keys (``KEYS``) into a ``Takeoff``; unknown keys and conflicts raise ValueError.
 
     Numeric keys may be arrays and broadcast (a sweep). Only the keys given are
@@ -111,7 +113,7 @@ def build_case(regulatory_wind=False, **given):
     if "rho_kgm3" in given and ({"pressure_altitude_m", "oat_c"} & set(given)):
         raise ValueError("rho_kgm3: give either rho_kgm3 or pressure_altitude_m/oat_c, not both")
 
-    v = {k: given.get(k, spec.default) for k, spec in KEYS.items()}
+    v: dict[str, Any] = {k: given.get(k, spec.default) for k, spec in KEYS.items()}
     for k in KEYS:
         if k in _STRING_KEYS:
             if not isinstance(v[k], str):
@@ -131,6 +133,7 @@ def build_case(regulatory_wind=False, **given):
         v["cl_max"] = aero.cl_max_from_stall_speed(V_STALL_DOCUMENT_MPS, KEYS["mass_kg"].default,
                                                    KEYS["wing_area_m2"].default, atmosphere.RHO_SL_KGM3,
                                                    G_DOCUMENT_MPS2)
+    thrust: ThrustModel
     if v["thrust_n"] is None:
         thrust = MFilePropellerThrust(power_w=v["power_w"], prop_diameter_m=v["prop_diameter_m"],
                                       prop_rps=v["prop_rps"], cruise_speed_mps=v["cruise_speed_mps"],
@@ -155,7 +158,7 @@ def build_case(regulatory_wind=False, **given):
     return Inputs(case, float(dt), values)
 
 
-def _default_text(name):
+def _default_text(name: str) -> str:
     spec = KEYS[name]
     if spec.default is None:
         return "unset" if name == "thrust_n" else "derived"
@@ -164,13 +167,13 @@ def _default_text(name):
     return f"{spec.default:g}"
 
 
-def keys_markdown():
+def keys_markdown() -> str:
     """The README's table of case keys (a test checks the README holds exactly this)."""
     rows = ["| key | unit | default | meaning |", "|---|---|---|---|"]
     rows += [f"| `{k}` | {s.unit} | {_default_text(k)} | {s.help} |" for k, s in KEYS.items()]
     return "\n".join(rows)
 
 
-def builtin_case():
+def builtin_case() -> Takeoff:
     """The document's Cessna 172 at MTOW, sea-level ISA, concrete, no wind (m-file ``fsG.m``)."""
     return build_case().case

@@ -18,12 +18,19 @@ Every method checks first that the case can lift off: if the excess thrust of it
 own force model reaches zero before v_LOF - v_W, it raises a ValueError that names
 the speed, instead of returning a NaN or an endless integration.
 """
-from typing import Any, NamedTuple
+from collections.abc import Callable, Iterable
+from typing import TYPE_CHECKING, Any, NamedTuple, NoReturn, SupportsFloat, SupportsInt
 
 import numpy as np
+from numpy.typing import ArrayLike
 from scipy.integrate import quad, solve_ivp
 
 from analytic import aero
+from analytic._types import FloatArray, FloatOrArray
+from analytic.case import Forces, Takeoff
+
+if TYPE_CHECKING:
+    import pandas as pd
 
 #: Euler step of Table 3 when none is given [s]; the error it leaves against the
 #: reference ODE is shown by ``tests/test_methods_numerical.py`` and the report.
@@ -37,15 +44,15 @@ _CHECK_CHUNK = 64
 class GroundRoll(NamedTuple):
     """Ground roll s_G [m] and time from brake release to lift-off t_LOF [s]."""
 
-    s_m: Any
-    t_s: Any
+    s_m: FloatOrArray
+    t_s: FloatOrArray
 
 
-def _case_text(case, index):
+def _case_text(case: Takeoff, index: Iterable[SupportsInt]) -> str:
     return "" if case.shape == () else f" (case index {tuple(int(i) for i in index)})"
 
 
-def _raise_no_lift_off(case, v_ground, excess, where):
+def _raise_no_lift_off(case: Takeoff, v_ground: FloatArray, excess: FloatArray, where: str) -> NoReturn:
     """Raise for the first case whose excess thrust is <= 0 somewhere below lift-off."""
     bad = excess <= 0.0
     first_case = np.argwhere(np.any(bad, axis=0))[0] if bad.ndim > 1 else ()
@@ -60,7 +67,7 @@ def _raise_no_lift_off(case, v_ground, excess, where):
     )
 
 
-def check_reaches_lift_off(case, where="case"):
+def check_reaches_lift_off(case: Takeoff, where: str = "case") -> None:
     """Raise a ValueError unless T - D - F_f - m g sin(gamma) > 0 for all 0 <= v_G <= v_LOF - v_W.
 
     Sampled on a fine grid that includes both ends.
@@ -81,17 +88,17 @@ def check_reaches_lift_off(case, where="case"):
                                where)
 
 
-def _mean_forces(case):
+def _mean_forces(case: Takeoff) -> Forces:
     """Forces at the mean airspeed of Eq. (7) (ground speed v_av - v_W)."""
     return case.forces(case.v_mean_air_mps - case.headwind_mps)
 
 
-def _sweep(case, *arrays):
+def _sweep(case: Takeoff, *arrays: ArrayLike) -> GroundRoll:
     """Results shaped like the sweep, also where a method ignores some of its inputs."""
     return GroundRoll(*(np.broadcast_to(a, case.shape)[()] * 1.0 for a in arrays))
 
 
-def eq15(case):
+def eq15(case: Takeoff) -> GroundRoll:
     """Estimate of Eq. (15): s_G = 1.44 (m/S) / (rho C_L,max (T / (m g))).
 
     Assumptions of its derivation (section 8): v_LOF = 1.2 v_S (Eq. 14), a level
@@ -110,7 +117,7 @@ def eq15(case):
     return _sweep(case, s, 2.0 * s / v_lof_est)
 
 
-def eq5(case):
+def eq5(case: Takeoff) -> GroundRoll:
     """First equation, Eq. (5): s_G = m (v_LOF - v_W)^2 / (2 T_excess), T, D, L at v_av (Eq. 7).
 
     With the excess thrust constant the acceleration is constant, so
@@ -125,7 +132,7 @@ def eq5(case):
     return _sweep(case, 0.5 * case.mass_kg * v1 ** 2 / excess, case.mass_kg * v1 / excess)
 
 
-def _log1p_ratio(y):
+def _log1p_ratio(y: ArrayLike) -> FloatArray:
     """-ln(1 - y) / y, continuous through y = 0 (value 1)."""
     y = np.asarray(y, dtype=float)
     small = np.abs(y) < 1e-8
@@ -133,7 +140,7 @@ def _log1p_ratio(y):
     return np.where(small, 1.0 + 0.5 * y, -np.log1p(-safe) / safe)
 
 
-def _atanh_ratio(y):
+def _atanh_ratio(y: ArrayLike) -> FloatArray:
     """artanh(sqrt(y)) / sqrt(y) for y > 0, arctan(sqrt(-y)) / sqrt(-y) for y < 0, 1 at y = 0."""
     y = np.asarray(y, dtype=float)
     small = np.abs(y) < 1e-8
@@ -143,7 +150,7 @@ def _atanh_ratio(y):
     return np.where(small, 1.0 + y / 3.0, np.where(y > 0.0, pos, neg))
 
 
-def eq23_coefficients(case):
+def eq23_coefficients(case: Takeoff) -> tuple[FloatOrArray, FloatOrArray]:
     """A [N] and B [kg/m] of T_excess = A - B v^2 under Eq. (23)'s assumptions.
 
     A = T(v_av) - mu m g cos(gamma) - m g sin(gamma),  B = rho/2 S (C_D - mu C_L);
@@ -155,7 +162,7 @@ def eq23_coefficients(case):
     return a, b
 
 
-def eq23(case):
+def eq23(case: Takeoff) -> GroundRoll:
     """Second equation, Eq. (23), its closed-form time, and its extension to wind.
 
     With T_excess = A - B v^2 (``eq23_coefficients``), v = v_G + v_W:
@@ -191,7 +198,7 @@ def eq23(case):
     return _sweep(case, s, t)
 
 
-def _euler_loop(case, dt_s, record):
+def _euler_loop(case: Takeoff, dt_s: float, record: bool) -> tuple[FloatArray, FloatArray, list[tuple[float, ...]]]:
     """Table 3 for all cases of a sweep at once; returns (s, t, rows of the first case if record)."""
     check_reaches_lift_off(case, "euler")
     shape = case.shape
@@ -202,7 +209,7 @@ def _euler_loop(case, dt_s, record):
     s_out = np.full(shape, np.nan)
     t_out = np.full(shape, np.nan)
     active = np.ones(shape, dtype=bool)
-    rows = []
+    rows: list[tuple[float, ...]] = []
     n = 0
     while np.any(active):
         if n * dt_s > T_MAX_S:
@@ -227,7 +234,7 @@ def _euler_loop(case, dt_s, record):
     return s_out, t_out, rows
 
 
-def euler(case, dt_s=EULER_DT_S):
+def euler(case: Takeoff, dt_s: float = EULER_DT_S) -> GroundRoll:
     """Explicit Euler of Table 3, Eqs. (24)-(28), with fixed step ``dt_s`` [s].
 
     v_{n+1} = v_n + dt f_n, s_{n+1} = s_n + dt v_n, f_n from Eq. (26); the run ends
@@ -241,7 +248,7 @@ def euler(case, dt_s=EULER_DT_S):
     return GroundRoll(s[()], t[()])
 
 
-def euler_table(case, dt_s=EULER_DT_S):
+def euler_table(case: Takeoff, dt_s: float = EULER_DT_S) -> "pd.DataFrame":
     """Table 3 as a DataFrame: columns n, t_n, v_G,n, T_n, D_n, F_f,n, f_n, s_n (SI).
 
     The last row is the document's "Ende" row: the first v_G,n >= v_LOF - v_W, its
@@ -263,7 +270,9 @@ def euler_table(case, dt_s=EULER_DT_S):
     return df
 
 
-def integrate_to_speed(acceleration, v_ground_end_mps, method="DOP853", rtol=1e-11, atol=1e-9, dense=False):
+def integrate_to_speed(acceleration: Callable[[float], FloatOrArray], v_ground_end_mps: SupportsFloat,
+                       method: str = "DOP853", rtol: float = 1e-11, atol: float = 1e-9,
+                       dense: bool = False) -> tuple[float, float, Any]:
     """Integrate dv_G/dt = a(v_G), ds/dt = v_G from rest until v_G reaches ``v_ground_end_mps``.
 
     Eqs. (24) and (27) with a terminal event. ``acceleration`` is any callable of the
@@ -272,14 +281,14 @@ def integrate_to_speed(acceleration, v_ground_end_mps, method="DOP853", rtol=1e-
     """
     v1 = float(v_ground_end_mps)
 
-    def rhs(_t, y):
+    def rhs(_t: float, y: FloatArray) -> list[FloatOrArray]:
         v = float(y[0])
         return [acceleration(v), v]
 
-    def lift_off(_t, y):
+    def lift_off(_t: float, y: FloatArray) -> float:
         return y[0] - v1
-    lift_off.terminal = True
-    lift_off.direction = 1.0
+    lift_off.terminal = True      # type: ignore[attr-defined]  # the event attributes solve_ivp reads
+    lift_off.direction = 1.0      # type: ignore[attr-defined]
 
     sol = solve_ivp(rhs, (0.0, T_MAX_S), [0.0, 0.0], method=method, rtol=rtol, atol=atol,
                     events=lift_off, dense_output=dense)
@@ -288,14 +297,14 @@ def integrate_to_speed(acceleration, v_ground_end_mps, method="DOP853", rtol=1e-
     return float(sol.y_events[0][0][1]), float(sol.t_events[0][0]), sol
 
 
-def _log1p_over_x(x):
+def _log1p_over_x(x: FloatArray) -> FloatArray:
     """log(1 + x) / x, and its series where x is too small for the quotient."""
     small = np.abs(x) < 1e-4
     safe = np.where(small, 1.0, x)
     return np.where(small, 1.0 - x / 2.0 + x * x / 3.0 - x ** 3 / 4.0, np.log1p(safe) / safe)
 
 
-def _one_minus_log1p_over_x_over_x(x):
+def _one_minus_log1p_over_x_over_x(x: FloatArray) -> FloatArray:
     """(1 - log(1 + x) / x) / x, and its series where x is small (the quotient cancels)."""
     small = np.abs(x) < 1e-3
     safe = np.where(small, 1.0, x)
@@ -303,7 +312,8 @@ def _one_minus_log1p_over_x_over_x(x):
                     (1.0 - np.log1p(safe) / safe) / safe)
 
 
-def integrate_table_to_speed(v_ground_mps, acceleration_mps2, v_ground_end_mps):
+def integrate_table_to_speed(v_ground_mps: ArrayLike, acceleration_mps2: ArrayLike,
+                             v_ground_end_mps: SupportsFloat) -> tuple[float, float]:
     """Eq. (4) for an acceleration tabulated over the ground speed: (s [m], t [s]) from rest to ``v_ground_end_mps``.
 
     The table is linear between its knots and held beyond its ends (``np.interp``), as the
@@ -340,12 +350,12 @@ def integrate_table_to_speed(v_ground_mps, acceleration_mps2, v_ground_end_mps):
     return float(np.sum(s)), float(np.sum(t))
 
 
-def _ode_one(case, method, rtol, atol, dense):
+def _ode_one(case: Takeoff, method: str, rtol: float, atol: float, dense: bool) -> tuple[float, float, Any]:
     return integrate_to_speed(lambda v: case.forces(v).excess_n / case.mass_kg,   # Eq. (24)
                               case.v_ground_lof_mps, method, rtol, atol, dense)
 
 
-def ode(case, method="RK23", rtol=1e-5, atol=1e-6):
+def ode(case: Takeoff, method: str = "RK23", rtol: float = 1e-5, atol: float = 1e-6) -> GroundRoll:
     """Adaptive integration of Eqs. (24), (27) with a terminal event at v_G = v_LOF - v_W.
 
     The default is ``RK23`` (Bogacki-Shampine 3(2), the method of MATLAB's ode23)
@@ -362,12 +372,13 @@ def ode(case, method="RK23", rtol=1e-5, atol=1e-6):
     return GroundRoll(s[()], t[()])
 
 
-def ode_reference(case):
+def ode_reference(case: Takeoff) -> GroundRoll:
     """The converged solution: DOP853 (8th order) at rtol 1e-11, atol 1e-9."""
     return ode(case, method="DOP853", rtol=1e-11, atol=1e-9)
 
 
-def ode_time_history(case, n_points=200, method="DOP853", rtol=1e-11, atol=1e-9):
+def ode_time_history(case: Takeoff, n_points: int = 200, method: str = "DOP853", rtol: float = 1e-11,
+                     atol: float = 1e-9) -> tuple[FloatArray, FloatArray, FloatArray]:
     """Time history (t [s], v_G [m/s], s [m]) of a single case to lift-off, for plots."""
     if case.shape != ():
         raise ValueError("ode_time_history: give a single case, not a sweep")
@@ -378,7 +389,7 @@ def ode_time_history(case, n_points=200, method="DOP853", rtol=1e-11, atol=1e-9)
     return t, v, s
 
 
-def eq4_quadrature(case):
+def eq4_quadrature(case: Takeoff) -> GroundRoll:
     """Eq. (4) by adaptive quadrature in v_G: s = m int v_G / T_excess dv_G, t = m int dv_G / T_excess.
 
     Uses the full force model of the case (the same as ``ode``), but a different
@@ -389,7 +400,7 @@ def eq4_quadrature(case):
     t = np.empty(case.shape)
     for index, one in case.cases():
         v1 = float(one.v_ground_lof_mps)
-        def excess(v, c=one):
+        def excess(v: float, c: Takeoff = one) -> float:
             return float(c.forces(v).excess_n)
         s[index] = one.mass_kg * quad(lambda v: v / excess(v), 0.0, v1, epsabs=0, epsrel=1e-12, limit=200)[0]
         t[index] = one.mass_kg * quad(lambda v: 1.0 / excess(v), 0.0, v1, epsabs=0, epsrel=1e-12, limit=200)[0]
@@ -403,7 +414,7 @@ class HandMethod(NamedTuple):
     label: str        # how a table or figure names it
     source: str       # where the document gives it
     role: str         # "estimate" (trends only), "hand" (what the issue tests) or "reference" (an adaptive ODE)
-    function: Any     # ``function(case) -> GroundRoll``
+    function: Callable[..., GroundRoll]     # ``function(case) -> GroundRoll``
 
 
 #: The methods of the document, in the order the report lists them: the one registry tables and figures read.
@@ -423,9 +434,9 @@ HAND = tuple(m.id for m in REGISTRY if m.role != "reference")
 REFERENCE = "ode"
 
 
-def run_all(case, euler_dt_s=EULER_DT_S):
+def run_all(case: Takeoff, euler_dt_s: float = EULER_DT_S) -> dict[str, GroundRoll]:
     """Every method of ``METHODS`` on one case (or sweep): {name: GroundRoll}."""
-    out = {}
+    out: dict[str, GroundRoll] = {}
     for name, method in METHODS.items():
         out[name] = method(case, dt_s=euler_dt_s) if name == "euler" else method(case)
     return out

@@ -21,7 +21,7 @@ SURFACES = MappingProxyType({
 })
 
 
-def surface_mu(surface):
+def surface_mu(surface: str) -> float:
     """Rolling-friction coefficient mu [-] of a named surface of Table 2."""
     try:
         return SURFACES[surface][0]

@@ -22,13 +22,17 @@ system with one step size. Here both are integrated for every case at once:
 ``stack_cases`` turns a list of single cases into one sweep; ``run_many`` runs every method
 of ``METHODS`` on it and keeps each case's own failure, as ``compare`` does one by one.
 """
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import fields, replace
+from typing import Any
 
 import numpy as np
+from numpy.typing import NDArray
 
+from analytic._types import FloatArray, FloatOrArray
 from analytic.case import Takeoff
 from analytic.methods import EULER_DT_S, METHODS, T_MAX_S, GroundRoll, check_reaches_lift_off
-from analytic.thrust import TabulatedThrust, TabulatedThrusts
+from analytic.thrust import TabulatedThrust, TabulatedThrusts, ThrustModel
 
 _NUMERIC_FIELDS = tuple(f.name for f in fields(Takeoff) if f.name not in ("thrust", "ground_effect"))
 _GAUSS_3 = np.polynomial.legendre.leggauss(3)
@@ -37,13 +41,13 @@ _UNIFORM_PANELS = 48
 _PIECES_PER_PASS = 16
 
 
-def _stack_thrust(models):
+def _stack_thrust(models: list[ThrustModel]) -> ThrustModel:
     first = models[0]
     if all(isinstance(m, TabulatedThrust) for m in models):
-        return TabulatedThrusts(models)
+        return TabulatedThrusts(models)   # type: ignore[arg-type]  # all TabulatedThrust: checked just above
     if any(type(m) is not type(first) for m in models):
         raise ValueError("stack_cases: every case needs the same kind of thrust model")
-    values = {}
+    values: dict[str, Any] = {}
     for f in fields(first):
         column = [getattr(m, f.name) for m in models]
         if f.name in first._per_case:
@@ -53,12 +57,12 @@ def _stack_thrust(models):
     return replace(first, **values)
 
 
-def stack_cases(cases):
+def stack_cases(cases: Iterable[Takeoff]) -> Takeoff:
     """One ``Takeoff`` of shape (N,) from N single cases (a field equal in all stays a scalar)."""
     cases = list(cases)
     if not cases or any(c.shape != () for c in cases):
         raise ValueError("stack_cases: give one or more single cases")
-    values = {}
+    values: dict[str, Any] = {}
     for name in _NUMERIC_FIELDS:
         column = np.array([getattr(c, name) for c in cases])
         values[name] = float(column[0]) if np.all(column == column[0]) else column
@@ -71,12 +75,12 @@ def stack_cases(cases):
     return Takeoff(thrust=_stack_thrust([c.thrust for c in cases]), ground_effect=laws.pop(), **values)
 
 
-def _acceleration(case, shape):
+def _acceleration(case: Takeoff, shape: tuple[int, ...]) -> Callable[[FloatOrArray], FloatArray]:
     m = np.broadcast_to(case.mass_kg, shape)
     return lambda v: np.broadcast_to(case.forces(v).excess_n, np.shape(v)) / m   # Eq. (24)
 
 
-def _rms(a, b):
+def _rms(a: FloatOrArray, b: FloatOrArray) -> FloatOrArray:
     return np.sqrt(0.5 * (a * a + b * b))
 
 
@@ -88,13 +92,14 @@ _P = ((1.0, -4.0 / 3.0, 5.0 / 9.0), (0.0, 1.0, -2.0 / 3.0), (0.0, 4.0 / 3.0, -8.
 _SAFETY, _MIN_FACTOR, _MAX_FACTOR = 0.9, 0.2, 10.0
 
 
-def _dense(y_old, h, k, x, component):
+def _dense(y_old: FloatArray, h: FloatArray, k: Sequence[tuple[FloatArray, FloatArray]], x: FloatArray,
+           component: int) -> FloatArray:
     """y(t_old + x h) of the cubic interpolant of one step; component 0 is v_G, 1 is s."""
     q = [sum(_P[i][j] * k[i][component] for i in range(4)) for j in range(3)]
     return y_old + h * x * (q[0] + x * (q[1] + x * q[2]))
 
 
-def ode23_many(case, rtol=1e-5, atol=1e-6):
+def ode23_many(case: Takeoff, rtol: float = 1e-5, atol: float = 1e-6) -> GroundRoll:
     """``methods.ode`` (RK23, rtol 1e-5) for every case of a sweep at once: s_G [m], t_LOF [s].
 
     Each case keeps its own step size, accepts or rejects its own steps, and ends at its own
@@ -172,7 +177,7 @@ def ode23_many(case, rtol=1e-5, atol=1e-6):
     return GroundRoll(s_out[()], t_out[()])
 
 
-def ode_reference_many(case):
+def ode_reference_many(case: Takeoff) -> GroundRoll:
     """Eq. (4) to convergence for every case of a sweep at once: s_G [m], t_LOF [s].
 
     The ground-speed interval [0, v_LOF - v_W] of each case is cut at the ground speeds of the
@@ -211,8 +216,9 @@ def ode_reference_many(case):
         nodes = lo + width * frac
         thrust = None
         if linear:
-            t_lo = thrust_edges[piece][:, None]
-            thrust = t_lo + (thrust_edges[after][:, None] - t_lo) * frac
+            # thrust_edges is the array of thrusts at the edges wherever linear (not None, not a float)
+            t_lo = thrust_edges[piece][:, None]  # type: ignore[index]
+            thrust = t_lo + (thrust_edges[after][:, None] - t_lo) * frac  # type: ignore[index]
         per_accel = 0.5 * width * gauss_w * case.mass_kg / case.forces(nodes, thrust_n=thrust).excess_n
         t += np.sum(per_accel, axis=(0, 1))
         s += np.sum(per_accel * nodes, axis=(0, 1))
@@ -224,14 +230,15 @@ METHODS_MANY = {name: fn for name, fn in METHODS.items()}
 METHODS_MANY.update(ode23=ode23_many, ode=ode_reference_many)
 
 
-def run_many(case, euler_dt_s=EULER_DT_S):
+def run_many(case: Takeoff,
+             euler_dt_s: float = EULER_DT_S) -> dict[str, tuple[FloatArray, FloatArray, NDArray[np.object_]]]:
     """Every method on a sweep: {name: (s [m], t [s], error per case or "")}, arrays shaped like it.
 
     A method that cannot lift off in some case raises for the whole sweep; then it runs case
     by case, so that one case's failure is that case's, as in ``compare``.
     """
     shape = case.shape
-    out = {}
+    out: dict[str, tuple[FloatArray, FloatArray, NDArray[np.object_]]] = {}
     for name, method in METHODS_MANY.items():
         call = (lambda c, m=method: m(c, dt_s=euler_dt_s)) if name == "euler" else method
         s, t = np.full(shape, np.nan), np.full(shape, np.nan)

@@ -19,11 +19,13 @@ Speeds are calibrated airspeeds (equivalent at these speeds, below 0.05 % apart)
 unit; weights in kg.
 """
 import numpy as np
+from numpy.typing import ArrayLike
 
+from analytic._types import FloatOrArray
 from analytic.validation import require_positive
 
 
-def speeds_for_weight(mass_kg, table_mass_kg, table_speed):
+def speeds_for_weight(mass_kg: ArrayLike, table_mass_kg: ArrayLike, table_speed: ArrayLike) -> FloatOrArray:
     """A technique's speed at ``mass_kg`` from the speeds a manual prints at ``table_mass_kg``.
 
     Parameters
@@ -69,7 +71,8 @@ def speeds_for_weight(mass_kg, table_mass_kg, table_speed):
     return np.interp(m, w, c) * np.sqrt(m)
 
 
-def scaled_speed(mass_kg, reference_mass_kg, reference_speed, table_mass_kg, table_speed):
+def scaled_speed(mass_kg: ArrayLike, reference_mass_kg: float, reference_speed: float, table_mass_kg: ArrayLike,
+                 table_speed: ArrayLike) -> FloatOrArray:
     """A speed that keeps its ratio to the technique's speed at every mass.
 
     The rotation speed v_R, known at one mass only (a calibration constant), is held at the same

@@ -11,10 +11,14 @@ MFilePropellerThrust : the fixed-pitch propeller of the document's m-file, exact
 ConstantThrust : T = const (the document's T = 2100 N at v_av).
 TabulatedThrust : T interpolated in airspeed, e.g. from a JSBSim run.
 """
-from dataclasses import dataclass, replace
+from collections.abc import Iterable
+from dataclasses import Field, dataclass, replace
+from typing import TYPE_CHECKING, Any, ClassVar, Protocol
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
+from analytic._types import FloatArray, FloatOrArray
 from analytic.atmosphere import RHO_SL_KGM3
 from analytic.validation import require_finite, require_positive
 
@@ -28,17 +32,42 @@ from analytic.validation import require_finite, require_positive
 POWER_LAPSE_LAWS = ("gagg-ferrar", "sigma", "none")
 
 
-def power_ratio(rho_kgm3, law="gagg-ferrar"):
+class ThrustModel(Protocol):
+    """What ``Takeoff``, the methods and ``analytic.sweep`` ask of a thrust model (every model here has it).
+
+    A frozen dataclass (``at`` and ``sweep.stack_cases`` replace its fields) whose parameters named in
+    ``_per_case`` may be arrays of a sweep's cases, callable as T(v_G, v_W, rho) [N].
+    """
+
+    __dataclass_fields__: ClassVar[dict[str, Field[Any]]]
+
+    @property
+    def _per_case(self) -> tuple[str, ...]: ...   # read-only here: each model's own tuple of names matches it
+
+    @property
+    def shape(self) -> tuple[int, ...]: ...
+
+    def __call__(self, v_ground_mps: FloatOrArray, headwind_mps: FloatOrArray, rho_kgm3: FloatOrArray) -> FloatOrArray:
+        ...
+
+    def at(self, index: tuple[int, ...], shape: tuple[int, ...]) -> "ThrustModel": ...
+
+    def check_airspeed_range(self, airspeed_low_mps: ArrayLike, airspeed_high_mps: ArrayLike) -> None: ...
+
+    def breakpoints_mps(self) -> FloatArray: ...
+
+
+def power_ratio(rho_kgm3: ArrayLike, law: str = "gagg-ferrar") -> FloatOrArray:
     """Piston power at density rho over its sea-level value [-]."""
     return _power_ratio(require_positive("rho_kgm3", rho_kgm3), law)
 
 
-def _as_number(x):
+def _as_number(x: float | ArrayLike) -> FloatOrArray:
     """Floats stay floats (fast in the ODE's right-hand side); anything else becomes an array."""
     return x if isinstance(x, float) else np.asarray(x, dtype=float)
 
 
-def _power_ratio(rho_kgm3, law):
+def _power_ratio(rho_kgm3: ArrayLike, law: str) -> FloatOrArray:
     sigma = _as_number(rho_kgm3) / RHO_SL_KGM3
     if law == "gagg-ferrar":
         ratio = 1.132 * sigma - 0.132
@@ -58,22 +87,29 @@ def _power_ratio(rho_kgm3, law):
 class _PerCase:
     """Mixin: pick one case out of broadcast array parameters."""
 
-    _per_case: tuple = ()
+    _per_case: ClassVar[tuple[str, ...]] = ()
+
+    if TYPE_CHECKING:
+        # each model is a frozen dataclass (``at`` replaces its fields) with a __call__ of this signature
+        __dataclass_fields__: ClassVar[dict[str, Field[Any]]]
+
+        def __call__(self, v_ground_mps: FloatOrArray, headwind_mps: FloatOrArray,
+                     rho_kgm3: FloatOrArray) -> FloatOrArray: ...
 
     @property
-    def shape(self):
+    def shape(self) -> tuple[int, ...]:
         """Broadcast shape of the per-case parameters (``()`` for scalars)."""
         return np.broadcast_shapes(*(np.shape(getattr(self, n)) for n in self._per_case))
 
-    def at(self, index, shape):
+    def at(self, index: tuple[int, ...], shape: tuple[int, ...]) -> ThrustModel:
         values = {name: np.broadcast_to(np.asarray(getattr(self, name), dtype=float), shape)[index]
                   for name in self._per_case}
         return replace(self, **{k: float(v) for k, v in values.items()})
 
-    def check_airspeed_range(self, airspeed_low_mps, airspeed_high_mps):
+    def check_airspeed_range(self, airspeed_low_mps: ArrayLike, airspeed_high_mps: ArrayLike) -> None:
         """Raise if the model is not valid over the airspeeds a take-off needs (default: always valid)."""
 
-    def breakpoints_mps(self):
+    def breakpoints_mps(self) -> FloatArray:
         """Airspeeds [m/s] where T(v) is not smooth, shape (..., k); quadratures split there."""
         return np.zeros(self.shape + (0,))
 
@@ -107,23 +143,23 @@ class MFilePropellerThrust(_PerCase):
     power_lapse : name of the lapse law, one of ``POWER_LAPSE_LAWS``
     """
 
-    power_w: float = 0.92 * 111_855.0
-    prop_diameter_m: float = 1.91
-    prop_rps: float = 40.0
-    cruise_speed_mps: float = 57.2
-    cruise_rps: float = 41.67
-    v_jet_mps: float = 10.0
+    power_w: FloatOrArray = 0.92 * 111_855.0
+    prop_diameter_m: FloatOrArray = 1.91
+    prop_rps: FloatOrArray = 40.0
+    cruise_speed_mps: FloatOrArray = 57.2
+    cruise_rps: FloatOrArray = 41.67
+    v_jet_mps: FloatOrArray = 10.0
     power_lapse: str = "gagg-ferrar"
 
     _per_case = ("power_w", "prop_diameter_m", "prop_rps", "cruise_speed_mps", "cruise_rps", "v_jet_mps")
 
-    def __post_init__(self):
+    def __post_init__(self) -> None:
         for name in self._per_case:
             require_positive(name, getattr(self, name))
         power_ratio(RHO_SL_KGM3, self.power_lapse)  # rejects an unknown law early
 
     @staticmethod
-    def efficiency(j_rel):
+    def efficiency(j_rel: float | ArrayLike) -> FloatOrArray:
         """Propeller efficiency eta(J_rel) [-] of the m-file, with its clamp below J_rel = 0.2."""
         if isinstance(j_rel, float):  # scalar fast path for the ODE's right-hand side
             return (0.3361 if j_rel < 0.2
@@ -132,12 +168,12 @@ class MFilePropellerThrust(_PerCase):
         eta = ((((-7.982 * j + 25.93) * j - 31.6) * j + 17.0) * j - 3.0) * j + 0.47
         return np.where(j < 0.2, 0.3361, eta)
 
-    def breakpoints_mps(self):
+    def breakpoints_mps(self) -> FloatArray:
         """The airspeed of the efficiency clamp, J_rel = 0.2: v = 0.2 v_c n / n_c."""
         v = 0.2 * np.asarray(self.cruise_speed_mps) * np.asarray(self.prop_rps) / np.asarray(self.cruise_rps)
         return np.broadcast_to(v, self.shape)[..., None]
 
-    def __call__(self, v_ground_mps, headwind_mps, rho_kgm3):
+    def __call__(self, v_ground_mps: ArrayLike, headwind_mps: FloatOrArray, rho_kgm3: ArrayLike) -> FloatOrArray:
         v_ground = _as_number(v_ground_mps)
         j = (v_ground + headwind_mps) / (self.prop_rps * self.prop_diameter_m)
         j_opt = self.cruise_speed_mps / (self.cruise_rps * self.prop_diameter_m)
@@ -149,13 +185,13 @@ class MFilePropellerThrust(_PerCase):
 class ConstantThrust(_PerCase):
     """T = thrust_n [N] at every speed and density (the document's T = 2100 N)."""
 
-    thrust_n: float = 2100.0
+    thrust_n: FloatOrArray = 2100.0
     _per_case = ("thrust_n",)
 
-    def __post_init__(self):
+    def __post_init__(self) -> None:
         require_positive("thrust_n", self.thrust_n)
 
-    def __call__(self, v_ground_mps, headwind_mps, rho_kgm3):
+    def __call__(self, v_ground_mps: ArrayLike, headwind_mps: ArrayLike, rho_kgm3: ArrayLike) -> FloatOrArray:
         shape = np.broadcast_shapes(np.shape(v_ground_mps), np.shape(headwind_mps), np.shape(rho_kgm3),
                                     np.shape(self.thrust_n))    # a sweep of thrusts broadcasts too
         return np.broadcast_to(self.thrust_n, shape) * 1.0
@@ -170,11 +206,11 @@ class TabulatedThrust(_PerCase):
     (``check_airspeed_range``), so a method never extrapolates silently.
     """
 
-    airspeed_mps: tuple
-    thrust_n: tuple
+    airspeed_mps: FloatArray     # given as any array_like: __post_init__ stores it as a float array
+    thrust_n: FloatArray
     linear_between_breakpoints = True
 
-    def __post_init__(self):
+    def __post_init__(self) -> None:
         v = require_finite("airspeed_mps", self.airspeed_mps)
         t = require_finite("thrust_n", self.thrust_n)
         if v.ndim != 1 or v.shape != t.shape or v.size < 2:
@@ -184,10 +220,10 @@ class TabulatedThrust(_PerCase):
         object.__setattr__(self, "airspeed_mps", v)
         object.__setattr__(self, "thrust_n", t)
 
-    def breakpoints_mps(self):
+    def breakpoints_mps(self) -> FloatArray:
         return self.airspeed_mps
 
-    def check_airspeed_range(self, airspeed_low_mps, airspeed_high_mps):
+    def check_airspeed_range(self, airspeed_low_mps: ArrayLike, airspeed_high_mps: ArrayLike) -> None:
         lo, hi = self.airspeed_mps[0], self.airspeed_mps[-1]
         tol = 1e-9 * max(abs(hi), 1.0)
         if np.min(airspeed_low_mps) < lo - tol or np.max(airspeed_high_mps) > hi + tol:
@@ -196,7 +232,7 @@ class TabulatedThrust(_PerCase):
                 f"{np.min(airspeed_low_mps):.2f}..{np.max(airspeed_high_mps):.2f} m/s"
             )
 
-    def __call__(self, v_ground_mps, headwind_mps, rho_kgm3):
+    def __call__(self, v_ground_mps: ArrayLike, headwind_mps: FloatOrArray, rho_kgm3: ArrayLike) -> FloatOrArray:
         v_air = np.asarray(v_ground_mps) + headwind_mps
         out = np.interp(v_air, self.airspeed_mps, self.thrust_n)
         return np.broadcast_to(out, np.broadcast(v_air, rho_kgm3).shape) * 1.0
@@ -212,12 +248,15 @@ class TabulatedThrusts(_PerCase):
     end clamping gives anyway, so each row interpolates exactly as its ``TabulatedThrust``.
     """
 
-    tables: tuple
-    airspeed_mps: np.ndarray
-    thrust_n: np.ndarray
+    tables: tuple[TabulatedThrust, ...]
+    airspeed_mps: FloatArray
+    thrust_n: FloatArray
     linear_between_breakpoints = True
+    if TYPE_CHECKING:   # set by __init__ beside the fields (not fields: no part in eq, repr or fields())
+        _end_to_end: tuple[FloatArray, FloatArray, FloatArray]
+        _last_own_panel: NDArray[np.intp]
 
-    def __init__(self, tables):
+    def __init__(self, tables: Iterable[TabulatedThrust]) -> None:
         tables = tuple(tables)
         if not tables or not all(isinstance(t, TabulatedThrust) for t in tables):
             raise ValueError("TabulatedThrusts: give one or more TabulatedThrust tables")
@@ -243,16 +282,16 @@ class TabulatedThrusts(_PerCase):
                            + np.array([t.airspeed_mps.size for t in tables]) - 2)
 
     @property
-    def shape(self):
+    def shape(self) -> tuple[int, ...]:
         return (len(self.tables),)
 
-    def at(self, index, shape):
+    def at(self, index: tuple[int, ...], shape: tuple[int, ...]) -> TabulatedThrust:
         return self.tables[int(index[-1])]   # broadcasting aligns the cases on the last axis
 
-    def breakpoints_mps(self):
+    def breakpoints_mps(self) -> FloatArray:
         return self.airspeed_mps
 
-    def check_airspeed_range(self, airspeed_low_mps, airspeed_high_mps):
+    def check_airspeed_range(self, airspeed_low_mps: ArrayLike, airspeed_high_mps: ArrayLike) -> None:
         low = np.broadcast_to(airspeed_low_mps, self.shape)
         high = np.broadcast_to(airspeed_high_mps, self.shape)
         for row, table in enumerate(self.tables):
@@ -261,7 +300,7 @@ class TabulatedThrusts(_PerCase):
             except ValueError as exc:
                 raise ValueError(f"{exc} (case index {row})") from None
 
-    def __call__(self, v_ground_mps, headwind_mps, rho_kgm3):
+    def __call__(self, v_ground_mps: ArrayLike, headwind_mps: FloatOrArray, rho_kgm3: ArrayLike) -> FloatArray:
         n, width = self.airspeed_mps.shape
         v_air = np.asarray(v_ground_mps, dtype=float) + headwind_mps
         shape = np.broadcast_shapes(v_air.shape, np.shape(rho_kgm3), (n,))

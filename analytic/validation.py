@@ -3,9 +3,12 @@
 Each returns its input as a float array so callers can write ``x = require_positive("x", x)``.
 """
 import numpy as np
+from numpy.typing import ArrayLike
+
+from analytic._types import FloatArray
 
 
-def _where(bad):
+def _where(bad: ArrayLike) -> str:
     """Text that locates the offending element of an array input."""
     if np.ndim(bad) == 0:
         return ""
@@ -13,14 +16,14 @@ def _where(bad):
     return f" (first at index {idx})"
 
 
-def as_float_array(name, value):
+def as_float_array(name: str, value: ArrayLike) -> FloatArray:
     try:
         return np.asarray(value, dtype=float)
     except (TypeError, ValueError):
         raise ValueError(f"{name}: expected a number, got {value!r}") from None
 
 
-def require_finite(name, value):
+def require_finite(name: str, value: ArrayLike) -> FloatArray:
     x = as_float_array(name, value)
     bad = ~np.isfinite(x)
     if np.any(bad):
@@ -28,7 +31,7 @@ def require_finite(name, value):
     return x
 
 
-def require_positive(name, value):
+def require_positive(name: str, value: ArrayLike) -> FloatArray:
     x = require_finite(name, value)
     bad = x <= 0.0
     if np.any(bad):
@@ -36,7 +39,7 @@ def require_positive(name, value):
     return x
 
 
-def require_non_negative(name, value):
+def require_non_negative(name: str, value: ArrayLike) -> FloatArray:
     x = require_finite(name, value)
     bad = x < 0.0
     if np.any(bad):
@@ -44,7 +47,7 @@ def require_non_negative(name, value):
     return x
 
 
-def require_in_range(name, value, low, high):
+def require_in_range(name: str, value: ArrayLike, low: float, high: float) -> FloatArray:
     x = require_finite(name, value)
     bad = (x < low) | (x > high)
     if np.any(bad):
