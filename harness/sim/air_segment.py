@@ -29,20 +29,28 @@ must be gained elsewhere takes the segment's mean excess power, so it lengthens 
 distance by the same fraction of the energy height gained (``share_of_air``).
 Only document-form models (``ModelParameters.cd0``): the counterfactual drags need the polar.
 """
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Any
+
 import numpy as np
+import pandas as pd
 
 from analytic.aero import aspect_ratio, ground_effect
 from harness.sim import units
 from harness.sim.climb import _along_path, climb_figure
 
+if TYPE_CHECKING:
+    from harness.sim.timehistory import Events, RunResult
+
 G0 = units.G0_MPS2
 
 
-def _trapz(y, t):
+def _trapz(y: np.ndarray, t: np.ndarray) -> float:
     return float(np.sum(0.5 * (y[1:] + y[:-1]) * np.diff(t)))
 
 
-def air_budget(result, chart_air_m=None, n_speeds=9):
+def air_budget(result: RunResult, chart_air_m: float | None = None, n_speeds: int = 9) -> dict[str, Any] | None:
     """The energy budget of ``result``'s air segment (lift-off to 50 ft); None if it has none.
 
     Parameters
@@ -63,10 +71,11 @@ def air_budget(result, chart_air_m=None, n_speeds=9):
         ``thrust_to_chart``, ``ground_roll_with_that_thrust``.
     """
     model, ev, df = result.model, result.events, result.timehistory
-    if model.cd0 is None or not ev.get("liftoff") or not ev.get("screen_50ft"):
+    liftoff, screen = ev.get("liftoff"), ev.get("screen_50ft")
+    if model.cd0 is None or model.oswald_e is None or not liftoff or not screen:
         return None
     t_all = df["t_s"].to_numpy()
-    t1, t2 = ev["liftoff"]["t_s"], ev["screen_50ft"]["t_s"]
+    t1, t2 = liftoff["t_s"], screen["t_s"]
     air = (t_all >= t1) & (t_all <= t2)
     if air.sum() < 3:
         return None
@@ -84,18 +93,20 @@ def air_budget(result, chart_air_m=None, n_speeds=9):
     drag_other = q * area * (model.cd0 + ground_effect(other, h_wing, model.span_m) * k * cl ** 2)
     thrust = _along_path(seg)
 
-    def work(force):
+    def work(force: np.ndarray) -> float:
         return _trapz(force * v, t) / weight
 
     h = seg["h_agl_m"].to_numpy()
     gain = (h[-1] - h[0]) + (v[-1] ** 2 - v[0] ** 2) / (2.0 * G0)
     thrust_work, drag_work = work(thrust), work(drag_run)
-    air_m = ev["screen_50ft"]["s_m"] - ev["liftoff"]["s_m"]
+    air_m = screen["s_m"] - liftoff["s_m"]
 
     v1_cas, v2_cas = float(seg["vcas_mps"].iloc[0]), float(seg["vcas_mps"].iloc[-1])
     gradients = []
     for vc in np.linspace(v1_cas, v2_cas, n_speeds):
         figure = climb_figure(df, model, mass, vc)
+        if figure is None:
+            raise ValueError(f"{result.aircraft}: no climb figure at {vc:.2f} m/s CAS (no finite air density recorded)")
         gradients.append((figure["gradient"], vc))
     best_gradient, best_v = max(gradients)
 
@@ -119,20 +130,23 @@ def air_budget(result, chart_air_m=None, n_speeds=9):
     return out
 
 
-def share_of_air(budget, energy_m):
+def share_of_air(budget: dict[str, Any], energy_m: float) -> float:
     """An energy height's part of the air distance, at first order [-]: energy / dh_E."""
     return energy_m / budget["energy_gain_m"]
 
 
-def _ground_roll_with_thrust(df, ev, mass_kg, change):
+def _ground_roll_with_thrust(df: pd.DataFrame, ev: Events, mass_kg: float, change: float) -> float:
     """The ground roll's relative change if the thrust were (1 + change) times the run's [-].
 
     On the runway m dv/dt = F, so ds = v dt = m v dv / F; with the thrust along the runway
     raised by change x T the same speeds are reached over ds' = ds F / (F + change T).
     F is the run's own net force, m dv/dt, brake release to lift-off.
     """
+    liftoff = ev["liftoff"]
+    if liftoff is None:
+        raise ValueError("the ground roll with another thrust: the run has no lift-off")
     t = df["t_s"].to_numpy()
-    roll = (t >= 0.0) & (t <= ev["liftoff"]["t_s"])
+    roll = (t >= 0.0) & (t <= liftoff["t_s"])
     t, s = t[roll], df["s_m"].to_numpy()[roll]
     vg = df["vg_mps"].to_numpy()[roll]
     force = mass_kg * np.gradient(vg, t)

@@ -13,6 +13,7 @@ script's pitch pilot for aircraft without pilot aids of their own. Everything ph
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 import jsbsim
 
@@ -23,7 +24,7 @@ from harness.sim.technique import TECHNIQUES, StallRatios, Technique, document_s
 REPO_ROOT = JSBSIM_ROOT       # in a checkout the two are one (the repo root is the JSBSim root)
 
 
-def _package_root():
+def _package_root() -> Path:
     """The jsbsim wheel's own root (its stock aircraft): beside the jsbsim module, where the wheel puts it.
 
     ``jsbsim.get_default_root_dir()`` only looks in the interpreter's site directories, which
@@ -36,12 +37,12 @@ def _package_root():
 PACKAGE_ROOT = _package_root()
 
 
-def script_path(root=None):
+def script_path(root: str | Path | None = None) -> Path:
     """The take-off script of a JSBSim root."""
     return Path(root or JSBSIM_ROOT) / "scripts" / "takeoff.xml"
 
 
-def runway_ic_path(root=None):
+def runway_ic_path(root: str | Path | None = None) -> Path:
     """The initial condition for aircraft that bring none of their own."""
     return Path(root or JSBSIM_ROOT) / "scripts" / "runway.xml"
 
@@ -83,23 +84,23 @@ class AircraftProfile:
     from_package: bool
     profile_file: Path | None
     initialize: str | None
-    mass_pointmasses: tuple
+    mass_pointmasses: tuple[int, ...]
     signed_ballast: bool
-    mass_tanks: tuple
-    model_settings: dict
+    mass_tanks: tuple[int, ...]
+    model_settings: dict[str, float]
     pilot: str
     wing: str | None
-    script_parameters: dict
+    script_parameters: dict[str, float]
     document_aero: bool
     mtow_kg: float | None
     empty_mass_kg: float | None
-    technique: object
+    technique: str | Technique | StallRatios | None
     flap_cmd_norm: float
-    sources: dict = field(default_factory=dict)
+    sources: dict[str, str | None] = field(default_factory=dict)
     runup_throttle: float | None = None
 
 
-def aircraft_folders(aircraft_root=None, root=None):
+def aircraft_folders(aircraft_root: str | Path | None = None, root: str | Path | None = None) -> list[Path]:
     """The folders searched for an aircraft, in order: ``--aircraft-root``, the project's, the package's."""
     if aircraft_root is not None and not Path(aircraft_root).is_dir():
         raise ValueError(f"--aircraft-root: {aircraft_root} is not a folder (expected NAME/NAME.xml in it)")
@@ -107,7 +108,7 @@ def aircraft_folders(aircraft_root=None, root=None):
     return out + [Path(root or JSBSIM_ROOT) / "aircraft", PACKAGE_ROOT / "aircraft"]
 
 
-def _could_take_off(main_file):
+def _could_take_off(main_file: Path) -> bool:
     """A cheap look at an aircraft file: it names an engine and landing gear (``_check_folder`` is the real test)."""
     try:
         text = main_file.read_text(errors="replace")
@@ -116,10 +117,10 @@ def _could_take_off(main_file):
     return "<ground_reactions" in text and ("<engine" in text or "<propulsion file" in text)
 
 
-def known_aircraft(aircraft_root=None, root=None):
+def known_aircraft(aircraft_root: str | Path | None = None, root: str | Path | None = None) -> list[str]:
     """Names of every aircraft found (a folder ``NAME/NAME.xml`` naming an engine and gear), first folder
     first, each once (the package's ball, mk82 or weather balloon are not aircraft that take off)."""
-    seen = {}
+    seen: dict[str, Path] = {}
     for folder in aircraft_folders(aircraft_root, root):
         if folder.is_dir():
             for d in sorted(folder.iterdir(), key=lambda p: p.name.lower()):
@@ -128,7 +129,7 @@ def known_aircraft(aircraft_root=None, root=None):
     return list(seen)
 
 
-def find_aircraft(name, aircraft_root=None, root=None):
+def find_aircraft(name: str, aircraft_root: str | Path | None = None, root: str | Path | None = None) -> Path:
     """The folder of aircraft ``name``: the first of ``aircraft_folders`` that holds ``name/name.xml``."""
     if not isinstance(name, str) or not name or "/" in name or name.startswith("."):
         raise ValueError(f"--aircraft: {name!r} is not an aircraft name")
@@ -140,7 +141,7 @@ def find_aircraft(name, aircraft_root=None, root=None):
     raise ValueError(f"--aircraft: unknown aircraft {name!r}; found: {', '.join(known_aircraft(aircraft_root, root))}")
 
 
-def profile_file(name, aircraft_dir, root=None):
+def profile_file(name: str, aircraft_dir: Path, root: str | Path | None = None) -> Path | None:
     """The profile of an aircraft: beside it (``takeoff.toml``), else the project's ``profiles/NAME.toml``."""
     beside = aircraft_dir / PROFILE_NAME
     if beside.is_file():
@@ -149,7 +150,7 @@ def profile_file(name, aircraft_dir, root=None):
     return project if project.is_file() else None
 
 
-def _document_aero(aircraft_dir, name):
+def _document_aero(aircraft_dir: Path, name: str) -> bool:
     # the document's form sets its polar's numbers as properties in the aircraft's own file
     try:
         return "aero/polar/cd0" in (aircraft_dir / f"{name}.xml").read_text(errors="replace")
@@ -157,7 +158,7 @@ def _document_aero(aircraft_dir, name):
         return False
 
 
-def _check_folder(aircraft_dir, name):
+def _check_folder(aircraft_dir: Path, name: str) -> None:
     """An aircraft folder must hold what a take-off needs: an engine and landing gear."""
     try:
         root = ET.parse(aircraft_dir / f"{name}.xml").getroot()
@@ -169,13 +170,15 @@ def _check_folder(aircraft_dir, name):
     missing = [what for what, tag in (("no engine (no <propulsion>)", "propulsion"),
                                       ("no landing gear (no <ground_reactions>)", "ground_reactions"))
                if root.find(tag) is None]
-    if not missing and root.find("propulsion").get("file") is None and root.find("propulsion/engine") is None:
+    propulsion = root.find("propulsion")
+    if (not missing and propulsion is not None and propulsion.get("file") is None
+            and root.find("propulsion/engine") is None):
         missing.append("no engine (its <propulsion> has no <engine>)")
     if missing:
         raise ValueError(f"aircraft {name} ({aircraft_dir}) has {' and '.join(missing)}: it cannot take off")
 
 
-def get_profile(name, aircraft_root=None, root=None):
+def get_profile(name: str, aircraft_root: str | Path | None = None, root: str | Path | None = None) -> AircraftProfile:
     """The resolved profile of aircraft ``name`` (ValueError naming what is wrong)."""
     aircraft_dir = find_aircraft(name, aircraft_root, root)
     _check_folder(aircraft_dir, name)
@@ -183,9 +186,9 @@ def get_profile(name, aircraft_root=None, root=None):
     data = read_profile(path) if path else {"aircraft": {}, "technique": {}, "pilot": {}, "set": {}}
     src = f"file {path}" if path else None
     a, t, p = data["aircraft"], data["technique"], data["pilot"]
-    sources = {}
+    sources: dict[str, str | None] = {}
 
-    def take(table, key, default, what_default="default"):
+    def take(table: dict[str, Any], key: str, default: Any, what_default: str = "default") -> Any:
         if key in table:
             sources[key] = src
             return table[key]
@@ -194,20 +197,21 @@ def get_profile(name, aircraft_root=None, root=None):
 
     from_package = aircraft_dir.resolve().is_relative_to(PACKAGE_ROOT.resolve())
     pilot = take(a, "pilot", "generic")
-    technique = take(t, "manual", None)
+    technique: str | Technique | StallRatios | None = take(t, "manual", None)
     if technique is not None and technique not in TECHNIQUES:
         raise ProfileError(f"{path}: [technique] manual: unknown technique {technique!r}; "
                            f"known: {', '.join(TECHNIQUES)}")
-    if "liftoff" in t:
+    # (a [technique] table comes from a profile file: without one, ``t`` is empty)
+    if "liftoff" in t and path is not None:
         # the file's own speeds: one weight, the stall speed's sqrt(W) beyond it (analytic.technique)
         kias = t.get("liftoff:unit") == "kias" or t.get("at_50ft:unit") == "kias"
-        at = t.get("at_mass", a.get("mtow"))
+        at = t["at_mass"] if "at_mass" in t else a["mtow"]     # read_profile refuses a file with neither
         technique = Technique("file", float(t.get("flaps_deg", 0.0)), (at,), (t["liftoff"],), (t["at_50ft"],),
                               f"{t.get('source', 'the profile')} ({path.name}"
                               + ("; KIAS taken as KCAS: no airspeed calibration of this manual in reference/)" if kias
                                  else ")"))
         sources["manual"] = src
-    if "stall_ratios" in t:
+    if "stall_ratios" in t and path is not None:
         ratios = t["stall_ratios"]
         if ratios == "document":
             liftoff, screen, how = document_stall_ratios()

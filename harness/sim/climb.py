@@ -9,12 +9,21 @@ falls with speed). The drag is the model's polar at lift = weight where the mode
 document's form (``ModelParameters.cd0``); for a stock model, the drag the run recorded in
 the air at that speed.
 """
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Any, Protocol
+
 import numpy as np
+import pandas as pd
 
 from analytic.aero import aspect_ratio
 from analytic.atmosphere import tas_from_cas_mps
 from analytic.energy import polar_drag_n, specific_excess_power_mps
 from harness.sim import units
+
+if TYPE_CHECKING:
+    from harness.sim.aircraft import AircraftProfile
+    from harness.sim.model import ModelParameters
 
 G0 = units.G0_MPS2
 #: a run counts as having reached a speed within this of it [kt]: a speed hold settles onto its
@@ -22,7 +31,7 @@ G0 = units.G0_MPS2
 REACHED_KT = 0.5
 
 
-def _along_path(df):
+def _along_path(df: pd.DataFrame) -> np.ndarray:
     """The propeller's thrust along the flight path [N]: T cos(alpha), the thrust line on the body axis.
 
     Not ``thrust_along_n``, the component along the runway, which in a climb is T cos(theta).
@@ -30,13 +39,16 @@ def _along_path(df):
     return df["thrust_n"].to_numpy() * np.cos(np.radians(df["alpha_deg"].to_numpy()))
 
 
-def _polar_drag(model, mass_kg, tas_mps, rho_kgm3):
+def _polar_drag(model: ModelParameters, mass_kg: float, tas_mps: float, rho_kgm3: float) -> float:
     """A document-form model's drag out of ground effect at lift = weight [N] (``analytic.energy.polar_drag_n``)."""
+    if model.cd0 is None or model.oswald_e is None:
+        raise ValueError("the polar's drag: the model is not in the document's form (no aero/polar/cd0, oswald-e)")
     return float(polar_drag_n(mass_kg, tas_mps, rho_kgm3, model.wing_area_m2, model.cd0, model.oswald_e,
                               aspect_ratio(model.span_m, model.wing_area_m2)))
 
 
-def climb_figure(df, model, mass_kg, v_climb_cas_mps):
+def climb_figure(df: pd.DataFrame, model: ModelParameters, mass_kg: float,
+                 v_climb_cas_mps: float | None) -> dict[str, Any] | None:
     """``{"v_cas_mps", "thrust_n", "drag_n", "gradient", "excess_power_mps", "drag_from"}`` at the climb speed, or None.
 
     Parameters
@@ -78,7 +90,7 @@ def climb_figure(df, model, mass_kg, v_climb_cas_mps):
             "drag_from": drag_from}
 
 
-def describe(figure):
+def describe(figure: dict[str, Any] | None) -> str:
     """The climb figure in one clause, for a run check's message."""
     if figure is None:
         return "no climb figure (the run has no airborne record)"
@@ -95,7 +107,29 @@ CLIMB_WINDOW_FT = (100.0, 650.0)
 SPEED_HELD_KT = 0.3
 
 
-def measure_climb(session, pressure_altitude_m, oat_c, v_climb_cas_mps, mass_kg=None, window_ft=CLIMB_WINDOW_FT):
+class _ClimbRun(Protocol):
+    """What ``measure_climb`` reads of a run: a ``harness.sim.timehistory.RunResult``."""
+
+    timehistory: pd.DataFrame
+    flown_mass_kg: float
+
+    @property
+    def status(self) -> str: ...
+
+
+class ClimbSession(Protocol):
+    """What ``measure_climb`` uses of a ``harness.sim.session.Session`` (which imports this module)."""
+
+    properties: dict[str, float]
+    climb_limit_s: float
+    profile: AircraftProfile
+    model: ModelParameters
+
+    def run(self, keys: dict[str, Any]) -> _ClimbRun: ...
+
+
+def measure_climb(session: ClimbSession, pressure_altitude_m: float, oat_c: float, v_climb_cas_mps: float,
+                  mass_kg: float | None = None, window_ft: tuple[float, float] = CLIMB_WINDOW_FT) -> dict[str, Any]:
     """Fly a take-off and a climb at ``v_climb_cas_mps`` to above ``window_ft``; its steady rate of climb.
 
     The take-off is the aircraft's own; after 50 ft the pilot holds the climb speed. Within the
@@ -110,7 +144,7 @@ def measure_climb(session, pressure_altitude_m, oat_c, v_climb_cas_mps, mass_kg=
         (T - D) v / W from the model's polar (document-form models) at those means, else None;
         ``status`` of the run.
     """
-    keys = {"pressure_altitude_m": pressure_altitude_m, "oat_c": oat_c}
+    keys: dict[str, float] = {"pressure_altitude_m": pressure_altitude_m, "oat_c": oat_c}
     if mass_kg is not None:
         keys["mass_kg"] = mass_kg
     saved = dict(session.properties), session.climb_limit_s
@@ -148,7 +182,8 @@ def measure_climb(session, pressure_altitude_m, oat_c, v_climb_cas_mps, mass_kg=
 CLIMB_RUN_LIMIT_S = 240.0
 
 
-def excess_power_between(df, model, mass_kg, v1_cas_mps, v2_cas_mps, n=9):
+def excess_power_between(df: pd.DataFrame, model: ModelParameters, mass_kg: float, v1_cas_mps: float,
+                         v2_cas_mps: float, n: int = 9) -> float:
     """The mean specific excess power out of ground effect from ``v1`` to ``v2`` [m/s], of a document-form model.
 
     At n speeds evenly between the two, (T - D) v / W with the thrust the run's propeller gave at

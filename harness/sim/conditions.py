@@ -73,7 +73,7 @@ def resolve_conditions(keys: dict[str, Any], model: ModelParameters, regulatory_
     check = {"mass_kg": require_positive, "v_lof_mps": require_positive, "mu": require_non_negative}
     values = {k: float(check.get(k, require_finite)(k, keys[k])) for k in keys if k != "surface"}
     surface = keys.get("surface", "concrete" if "mu" not in keys else "custom")
-    mu = values.get("mu", surface_mu(surface) if "mu" not in keys else None)
+    mu = values["mu"] if "mu" in values else surface_mu(surface)     # values holds every key but the surface
     pa = values.get("pressure_altitude_m", 0.0)
     oat = values.get("oat_c", float(atmosphere.isa_temperature_c(pa)))
     wind = values.get("headwind_mps", 0.0)

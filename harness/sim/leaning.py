@@ -17,9 +17,17 @@ are released. Comparing torque, not the lagging rpm, is what makes a fine sweep 
 unbiased; ``tests/test_leaning.py`` checks that a slow, fully settled sweep finds no
 higher rpm.
 """
+from __future__ import annotations
+
+from collections.abc import Iterator
+from typing import TYPE_CHECKING, Any
+
 import numpy as np
 
 from harness.sim import units
+
+if TYPE_CHECKING:
+    import jsbsim
 
 #: pressure altitude above which the manual leans (its "fields above 3000 ft elevation") [m]
 LEAN_ABOVE_M = 3000.0 * units.FT_M
@@ -31,12 +39,13 @@ SETTLED_RPM = 0.2
 SETTLE_LIMIT_S = 30.0
 
 
-def needs_leaning(pressure_altitude_m):
+def needs_leaning(pressure_altitude_m: float) -> bool:
     """True above 3000 ft pressure altitude (172M flight manual, take-off chart note 1)."""
     return pressure_altitude_m > LEAN_ABOVE_M
 
 
-def lean_for_max_rpm(fdm, rate_hz, outcome, n_engines=1):
+def lean_for_max_rpm(fdm: jsbsim.FGFDMExec, rate_hz: float, outcome: dict[str, Any],
+                     n_engines: int = 1) -> Iterator[int]:
     """A generator the run loop drives: each ``next`` does one stage and yields the steps to wait.
 
     Ends by moving the script's brake release (``takeoff/release-at-sec``) to now, once the rpm

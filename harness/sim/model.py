@@ -4,11 +4,18 @@ Two readers: ``read_xml`` checks and parses the aircraft file (gear layout, poin
 masses) before JSBSim sees it, so a malformed file gives a clear error; and
 ``ModelParameters.from_fdm`` reads the loaded model's properties in SI.
 """
+from __future__ import annotations
+
 import xml.etree.ElementTree as ET
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING, Any
 
 from harness.sim import units
+
+if TYPE_CHECKING:
+    import jsbsim
 
 PILOT_LB = 190.0   # FAA AC 120-27E: standard average adult, summer, with personal items
 
@@ -20,32 +27,40 @@ class Contact:
     unit: int     # index i of gear/unit[i]: contacts count in file order, wheels and structure alike
 
 
+#: one engine of an aircraft file: (engine kind, thruster kind, pitch), ``_engines``
+Engine = tuple[str, str, str]
+
+
 @dataclass(frozen=True)
 class AircraftXml:
     """The part of an aircraft file the harness uses: its wheels."""
 
-    contacts: tuple          # the wheels (BOGEY contacts), in file order
-    engines: tuple = ()      # (engine kind, thruster kind, pitch) per engine,
-    #                          e.g. ("piston_engine", "propeller", "fixed")
+    contacts: tuple[Contact, ...]          # the wheels (BOGEY contacts), in file order
+    engines: tuple[Engine, ...] = ()       # (engine kind, thruster kind, pitch) per engine,
+    #                                        e.g. ("piston_engine", "propeller", "fixed")
 
     @property
-    def propeller_driven(self):
+    def propeller_driven(self) -> bool:
         """Every engine drives a propeller (the document's thrust model (a) applies)."""
         return bool(self.engines) and all(t == "propeller" for _, t, _ in self.engines)
 
     @property
-    def nose_index(self):
+    def nose_index(self) -> int:
         """Position in ``contacts`` of the wheel furthest forward (smallest structural x)."""
         return min(range(len(self.contacts)), key=lambda i: self.contacts[i].x_in)
 
 
-def _length_in(element):
+def _length_in(element: ET.Element | None) -> float:
+    """A ``<location>``'s x [in]; ValueError where there is none (the caller names the contact)."""
+    text = element.findtext("x") if element is not None else None
+    if element is None or text is None:
+        raise ValueError("no <location> with an <x>")
     unit = (element.get("unit") or "IN").upper()
-    value = float(element.findtext("x"))
+    value = float(text)
     return {"IN": value, "FT": value * 12.0, "M": value / 0.0254}[unit]
 
 
-def _parse(path, what):
+def _parse(path: str | Path, what: str) -> ET.Element:
     try:
         return ET.parse(path).getroot()
     except FileNotFoundError:
@@ -54,11 +69,11 @@ def _parse(path, what):
         raise ValueError(f"{what} {path}: malformed XML ({exc})") from None
 
 
-def _xml_name(name):
+def _xml_name(name: str) -> str:
     return name if name.endswith(".xml") else name + ".xml"
 
 
-def _find(name, folders, what):
+def _find(name: str, folders: Sequence[Path], what: str) -> Path:
     """The first of ``folders`` that holds ``name``(.xml), as JSBSim searches them."""
     for folder in folders:
         candidate = folder / _xml_name(name)
@@ -67,7 +82,8 @@ def _find(name, folders, what):
     raise ValueError(f"{what} {name!r}: not found in {', '.join(str(f) for f in folders)}")
 
 
-def included_files(path, jsbsim_root, root=None):
+def included_files(path: str | Path, jsbsim_root: str | Path,
+                   root: ET.Element | None = None) -> list[tuple[str, Path, ET.Element]]:
     """Every file an aircraft file pulls in, as JSBSim finds them: ``(what, path, parsed root)``.
 
     Sections with ``file="..."`` are read from the aircraft folder, ``<system file>`` also
@@ -87,17 +103,16 @@ def included_files(path, jsbsim_root, root=None):
         else:
             continue
         out.append((section.tag, found, _parse(found, f"{section.tag} file")))
-    for section, _, parsed in list(out):
-        if section == "propulsion":
+    for what, _, parsed in list(out):
+        if what == "propulsion":
             for element in parsed.iter():
-                if element.tag in ("engine", "thruster") and element.get("file"):
-                    found = _find(element.get("file"), (folder / "Engines", Path(jsbsim_root) / "engine"),
-                                  f"{element.tag} file")
+                if element.tag in ("engine", "thruster") and (file := element.get("file")):
+                    found = _find(file, (folder / "Engines", Path(jsbsim_root) / "engine"), f"{element.tag} file")
                     out.append((element.tag, found, _parse(found, f"{element.tag} file")))
     return out
 
 
-def read_xml(path, jsbsim_root):
+def read_xml(path: str | Path, jsbsim_root: str | Path) -> AircraftXml:
     """Parse an aircraft file and its includes; ValueError naming the file and the fault if one is malformed."""
     path = Path(path)
     root = _parse(path, "aircraft file")
@@ -120,7 +135,7 @@ def read_xml(path, jsbsim_root):
                        _engines(path, jsbsim_root, included.get("propulsion", root.find("propulsion"))))
 
 
-def _engines(path, jsbsim_root, propulsion):
+def _engines(path: Path, jsbsim_root: str | Path, propulsion: ET.Element | None) -> tuple[Engine, ...]:
     """``(engine kind, thruster kind, pitch)`` per engine: the root tags of their files (piston_engine,
     propeller, ...) and, for a propeller, "fixed" (minpitch = maxpitch) or "variable" (else "-")."""
     if propulsion is None:
@@ -174,12 +189,14 @@ class ModelParameters:
     max_mass_kg: float | None = None  # the maximum take-off mass, where the profile knows it
 
     @classmethod
-    def from_fdm(cls, fdm, document_aero, wheels, max_mass_kg=None, empty_mass_kg=None):
+    def from_fdm(cls, fdm: jsbsim.FGFDMExec, document_aero: bool, wheels: Iterable[Contact],
+                 max_mass_kg: float | None = None, empty_mass_kg: float | None = None) -> ModelParameters:
+        """The loaded model's figures; ``wheels``: its contacts (one rolling friction for all)."""
         mus = {round(fdm[f"gear/unit[{w.unit}]/rolling_friction_coeff"], 12) for w in wheels}
         if len(mus) != 1:
             raise ValueError(f"aircraft: its wheels have different rolling friction {sorted(mus)}; "
                              "the hand methods assume one mu")
-        common = dict(
+        common: dict[str, Any] = dict(
             mass_kg=fdm["inertia/mass-slugs"] * units.SLUG_KG,
             wing_area_m2=fdm["metrics/Sw-sqft"] * units.SQFT_M2,
             span_m=fdm["metrics/bw-ft"] * units.FT_M,

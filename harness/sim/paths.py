@@ -3,7 +3,7 @@ from importlib import resources
 from pathlib import Path
 
 
-def _jsbsim_root():
+def _jsbsim_root() -> Path:
     """The project's JSBSim root (aircraft/, engine/, systems/, scripts/, reference/).
 
     Installed, it is the package data ``harness/jsbsim_root`` (pyproject maps the checkout's

@@ -16,11 +16,19 @@ of rudder and nose-wheel steering, and the generic pilot's pitch gains.
   another aircraft they scale with its pitch inertia over its pitching-moment capacity at the
   rotation, Iyy / (q_R S c): the same attitude error then asks for the same pitch acceleration.
 """
+from __future__ import annotations
+
+from collections.abc import Iterable, Mapping, Sequence
+from pathlib import Path
+
 import jsbsim
 import numpy as np
 
 from harness.sim import units
 from harness.sim.quiet import quiet_stdout
+
+#: the folders JSBSim loads a model from: its root, the aircraft folder's parent, engines, systems
+ModelPaths = tuple[Path, Path, Path, Path]
 
 FT_PER_IN = 1.0 / 12.0
 #: the rudder is probed where it acts through the air, the nose-wheel steering where the nose
@@ -39,13 +47,13 @@ GENERIC_PILOT = {"takeoff/theta-rotate-deg": 8.0, "takeoff/theta-climb-deg": 8.0
                  "takeoff/ground-trim": 0.0}
 
 
-def start_height_ft(fdm, units_index):
+def start_height_ft(fdm: jsbsim.FGFDMExec, units_index: Iterable[int]) -> float:
     """CG height above the ground at which the lowest of the wheels ``units_index`` touches [ft]."""
     zs = [fdm[f"gear/unit[{i}]/z-position"] for i in units_index]
     return (fdm["inertia/cg-z-in"] - min(zs)) * FT_PER_IN
 
 
-def _model_alone(paths, name, purpose):
+def _model_alone(paths: ModelPaths, name: str, purpose: str) -> jsbsim.FGFDMExec:
     """A fresh FDM of the model alone, no script, no output (``paths``: root, aircraft, engine, systems folders)."""
     root, aircraft_path, engine_path, systems_path = paths
     with quiet_stdout():
@@ -60,7 +68,7 @@ def _model_alone(paths, name, purpose):
     return fdm
 
 
-def _on_runway(paths, name, units_index, speed_kt):
+def _on_runway(paths: ModelPaths, name: str, units_index: Iterable[int], speed_kt: float) -> jsbsim.FGFDMExec:
     """A fresh FDM of the model standing (or rolling at ``speed_kt``) on the runway, its lowest wheel touching."""
     fdm = _model_alone(paths, name, "the probe on the runway")
     with quiet_stdout():
@@ -76,7 +84,7 @@ def _on_runway(paths, name, units_index, speed_kt):
 SETTLE_S = 3.0
 
 
-def wheels_at_rest(paths, name, units_index):
+def wheels_at_rest(paths: ModelPaths, name: str, units_index: Sequence[int]) -> list[int]:
     """The BOGEY contacts that carry weight with the aircraft at rest: its wheels, not its skids and tips."""
     fdm = _on_runway(paths, name, units_index, 0.0)
     with quiet_stdout():
@@ -85,12 +93,12 @@ def wheels_at_rest(paths, name, units_index):
     return [i for i in units_index if fdm[f"gear/unit[{i}]/WOW"] > 0.5]
 
 
-def probe_senses(paths, name, units_index):
+def probe_senses(paths: ModelPaths, name: str, units_index: Sequence[int]) -> dict[str, tuple[float, float]]:
     """``{"takeoff/rudder-sense": (sense, yaw rate deg/s), "takeoff/steer-sense": (...)}`` by a probe.
 
     ``paths``: (JSBSim root, aircraft folder, engine folder, systems folder).
     """
-    out = {}
+    out: dict[str, tuple[float, float]] = {}
     for key, control in (("takeoff/rudder-sense", "fcs/rudder-cmd-norm"),
                          ("takeoff/steer-sense", "fcs/steer-cmd-norm")):
         fdm = _on_runway(paths, name, units_index, PROBE_KT[key])
@@ -111,12 +119,13 @@ def probe_senses(paths, name, units_index):
     return out
 
 
-def pitch_capacity(fdm, v_r_kcas):
+def pitch_capacity(fdm: jsbsim.FGFDMExec, v_r_kcas: float) -> float:
     """Iyy / (v_R^2 S c) of a loaded model [slug ft^2 / (kt^2 ft^3)]: inertia over pitching-moment capacity."""
     return fdm["inertia/iyy-slugs_ft2"] / (v_r_kcas ** 2 * fdm["metrics/Sw-sqft"] * fdm["metrics/cbarw-ft"])
 
 
-def scaled_pitch_gains(capacity, reference_capacity, reference_gains):
+def scaled_pitch_gains(capacity: float, reference_capacity: float,
+                       reference_gains: Mapping[str, float]) -> tuple[dict[str, float], float]:
     """The reference aircraft's pitch gains times this model's ``pitch_capacity`` over its; and the ratio."""
     ratio = capacity / reference_capacity
     return {k: reference_gains[k] * ratio for k in PITCH_GAIN_KEYS}, ratio
@@ -130,7 +139,8 @@ CL_SWEEP_ALPHA_DEG = np.arange(0.0, 30.0 + 1e-9, 0.25)
 FLAP_SETTLE_CALLS = 20_000
 
 
-def measure_cl_max(paths, name, flap_cmd_norm, settings=()):
+def measure_cl_max(paths: ModelPaths, name: str, flap_cmd_norm: float,
+                   settings: Mapping[str, float] | tuple[()] = ()) -> tuple[float, float, float]:
     """``(C_L,max, alpha there [deg], flap position [deg])`` of the model at the take-off flaps.
 
     The aircraft is placed in the air (``CL_SWEEP_ALTITUDE_FT``: no ground effect, no gear force)
@@ -163,15 +173,15 @@ def measure_cl_max(paths, name, flap_cmd_norm, settings=()):
         else:
             raise ValueError(f"aircraft {name}: its flaps (fcs/flap-pos-deg) did not settle at "
                              f"fcs/flap-cmd-norm = {flap_cmd_norm:g}")
-        cl = []
+        cl_sweep: list[float] = []
         for alpha in CL_SWEEP_ALPHA_DEG:
             fdm["ic/h-agl-ft"] = CL_SWEEP_ALTITUDE_FT
             fdm["ic/vc-kts"] = CL_SWEEP_KCAS
             fdm["ic/alpha-deg"] = float(alpha)
             fdm["ic/gamma-deg"] = 0.0
             fdm.run_ic()
-            cl.append(fdm["forces/fwz-aero-lbs"] / (fdm["aero/qbar-psf"] * fdm["metrics/Sw-sqft"]))
-    cl = np.asarray(cl)
+            cl_sweep.append(fdm["forces/fwz-aero-lbs"] / (fdm["aero/qbar-psf"] * fdm["metrics/Sw-sqft"]))
+    cl = np.asarray(cl_sweep)
     i = int(np.argmax(cl))
     if not cl[i] > cl[0] or not np.isfinite(cl[i]):
         raise ValueError(f"aircraft {name}: its lift does not rise with the angle of attack (C_L {cl[0]:.3f} at "

@@ -17,6 +17,7 @@ each with its source: the file, or "default".
 """
 import tomllib
 from pathlib import Path
+from typing import Any
 
 from harness.sim import units
 
@@ -28,12 +29,16 @@ class ProfileError(ValueError):
 
 
 #: a quantity's units: suffix -> factor to SI
-MASS = {"kg": 1.0, "lb": units.LB_KG}
+Units = dict[str, float]
+#: a key's (kind, its units or choices or None, help)
+KeySpec = tuple[str, Units | tuple[str, ...] | None, str]
+
+MASS: Units = {"kg": 1.0, "lb": units.LB_KG}
 #: a manual's speeds: KIAS are taken as KCAS unless the manual's calibration is in reference/ (said so)
-SPEED = {"kcas": units.KT_MPS, "kias": units.KT_MPS}
+SPEED: Units = {"kcas": units.KT_MPS, "kias": units.KT_MPS}
 
 #: [aircraft]: key -> (kind, units or None, help)
-AIRCRAFT_KEYS = {
+AIRCRAFT_KEYS: dict[str, KeySpec] = {
     "initialize": ("str", None, "initial-condition file in the aircraft folder (default: scripts/runway.xml, "
                                 "wheels' height measured)"),
     "mtow": ("number", MASS, "maximum take-off mass"),
@@ -49,7 +54,7 @@ AIRCRAFT_KEYS = {
                                         "say it: a model's AERORP need not be at its wing)"),
 }
 #: [technique]
-TECHNIQUE_KEYS = {
+TECHNIQUE_KEYS: dict[str, KeySpec] = {
     "manual": ("str", None, "a flight manual's technique by name (harness.sim.technique.TECHNIQUES), "
                             "or give liftoff and at_50ft"),
     "flaps_cmd_norm": ("fraction", None, "take-off flaps as the model's fcs/flap-cmd-norm"),
@@ -67,7 +72,7 @@ TECHNIQUE_KEYS = {
     "source": ("str", None, "where the speeds come from (manual, page)"),
 }
 #: [pilot]: the script's generic pilot (scripts/takeoff.xml, takeoff/<key with dashes>)
-PILOT_KEYS = {
+PILOT_KEYS: dict[str, KeySpec] = {
     "theta_rotate_deg": ("number", None, "rotation attitude"),
     "theta_climb_deg": ("number", None, "climb-out attitude"),
     "pitch_kp_per_deg": ("number", None, "pitch pilot, proportional"),
@@ -87,7 +92,8 @@ FREE_SECTIONS = ("set",)
 REQUIRED = {("aircraft", "pilot")}
 
 
-def _split_unit(section, key, spec, path):
+def _split_unit(section: str, key: str, spec: dict[str, KeySpec],
+                path: Path) -> tuple[str, float] | tuple[None, None]:
     """``(base, factor)`` of a key written with a unit suffix, e.g. ``mtow_lb`` -> ("mtow", 0.4536)."""
     if key in spec and not isinstance(spec[key][1], dict):
         return None, None        # a key of its own that happens to begin like one with units
@@ -106,7 +112,9 @@ def _split_unit(section, key, spec, path):
     return None, None
 
 
-def _value(section, key, kind, options, value, path):
+def _value(section: str, key: str, kind: str, options: Units | tuple[str, ...] | None, value: object,
+           path: Path) -> Any:
+    """``value`` checked as a key of ``kind`` (``options``: its choices), as the profile keeps it; else ProfileError."""
     where = f"{path}: [{section}] {key}"
     if kind in ("number", "fraction"):
         if isinstance(value, bool) or not isinstance(value, (int, float)):
@@ -128,8 +136,9 @@ def _value(section, key, kind, options, value, path):
             raise ProfileError(f"{where}: expected a list of point-mass indices (integers >= 0), got {value!r}")
         return tuple(value)
     if kind == "choice":
-        if value not in options:
-            raise ProfileError(f"{where}: expected one of {', '.join(options)}, got {value!r}")
+        choices = options if isinstance(options, tuple) else ()
+        if value not in choices:
+            raise ProfileError(f"{where}: expected one of {', '.join(choices)}, got {value!r}")
         return value
     if kind == "ratios":
         if value == "document":
@@ -147,7 +156,7 @@ def _value(section, key, kind, options, value, path):
     raise AssertionError(kind)
 
 
-def read_profile(path):
+def read_profile(path: str | Path) -> dict[str, dict[str, Any]]:
     """The profile file at ``path`` as ``{section: {key: SI value}}``; ProfileError if it cannot be used."""
     path = Path(path)
     try:
@@ -160,12 +169,12 @@ def read_profile(path):
     if unknown:
         raise ProfileError(f"{path}: unknown section(s) [{'], ['.join(unknown)}]; known: "
                            f"[{'], ['.join(tuple(SECTIONS) + FREE_SECTIONS)}]")
-    out = {}
+    out: dict[str, dict[str, Any]] = {}
     for section, spec in SECTIONS.items():
         table = raw.get(section, {})
         if not isinstance(table, dict):
             raise ProfileError(f"{path}: {section} must be a [{section}] table")
-        values = {}
+        values: dict[str, Any] = {}
         for key, value in table.items():
             base, factor = _split_unit(section, key, spec, path)
             if base is not None:
@@ -189,7 +198,8 @@ def read_profile(path):
     out["set"] = {k: float(v) for k, v in settings.items()}
     for section, key in REQUIRED:
         if key not in out[section]:
-            raise ProfileError(f"{path}: [{section}] {key}: missing (one of {', '.join(SECTIONS[section][key][1])})")
+            choices = SECTIONS[section][key][1] or ()
+            raise ProfileError(f"{path}: [{section}] {key}: missing (one of {', '.join(choices)})")
     if out["aircraft"].get("signed_ballast") and not out["aircraft"].get("mass_pointmasses"):
         raise ProfileError(f"{path}: [aircraft] signed_ballast: needs mass_pointmasses "
                            "(which point mass is the ballast)")
@@ -219,14 +229,14 @@ def read_profile(path):
     return out
 
 
-def _written(key, spec):
+def _written(key: str, spec: KeySpec) -> str:
     kind, options, _ = spec
     if kind == "number" and isinstance(options, dict):
         return "/".join(f"{key}_{u}" for u in options)
     return key
 
 
-def keys_markdown():
+def keys_markdown() -> str:
     """The profile keys as a markdown table (the README's, checked by a test)."""
     lines = ["| section | key | meaning |", "|---|---|---|"]
     for section, spec in SECTIONS.items():

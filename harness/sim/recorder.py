@@ -16,7 +16,7 @@ bound getters and the flat record list.
 from __future__ import annotations
 
 from collections.abc import Callable, Iterator
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -28,6 +28,14 @@ if TYPE_CHECKING:
     import jsbsim
 
     from harness.sim.model import AircraftXml
+
+
+def property_node(pm: jsbsim.FGPropertyManager, name: str) -> jsbsim.FGPropertyNode:
+    """The property ``name`` of a loaded model; ValueError naming it where the model has none."""
+    node = pm.get_node(name)
+    if node is None:
+        raise ValueError(f"property {name}: the loaded model has no such property")
+    return node
 
 
 def next_lean_step(lean: Iterator[int], step: int) -> int:
@@ -61,14 +69,14 @@ class Recorder:
         engine_channels = {ENGINE_RPM: ("propulsion/engine/engine-rpm", "propulsion/engine/n1"),
                            ENGINE_POWER: ("propulsion/engine/power-hp",)}
         nose = f"gear/unit[{xml.contacts[xml.nose_index].unit}]/WOW"
-        self.getters: list[Callable[[], float]] = [pm.get_node(n).get_double_value for n in names]
+        self.getters: list[Callable[[], float]] = [property_node(pm, n).get_double_value for n in names]
         for channel, candidates in engine_channels.items():
             node = next((pm.get_node(c) for c in candidates if pm.hasNode(c)), None)
             self.getters.append(node.get_double_value if node is not None else (lambda: float("nan")))
             names.append(channel)
         #: the record's columns, JSBSim's property names (and ENGINE_RPM, ENGINE_POWER)
         self.names: list[str] = names
-        self.nose_getter: Callable[[], float] = pm.get_node(nose).get_double_value
+        self.nose_getter: Callable[[], float] = property_node(pm, nose).get_double_value
 
     @property
     def every(self) -> int:
@@ -122,7 +130,7 @@ class Recorder:
         # the records laid end to end (a flat list converts several times faster than a list of rows)
         return np.array(full_rows, dtype=float).reshape(-1, len(self.names)), np.array(nose_on), step
 
-    def fly_script(self, runway_heading_rad: float) -> tuple[np.ndarray, np.ndarray, int, dict, float]:
+    def fly_script(self, runway_heading_rad: float) -> tuple[np.ndarray, np.ndarray, int, dict[str, Any], float]:
         """Step a user's script to its end, latching here per step the events it does not latch.
 
         Returns the records, the nose wheel's WOW per step, the steps, the latched events (``LATCHED``
@@ -135,23 +143,23 @@ class Recorder:
         rows: list[list[float]] = []
         nose_on: list[bool] = []
         pm = fdm.get_property_manager()
-        wow = pm.get_node("gear/wow").get_double_value
-        vg = pm.get_node("velocities/vg-fps").get_double_value
-        t_node = pm.get_node("simulation/sim-time-sec").get_double_value
-        north = pm.get_node("position/from-start-neu-n-ft").get_double_value
-        east = pm.get_node("position/from-start-neu-e-ft").get_double_value
+        wow = property_node(pm, "gear/wow").get_double_value
+        vg = property_node(pm, "velocities/vg-fps").get_double_value
+        t_node = property_node(pm, "simulation/sim-time-sec").get_double_value
+        north = property_node(pm, "position/from-start-neu-n-ft").get_double_value
+        east = property_node(pm, "position/from-start-neu-e-ft").get_double_value
         cos_h, sin_h = np.cos(runway_heading_rad), np.sin(runway_heading_rad)
 
         def n_node() -> float:           # along the runway, the script's initial heading
             return north() * cos_h + east() * sin_h
-        vc = pm.get_node("velocities/vc-kts").get_double_value
-        latched: dict = {name: -1.0 for name in LATCHED}
+        vc = property_node(pm, "velocities/vc-kts").get_double_value
+        latched: dict[str, Any] = {name: -1.0 for name in LATCHED}
         latched["takeoff/release-n-ft"] = latched["takeoff/liftoff-n-ft"] = latched["takeoff/rotation-n-ft"] = 0.0
         latched["vcas at lift-off"] = np.nan
         still = (t_node(), n_node())
         rolling, airborne, step, nose_down = False, False, 0, True
         rolling_fps, still_fps = userscript.ROLLING_MPS / units.FPS_MPS, userscript.STILL_MPS / units.FPS_MPS
-        h_agl = pm.get_node("position/h-agl-ft").get_double_value
+        h_agl = property_node(pm, "position/h-agl-ft").get_double_value
         first = True
         while fdm.run():
             if first:

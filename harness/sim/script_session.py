@@ -21,6 +21,7 @@ from harness.sim.quiet import quiet_stdout
 from harness.sim.recorder import Recorder
 from harness.sim.session import ModelPaths, Session
 from harness.sim.timehistory import LATCHED, RunResult, to_timehistory
+from harness.sim.userscript import UserScript
 
 #: FGFDMExec::ResetToInitialConditions's mode bits
 START_NEW_OUTPUT, DONT_EXECUTE_RUN_IC = 1, 2
@@ -31,6 +32,8 @@ class ScriptSession(Session):
 
     The other parameters are ``Session``'s.
     """
+
+    user_script: UserScript
 
     def __init__(self, script: str | Path, aircraft: str | None = None, rate_hz: float = 120.0,
                  root: str | Path | None = None, properties: dict[str, float] | None = None,

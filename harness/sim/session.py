@@ -16,7 +16,7 @@ import tempfile
 from dataclasses import replace
 from functools import lru_cache
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import jsbsim
 import numpy as np
@@ -34,6 +34,7 @@ from harness.sim.probe import (
     PROBE_INPUT,
     PROBE_KT,
     SETTLE_S,
+    ModelPaths,
     measure_cl_max,
     pitch_capacity,
     probe_senses,
@@ -44,18 +45,21 @@ from harness.sim.probe import (
 from harness.sim.quiet import quiet_stdout
 from harness.sim.recorder import Recorder
 from harness.sim.stations import MassStations
-from harness.sim.technique import TECHNIQUES, StallRatios
+from harness.sim.technique import TECHNIQUES, StallRatios, Technique
 from harness.sim.timehistory import HELD_SPEED_MPS, LATCHED, Flown, RunResult, to_timehistory
 from harness.sim.xmlprep import takeoff_script, without_output
 
-#: the folders JSBSim loads a model from: its root, the aircraft folder's parent, engines, systems
-ModelPaths = tuple[Path, Path, Path, Path]
+if TYPE_CHECKING:
+    from harness.sim.userscript import UserScript
 
 
 @lru_cache(maxsize=1)
 def _c172p_pitch_reference() -> tuple[float, dict[str, float]]:
     """c172p's pitch capacity at its rotation and the gains its profile gives (the generic gains' origin)."""
     profile = get_profile("c172p")
+    if not isinstance(profile.technique, str):
+        raise ValueError(f"{profile.profile_file}: [technique] manual: c172p's profile must name its manual's "
+                         f"technique (the generic pitch gains' origin), got {profile.technique!r}")
     with quiet_stdout():
         fdm = jsbsim.FGFDMExec(str(PACKAGE_ROOT))
         fdm.set_debug_level(0)
@@ -87,7 +91,9 @@ class Session:
     """
 
     #: a user's own script (``ScriptSession``); None: the harness's take-off script
-    user_script: Any = None
+    user_script: UserScript | None = None
+    #: the take-off script's run-up time [s] as loaded (``takeoff/release-at-sec``); None: a user's script
+    _release_at_s: float | None
 
     def __init__(self, aircraft: str = "c172_roll", rate_hz: float = 120.0, root: str | Path | None = None,
                  properties: dict[str, float] | None = None, aircraft_root: str | Path | None = None,
@@ -95,7 +101,8 @@ class Session:
         self.profile = get_profile(aircraft, aircraft_root, root)
         self.aircraft_root = aircraft_root          # a user's folder searched first, as given (or None)
         t = self.profile.technique
-        self.technique = TECHNIQUES[t]() if isinstance(t, str) else t
+        #: the profile's technique; its stall ratios become a ``Technique`` measured when the model loads
+        self.technique: Technique | StallRatios | None = TECHNIQUES[t]() if isinstance(t, str) else t
         if not (np.isfinite(climb_limit_s) and climb_limit_s > 0.0):
             raise ValueError(f"climb_limit_s: must be > 0 s, got {climb_limit_s}")
         self.climb_limit_s = float(climb_limit_s)
@@ -196,7 +203,7 @@ class Session:
                                                         "point (inertia/cg-z-in, gear/unit[i]/z-position)")
             fdm["ic/h-agl-ft"] = height
         if isinstance(self.technique, StallRatios):
-            self.technique = self._stall_technique(fdm, paths)
+            self.technique = self._stall_technique(fdm, paths, self.technique)
         self.pilot_parameters = dict(self.profile.script_parameters)
         if self.profile.pilot == "generic":
             self.pilot_parameters = self._generic_pilot(fdm, paths, wheels)
@@ -208,7 +215,7 @@ class Session:
                 raise ValueError(f"{self.profile.profile_file}: [set] {name}: {self.profile.name} has no such property")
             fdm[name] = value
 
-    def _stall_technique(self, fdm: jsbsim.FGFDMExec, paths: ModelPaths) -> Any:
+    def _stall_technique(self, fdm: jsbsim.FGFDMExec, paths: ModelPaths, ratios: StallRatios) -> Technique:
         """The profile's stall ratios as a technique, with the model's C_L,max measured at its take-off flaps."""
         cl_max, alpha_deg, flaps_deg = measure_cl_max(paths, self.profile.name, self.profile.flap_cmd_norm,
                                                       self.profile.model_settings)
@@ -217,7 +224,7 @@ class Session:
         how = (f"C_L,max {cl_max:.3f} at alpha {alpha_deg:g} deg, flaps {flaps_deg:g} deg, measured in the air "
                "(harness.sim.probe.measure_cl_max)")
         self.measured["cl_max"] = (cl_max, "measured: " + how)
-        return self.technique.technique(cl_max, wing_area_m2, flaps_deg, mass_kg, how)
+        return ratios.technique(cl_max, wing_area_m2, flaps_deg, mass_kg, how)
 
     def _generic_pilot(self, fdm: jsbsim.FGFDMExec, paths: ModelPaths, wheels: list[int]) -> dict[str, float]:
         """The script's generic pilot for this model: the file's gains, the rest measured or scaled."""
@@ -234,7 +241,8 @@ class Session:
                                            f"runway gives {rate:+.2f} deg/s of yaw rate, {effect}")
         if not all(k in params for k in PITCH_GAIN_KEYS):
             mass_kg = fdm["inertia/mass-slugs"] * units.SLUG_KG
-            v_r_kcas = (self.technique.liftoff_at(mass_kg) if self.technique else V_ROTATE_DOCUMENT_MPS) / units.KT_MPS
+            technique = self._flown_technique()
+            v_r_kcas = (technique.liftoff_at(mass_kg) if technique else V_ROTATE_DOCUMENT_MPS) / units.KT_MPS
             reference, reference_gains = _c172p_pitch_reference()
             gains, ratio = scaled_pitch_gains(pitch_capacity(fdm, v_r_kcas), reference, reference_gains)
             for k in PITCH_GAIN_KEYS:
@@ -248,6 +256,13 @@ class Session:
                 self.measured[k] = (v, "default: the generic pilot's (c172p's gains)")
         return params
 
+    def _flown_technique(self) -> Technique | None:
+        """The technique the runs fly: once the model is loaded, never the profile's stall ratios."""
+        if isinstance(self.technique, StallRatios):
+            raise RuntimeError(f"{self.profile.name}: the technique of its stall ratios is measured when the model "
+                               "loads (Session.load_fdm)")
+        return self.technique
+
     @property
     def heaviest_mass_kg(self) -> float:
         """The most the profile's mass stations let this model weigh [kg] (inf with a point mass among them)."""
@@ -256,7 +271,7 @@ class Session:
     # -- one case ----------------------------------------------------------------
     def conditions(self, keys: dict[str, Any], regulatory_wind: bool = False) -> RunConditions:
         """The case's keys resolved on this model and the profile's technique (``resolve_conditions``)."""
-        return resolve_conditions(keys, self.model, regulatory_wind, self.technique)
+        return resolve_conditions(keys, self.model, regulatory_wind, self._flown_technique())
 
     def run(self, keys: dict[str, Any] | None = None, regulatory_wind: bool = False,
             conditions: RunConditions | None = None) -> RunResult:
@@ -323,6 +338,8 @@ class Session:
                   "runup": "full throttle on the brakes" if runup_throttle == 1.0 else
                            f"throttle {runup_throttle:g} on the brakes, full throttle at brake release"}
         lean = lean_for_max_rpm(fdm, self.rate_hz, engine, len(self.xml.engines)) if engine["leaned"] else None
+        if self._release_at_s is None:
+            raise RuntimeError(f"{self.profile.name}: no run-up time loaded (a user's script flies its own run)")
         fdm["takeoff/release-at-sec"] = 1e9 if lean else self._release_at_s
         try:
             raw, nose_on, step = self.recorder.fly_takeoff(lean, 0 if lean else -1, self.climb_limit_s)

@@ -6,11 +6,13 @@ manual's airspeed calibration (``reference/airspeed_calibration.csv``) and speed
 through the fixed-lift-coefficient law of ``analytic.technique``. The figures are read from
 ``reference/`` (one file per table, a source per number), never typed here.
 """
+from collections.abc import Callable
 from dataclasses import dataclass
 from functools import lru_cache
 
 import numpy as np
 import pandas as pd
+from numpy.typing import ArrayLike
 
 from analytic.aero import stall_speed_mps
 from analytic.atmosphere import G0_MPS2, RHO_SL_KGM3
@@ -22,11 +24,11 @@ FOLDER = JSBSIM_ROOT / "reference"
 
 
 @lru_cache(maxsize=None)
-def _calibration():
+def _calibration() -> pd.DataFrame:
     return pd.read_csv(FOLDER / "airspeed_calibration.csv")
 
 
-def kias_to_kcas(kias, manual="172M", flaps_deg=0.0):
+def kias_to_kcas(kias: ArrayLike, manual: str = "172M", flaps_deg: float = 0.0) -> float | np.ndarray:
     """A manual's airspeed calibration (normal static source), linear between its rows [kt].
 
     Raises a ValueError naming the speed where it lies outside the rows the manual prints.
@@ -60,30 +62,30 @@ class Technique:
 
     manual: str
     flaps_deg: float
-    mass_kg: tuple
-    liftoff_cas_mps: tuple
-    screen_cas_mps: tuple
+    mass_kg: tuple[float, ...]
+    liftoff_cas_mps: tuple[float, ...]
+    screen_cas_mps: tuple[float, ...]
     source: str
 
-    def liftoff_at(self, mass_kg):
+    def liftoff_at(self, mass_kg: float) -> float:
         """The manual's lift-off speed at ``mass_kg`` [m/s CAS]."""
         return float(speeds_for_weight(mass_kg, self.mass_kg, self.liftoff_cas_mps))
 
-    def screen_at(self, mass_kg):
+    def screen_at(self, mass_kg: float) -> float:
         """The manual's speed at 50 ft at ``mass_kg``, the climb-out speed [m/s CAS]."""
         return float(speeds_for_weight(mass_kg, self.mass_kg, self.screen_cas_mps))
 
-    def rotation_at(self, mass_kg, v_r_mps, v_r_mass_kg):
+    def rotation_at(self, mass_kg: float, v_r_mps: float, v_r_mass_kg: float) -> float:
         """A rotation speed known at one mass, at the same fraction of the lift-off speed at ``mass_kg`` [m/s CAS]."""
         return float(scaled_speed(mass_kg, v_r_mass_kg, v_r_mps, self.mass_kg, self.liftoff_cas_mps))
 
 
-def _kcas_mps(kias, manual, flaps_deg):
+def _kcas_mps(kias: ArrayLike, manual: str, flaps_deg: float) -> tuple[float, ...]:
     return tuple(float(v) * units.KT_MPS for v in np.atleast_1d(kias_to_kcas(kias, manual, flaps_deg)))
 
 
 @lru_cache(maxsize=None)
-def c172m():
+def c172m() -> Technique:
     """The 172M manual's short-field technique: flaps up, speeds at 2300, 2100, 1900 lb."""
     df = pd.read_csv(FOLDER / "poh_c172m_speeds_by_weight.csv")
     return Technique("172M", 0.0, tuple(df["weight_lb"] * units.LB_KG),
@@ -93,7 +95,7 @@ def c172m():
 
 
 @lru_cache(maxsize=None)
-def c172p():
+def c172p() -> Technique:
     """The 172P manual's short-field technique: flaps 10 deg, its speeds at 2400 lb."""
     f = dict(pd.read_csv(FOLDER / "poh_c172p_figures.csv")[["name", "value"]].itertuples(index=False))
     flaps = float(f["flaps_deg"])
@@ -104,7 +106,7 @@ def c172p():
 
 
 @lru_cache(maxsize=None)
-def document_stall_ratios():
+def document_stall_ratios() -> tuple[float, float, str]:
     """The document's take-off speeds over its stall speed: ``(v_LOF / v_S, v_2 / v_S, source)``.
 
     The appendix m-file's input comments print them (1.12 and 1.23, from v_R = 28.6, v_2 = 31.3,
@@ -129,11 +131,11 @@ class StallRatios:
     screen: float
     source: str
 
-    def technique(self, cl_max, wing_area_m2, flaps_deg, mass_kg, how):
+    def technique(self, cl_max: float, wing_area_m2: float, flaps_deg: float, mass_kg: float, how: str) -> Technique:
         """The ``Technique`` these ratios give a model of ``cl_max`` and wing area [m^2], at ``mass_kg``."""
         v_s = float(stall_speed_mps(mass_kg, wing_area_m2, RHO_SL_KGM3, cl_max, G0_MPS2))
         return Technique("stall", float(flaps_deg), (float(mass_kg),), (self.liftoff * v_s,), (self.screen * v_s,),
                          f"{self.liftoff:g} and {self.screen:g} x the stall speed, {self.source}; {how}")
 
 
-TECHNIQUES = {"c172m": c172m, "c172p": c172p}
+TECHNIQUES: dict[str, Callable[[], Technique]] = {"c172m": c172m, "c172p": c172p}

@@ -6,7 +6,10 @@ north (the initial heading), so a body-axis force is rotated into the local NED
 frame with the Euler angles and its north component is the along-runway force;
 the gear's normal force is minus its down component.
 """
+from __future__ import annotations
+
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 import pandas as pd
@@ -14,6 +17,10 @@ import pandas as pd
 from analytic.energy import SCREEN_HEIGHT_M  # CS/FAR 23.53 screen height, 50 ft
 from harness.sim import units
 from harness.sim.climb import climb_figure, describe
+
+if TYPE_CHECKING:
+    from harness.sim.conditions import RunConditions
+    from harness.sim.model import Contact, ModelParameters
 
 #: properties read every step, in this order (raw JSBSim units)
 CHANNELS = [
@@ -63,8 +70,14 @@ RECORD_HZ = 30.0
 
 EVENT_NAMES = ("brake_release", "v_lof_crossing", "rotation", "nose_off", "liftoff", "screen_50ft")
 
+#: one event: ``{"t_s": time [s], "s_m": distance along the runway [m]}`` from brake release
+Event = dict[str, float]
+#: a run's events by name (``EVENT_NAMES``, and ``first_liftoff`` after a hop); None: not reached
+Events = dict[str, Event | None]
 
-def body_to_ned(fx, fy, fz, phi, theta, psi):
+
+def body_to_ned(fx: np.ndarray, fy: np.ndarray, fz: np.ndarray, phi: np.ndarray, theta: np.ndarray,
+                psi: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Rotate body-axis force components into north, east, down (3-2-1 Euler angles)."""
     cf, sf, ct, st, cp, sp = np.cos(phi), np.sin(phi), np.cos(theta), np.sin(theta), np.cos(psi), np.sin(psi)
     north = ct * cp * fx + (sf * st * cp - cf * sp) * fy + (cf * st * cp + sf * sp) * fz
@@ -78,21 +91,21 @@ class RunResult:
     """One JSBSim take-off: the time history (SI), its events, what was flown."""
 
     aircraft: str
-    conditions: object
-    model: object
+    conditions: RunConditions
+    model: ModelParameters
     timehistory: pd.DataFrame
-    events: dict
+    events: Events
     rate_hz: float
     flown_mass_kg: float
     n_steps: int                 # JSBSim steps the case took (both flights where the run-up was retried at idle)
-    gear_names: tuple = field(default=())
-    engine: dict = field(default_factory=dict)   # the run-up: mixture, leaned, rpm
+    gear_names: tuple[str, ...] = field(default=())
+    engine: dict[str, Any] = field(default_factory=dict)   # the run-up: mixture, leaned, rpm
 
-    checks: dict = field(default_factory=dict)   # run_checks(): the measures and what broke
-    script_outputs: dict = field(default_factory=dict)   # a user's script: {file name: bytes} its outputs wrote
+    checks: dict[str, Any] = field(default_factory=dict)   # run_checks(): the measures and what broke
+    script_outputs: dict[str, bytes] = field(default_factory=dict)   # a user's script: the files its outputs wrote
 
     @property
-    def status(self):
+    def status(self) -> str:
         """"ok", "no lift-off: <why>", or "not a take-off: <why>" (a run that broke a check of ``run_checks``)."""
         if self.checks.get("broken"):
             return "not a take-off: " + "; ".join(self.checks["broken"])
@@ -109,7 +122,7 @@ class RunResult:
                 f"{top / units.KT_MPS:.1f} kt) and rotated, but its wheels were still on the runway{end}: at the "
                 "rotated attitude the excess thrust is gone before the lift-off speed")
 
-    def summary(self):
+    def summary(self) -> str:
         ev = self.events
         lines = [f"{self.aircraft}: {self.conditions.mass_kg:.1f} kg, mu {self.conditions.mu:g} "
                  f"({self.conditions.surface}), wind {self.conditions.headwind_mps:+.2f} m/s, "
@@ -128,7 +141,7 @@ class RunResult:
         return "\n".join(lines)
 
 
-def _crossing(t, s, x, level, start):
+def _crossing(t: np.ndarray, s: np.ndarray, x: np.ndarray, level: float, start: int) -> Event | None:
     """First upward crossing of ``level`` by x at or after index ``start``, interpolated linearly."""
     above = np.nonzero(x[start:] >= level)[0]
     if len(above) == 0:
@@ -140,14 +153,15 @@ def _crossing(t, s, x, level, start):
     return {"t_s": float(t[k - 1] + f * (t[k] - t[k - 1])), "s_m": float(s[k - 1] + f * (s[k] - s[k - 1]))}
 
 
-def _at(latched, name, t_release, n_release):
+def _at(latched: dict[str, float], name: str, t_release: float, n_release: float) -> Event | None:
     if latched[f"takeoff/{name}-time-sec"] < 0:
         return None
     return {"t_s": latched[f"takeoff/{name}-time-sec"] - t_release,
             "s_m": (latched[f"takeoff/{name}-n-ft"] - n_release) * units.FT_M}
 
 
-def detect_events(df, nose_on, latched, dt, v_lof_cas_mps, screen_height_m=SCREEN_HEIGHT_M):
+def detect_events(df: pd.DataFrame, nose_on: np.ndarray, latched: dict[str, float], dt: float, v_lof_cas_mps: float,
+                  screen_height_m: float = SCREEN_HEIGHT_M) -> Events:
     """The take-off events (t_s, s_m from brake release).
 
     brake_release  the script's brake release (t = 0, s = 0 by definition)
@@ -159,7 +173,7 @@ def detect_events(df, nose_on, latched, dt, v_lof_cas_mps, screen_height_m=SCREE
     screen_50ft    the wheels 50 ft above the runway: CG height minus its height at
                    brake release (interpolated)
     """
-    events = dict.fromkeys(EVENT_NAMES)
+    events: Events = dict.fromkeys(EVENT_NAMES)
     if latched["takeoff/release-time-sec"] < 0:
         return events
     t_release, n_release = latched["takeoff/release-time-sec"], latched["takeoff/release-n-ft"]
@@ -195,7 +209,7 @@ REVERSE_SPEED_MPS = -0.5       # ground speed along the runway below this after 
 HELD_SPEED_MPS = 1.0           # the brakes hold the run-up: faster than this at brake release, they did not
 
 
-def run_checks(df, events, climb=None):
+def run_checks(df: pd.DataFrame, events: Events, climb: dict[str, Any] | None = None) -> dict[str, Any]:
     """Does this run describe a take-off? The measures, and a list of what broke (empty: valid).
 
     From brake release to lift-off: the largest centre-line deviation, the largest heading
@@ -212,7 +226,7 @@ def run_checks(df, events, climb=None):
     roll = (t >= 0.0) & (t <= t_end)
     heading = np.degrees(np.unwrap(df["psi_rad"].to_numpy()))
     heading0 = heading[int(np.searchsorted(t, 0.0))] if roll.any() else 0.0
-    out = {
+    out: dict[str, Any] = {
         "max_lateral_m": float(np.max(np.abs(df["lateral_m"].to_numpy()[roll]), initial=0.0)),
         "max_heading_change_deg": float(np.max(np.abs(heading[roll] - heading0), initial=0.0)),
         "min_ground_speed_mps": float(np.min(df["vg_mps"].to_numpy()[roll], initial=0.0)),
@@ -264,14 +278,14 @@ def run_checks(df, events, climb=None):
             broken.append(f"no climb to the screen height: "
                           f"{float(df['h_agl_m'].max() - np.interp(0.0, t, df['h_agl_m'])):.1f} m "
                           f"above the runway {t[-1] - liftoff['t_s']:.0f} s after lift-off; {describe(climb)}")
-    order = [n for n in ("brake_release", "v_lof_crossing", "liftoff", "screen_50ft") if events.get(n)]
+    order = [(n, e) for n in ("brake_release", "v_lof_crossing", "liftoff", "screen_50ft") if (e := events.get(n))]
     # events found in the 30 Hz record may fall a record step from those latched every step
     tol_t = 1.0 / RECORD_HZ
     tol_s = tol_t * float(np.nanmax(np.abs(df["vg_mps"].to_numpy()), initial=0.0))
-    for a, b in zip(order, order[1:]):
-        if events[b]["t_s"] < events[a]["t_s"] - tol_t or events[b]["s_m"] < events[a]["s_m"] - tol_s:
-            broken.append(f"events out of order: {b} (t = {events[b]['t_s']:.2f} s, s = {events[b]['s_m']:.1f} m) "
-                          f"before {a} (t = {events[a]['t_s']:.2f} s, s = {events[a]['s_m']:.1f} m)")
+    for (a, ea), (b, eb) in zip(order, order[1:]):
+        if eb["t_s"] < ea["t_s"] - tol_t or eb["s_m"] < ea["s_m"] - tol_s:
+            broken.append(f"events out of order: {b} (t = {eb['t_s']:.2f} s, s = {eb['s_m']:.1f} m) "
+                          f"before {a} (t = {ea['t_s']:.2f} s, s = {ea['s_m']:.1f} m)")
     if climb is not None:
         out["climb_gradient"] = climb["gradient"]
         out["excess_power_at_climb_speed_mps"] = climb["excess_power_mps"]
@@ -283,14 +297,15 @@ class Flown:
     """What ``to_timehistory`` reads of the ``Session`` that flew a run."""
 
     aircraft: str               # the profile's name
-    model: object               # ``harness.sim.model``'s measured figures of the aircraft
-    contacts: tuple             # the model's gear contacts (``name``, ``unit``), as its XML lists them
+    model: ModelParameters      # ``harness.sim.model``'s measured figures of the aircraft
+    contacts: tuple[Contact, ...]   # the model's gear contacts (``name``, ``unit``), as its XML lists them
     document_aero: bool         # the model flies the document's polar (its aero/polar/* channels exist)
     rate_hz: float
     runway_heading_rad: float = 0.0   # scripts/takeoff.xml rolls north; a user's script its own heading
 
 
-def to_timehistory(raw, names, nose_on, n_steps, latched, flown, conditions, flown_mass_kg):
+def to_timehistory(raw: np.ndarray, names: list[str], nose_on: np.ndarray, n_steps: int, latched: dict[str, float],
+                   flown: Flown, conditions: RunConditions, flown_mass_kg: float) -> RunResult:
     """Convert the raw records of a run into a ``RunResult``; ``flown``: its ``Flown``."""
     col = {n: raw[:, i] for i, n in enumerate(names)}
     # along and across the runway: scripts/takeoff.xml rolls north; a user's script along its own heading

@@ -24,6 +24,6 @@ DEG_RAD = math.pi / 180.0
 HP_W = 550.0 * LBF_N * FT_M     # mechanical horsepower, 550 ft lbf/s = 745.70 W
 
 
-def kelvin_delta_to_rankine(delta_k):
+def kelvin_delta_to_rankine(delta_k: float) -> float:
     """A temperature difference [K] as JSBSim's ``atmosphere/delta-T`` [degR]."""
     return delta_k / RANKINE_K

@@ -19,6 +19,7 @@ A script that starts in the air (no wheel on the ground and higher than ``AIRBOR
 the package's at-altitude autopilot tests) is not a take-off, and its run says so.
 """
 import xml.etree.ElementTree as ET
+from collections.abc import Iterable
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -50,10 +51,10 @@ class UserScript:
     aircraft: str
     initialize: str
     end_s: float
-    sets: tuple            # every property the script's events <set>
+    sets: tuple[str, ...]  # every property the script's events <set>
 
 
-def read(path):
+def read(path: str | Path) -> UserScript:
     """The script's ``<use>``, ``<run end>`` and the properties it sets; ValueError naming what is wrong."""
     path = Path(path)
     try:
@@ -64,19 +65,21 @@ def read(path):
     if root.tag != "runscript":
         raise ValueError(f"--script {path}: not a JSBSim script (<{root.tag}>, expected <runscript>)")
     use, run = root.find("use"), root.find("run")
-    if use is None or not use.get("aircraft"):
+    aircraft = use.get("aircraft") if use is not None else None
+    if use is None or not aircraft:
         raise ValueError(f"--script {path}: no <use aircraft=...> element")
-    if run is None or run.get("end") is None:
+    end_text = run.get("end") if run is not None else None
+    if end_text is None:
         raise ValueError(f"--script {path}: no <run end=...> element")
     try:
-        end = float(run.get("end"))
+        end = float(end_text)
     except ValueError:
-        raise ValueError(f"--script {path}: <run end={run.get('end')!r}> is not a number of seconds") from None
-    sets = tuple(s.get("name") for s in root.iter("set") if s.get("name"))
-    return UserScript(path, use.get("aircraft"), use.get("initialize") or "", end, sets)
+        raise ValueError(f"--script {path}: <run end={end_text!r}> is not a number of seconds") from None
+    sets = tuple(name for s in root.iter("set") if (name := s.get("name")))
+    return UserScript(path, aircraft, use.get("initialize") or "", end, sets)
 
 
-def refuse(keys, script):
+def refuse(keys: Iterable[str], script: UserScript) -> None:
     """ValueError naming the first key the script decides itself."""
     for key in keys:
         if key in ALWAYS_REFUSED:
@@ -87,14 +90,14 @@ def refuse(keys, script):
                 raise ValueError(f"{key}: the script {script.path.name} sets it itself ({hit})")
 
 
-def redirect_outputs(root, folder):
+def redirect_outputs(root: ET.Element, folder: str | Path) -> None:
     """Point every ``<output>`` under the XML element ``root`` at a file in ``folder`` (sockets as CSV).
 
     Names are made unique (the c172x file has two socket outputs, both "localhost").
     """
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
-    taken = set()
+    taken: set[str] = set()
     for output in root.iter("output"):
         kind = (output.get("type") or "CSV").upper()
         name = Path(output.get("name") or "output.csv").name
@@ -109,7 +112,7 @@ def redirect_outputs(root, folder):
         output.set("name", str(folder / name))
 
 
-def sandbox_copy(script, folder):
+def sandbox_copy(script: UserScript, folder: str | Path) -> Path:
     """The script as the session flies it: its outputs written into ``folder/OUTPUT_FOLDER``, never elsewhere."""
     tree = ET.parse(script.path)
     redirect_outputs(tree.getroot(), Path(folder) / OUTPUT_FOLDER)
@@ -118,7 +121,7 @@ def sandbox_copy(script, folder):
     return path
 
 
-def clear_outputs(folder):
+def clear_outputs(folder: str | Path) -> None:
     """Remove what the outputs wrote at the script's load (its first record), before a run starts new output."""
     where = Path(folder) / OUTPUT_FOLDER
     if where.is_dir():
@@ -127,14 +130,14 @@ def clear_outputs(folder):
                 path.unlink()
 
 
-def harvest(folder):
+def harvest(folder: str | Path) -> dict[str, bytes]:
     """``{file name: bytes}`` of what the script's outputs wrote into ``folder/OUTPUT_FOLDER``; the files removed.
 
     JSBSim ends each record of a CSV output with a flush, so a finished run's files are complete. A
     run starts new output (``reset_to_initial_conditions(1)``), which JSBSim writes to NAME_0.csv:
     each file gets its script's name back.
     """
-    out = {}
+    out: dict[str, bytes] = {}
     where = Path(folder) / OUTPUT_FOLDER
     if where.is_dir():
         for path in sorted(where.iterdir()):

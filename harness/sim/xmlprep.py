@@ -10,12 +10,16 @@ from __future__ import annotations
 
 import copy
 import xml.etree.ElementTree as ET
+from collections.abc import Sequence
 from pathlib import Path
-from typing import Sequence
+from typing import TYPE_CHECKING
 
 from harness.sim import userscript
 from harness.sim.climb import CLIMB_RUN_LIMIT_S
 from harness.sim.conditions import LEAN_RUNUP_LIMIT_S, T_LIMIT_S
+
+if TYPE_CHECKING:
+    from harness.sim.model import Engine
 
 #: the levers the script sets for engine 0, repeated for every other engine
 ENGINE_LEVERS = ("fcs/throttle-cmd-norm", "fcs/mixture-cmd-norm", "fcs/advance-cmd-norm")
@@ -48,7 +52,7 @@ def without_output(package_dir: Path, name: str, sandbox: Path, outputs_to: Path
     return folder
 
 
-def takeoff_script(script: Path, aircraft: str, initialize: str | None, engines: Sequence[tuple],
+def takeoff_script(script: Path, aircraft: str, initialize: str | None, engines: Sequence[Engine],
                    climb_limit_s: float, sandbox: Path) -> Path:
     """A sandbox copy of the take-off script ``script`` flying ``aircraft`` from ``initialize``.
 
@@ -76,7 +80,7 @@ def takeoff_script(script: Path, aircraft: str, initialize: str | None, engines:
     return path
 
 
-def all_engines(tree: ET.ElementTree, engines: Sequence[tuple]) -> None:
+def all_engines(tree: ET.ElementTree[ET.Element], engines: Sequence[Engine]) -> None:
     """Every engine of a twin (or more) gets the script's levers and must run before the run-up;
     turbines get their fuel cutoff off and no magnetos (each property exists only with its engine).
 
