@@ -26,12 +26,18 @@ def _frame():
 
 def test_the_band_is_the_smallest_and_largest_error_against_the_crossing():
     err = answer.errors(_frame(), ["case"])
-    table = answer.table(err).set_index("method")
+    got = answer.table(err)
+    eq5_b = got.band("eq5", "jsbsim")
+    assert (eq5_b["err_min_pct"], eq5_b["err_max_pct"], eq5_b["n"]) == pytest.approx((-1.0, 2.0, 2))
+    assert got.band("eq5", "document")["n"] == 1                      # the case that did not lift off is left out
+    assert np.isnan(got.band("eq23", "jsbsim")["err_min_pct"])
+    # as printed: the method by its label, each band as text under its header
+    table = answer.shown(got).set_index("method")
     assert table.loc[LABELS["eq5"], "(b) distance vs JSBSim [%]"] == "-1.0 to +2.0"
     assert table.loc[LABELS["eq5"], "(b) time vs JSBSim [%]"] == "-1.0 to +2.0"
     assert table.loc[LABELS["eq5"], "(a) distance vs JSBSim [%]"] == "+10.0 to +10.0"
-    assert table.loc[LABELS["eq5"], "_(a) n"] == 1                       # the case that did not lift off is left out
     assert table.loc[LABELS["eq23"], "(b) distance vs JSBSim [%]"] == answer.NOT_FLOWN
+    assert not any(c.startswith("_") for c in table.columns)
 
 
 def test_one_plain_sentence_per_method_from_the_tables_numbers():
@@ -39,7 +45,7 @@ def test_one_plain_sentence_per_method_from_the_tables_numbers():
     manual = pd.DataFrame([dict(method="eq5", thrust_model="jsbsim", ds_pct=-3.0),
                            dict(method="eq5", thrust_model="document", ds_pct=5.0)])
     table = answer.table(err, manual, "the 172M manual")
-    said = answer.sentences(table, 2, "the 172M manual")
+    said = answer.sentences(table, 2)
     assert len(said) == len(answer.METHODS)
     eq5 = said[answer.METHODS.index("eq5")]
     assert eq5.startswith(LABELS["eq5"] + ": ") and "-1.0 to +2.0 %" in eq5 and "+10.0 to +10.0 %" in eq5
@@ -48,9 +54,9 @@ def test_one_plain_sentence_per_method_from_the_tables_numbers():
 
 
 def test_the_manual_errors_come_from_the_sea_level_row():
-    # the flight-manual section's columns: "<method label> (a|b) [m]" and the chart's ground roll
-    row = pd.DataFrame({"manual: ground roll [m]": [200.0, 250.0], f"{LABELS['eq5']} (b) [m]": [190.0, 260.0],
-                        f"{LABELS['eq5']} (a) [m]": [220.0, np.nan]})
+    # the flight-manual section's columns: "<method>_<a|b>_s_m" and the chart's ground roll
+    row = pd.DataFrame({"manual_ground_roll_m": [200.0, 250.0], "eq5_b_s_m": [190.0, 260.0],
+                        "eq5_a_s_m": [220.0, np.nan]})
     got = answer.manual_errors_from_row(row)
     b = got[(got.method == "eq5") & (got.thrust_model == "jsbsim")]["ds_pct"].to_numpy()
     assert b == pytest.approx([-5.0, 4.0])

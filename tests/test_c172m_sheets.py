@@ -86,8 +86,16 @@ def test_every_cell_of_both_sheets_flew(section):
     assert section.failed == []
     assert len(section.cells) == 39 + 42
     # issue 18 item 1: the time beside the distance (the manual prints none): to lift-off, then to 50 ft
-    t_lof, t_50 = section.cells["JSBSim: lift-off t [s]"], section.cells["JSBSim: 50 ft t [s]"]
+    t_lof, t_50 = section.cells["jsbsim_liftoff_t_s"], section.cells["jsbsim_screen_50ft_t_s"]
     assert (t_lof > 0.0).all() and (t_50 > t_lof).all()
+
+
+def test_every_column_of_the_sections_frames_has_its_header_as_printed(section):
+    # the frames are keyed by machine names; the report prints each under its header (issue 27 item 3)
+    from harness.report import flight_manual
+    for frame, headers in ((section.cells, flight_manual.CELLS_HEADERS), (section.climbs, flight_manual.CLIMB_HEADERS),
+                           (section.energy, flight_manual.ENERGY_HEADERS), (section.air, flight_manual.AIR_HEADERS)):
+        assert set(frame.columns) == set(headers)
 
 
 @pytest.mark.parametrize("pa_ft", [0.0, 1000.0, 2000.0, pytest.param(
@@ -97,21 +105,21 @@ def test_every_cell_of_both_sheets_flew(section):
 def test_rate_of_climb_within_5_percent_of_the_climb_table(section, pa_ft):
     # issue 16 item 4: the 172M climb table at standard temperature, at the table's speeds, taken at
     # the height flown (not fitted). Measured: -6.4 % at 3000 ft (full rich), -0.5 .. -3.0 % elsewhere
-    row = section.climbs.set_index("pressure altitude [ft]").loc[pa_ft]
-    assert row["c172m: rate of climb [ft/min]"] == pytest.approx(row["table: rate of climb [ft/min]"], rel=0.05)
+    row = section.climbs.set_index("pressure_altitude_ft").loc[pa_ft]
+    assert row["c172m_roc_fpm"] == pytest.approx(row["table_roc_fpm"], rel=0.05)
 
 
 def test_ground_roll_within_3_percent_on_every_cell_of_the_2300_lb_sheet(section):
     c = section.cells[section.cells["aircraft"] == "c172m"]
-    assert c["lift-off vs manual [%]"].abs().max() <= 3.0, c[["pressure altitude [ft]", "OAT [C]",
-                                                             "lift-off vs manual [%]"]]
+    assert c["liftoff_vs_manual_pct"].abs().max() <= 3.0, c[["pressure_altitude_ft", "oat_c",
+                                                            "liftoff_vs_manual_pct"]]
 
 
 def test_total_over_50ft_within_5_percent_up_to_1000_ft(section):
     # the sea-level row is calibrated (+1.3 .. +3.4 %); the 1000 ft row is not: measured +1.9 .. +3.4 %
     e = section.energy
-    low = e[e["pressure altitude [ft]"] <= 1000.0]
-    assert low["c172m vs manual total [%]"].abs().max() <= 5.0
+    low = e[e["pressure_altitude_ft"] <= 1000.0]
+    assert low["c172m_vs_manual_total_pct"].abs().max() <= 5.0
 
 
 def test_total_over_50ft_is_shorter_than_the_climb_tables_energy_estimate(section):
@@ -130,9 +138,9 @@ def test_total_over_50ft_meets_issue_16s_target_in_every_cell(section):
     # power than the climb table gives, within 3 % of the total the climb table gives, carried to the
     # chart's speeds by c172m's own polar (in ground effect, along its air segment) and propeller
     e = section.energy
-    ok = (e["c172m vs manual total [%]"].abs() <= 5.0) | (
-        (e["chart asks / climb table"] > 1.0) & (e[sheets.TABLE_TOTAL_GE_ERROR].abs() <= 3.0))
-    assert ok.all(), e.loc[~ok, ["pressure altitude [ft]", "OAT [C]", "c172m vs manual total [%]",
+    ok = (e["c172m_vs_manual_total_pct"].abs() <= 5.0) | (
+        (e["chart_over_table"] > 1.0) & (e[sheets.TABLE_TOTAL_GE_ERROR].abs() <= 3.0))
+    assert ok.all(), e.loc[~ok, ["pressure_altitude_ft", "oat_c", "c172m_vs_manual_total_pct",
                                  sheets.TABLE_TOTAL_GE_ERROR]]
 
 
@@ -140,16 +148,16 @@ def test_total_over_50ft_within_5_percent_or_3_percent_of_the_climb_table_in_gro
     # the part of issue 16's target that holds: every cell up to 2000 ft (and 4000-6000 ft), measured
     # +1.3 .. +4.6 % from the chart there
     e = section.energy
-    low = e[e["pressure altitude [ft]"] <= 2000.0]
-    assert (low["c172m vs manual total [%]"].abs() <= 5.0).all()
-    mid = e[(e["pressure altitude [ft]"] >= 4000.0) & (e["pressure altitude [ft]"] <= 6000.0)]
-    assert ((mid["c172m vs manual total [%]"].abs() <= 5.0) | (mid[sheets.TABLE_TOTAL_GE_ERROR].abs() <= 3.0)).all()
+    low = e[e["pressure_altitude_ft"] <= 2000.0]
+    assert (low["c172m_vs_manual_total_pct"].abs() <= 5.0).all()
+    mid = e[(e["pressure_altitude_ft"] >= 4000.0) & (e["pressure_altitude_ft"] <= 6000.0)]
+    assert ((mid["c172m_vs_manual_total_pct"].abs() <= 5.0) | (mid[sheets.TABLE_TOTAL_GE_ERROR].abs() <= 3.0)).all()
 
 
 def test_the_charts_air_distance_asks_more_than_the_climb_table_gives(section):
     # the manual against itself: every cell of the 2300 lb sheet asks for 1.21-1.50 times the excess
     # power the climb table gives at the chart's speeds (energy height over the chart's air distance)
-    asks = section.energy["chart asks / climb table"]
+    asks = section.energy["chart_over_table"]
     assert np.all(asks > 1.1) and np.all(asks < 1.6), asks
 
 
@@ -170,7 +178,7 @@ def test_the_air_segments_energy_budget_closes_in_every_cell(section):
     # per weight equals the energy height gained, h + v^2 / (2 g); the gear does no work in the air
     air = section.air
     assert len(air) == 39
-    assert air["energy closure [%]"].abs().max() < 0.5, air["energy closure [%]"]
+    assert air["energy_closure_pct"].abs().max() < 0.5, air["energy_closure_pct"]
 
 
 def test_the_air_segments_candidates_as_measured(section):
@@ -182,7 +190,7 @@ def test_the_air_segments_candidates_as_measured(section):
     assert (air[sheets.EQ10_SHARE] < air[sheets.GROUND_EFFECT_SHARE]).all()
     # the mixture: leaned (or rich) for the field, the engine's power does not fall over 50 ft of climb
     # (rpm rises with airspeed on a fixed-pitch propeller; density falls by 0.15 %)
-    assert (air["engine power, lift-off to 50 ft [%]"] > -0.5).all()
+    assert (air["power_change_pct"] > -0.5).all()
     # the propeller: Eq. (5) says s_G ~ 1 / (T - D - F_f), so raising T by k changes s_G by at least
     # -k T / (T - D - F_f) <= -k: the thrust that flies the chart's air distance moves the ground roll more
     long = air[air[sheets.THRUST_TO_CHART] > 0.0]

@@ -39,7 +39,9 @@ def test_compare_many_is_the_scalar_methods_on_every_aircraft():
     assert all(r.ok for r in results)
     assert len({matched_case(r).ground_effect for r in runs}) == 2     # two laws, stacked apart
     tolerance = {"ode23": 1e-9, "ode": 1e-6}
-    for run, (table, cases) in zip(runs, compare_many(runs)):
+    for run, comparison in zip(runs, compare_many(runs)):
+        assert comparison.ok and comparison.error is None
+        table = comparison.table
         for model, case in (("document", document_case(run).case), ("jsbsim", matched_case(run))):
             for method, fn in METHODS.items():
                 want = fn(case)

@@ -252,26 +252,29 @@ def test_against_the_flight_manual_section(built):
     from harness.sim import units
     rep, out = built
     row, rules = rep.tables[flight_manual.MANUAL_ROW], rep.tables[flight_manual.MANUAL_RULES]
-    assert list(row["manual: ground roll [m]"]) == list(poh_c172m_sea_level()["ground_roll_m"])
+    assert list(row["manual_ground_roll_m"]) == list(poh_c172m_sea_level()["ground_roll_m"])
     for a in ("c172m", "c172_roll", "c172p"):
-        assert row[f"JSBSim {a}: lift-off [m]"].notna().all()
+        assert row[f"jsbsim_{a}_liftoff_m"].notna().all()
     for m in ("eq15", "eq5", "eq23", "euler", "ode"):
         for tag in ("a", "b"):
-            assert row[f"{LABELS[m]} ({tag}) [m]"].notna().all()
+            assert row[f"{m}_{tag}_s_m"].notna().all()
+    # every column of the machine-keyed frames has its header as printed
+    assert set(row.columns) <= set(flight_manual.ROW_HEADERS)
+    assert set(rules.columns) <= set(flight_manual.RULES_HEADERS)
     # the same cell flown through the API: JSBSim's lift-off and the (b) ODE to 56.4 KCAS
     # (the row flies the sheet's own sea-level cells, at the chart's 2300 lb)
     result = Session("c172m").run({"mass_kg": 2300.0 * units.LB_KG, "oat_c": 20.0, "pressure_altitude_m": 0.0})
-    cell = row[row["OAT [C]"] == 20.0].iloc[0]
-    assert cell["JSBSim c172m: lift-off [m]"] == pytest.approx(result.events["liftoff"]["s_m"], rel=1e-6)
+    cell = row[row["oat_c"] == 20.0].iloc[0]
+    assert cell["jsbsim_c172m_liftoff_m"] == pytest.approx(result.events["liftoff"]["s_m"], rel=1e-6)
     from harness.reconcile.compare import matched_case
     ode_b = METHODS["ode"](matched_case(result, 56.4 * units.KT_MPS))
-    assert cell["ODE DOP853 reference (b) [m]"] == pytest.approx(float(ode_b.s_m), rel=1e-6)
+    assert cell["ode_b_s_m"] == pytest.approx(float(ode_b.s_m), rel=1e-6)
     # issue 18 item 1: the time beside the distance here too (the manual prints none): JSBSim's to lift-off,
     # the methods' to the manual's lift-off speed, which JSBSim passes before it lifts off
-    assert cell["JSBSim c172m: lift-off t [s]"] == pytest.approx(result.events["liftoff"]["t_s"], rel=1e-6)
-    assert cell["ODE DOP853 reference (b) t [s]"] == pytest.approx(float(ode_b.t_s), rel=1e-6)
-    assert 0.0 < cell["ODE DOP853 reference (b) t [s]"] < cell["JSBSim c172m: lift-off t [s]"]
-    assert set(rules["case (15 C, sea level)"]) == {"headwind 9 kt", "headwind 18 kt", "tailwind 2 kt",
+    assert cell["jsbsim_c172m_liftoff_t_s"] == pytest.approx(result.events["liftoff"]["t_s"], rel=1e-6)
+    assert cell["ode_b_t_s"] == pytest.approx(float(ode_b.t_s), rel=1e-6)
+    assert 0.0 < cell["ode_b_t_s"] < cell["jsbsim_c172m_liftoff_t_s"]
+    assert set(rules["case"]) == {"headwind 9 kt", "headwind 18 kt", "tailwind 2 kt",
                                                      "tailwind 6 kt", "tailwind 10 kt", "dry grass"}
     text = (out / "report.md").read_text()
     assert "## " + flight_manual.MANUAL_ROW in text and "Against the flight manual's sea-level row" in text
@@ -326,7 +329,7 @@ def test_the_report_opens_with_the_answer(built):
     headings = [line for line in md.splitlines() if line.startswith("## ")]
     assert headings[0] == "## " + answer.TITLE
     assert md.index(answer.TITLE) < md.index("## Provenance") < md.index("## Section 11")
-    table = rep.answer.set_index("method")
+    table = answer.shown(rep.answer).set_index("method")
     assert list(table.index) == [LABELS[m] for m in answer.METHODS]
     assert len(rep.answer_sentences) == len(answer.METHODS)
     # the band, recomputed from cases.csv (the matrix's ds_vs_jsbsim_pct and dt_vs_jsbsim_pct) and the density

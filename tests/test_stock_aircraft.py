@@ -161,8 +161,10 @@ def test_the_report_section_per_aircraft_class():
     # issue 17 item 4: each hand method's error band against JSBSim, (a) and (b), per aircraft flown; a
     # jet has (b) only. The bands are the min and max over the aircraft's cases (concrete and grass,
     # no wind and 10 kt)
+    from analytic import LABELS
     from harness.io.figures import class_bands
     from harness.reconcile import classes
+    from harness.report.aircraft_classes import shown
     table, info, failed = classes.build(("c172m", "737"))
     assert failed == []
     assert set(table["aircraft"]) == {"c172m", "737"} and len(table) == 2 * len(classes.METHODS)
@@ -171,11 +173,12 @@ def test_the_report_section_per_aircraft_class():
     # the speeds flown, and where they come from (reference/poh_c172m_speeds_by_weight.csv: 51 KIAS at 2300 lb)
     assert info["c172m"]["speeds"].startswith("v_R ") and "poh_c172m_speeds_by_weight" in info["c172m"]["speeds"]
     jet = table[table["aircraft"] == "737"]
-    assert (jet["(a) distance [%]"] == "does not apply").all()
-    ode = table[(table["method"] == "ODE DOP853 reference")]
-    for lo, hi in ode["_(b) d"]:
+    assert jet["a_ds_min_pct"].isna().all()
+    assert (shown(table)[table["aircraft"] == "737"]["(a) distance [%]"] == "does not apply").all()
+    ode = table[(table["method"] == "ode")]
+    for lo, hi in zip(ode["b_ds_min_pct"], ode["b_ds_max_pct"]):
         assert -1.0 < lo <= hi < 1.0              # the code-to-code bound, issue 3
-    assert class_bands(table)[:8] == b"\x89PNG\r\n\x1a\n"
+    assert class_bands(table, LABELS)[:8] == b"\x89PNG\r\n\x1a\n"
     sentences = classes.paragraphs(table, info)
     assert len(sentences) == len(classes.METHODS) and all("over 2 aircraft" in s for s in sentences)
 

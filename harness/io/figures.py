@@ -550,11 +550,11 @@ def manual_sheet_errors(cells):
     ``cells`` is ``harness.reconcile.sheets.SheetSection.cells``: one row per aircraft and cell.
     """
     fig, axes = plt.subplots(1, 2, figsize=(MAX_WIDTH_IN, 4.2), sharey=True)
-    for ax, column, title in ((axes[0], "lift-off vs manual [%]", "ground roll (lift-off)"),
-                              (axes[1], "over 50 ft vs manual [%]", "total over 50 ft")):
+    for ax, column, title in ((axes[0], "liftoff_vs_manual_pct", "ground roll (lift-off)"),
+                              (axes[1], "screen_50ft_vs_manual_pct", "total over 50 ft")):
         for i, (aircraft, part) in enumerate(cells.groupby("aircraft", sort=False)):
-            part = part.sort_values("density altitude [m]")
-            ax.plot(part["density altitude [m]"], part[column], "o", ms=4, color=f"C{i}",
+            part = part.sort_values("density_altitude_m")
+            ax.plot(part["density_altitude_m"], part[column], "o", ms=4, color=f"C{i}",
                     label=f"{aircraft} ({part['manual'].iloc[0]})")
         ax.axhline(0.0, color="black", lw=0.8)
         ax.set_title(title)
@@ -565,11 +565,13 @@ def manual_sheet_errors(cells):
     return _png(fig)
 
 
-def class_bands(table):
+def class_bands(table, labels=None):
     """Each hand method's distance error band against JSBSim, per aircraft: (b) bars, (a) hollow bars.
 
     ``table`` is ``harness.reconcile.classes.bands``: one row per aircraft x method; three methods a row.
+    ``labels``: how the panels name each method id (``analytic.LABELS``), else by its id.
     """
+    labels = labels or {}
     methods = list(dict.fromkeys(table["method"]))
     aircraft = list(dict.fromkeys(table["aircraft"]))
     cols = min(3, len(methods))
@@ -579,13 +581,13 @@ def class_bands(table):
     y = np.arange(len(aircraft))
     for ax, method in zip(axes.flat, methods):
         part = table[table["method"] == method].set_index("aircraft").reindex(aircraft)
-        for tag, offset, style in (("(b)", -0.15, dict(color="C0", lw=5)), ("(a)", 0.15, dict(color="C3", lw=2))):
-            for k, (lo, hi) in enumerate(part[f"_{tag} d"]):
+        for tag, offset, style in (("b", -0.15, dict(color="C0", lw=5)), ("a", 0.15, dict(color="C3", lw=2))):
+            for k, (lo, hi) in enumerate(zip(part[f"{tag}_ds_min_pct"], part[f"{tag}_ds_max_pct"])):
                 if np.isfinite(lo):
                     ax.plot([lo, hi] if hi > lo else [lo - 0.05, hi + 0.05], [y[k] + offset] * 2,
-                            solid_capstyle="butt", label=tag if k == 0 else None, **style)
+                            solid_capstyle="butt", label=f"({tag})" if k == 0 else None, **style)
         ax.axvline(0.0, color="black", lw=0.8)
-        ax.set_title(method, fontsize=9)
+        ax.set_title(labels.get(method, method), fontsize=9)
         ax.set_xlabel("vs JSBSim [%]", fontsize=9)
         ax.grid(True, axis="x", alpha=0.3)
         ax.tick_params(labelsize=9)

@@ -10,6 +10,12 @@ def fmt(x):
     return str(x)
 
 
+def with_headers(df, headers=None):
+    """``df`` with its columns under the headers a rendered table prints (``{column: header}``; a column not
+    in ``headers`` keeps its name): frames are keyed by machine names, a page by what a reader reads."""
+    return df.rename(columns=headers) if headers else df
+
+
 def markdown_table(df):
     head = "| " + " | ".join(str(c) for c in df.columns) + " |"
     rule = "|" + "|".join("---" for _ in df.columns) + "|"

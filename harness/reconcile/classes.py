@@ -93,7 +93,12 @@ def _band(x):
 
 
 def bands(frame, info):
-    """One row per aircraft x method: its distance and time error bands against JSBSim, (b) and (a) [%]."""
+    """One row per aircraft x method: its distance and time error bands against JSBSim, (b) and (a) [%].
+
+    Columns: ``aircraft``, ``class``, ``mass_kg``, ``method`` (an ``analytic.METHODS`` id) and, per thrust
+    tag ``b`` (the run's own) and ``a`` (the document's propeller), ``<tag>_ds_min_pct``, ``<tag>_ds_max_pct``,
+    ``<tag>_dt_min_pct``, ``<tag>_dt_max_pct``: NaN where the method has no case (a jet's (a)).
+    """
     rows = []
     ok = frame[frame.method != "failed"]
     for aircraft in info:
@@ -102,22 +107,16 @@ def bands(frame, info):
             continue
         crossing = mine[mine.method == "jsbsim_v_lof_crossing"].set_index(["surface", "headwind_kt"])
         for method in METHODS:
-            row = {"aircraft": aircraft, "class": info[aircraft]["class"],
-                   "mass [kg]": round(info[aircraft]["mass_kg"], 1), "method": LABELS[method]}
-            for thrust, tag in (("jsbsim", "(b)"), ("document", "(a)")):
+            row = {"aircraft": aircraft, "class": info[aircraft]["class"], "mass_kg": info[aircraft]["mass_kg"],
+                   "method": method}
+            for thrust, tag in (("jsbsim", "b"), ("document", "a")):
                 m = mine[(mine.method == method) & (mine.thrust_model == thrust)].set_index(["surface", "headwind_kt"])
                 ds = m["s_m"] / crossing.loc[m.index, "s_m"] * 100.0 - 100.0 if len(m) else pd.Series(dtype=float)
                 dt = m["t_s"] / crossing.loc[m.index, "t_s"] * 100.0 - 100.0 if len(m) else pd.Series(dtype=float)
-                (d_lo, d_hi), (t_lo, t_hi) = _band(ds), _band(dt)
-                row[f"{tag} distance [%]"] = _text(d_lo, d_hi)
-                row[f"{tag} time [%]"] = _text(t_lo, t_hi)
-                row[f"_{tag} d"] = (d_lo, d_hi)
+                row[f"{tag}_ds_min_pct"], row[f"{tag}_ds_max_pct"] = _band(ds)
+                row[f"{tag}_dt_min_pct"], row[f"{tag}_dt_max_pct"] = _band(dt)
             rows.append(row)
     return pd.DataFrame(rows)
-
-
-def _text(lo, hi):
-    return "does not apply" if not np.isfinite(lo) else f"{lo:+.1f} to {hi:+.1f}"
 
 
 def build(aircraft, processes=None, case_timeout_s=CASE_TIMEOUT_S, aircraft_root=None):
@@ -139,9 +138,9 @@ def paragraphs(table, info):
     if table.empty:
         return out
     for method in METHODS:
-        mine = table[table.method == LABELS[method]]
-        b = np.array([r for r in mine["_(b) d"]], dtype=float)
-        a = np.array([r for r in mine["_(a) d"]], dtype=float)
+        mine = table[table.method == method]
+        b = mine[["b_ds_min_pct", "b_ds_max_pct"]].to_numpy(dtype=float)
+        a = mine[["a_ds_min_pct", "a_ds_max_pct"]].to_numpy(dtype=float)
         text = (f"{LABELS[method]}: with the run's thrust (b), {np.nanmin(b):+.1f} to {np.nanmax(b):+.1f} % from "
                 f"JSBSim's distance to v_LOF over {len(mine)} aircraft")
         if np.isfinite(a).any():

@@ -12,12 +12,14 @@ The hand methods run twice on the conditions of the run:
 ``gap_budget`` splits the remaining difference between the reference ODE of (b) and
 JSBSim by replacing the modelled forces with the ones JSBSim recorded, one at a time.
 """
-from dataclasses import replace
+from dataclasses import asdict, dataclass, replace
+from typing import Any
 
 import numpy as np
 import pandas as pd
+from numpy.typing import NDArray
 
-from analytic import METHODS, build_case
+from analytic import METHODS, Takeoff, build_case
 from analytic.aero import aspect_ratio, ground_effect_factor
 from analytic.methods import integrate_table_to_speed
 from analytic.sweep import ode_reference_many, run_many, stack_cases
@@ -76,12 +78,52 @@ def effective_gravity_mps2(window, mass_kg):
     return float(np.mean(window["lift_n"] + window["thrust_up_n"] + window["gear_fz_n"]) / mass_kg)
 
 
-def matched_inputs(result, v_lof_cas_mps=None):
-    """What case (b) is made of, as plain numbers: ``build_case`` keys, the thrust table, g.
+@dataclass(frozen=True, eq=False)      # eq=False: == on arrays has no single truth value
+class MatchedInputs:
+    """What case (b) is made of, as plain numbers (``matched_inputs``); ``matched_case`` turns it into the case.
 
-    A what-if worker sends this back instead of the time history (issue 8); ``matched_case``
-    turns it into the case.
+    A what-if worker sends this back instead of the time history (issue 8): a few kB, most of it the
+    thrust table.
+
+    Parameters
+    ----------
+    keys : dict of str to float
+        ``build_case`` keys of the run, SI (``slope_deg`` and ``alpha_deg`` in degrees, as ``build_case``
+        takes them): mass_kg, wing_area_m2, span_m, mu, slope_deg, headwind_mps, rho_kgm3, v_lof_mps,
+        thrust_n (a placeholder: the thrust table replaces it) and the polar, cl0, cd0, alpha_deg and, for a
+        document-form model, oswald_e, cl_max, wing_height_m.
+    ground_effect : str
+        The law of phi(h/b) (``analytic.aero.GROUND_EFFECT_LAWS``): the model's own, or "eq10" for a stock
+        polar.
+    airspeed_mps : ndarray of float
+        Signed airspeed along the runway of the thrust table, v_G + v_W, strictly increasing [m/s].
+    thrust_n : ndarray of float
+        The run's effective thrust at those airspeeds: along the runway plus the friction its upward
+        component saves [N].
+    g_mps2 : float
+        Gravity as the roll felt it, (L + T_up + N) / m [m/s^2].
     """
+
+    keys: dict[str, float]
+    ground_effect: str
+    airspeed_mps: NDArray[np.float64]
+    thrust_n: NDArray[np.float64]
+    g_mps2: float
+
+    def as_json(self) -> dict[str, Any]:
+        """The fields as a dict that ``json`` writes once its arrays are lists (the what-if cache)."""
+        return asdict(self)
+
+    @classmethod
+    def from_json(cls, data: dict[str, Any]) -> "MatchedInputs":
+        """``as_json``'s dict as read back: the thrust table as arrays again (JSON gives lists)."""
+        return cls(keys=dict(data["keys"]), ground_effect=data["ground_effect"],
+                   airspeed_mps=np.asarray(data["airspeed_mps"], dtype=float),
+                   thrust_n=np.asarray(data["thrust_n"], dtype=float), g_mps2=float(data["g_mps2"]))
+
+
+def matched_inputs(result, v_lof_cas_mps=None):
+    """What case (b) is made of, as plain numbers: ``build_case`` keys, the thrust table, g (``MatchedInputs``)."""
     c, model = result.conditions, result.model
     v_lof = c.v_lof_cas_mps if v_lof_cas_mps is None else v_lof_cas_mps
     w = roll_window(result)
@@ -121,10 +163,9 @@ def matched_inputs(result, v_lof_cas_mps=None):
         keys.update(cl0=cl, alpha_deg=0.0, cd0=cd - induced)
         law = "eq10"
     # arrays, not lists: 3 kB per table instead of 20 kB of Python floats, for 10 000 cases at once
-    keys = {k: float(v) for k, v in keys.items()}
-    keys["ground_effect"] = law
-    return {"keys": keys, "airspeed_mps": np.asarray(airspeed, dtype=float),
-            "thrust_n": np.asarray(thrust, dtype=float), "g_mps2": gravity_mps2}
+    return MatchedInputs(keys={k: float(v) for k, v in keys.items()}, ground_effect=law,
+                         airspeed_mps=np.asarray(airspeed, dtype=float), thrust_n=np.asarray(thrust, dtype=float),
+                         g_mps2=gravity_mps2)
 
 
 def matched_case(result_or_inputs, v_lof_cas_mps=None):
@@ -135,9 +176,10 @@ def matched_case(result_or_inputs, v_lof_cas_mps=None):
     polar stays the one of the ground roll before rotation, as the hand methods assume one
     attitude.
     """
-    d = result_or_inputs if isinstance(result_or_inputs, dict) else matched_inputs(result_or_inputs, v_lof_cas_mps)
-    base = build_case(**d["keys"]).case
-    return replace(base, thrust=TabulatedThrust(d["airspeed_mps"], d["thrust_n"]), g_mps2=d["g_mps2"])
+    d = (result_or_inputs if isinstance(result_or_inputs, MatchedInputs)
+         else matched_inputs(result_or_inputs, v_lof_cas_mps))
+    base = build_case(**d.keys, ground_effect=d.ground_effect).case
+    return replace(base, thrust=TabulatedThrust(d.airspeed_mps, d.thrust_n), g_mps2=d.g_mps2)
 
 
 def document_inputs(result, v_lof_cas_mps=None):
@@ -226,25 +268,61 @@ def _row(method, thrust_model, s, t, note, crossing, liftoff):
                 dt_vs_liftoff_pct=100.0 * (t / liftoff["t_s"] - 1.0) if liftoff else np.nan)
 
 
+@dataclass(frozen=True, eq=False)      # eq=False: == on a DataFrame has no single truth value
+class Comparison:
+    """One run against the hand methods (``compare_many``), or why its hand-method cases could not be built.
+
+    Parameters
+    ----------
+    table : DataFrame or None
+        One row per method x thrust model: ``method``, ``thrust_model`` ("document" (a) or "jsbsim" (b)),
+        ``s_m`` [m], ``t_s`` [s], ``note``, and ``ds_vs_crossing_pct``, ``dt_vs_crossing_pct``,
+        ``ds_vs_liftoff_pct``, ``dt_vs_liftoff_pct`` [%] against JSBSim's events; None with ``error``.
+    document : Takeoff or None
+        Case (a), the document's aircraft under the run's conditions (built for a jet too, which gets no
+        (a) rows); None with ``error``.
+    matched : Takeoff or None
+        Case (b), matched to the run; None with ``error``.
+    error : str or None
+        Why the cases could not be built (the ValueError's message), or None.
+    """
+
+    table: pd.DataFrame | None = None
+    document: Takeoff | None = None
+    matched: Takeoff | None = None
+    error: str | None = None
+
+    @property
+    def ok(self) -> bool:
+        return self.error is None
+
+    @property
+    def cases(self) -> dict[str, Takeoff]:
+        """The cases by the table's ``thrust_model``: {"document": (a), "jsbsim": (b)}; empty with ``error``."""
+        if self.document is None or self.matched is None:
+            return {}
+        return {"document": self.document, "jsbsim": self.matched}
+
+
 def compare_many(results):
     """``compare`` for many runs, the hand methods vectorised over all of them (``hand_methods_many``).
 
-    Returns, in order, ``(table, cases)`` per run, or the ``ValueError`` that kept that run's
-    hand-method cases from being built (the others go on).
+    Returns, in order, one ``Comparison`` per run: its table and cases, or the message of the
+    ValueError that kept that run's hand-method cases from being built (the others go on).
     """
     built = []
     for result in results:
         try:
             built.append({"document": document_case(result).case, "jsbsim": matched_case(result)})
         except ValueError as exc:
-            built.append(exc)
-    todo = [(i, model) for i, cases in enumerate(built) if not isinstance(cases, ValueError)
+            built.append(str(exc))
+    todo = [(i, model) for i, cases in enumerate(built) if not isinstance(cases, str)
             for model in cases if model == "jsbsim" or results[i].model.propeller_driven]
     answers = dict(zip(todo, hand_methods_many([built[i][model] for i, model in todo])))
     out = []
     for i, (result, cases) in enumerate(zip(results, built)):
-        if isinstance(cases, ValueError):
-            out.append(cases)
+        if isinstance(cases, str):
+            out.append(Comparison(error=cases))
             continue
         crossing, liftoff = result.events["v_lof_crossing"], result.events["liftoff"]
         rows = []
@@ -258,7 +336,7 @@ def compare_many(results):
                 # a hand method that cannot lift off under its own model is a result, not a crash
                 rows.append(_row(method, model, np.nan, np.nan, error, crossing, liftoff) if error
                             else _row(method, model, s, t, "", crossing, liftoff))
-        out.append((pd.DataFrame(rows), cases))
+        out.append(Comparison(pd.DataFrame(rows), cases["document"], cases["jsbsim"]))
     return out
 
 
@@ -270,8 +348,9 @@ def matched_ode_m(table):
 
 
 def compare(result):
-    """Hand methods (a) and (b) against one JSBSim run: a DataFrame, one row per method x thrust model."""
+    """Hand methods (a) and (b) against one JSBSim run: ``(table, cases)``, a ``Comparison``'s ``table`` (one row
+    per method x thrust model) and ``cases``; ValueError where the cases cannot be built."""
     [got] = compare_many([result])
-    if isinstance(got, ValueError):
-        raise got
-    return got
+    if got.error is not None:
+        raise ValueError(got.error)
+    return got.table, got.cases

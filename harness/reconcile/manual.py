@@ -62,8 +62,35 @@ def _cases():
     return row, rules
 
 
+#: the thrust models as the columns name them: (a) the document's m-file propeller, (b) the run's own
+TAGS = ("a", "b")
+
+
+def hand_column(method, tag, quantity):
+    """The sea-level row's column of a hand method: ``quantity`` "s_m" (s_G [m]) or "t_s" (its time [s]) of
+    ``method`` (an ``analytic.METHODS`` id) with thrust ``tag`` "a" or "b", e.g. ``eq5_b_s_m``."""
+    return f"{method}_{tag}_{quantity}"
+
+
+def hand_factor_column(method, tag):
+    """The rules table's column of a hand method: its s_G with the wind or grass over the one without."""
+    return f"{method}_{tag}_factor"
+
+
 @dataclass
 class ManualSection:
+    """The section's frames, keyed by machine names (the report gives them their display headers).
+
+    ``row``, one row per cell of the sea-level row: ``oat_c``, ``manual_ground_roll_m``,
+    ``manual_total_50ft_m``, ``manual_air_m`` (the chart's total less its ground roll),
+    ``manual_air_excess_power_fpm`` (the excess power that air distance needs [ft/min]); per aircraft
+    ``jsbsim_<aircraft>_liftoff_m``, ``_liftoff_t_s``, ``_screen_50ft_m``, ``_liftoff_vs_manual_pct``,
+    ``_screen_50ft_vs_manual_pct``, and ``jsbsim_c172m_air_vs_manual_pct``; per hand method ``hand_column``'s.
+    ``rules``, one row per wind or grass case: ``case``, ``manual_ground_roll_factor``,
+    ``manual_total_50ft_factor``, ``jsbsim_c172m_liftoff_factor``, ``jsbsim_c172m_screen_50ft_factor`` and
+    ``hand_factor_column``'s.
+    """
+
     row: pd.DataFrame       # the sea-level row: manual, JSBSim aircraft, hand methods (a), (b)
     rules: pd.DataFrame     # the chart's wind and grass rules against c172m and the methods
     failed: list            # (label, reason)
@@ -72,7 +99,7 @@ class ManualSection:
 def _hands(runs, v_lof_cas_mps):
     """Per run: s_G [m] and time [s] of every hand method, (a) and (b), to the manual's lift-off speed; NaN
     where one cannot lift off. The methods run on all the runs at once (``hand_methods_many``)."""
-    blank = {f"{LABELS[m]} ({tag}) {q}": np.nan for tag in ("a", "b") for m in HAND for q in ("[m]", "t [s]")}
+    blank = {hand_column(m, tag, q): np.nan for tag in TAGS for m in HAND for q in ("s_m", "t_s")}
     todo = []
     for i, run in enumerate(runs):
         try:
@@ -84,7 +111,7 @@ def _hands(runs, v_lof_cas_mps):
         for m in HAND:
             s, t, error = got[m]
             if not error:                # one that cannot lift off stays NaN
-                out[i][f"{LABELS[m]} ({tag}) [m]"], out[i][f"{LABELS[m]} ({tag}) t [s]"] = s, t
+                out[i][hand_column(m, tag, "s_m")], out[i][hand_column(m, tag, "t_s")] = s, t
     return out
 
 
@@ -117,29 +144,27 @@ def build(processes=None, case_timeout_s=CASE_TIMEOUT_S, aircraft_root=None):
     hands = iter(_hands([r.run for r in c172m_cells if r.ok], v_lof))
     rows = []
     for cell, c172m in zip(sea_level.itertuples(), c172m_cells):
-        line = {"OAT [C]": cell.oat_c, "manual: ground roll [m]": cell.ground_roll_m}
+        line = {"oat_c": cell.oat_c, "manual_ground_roll_m": cell.ground_roll_m}
         for a in AIRCRAFT:
             case = _row_case(a, cell.oat_c)
-            line[f"JSBSim {a}: lift-off [m]"] = s(case, "liftoff")
-            line[f"JSBSim {a}: lift-off t [s]"] = s(case, "liftoff", "t_s")      # the manual prints no times
+            line[f"jsbsim_{a}_liftoff_m"] = s(case, "liftoff")
+            line[f"jsbsim_{a}_liftoff_t_s"] = s(case, "liftoff", "t_s")      # the manual prints no times
         if c172m.ok:
             line.update(next(hands))
-        line["manual: total over 50 ft [m]"] = cell.total_50ft_m
+        line["manual_total_50ft_m"] = cell.total_50ft_m
         for a in AIRCRAFT:
-            line[f"JSBSim {a}: over 50 ft [m]"] = s(_row_case(a, cell.oat_c), "screen_50ft")
+            line[f"jsbsim_{a}_screen_50ft_m"] = s(_row_case(a, cell.oat_c), "screen_50ft")
         rows.append(line)
     row = pd.DataFrame(rows)
-    row["manual: air distance [m]"] = row["manual: total over 50 ft [m]"] - row["manual: ground roll [m]"]
-    row["manual: air distance needs (T-D)v/W [ft/min]"] = chart_excess_power_fpm(row["OAT [C]"],
-                                                                                   row["manual: air distance [m]"])
-    row["JSBSim c172m: air distance vs manual [%]"] = 100.0 * ((row["JSBSim c172m: over 50 ft [m]"]
-                                                                 - row["JSBSim c172m: lift-off [m]"])
-                                                                / row["manual: air distance [m]"] - 1.0)
+    row["manual_air_m"] = row["manual_total_50ft_m"] - row["manual_ground_roll_m"]
+    row["manual_air_excess_power_fpm"] = chart_excess_power_fpm(row["oat_c"], row["manual_air_m"])
+    row["jsbsim_c172m_air_vs_manual_pct"] = 100.0 * ((row["jsbsim_c172m_screen_50ft_m"]
+                                                      - row["jsbsim_c172m_liftoff_m"]) / row["manual_air_m"] - 1.0)
     for a in AIRCRAFT:
-        row[f"JSBSim {a}: lift-off vs manual [%]"] = 100.0 * (row[f"JSBSim {a}: lift-off [m]"]
-                                                             / row["manual: ground roll [m]"] - 1.0)
-        row[f"JSBSim {a}: over 50 ft vs manual [%]"] = 100.0 * (row[f"JSBSim {a}: over 50 ft [m]"]
-                                                               / row["manual: total over 50 ft [m]"] - 1.0)
+        row[f"jsbsim_{a}_liftoff_vs_manual_pct"] = 100.0 * (row[f"jsbsim_{a}_liftoff_m"]
+                                                            / row["manual_ground_roll_m"] - 1.0)
+        row[f"jsbsim_{a}_screen_50ft_vs_manual_pct"] = 100.0 * (row[f"jsbsim_{a}_screen_50ft_m"]
+                                                                / row["manual_total_50ft_m"] - 1.0)
     return ManualSection(row, _rules(by_case, v_lof), failed)
 
 
@@ -181,15 +206,16 @@ def _rules(by_case, v_lof):
     rows = []
     for (w, surface), r in zip(variants, flown):
         what = (f"headwind {w:g} kt" if w > 0 else f"tailwind {-w:g} kt" if w < 0 else "dry grass")
-        line = {"case (15 C, sea level)": what,
-                "manual: ground roll factor": manual_factor(w, surface == "grass"),
-                "JSBSim c172m: lift-off factor": r.run.events["liftoff"]["s_m"] / g0 if r.ok else np.nan,
-                "manual: over 50 ft factor": manual_factor(w, surface == "grass", False, g0, t0),
-                "JSBSim c172m: over 50 ft factor": (r.run.events["screen_50ft"]["s_m"] / t0
+        line = {"case": what,
+                "manual_ground_roll_factor": manual_factor(w, surface == "grass"),
+                "jsbsim_c172m_liftoff_factor": r.run.events["liftoff"]["s_m"] / g0 if r.ok else np.nan,
+                "manual_total_50ft_factor": manual_factor(w, surface == "grass", False, g0, t0),
+                "jsbsim_c172m_screen_50ft_factor": (r.run.events["screen_50ft"]["s_m"] / t0
                                                     if r.ok and r.run.events.get("screen_50ft") else np.nan)}
         if r.ok:
             hand = next(hands)
-            line.update({k.replace(" [m]", " factor"): hand[k] / hand0[k] for k in hand if k.endswith(") [m]")})
+            line.update({hand_factor_column(m, tag): hand[c] / hand0[c]
+                         for tag in TAGS for m in HAND for c in [hand_column(m, tag, "s_m")]})
         rows.append(line)
     return pd.DataFrame(rows)
 
@@ -199,14 +225,14 @@ def paragraphs(section):
     row, rules = section.row, section.rules
     if row.empty:
         return []
-    manual_g = row["manual: ground roll [m]"]
+    manual_g = row["manual_ground_roll_m"]
     out = ["Against the flight manual's sea-level row (2300 lb, short field): "
-           + "; ".join(f"JSBSim {a} lifts off {span_pct(row[f'JSBSim {a}: lift-off vs manual [%]'])} from the chart's "
-                       f"ground roll and passes 50 ft {span_pct(row[f'JSBSim {a}: over 50 ft vs manual [%]'])} "
+           + "; ".join(f"JSBSim {a} lifts off {span_pct(row[f'jsbsim_{a}_liftoff_vs_manual_pct'])} from the chart's "
+                       f"ground roll and passes 50 ft {span_pct(row[f'jsbsim_{a}_screen_50ft_vs_manual_pct'])} "
                        f"from its total" for a in AIRCRAFT) + "."]
-    if "manual: air distance needs (T-D)v/W [ft/min]" in row:
-        need = row["manual: air distance needs (T-D)v/W [ft/min]"]
-        oat, air = row["OAT [C]"].to_numpy(dtype=float), row["manual: air distance [m]"].to_numpy(dtype=float)
+    if "manual_air_excess_power_fpm" in row:
+        need = row["manual_air_excess_power_fpm"]
+        oat, air = row["oat_c"].to_numpy(dtype=float), row["manual_air_m"].to_numpy(dtype=float)
         at_standard = float(chart_excess_power_fpm(STANDARD_OAT_C, np.interp(STANDARD_OAT_C, oat, air)))
         f = poh_c172m_figures()
         out.append(f"The chart's air distance (total over 50 ft minus ground roll) needs a mean specific excess power "
@@ -215,20 +241,22 @@ def paragraphs(section):
                    f"{f['speed_50ft_kias']:g} KIAS at 50 ft. The manual's maximum rate of climb at sea level and "
                    f"{STANDARD_OAT_C:g} C, {f['max_climb_sl_fpm']:g} ft/min at {f['max_climb_sl_kias']:g} KIAS, "
                    f"is the most the aircraft has out of ground effect at any speed. c172m's air distance is "
-                   f"{span_pct(row['JSBSim c172m: air distance vs manual [%]'])} from the chart's.")
-    methods = [c for c in row.columns if c.endswith(") [m]")]
+                   f"{span_pct(row['jsbsim_c172m_air_vs_manual_pct'])} from the chart's.")
+    methods = [(m, tag) for tag in TAGS for m in HAND if hand_column(m, tag, "s_m") in row]
     if methods:
         out.append("The hand methods, ending at the manual's lift-off speed, against the chart's ground roll: "
-                   + "; ".join(f"{c[:-4]} {span_pct(100.0 * (row[c] / manual_g - 1.0))}" for c in methods) + ".")
+                   + "; ".join(f"{LABELS[m]} ({tag}) "
+                               f"{span_pct(100.0 * (row[hand_column(m, tag, 's_m')] / manual_g - 1.0))}"
+                               for m, tag in methods) + ".")
     if not rules.empty:
-        wind = rules[rules["case (15 C, sea level)"] != "dry grass"]
-        flown = wind[np.isfinite(wind["JSBSim c172m: lift-off factor"].to_numpy(dtype=float))]
-        safe = flown["JSBSim c172m: lift-off factor"] <= flown["manual: ground roll factor"] + 1e-9
-        missing = [c for c in wind["case (15 C, sea level)"] if c not in set(flown["case (15 C, sea level)"])]
+        wind = rules[rules["case"] != "dry grass"]
+        flown = wind[np.isfinite(wind["jsbsim_c172m_liftoff_factor"].to_numpy(dtype=float))]
+        safe = flown["jsbsim_c172m_liftoff_factor"] <= flown["manual_ground_roll_factor"] + 1e-9
+        missing = [c for c in wind["case"] if c not in set(flown["case"])]
         out.append("The chart's wind rules against c172m's ground roll: "
                    + ", ".join(f"{c}: manual {m:.2f}, c172m " + (f"{j:.2f}" if np.isfinite(j) else "not a take-off")
-                               for c, m, j in zip(rules["case (15 C, sea level)"], rules["manual: ground roll factor"],
-                                                  rules["JSBSim c172m: lift-off factor"]))
+                               for c, m, j in zip(rules["case"], rules["manual_ground_roll_factor"],
+                                                  rules["jsbsim_c172m_liftoff_factor"]))
                    + f". The rule is on the safe side (longer than c172m) in {int(safe.sum())} of {len(flown)} wind "
                      f"cases flown"
                    + (f" ({', '.join(missing)}: not a take-off, see the failed cases)" if missing else "")

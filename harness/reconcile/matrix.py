@@ -109,18 +109,17 @@ def _reconciled(flown, reconcile):
     """The hand methods on every flown case at once (``compare_many``), and each gap budget if asked."""
     out = []
     for (case, result), got in zip(flown, compare_many([r for _, r in flown])):
-        if isinstance(got, ValueError):
-            out.append(CaseResult(case, run=result, error=f"comparison failed: {got}"))
+        if not got.ok:
+            out.append(CaseResult(case, run=result, error=f"comparison failed: {got.error}"))
             continue
-        table, cases_ab = got
         budget = {}
         if reconcile == "budget":
             try:
-                budget = gap_budget(result, cases_ab["jsbsim"], s_model_m=matched_ode_m(table))
+                budget = gap_budget(result, got.matched, s_model_m=matched_ode_m(got.table))
             except (ValueError, RuntimeError) as exc:
                 out.append(CaseResult(case, run=result, error=f"comparison failed: {exc}"))
                 continue
-        out.append(CaseResult(case, result, table, cases_ab["jsbsim"], cases_ab["document"], budget))
+        out.append(CaseResult(case, result, got.table, got.matched, got.document, budget))
     return out
 
 

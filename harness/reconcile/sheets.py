@@ -48,8 +48,8 @@ SEA_LEVEL_ONLY = ("c172_roll",)
 #: the climb table's rows the energy analysis uses: the chart's altitudes
 CLIMB_TOP_FT = 8000.0
 FPM = 60.0 / units.FT_M
-TABLE_TOTAL_ERROR = "c172m vs the climb table's total [%]"
-TABLE_TOTAL_GE_ERROR = "c172m vs the climb table's total in ground effect [%]"
+TABLE_TOTAL_ERROR = "c172m_vs_table_total_pct"
+TABLE_TOTAL_GE_ERROR = "c172m_vs_table_total_ge_pct"
 
 
 #: the charts are for no wind
@@ -115,7 +115,10 @@ def fly_climbs(processes=None, case_timeout_s=CASE_TIMEOUT_S, aircraft_root=None
 
     One row per table row: the table's rate of climb and c172m's, measured from 100 to 650 ft
     above the runway (``harness.sim.climb.measure_climb``), the table taken at the mean height
-    flown (it lapses about 40 ft/min per 1000 ft), and both as excess power.
+    flown (it lapses about 40 ft/min per 1000 ft), and both as excess power. Columns:
+    ``pressure_altitude_ft``, ``oat_c``, ``climb_kias``, ``measured_at_ft``, ``table_roc_fpm``,
+    ``c172m_roc_fpm``, ``c172m_vs_table_pct``, ``table_vy_excess_power_fpm``, ``c172m_vy_excess_power_fpm``
+    (ft/min: the table's unit).
     """
     table = _climb_table()
     payloads = _climb_payloads(table)
@@ -134,13 +137,13 @@ def fly_climbs(processes=None, case_timeout_s=CASE_TIMEOUT_S, aircraft_root=None
         m = out.value
         at_ft = r.pressure_altitude_ft + m["h_mean_m"] / units.FT_M
         table_roc = float(np.interp(at_ft, full["pressure_altitude_ft"], full["rate_of_climb_mps"]))
-        rows.append({"pressure altitude [ft]": r.pressure_altitude_ft, "OAT [C]": r.oat_c,
-                     "climb speed [KIAS]": r.climb_kias, "measured at [ft]": at_ft,
-                     "table: rate of climb [ft/min]": table_roc * FPM,
-                     "c172m: rate of climb [ft/min]": m["roc_mps"] * FPM,
-                     "c172m vs table [%]": 100.0 * (m["roc_mps"] / table_roc - 1.0),
-                     "table: excess power at Vy [ft/min]": table_roc * _cas_factor(v_cas, pa_m, oat_c) * FPM,
-                     "c172m: excess power at Vy [ft/min]": m["excess_power_mps"] * FPM})
+        rows.append({"pressure_altitude_ft": r.pressure_altitude_ft, "oat_c": r.oat_c,
+                     "climb_kias": r.climb_kias, "measured_at_ft": at_ft,
+                     "table_roc_fpm": table_roc * FPM,
+                     "c172m_roc_fpm": m["roc_mps"] * FPM,
+                     "c172m_vs_table_pct": 100.0 * (m["roc_mps"] / table_roc - 1.0),
+                     "table_vy_excess_power_fpm": table_roc * _cas_factor(v_cas, pa_m, oat_c) * FPM,
+                     "c172m_vy_excess_power_fpm": m["excess_power_mps"] * FPM})
     return pd.DataFrame(rows), failed
 
 
@@ -156,6 +159,15 @@ def _cas_factor(v_cas_mps, pressure_altitude_m, oat_c, dh_m=50.0):
 
 @dataclass
 class SheetSection:
+    """The section's frames, keyed by machine names (the report gives them their display headers).
+
+    ``cells``, one row per aircraft and cell: ``aircraft``, ``manual`` (which sheet), ``pressure_altitude_ft``,
+    ``oat_c``, ``density_altitude_m``, ``manual_ground_roll_m``, ``manual_total_50ft_m``, JSBSim's
+    ``jsbsim_liftoff_m``, ``jsbsim_screen_50ft_m``, ``jsbsim_liftoff_t_s``, ``jsbsim_screen_50ft_t_s``, and
+    ``liftoff_vs_manual_pct``, ``screen_50ft_vs_manual_pct``. ``climbs``: ``fly_climbs``'s; ``energy``:
+    ``energy_table``'s; ``air``: ``air_table``'s.
+    """
+
     cells: pd.DataFrame      # every cell of every aircraft's sheet: the manual and JSBSim
     energy: pd.DataFrame     # the 172M sheet per cell: the excess power asked, the climb table's, c172m's
     climbs: pd.DataFrame     # c172m's climbs against the climb table
@@ -180,105 +192,118 @@ def build(processes=None, case_timeout_s=CASE_TIMEOUT_S, aircraft_root=None, air
         ground_t = ev["liftoff"]["t_s"] if ev.get("liftoff") else np.nan
         total_t = ev["screen_50ft"]["t_s"] if ev.get("screen_50ft") else np.nan
         rows.append({"aircraft": r.case.aircraft, "manual": what,
-                     "pressure altitude [ft]": cell["pressure_altitude_ft"], "OAT [C]": keys["oat_c"],
-                     "density altitude [m]": float(density_altitude_m(density_kgm3(keys["pressure_altitude_m"],
-                                                                                   keys["oat_c"]))),
-                     "manual: ground roll [m]": cell["ground_roll_m"], "JSBSim: lift-off [m]": ground,
-                     "lift-off vs manual [%]": 100.0 * (ground / cell["ground_roll_m"] - 1.0),
-                     "manual: total over 50 ft [m]": cell["total_50ft_m"], "JSBSim: over 50 ft [m]": total,
-                     "over 50 ft vs manual [%]": 100.0 * (total / cell["total_50ft_m"] - 1.0),
-                     "JSBSim: lift-off t [s]": ground_t, "JSBSim: 50 ft t [s]": total_t,    # the manual prints none
+                     "pressure_altitude_ft": cell["pressure_altitude_ft"], "oat_c": keys["oat_c"],
+                     "density_altitude_m": float(density_altitude_m(density_kgm3(keys["pressure_altitude_m"],
+                                                                                 keys["oat_c"]))),
+                     "manual_ground_roll_m": cell["ground_roll_m"], "jsbsim_liftoff_m": ground,
+                     "liftoff_vs_manual_pct": 100.0 * (ground / cell["ground_roll_m"] - 1.0),
+                     "manual_total_50ft_m": cell["total_50ft_m"], "jsbsim_screen_50ft_m": total,
+                     "screen_50ft_vs_manual_pct": 100.0 * (total / cell["total_50ft_m"] - 1.0),
+                     "jsbsim_liftoff_t_s": ground_t, "jsbsim_screen_50ft_t_s": total_t,    # the manual prints none
                      "_result": r})
     cells = pd.DataFrame(rows)
-    cells["density altitude [m]"] = cells["density altitude [m]"].round(1) + 0.0
+    cells["density_altitude_m"] = cells["density_altitude_m"].round(1) + 0.0
     climbs, climb_failed = (fly_climbs(processes, case_timeout_s, aircraft_root) if "c172m" in aircraft
                             else (pd.DataFrame(), []))
     mine = cells[cells["aircraft"] == "c172m"].copy()
     # each run's air segment as an energy budget, once: both tables below read it
-    mine["_budget"] = [air_budget(c["_result"].run, c["manual: total over 50 ft [m]"] - c["manual: ground roll [m]"])
+    mine["_budget"] = [air_budget(c["_result"].run, c["manual_total_50ft_m"] - c["manual_ground_roll_m"])
                        if c["_result"].ok else None for _, c in mine.iterrows()]
     energy = energy_table(mine, climbs) if not climbs.empty else pd.DataFrame()
     return SheetSection(cells.drop(columns="_result"), energy, climbs, failed + climb_failed, air_table(mine))
 
 
 #: the air-budget table's columns that the report and the README quote
-AIR_VS_CHART = "c172m air vs chart [%]"
-GROUND_EFFECT_SHARE = "its ground effect shortens it by [%]"
-EQ10_SHARE = "Eq. (10) instead would lengthen it by [%]"
-LIFT_SHARE = "lift not weight: lengthens it by [%]"
-THRUST_TO_CHART = "thrust to fly the chart's air [%]"
-GROUND_WITH_THRUST = "that thrust's ground roll change [%]"
+AIR_VS_CHART = "c172m_air_vs_chart_pct"
+GROUND_EFFECT_SHARE = "ground_effect_share_pct"
+EQ10_SHARE = "eq10_share_pct"
+LIFT_SHARE = "lift_not_weight_share_pct"
+THRUST_TO_CHART = "thrust_to_chart_pct"
+GROUND_WITH_THRUST = "ground_roll_with_that_thrust_pct"
 
 
 def air_table(cells):
     """Per cell of the 172M sheet, c172m's air segment as an energy budget (``harness.sim.air_segment``;
-    ``cells["_budget"]``, computed once in ``build``)."""
+    ``cells["_budget"]``, computed once in ``build``).
+
+    Columns: ``pressure_altitude_ft``, ``oat_c``, ``chart_air_m``, ``c172m_air_m``, ``energy_gain_m``,
+    ``energy_closure_pct``, ``best_technique_air_m``, ``power_change_pct`` and the shares quoted by name
+    (``AIR_VS_CHART`` ... ``GROUND_WITH_THRUST``) [%].
+    """
     out = []
     for _, c in cells.iterrows():
-        chart_air = c["manual: total over 50 ft [m]"] - c["manual: ground roll [m]"]
+        chart_air = c["manual_total_50ft_m"] - c["manual_ground_roll_m"]
         b = c["_budget"]
         if b is None:
             continue
-        out.append({"pressure altitude [ft]": c["pressure altitude [ft]"], "OAT [C]": c["OAT [C]"],
-                    "chart's air distance [m]": chart_air, "c172m air distance [m]": b["air_m"],
+        out.append({"pressure_altitude_ft": c["pressure_altitude_ft"], "oat_c": c["oat_c"],
+                    "chart_air_m": chart_air, "c172m_air_m": b["air_m"],
                     AIR_VS_CHART: 100.0 * (b["air_m"] / chart_air - 1.0),
-                    "energy height gained [m]": b["energy_gain_m"],
-                    "energy closure [%]": 100.0 * b["closure"],
+                    "energy_gain_m": b["energy_gain_m"],
+                    "energy_closure_pct": 100.0 * b["closure"],
                     GROUND_EFFECT_SHARE: 100.0 * share_of_air(b, b["ground_effect_m"]),
                     EQ10_SHARE: -100.0 * share_of_air(b, b["other_law_m"]),
                     LIFT_SHARE: -100.0 * share_of_air(b, b["lift_not_weight_m"]),
-                    "best technique out of ground effect [m]": b["best_technique_air_m"],
+                    "best_technique_air_m": b["best_technique_air_m"],
                     THRUST_TO_CHART: 100.0 * b["thrust_to_chart"],
                     GROUND_WITH_THRUST: 100.0 * b["ground_roll_with_that_thrust"],
-                    "engine power, lift-off to 50 ft [%]": 100.0 * b["power_change"]})
+                    "power_change_pct": 100.0 * b["power_change"]})
     return pd.DataFrame(out)
 
 
 def energy_table(cells, climbs):
-    """Per cell of the 172M sheet: the excess power its air distance asks, the climb table's and c172m's."""
+    """Per cell of the 172M sheet: the excess power its air distance asks, the climb table's and c172m's.
+
+    Columns: ``pressure_altitude_ft``, ``oat_c``, ``chart_air_m``; excess powers (T - D) v / W [ft/min]:
+    ``chart_air_excess_power_fpm`` (what the chart's air distance asks), ``table_vy_fpm``, ``c172m_vy_fpm``,
+    ``c172m_chart_speeds_fpm``, ``table_chart_speeds_fpm``, ``c172m_air_segment_fpm``,
+    ``table_air_segment_fpm``; ``chart_over_table`` (the ratio asked to given); the totals over 50 ft
+    ``table_total_m``, ``table_total_ge_m``, ``manual_total_50ft_m``, ``jsbsim_c172m_screen_50ft_m`` and
+    c172m's errors against them, ``TABLE_TOTAL_ERROR``, ``TABLE_TOTAL_GE_ERROR``, ``c172m_vs_manual_total_pct``.
+    """
     technique = TECHNIQUES["c172m"]()
     mass = 2300.0 * units.LB_KG
     v1_cas, v2_cas = technique.liftoff_at(mass), technique.screen_at(mass)
-    vy_ps = climbs.set_index("pressure altitude [ft]")
+    vy_ps = climbs.set_index("pressure_altitude_ft")
     out = []
     for _, c in cells.iterrows():
         result = c["_result"]
-        pa_ft, oat = c["pressure altitude [ft]"], c["OAT [C]"]
+        pa_ft, oat = c["pressure_altitude_ft"], c["oat_c"]
         rho = density_kgm3(pa_ft * units.FT_M, oat)
         v1, v2 = tas_from_cas_mps(v1_cas, rho), tas_from_cas_mps(v2_cas, rho)
-        air = c["manual: total over 50 ft [m]"] - c["manual: ground roll [m]"]
+        air = c["manual_total_50ft_m"] - c["manual_ground_roll_m"]
         need = float(mean_specific_excess_power_mps(air, v1, v2))
-        table_vy = float(np.interp(pa_ft, vy_ps.index, vy_ps["table: excess power at Vy [ft/min]"])) / FPM
-        own_vy = float(np.interp(pa_ft, vy_ps.index, vy_ps["c172m: excess power at Vy [ft/min]"])) / FPM
+        table_vy = float(np.interp(pa_ft, vy_ps.index, vy_ps["table_vy_excess_power_fpm"])) / FPM
+        own_vy = float(np.interp(pa_ft, vy_ps.index, vy_ps["c172m_vy_excess_power_fpm"])) / FPM
         own = (excess_power_between(result.run.timehistory, result.run.model, result.run.flown_mass_kg, v1_cas, v2_cas)
                if result.ok else np.nan)
         table_here = table_vy * own / own_vy
         air_from_table = float(energy_height_gain_m(v1, v2)) * 0.5 * (v1 + v2) / table_here
-        total_table = c["manual: ground roll [m]"] + air_from_table
+        total_table = c["manual_ground_roll_m"] + air_from_table
         # the same, carried to the chart's speeds by c172m's air segment as flown: its polar in ground
         # effect along the path, its propeller, its pull-up (the mean excess power of the segment)
         budget = c["_budget"]
         own_path = budget["energy_gain_m"] / budget["t_air_s"] if budget else np.nan
         table_path = table_vy * own_path / own_vy
-        total_table_ge = (c["manual: ground roll [m]"]
+        total_table_ge = (c["manual_ground_roll_m"]
                           + float(energy_height_gain_m(v1, v2)) * 0.5 * (v1 + v2) / table_path)
-        out.append({"pressure altitude [ft]": pa_ft, "OAT [C]": oat,
-                    "chart's air distance [m]": air,
-                    "chart's air asks (T-D)v/W [ft/min]": need * FPM,
-                    "climb table at Vy [ft/min]": table_vy * FPM,
-                    "c172m at Vy [ft/min]": own_vy * FPM,
-                    "c172m at the chart's speeds [ft/min]": own * FPM,
-                    "climb table at the chart's speeds [ft/min]": table_here * FPM,
-                    "chart asks / climb table": need / table_here,
-                    "total the climb table gives [m]": total_table,
-                    "manual: total over 50 ft [m]": c["manual: total over 50 ft [m]"],
-                    "JSBSim c172m: over 50 ft [m]": c["JSBSim: over 50 ft [m]"],
-                    TABLE_TOTAL_ERROR: 100.0 * (c["JSBSim: over 50 ft [m]"] / total_table - 1.0),
-                    "c172m along its air segment [ft/min]": own_path * FPM,
-                    "climb table along c172m's air segment [ft/min]": table_path * FPM,
-                    "total the climb table gives in ground effect [m]": total_table_ge,
-                    TABLE_TOTAL_GE_ERROR: 100.0 * (c["JSBSim: over 50 ft [m]"] / total_table_ge - 1.0),
-                    "c172m vs manual total [%]": c["over 50 ft vs manual [%]"]})
+        out.append({"pressure_altitude_ft": pa_ft, "oat_c": oat,
+                    "chart_air_m": air,
+                    "chart_air_excess_power_fpm": need * FPM,
+                    "table_vy_fpm": table_vy * FPM,
+                    "c172m_vy_fpm": own_vy * FPM,
+                    "c172m_chart_speeds_fpm": own * FPM,
+                    "table_chart_speeds_fpm": table_here * FPM,
+                    "chart_over_table": need / table_here,
+                    "table_total_m": total_table,
+                    "manual_total_50ft_m": c["manual_total_50ft_m"],
+                    "jsbsim_c172m_screen_50ft_m": c["jsbsim_screen_50ft_m"],
+                    TABLE_TOTAL_ERROR: 100.0 * (c["jsbsim_screen_50ft_m"] / total_table - 1.0),
+                    "c172m_air_segment_fpm": own_path * FPM,
+                    "table_air_segment_fpm": table_path * FPM,
+                    "table_total_ge_m": total_table_ge,
+                    TABLE_TOTAL_GE_ERROR: 100.0 * (c["jsbsim_screen_50ft_m"] / total_table_ge - 1.0),
+                    "c172m_vs_manual_total_pct": c["screen_50ft_vs_manual_pct"]})
     return pd.DataFrame(out)
 
 
@@ -295,13 +320,13 @@ def paragraphs(section):
         mine = cells[cells["aircraft"] == a]
         which = "sea-level row" if a in SEA_LEVEL_ONLY else "whole sheet"
         out.append(f"Against its own manual's {which} ({mine['manual'].iloc[0]}, {len(mine)} cells): JSBSim {a} "
-                   f"lifts off {span_pct(mine['lift-off vs manual [%]'])} from the chart's ground roll and passes "
-                   f"50 ft {span_pct(mine['over 50 ft vs manual [%]'])} from its total.")
+                   f"lifts off {span_pct(mine['liftoff_vs_manual_pct'])} from the chart's ground roll and passes "
+                   f"50 ft {span_pct(mine['screen_50ft_vs_manual_pct'])} from its total.")
     if not climbs.empty:
         out.append(f"c172m's rate of climb at the 172M climb table's speeds, standard temperature, sea level to "
-                   f"{CLIMB_TOP_FT:g} ft: {span_pct(climbs['c172m vs table [%]'])} from the table.")
+                   f"{CLIMB_TOP_FT:g} ft: {span_pct(climbs['c172m_vs_table_pct'])} from the table.")
     if not energy.empty:
-        asks = energy["chart asks / climb table"]
+        asks = energy["chart_over_table"]
         out.append(f"The 172M chart's air distance asks for {asks.min():.2f} to {asks.max():.2f} times the excess "
                    f"power the climb table gives at the chart's speeds ({int((asks > 1.0).sum())} of {len(asks)} "
                    f"cells ask for more). c172m's total over 50 ft is {span_pct(energy[TABLE_TOTAL_ERROR])} "
@@ -312,16 +337,16 @@ def paragraphs(section):
     air = section.air
     if air is not None and not air.empty:
         out.append(f"c172m's air distance (lift-off to 50 ft) is {span_pct(air[AIR_VS_CHART])} from the chart's. "
-                   f"Its energy budget closes to {span_pct(air['energy closure [%]'])} (work of thrust and drag "
+                   f"Its energy budget closes to {span_pct(air['energy_closure_pct'])} (work of thrust and drag "
                    f"against the energy height gained). The candidates for the rest, measured on each run: "
                    f"its lifting-line ground effect shortens the air distance by {span_pct(air[GROUND_EFFECT_SHARE])} "
                    f"(the document's Eq. (10) would have lengthened it by {span_pct(air[EQ10_SHARE])}); flying a lift "
                    f"other than the weight (the pull-up, the climb angle) lengthens it by {span_pct(air[LIFT_SHARE])}; "
-                   f"the engine's power changes by {span_pct(air['engine power, lift-off to 50 ft [%]'])} from "
+                   f"the engine's power changes by {span_pct(air['power_change_pct'])} from "
                    f"lift-off to 50 ft (the mixture set for the field holds); a thrust "
                    f"{span_pct(air[THRUST_TO_CHART])} higher "
                    f"would fly the chart's air distance but would also change the ground roll by "
                    f"{span_pct(air[GROUND_WITH_THRUST])}, where c172m's ground roll now lies within "
-                   f"{span_pct(section.cells.loc[section.cells['aircraft'] == 'c172m', 'lift-off vs manual [%]'])} "
+                   f"{span_pct(section.cells.loc[section.cells['aircraft'] == 'c172m', 'liftoff_vs_manual_pct'])} "
                    f"of the chart's.")
     return out

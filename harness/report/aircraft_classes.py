@@ -1,4 +1,8 @@
 """How far each hand method can be trusted, per aircraft class (``harness report --aircraft a,b,c``)."""
+import numpy as np
+import pandas as pd
+
+from analytic import LABELS
 from harness.io import figures
 from harness.reconcile import classes
 
@@ -11,7 +15,7 @@ def add(rep, aircraft, processes, case_timeout_s, aircraft_root):
     rep.failed += failed
     if table.empty:
         return
-    rep.tables[CLASS_TITLE] = table[[c for c in table.columns if not c.startswith("_")]]
+    rep.tables[CLASS_TITLE] = shown(table)
     rep.notes[CLASS_TITLE] = (
         "Each aircraft at its take-off mass and speeds (" + "; ".join(
             f"{a}: {v['mass_kg']:.0f} kg, {v['mass_is']}, {v['speeds']}" for a, v in info.items())
@@ -22,4 +26,21 @@ def add(rep, aircraft, processes, case_timeout_s, aircraft_root):
         "The class is the model files' (engines, propeller or jet, its pitch) and the profile's wing.")
     rep.manual += classes.paragraphs(table, info)
     rep.figures["class_bands"] = ("Each hand method's error band against JSBSim per aircraft: (b) thick, (a) thin.",
-                                  figures.class_bands(table))
+                                  figures.class_bands(table, LABELS))
+
+
+def _text(lo, hi):
+    return "does not apply" if not np.isfinite(lo) else f"{lo:+.1f} to {hi:+.1f}"
+
+
+def shown(table):
+    """``classes.bands``'s table as printed: the method by its label, each band as text under its header."""
+    out = pd.DataFrame({"aircraft": table["aircraft"], "class": table["class"],
+                        # Python's round of the float, as the table always printed it
+                        "mass [kg]": [round(float(m), 1) for m in table["mass_kg"]],
+                        "method": table["method"].map(LABELS)})
+    for tag in ("b", "a"):
+        for quantity, what in (("ds", "distance"), ("dt", "time")):
+            out[f"({tag}) {what} [%]"] = [_text(lo, hi) for lo, hi in
+                                          zip(table[f"{tag}_{quantity}_min_pct"], table[f"{tag}_{quantity}_max_pct"])]
+    return out

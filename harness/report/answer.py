@@ -9,11 +9,14 @@ the what-if's own cases.
 The frames read are long, one row per case x method (``cases.csv``, a what-if's ``cases.csv``):
 ``method``, ``thrust_model``, ``s_m``, ``t_s``, and columns naming the case.
 """
+from dataclasses import dataclass
+
 import numpy as np
 import pandas as pd
 
 import analytic
 from analytic import LABELS
+from harness.reconcile.manual import hand_column
 
 #: the hand methods in the document's order, then the references (compare()'s names)
 METHODS = tuple(analytic.METHODS)
@@ -46,62 +49,121 @@ def band_text(values, digits=1):
     values = values[np.isfinite(values)]
     if not len(values):
         return NOT_FLOWN
-    lo, hi = values.min(), values.max()
-    return f"{lo:+.{digits}f} to {hi:+.{digits}f}"
+    return _text(values.min(), values.max(), digits)
+
+
+def _text(lo, hi, digits):
+    return NOT_FLOWN if not np.isfinite(lo) else f"{lo:+.{digits}f} to {hi:+.{digits}f}"
+
+
+#: the answer's bands, one row per method x thrust model x basis x quantity: ``basis`` "jsbsim" (against
+#: JSBSim's v_LOF crossing) or "manual" (against the flight manual's ground roll), ``quantity`` "distance" or
+#: "time", ``err_min_pct`` and ``err_max_pct`` the smallest and largest error over the cases [%] (NaN where
+#: none lifted off), ``n`` how many cases the band spans
+BAND_COLUMNS = ["method", "thrust_model", "basis", "quantity", "err_min_pct", "err_max_pct", "n"]
+#: the thrust models as the answer shows them: (b) the run's own, (a) the document's m-file propeller
+TAGS = {"jsbsim": "(b)", "document": "(a)"}
+
+
+@dataclass(frozen=True, eq=False)      # eq=False: == on a DataFrame has no single truth value
+class Answer:
+    """The answer table's numbers, keyed by machine names; ``shown`` gives the table as printed.
+
+    Parameters
+    ----------
+    bands : DataFrame
+        ``BAND_COLUMNS``: a row per method (``METHODS``) x thrust model x basis x quantity; the "manual"
+        basis (distance only) where the manual's errors were given.
+    manual_name : str
+        How the headers and sentences name the manual of the "manual" basis.
+    """
+
+    bands: pd.DataFrame
+    manual_name: str = "the flight manual"
+
+    def band(self, method, thrust_model, basis="jsbsim", quantity="distance"):
+        """The band's row (a Series of ``BAND_COLUMNS``), or None where the answer has none (no manual)."""
+        b = self.bands
+        mine = b[(b["method"] == method) & (b["thrust_model"] == thrust_model) & (b["basis"] == basis)
+                 & (b["quantity"] == quantity)]
+        return mine.iloc[0] if len(mine) else None
+
+    def text(self, method, thrust_model, basis="jsbsim", quantity="distance"):
+        """The band as printed, "-1.0 to +2.0" (``NOT_FLOWN`` where no case lifted off), or None where absent.
+
+        Against JSBSim the reference ODE's band has two decimals: it lies within a tenth of a per cent.
+        """
+        row = self.band(method, thrust_model, basis, quantity)
+        if row is None:
+            return None
+        digits = 2 if method == "ode" and basis == "jsbsim" else 1
+        return _text(row["err_min_pct"], row["err_max_pct"], digits)
+
+    @property
+    def has_manual(self):
+        return bool((self.bands["basis"] == "manual").any())
+
+
+def _band(method, thrust_model, basis, quantity, values):
+    values = np.asarray(values, dtype=float)
+    values = values[np.isfinite(values)]
+    lo, hi = (values.min(), values.max()) if len(values) else (np.nan, np.nan)
+    return dict(method=method, thrust_model=thrust_model, basis=basis, quantity=quantity, err_min_pct=float(lo),
+                err_max_pct=float(hi), n=len(values))
 
 
 def table(jsbsim_errors, manual_errors=None, manual_name="the flight manual"):
-    """The answer table: one row per method.
+    """The answer's bands (an ``Answer``): per method and thrust model, distance and time against JSBSim.
 
     ``jsbsim_errors``: ``errors()``'s rows (any number of sources concatenated). ``manual_errors``:
     rows of ``method``, ``thrust_model``, ``ds_pct`` against the manual's ground roll, or None.
     """
     rows = []
     for m in METHODS:
-        row = {"method": LABELS[m]}
-        for thrust, tag in (("jsbsim", "(b)"), ("document", "(a)")):
+        for thrust in TAGS:
             mine = jsbsim_errors[(jsbsim_errors["method"] == m) & (jsbsim_errors["thrust_model"] == thrust)]
-            row[f"{tag} distance vs JSBSim [%]"] = band_text(mine["ds_pct"], 2 if m == "ode" else 1)
-            row[f"{tag} time vs JSBSim [%]"] = band_text(mine["dt_pct"], 2 if m == "ode" else 1)
-            row[f"_{tag} n"] = len(mine)
+            rows.append(_band(m, thrust, "jsbsim", "distance", mine["ds_pct"]))
+            rows.append(_band(m, thrust, "jsbsim", "time", mine["dt_pct"]))
         if manual_errors is not None:
-            for thrust, tag in (("jsbsim", "(b)"), ("document", "(a)")):
+            for thrust in TAGS:
                 mine = manual_errors[(manual_errors["method"] == m) & (manual_errors["thrust_model"] == thrust)]
-                row[f"{tag} vs {manual_name} [%]"] = band_text(mine["ds_pct"])
-        rows.append(row)
-    return pd.DataFrame(rows)
+                rows.append(_band(m, thrust, "manual", "distance", mine["ds_pct"]))
+    return Answer(pd.DataFrame(rows, columns=BAND_COLUMNS), manual_name)
 
 
-def sentences(answer, n_cases, manual_name="the flight manual"):
-    """One plain sentence per method, from the answer table's own bands."""
+def sentences(answer, n_cases):
+    """One plain sentence per method, from the answer's own bands as the table prints them."""
     out = []
-    for r in answer.to_dict("records"):
-        text = f"{r['method']}: "
-        b_d, b_t = r["(b) distance vs JSBSim [%]"], r["(b) time vs JSBSim [%]"]
+    manual_name = answer.manual_name
+    for m in METHODS:
+        text = f"{LABELS[m]}: "
+        b_d, b_t = answer.text(m, "jsbsim"), answer.text(m, "jsbsim", quantity="time")
         if b_d == NOT_FLOWN:
             text += "no case lifted off with the run's own thrust"
         else:
             text += (f"with the run's own thrust, aerodynamics and friction (b) its distance is {b_d} % and its time "
                      f"{b_t} % from JSBSim's v_LOF crossing")
-        a_d = r["(a) distance vs JSBSim [%]"]
+        a_d = answer.text(m, "document")
         if a_d != NOT_FLOWN:
             text += (f"; with the document's propeller model (a) {a_d} % in distance and "
-                     f"{r['(a) time vs JSBSim [%]']} % in time")
-        manual = r.get(f"(b) vs {manual_name} [%]")
+                     f"{answer.text(m, 'document', quantity='time')} % in time")
+        manual = answer.text(m, "jsbsim", "manual")
         if manual and manual != NOT_FLOWN:
-            text += f"; against {manual_name}'s ground roll {manual} % (b), {r[f'(a) vs {manual_name} [%]']} % (a)"
-        out.append(text + f" (over {r['_(b) n']} of the {n_cases} cases).")
+            text += (f"; against {manual_name}'s ground roll {manual} % (b), "
+                     f"{answer.text(m, 'document', 'manual')} % (a)")
+        out.append(text + f" (over {answer.band(m, 'jsbsim')['n']} of the {n_cases} cases).")
     return out
 
 
 def manual_errors_from_row(row_table):
-    """The hand methods against the manual's ground roll, from the flight-manual section's sea-level row."""
+    """The hand methods against the manual's ground roll, from the flight-manual section's sea-level row
+    (``harness.reconcile.manual``'s columns: ``manual_ground_roll_m`` and ``hand_column(method, tag, "s_m")``)."""
     rows = []
     for m in METHODS:
         for thrust, tag in (("jsbsim", "b"), ("document", "a")):
-            column = f"{LABELS[m]} ({tag}) [m]"
+            column = hand_column(m, tag, "s_m")
             if column in row_table:
-                pct = 100.0 * (row_table[column] / row_table["manual: ground roll [m]"] - 1.0)
+                pct = 100.0 * (row_table[column] / row_table["manual_ground_roll_m"] - 1.0)
                 rows += [{"method": m, "thrust_model": thrust, "ds_pct": float(v)} for v in pct]
     return pd.DataFrame(rows, columns=["method", "thrust_model", "ds_pct"])
 
@@ -114,7 +176,7 @@ def add(rep, sources, manual_row=None, manual_name="the 172M manual"):
     n_cases = sum(int((frame["method"] == CROSSING).sum()) for frame, _ in sources if len(frame))
     manual = manual_errors_from_row(manual_row) if manual_row is not None and len(manual_row) else None
     rep.answer = table(jsbsim, manual, manual_name)
-    rep.answer_sentences = sentences(rep.answer, n_cases, manual_name)
+    rep.answer_sentences = sentences(rep.answer, n_cases)
     rep.notes[TITLE] = (
         f"Over {n_cases} JSBSim take-offs (the matrix of the document's example and c172m over density altitude). "
         "The band is the smallest and largest error: distance and time to v_LOF against JSBSim's v_LOF crossing "
@@ -125,5 +187,15 @@ def add(rep, sources, manual_row=None, manual_name="the 172M manual"):
 
 
 def shown(answer):
-    """The table as printed: without the bookkeeping columns."""
-    return answer[[c for c in answer.columns if not c.startswith("_")]]
+    """The answer as printed: a row per method (its label), the bands as text under their display headers."""
+    rows = []
+    for m in METHODS:
+        row = {"method": LABELS[m]}
+        for thrust, tag in TAGS.items():
+            row[f"{tag} distance vs JSBSim [%]"] = answer.text(m, thrust)
+            row[f"{tag} time vs JSBSim [%]"] = answer.text(m, thrust, quantity="time")
+        if answer.has_manual:
+            for thrust, tag in TAGS.items():
+                row[f"{tag} vs {answer.manual_name} [%]"] = answer.text(m, thrust, "manual")
+        rows.append(row)
+    return pd.DataFrame(rows)

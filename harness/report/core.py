@@ -15,6 +15,7 @@ class Report:
     results: list
     cases: pd.DataFrame
     tables: dict = field(default_factory=dict)      # title -> DataFrame
+    headers: dict = field(default_factory=dict)     # title -> {column: header as printed}, where not its name
     notes: dict = field(default_factory=dict)       # title -> text under the table
     figures: dict = field(default_factory=dict)     # name -> (caption, PNG bytes)
     explanation: list = field(default_factory=list)
@@ -23,7 +24,7 @@ class Report:
     regression: str = ""
     manual: list = field(default_factory=list)      # the flight-manual section in sentences
     frames: dict = field(default_factory=dict)      # a section's long frame of cases, for the answer
-    answer: pd.DataFrame = None                     # harness.report.answer: the table the report opens with
+    answer: object = None                           # harness.report.answer.Answer: the table the report opens with
     answer_sentences: list = field(default_factory=list)
     flown: dict = field(default_factory=dict)       # flights flown for this report, by aircraft
     read: int = 0                                   # flights read from the cache (harness.runner.flightcache)

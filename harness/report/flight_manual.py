@@ -1,7 +1,88 @@
 """Against the flight manuals: the 172M chart's sea-level row, its wind and grass rules, and every cell of
-each aircraft's own take-off sheet (with the 172M sheet's climb, energy and air-segment tables)."""
+each aircraft's own take-off sheet (with the 172M sheet's climb, energy and air-segment tables).
+
+The reconcile layer's frames are keyed by machine names (``harness.reconcile.manual``, ``.sheets``); the
+headers below are how the report prints them, applied only when a table is rendered (``Report.headers``).
+"""
+from analytic import LABELS
 from harness.io import figures
 from harness.reconcile import manual, sheets
+from harness.reconcile.manual import HAND, TAGS, hand_column, hand_factor_column
+
+
+def _row_headers():
+    headers = {"oat_c": "OAT [C]", "manual_ground_roll_m": "manual: ground roll [m]"}
+    for a in manual.AIRCRAFT:
+        headers[f"jsbsim_{a}_liftoff_m"] = f"JSBSim {a}: lift-off [m]"
+        headers[f"jsbsim_{a}_liftoff_t_s"] = f"JSBSim {a}: lift-off t [s]"
+    for tag in TAGS:
+        for m in HAND:
+            headers[hand_column(m, tag, "s_m")] = f"{LABELS[m]} ({tag}) [m]"
+            headers[hand_column(m, tag, "t_s")] = f"{LABELS[m]} ({tag}) t [s]"
+    headers["manual_total_50ft_m"] = "manual: total over 50 ft [m]"
+    for a in manual.AIRCRAFT:
+        headers[f"jsbsim_{a}_screen_50ft_m"] = f"JSBSim {a}: over 50 ft [m]"
+    headers["manual_air_m"] = "manual: air distance [m]"
+    headers["manual_air_excess_power_fpm"] = "manual: air distance needs (T-D)v/W [ft/min]"
+    headers["jsbsim_c172m_air_vs_manual_pct"] = "JSBSim c172m: air distance vs manual [%]"
+    for a in manual.AIRCRAFT:
+        headers[f"jsbsim_{a}_liftoff_vs_manual_pct"] = f"JSBSim {a}: lift-off vs manual [%]"
+        headers[f"jsbsim_{a}_screen_50ft_vs_manual_pct"] = f"JSBSim {a}: over 50 ft vs manual [%]"
+    return headers
+
+
+#: ``manual.ManualSection.row``'s columns as printed
+ROW_HEADERS = _row_headers()
+#: ``manual.ManualSection.rules``'s columns as printed
+RULES_HEADERS = {"case": "case (15 C, sea level)", "manual_ground_roll_factor": "manual: ground roll factor",
+                 "jsbsim_c172m_liftoff_factor": "JSBSim c172m: lift-off factor",
+                 "manual_total_50ft_factor": "manual: over 50 ft factor",
+                 "jsbsim_c172m_screen_50ft_factor": "JSBSim c172m: over 50 ft factor",
+                 **{hand_factor_column(m, tag): f"{LABELS[m]} ({tag}) factor" for tag in TAGS for m in HAND}}
+#: ``sheets.SheetSection.cells``'s columns as printed
+CELLS_HEADERS = {"aircraft": "aircraft", "manual": "manual", "pressure_altitude_ft": "pressure altitude [ft]",
+                 "oat_c": "OAT [C]", "density_altitude_m": "density altitude [m]",
+                 "manual_ground_roll_m": "manual: ground roll [m]", "jsbsim_liftoff_m": "JSBSim: lift-off [m]",
+                 "liftoff_vs_manual_pct": "lift-off vs manual [%]",
+                 "manual_total_50ft_m": "manual: total over 50 ft [m]",
+                 "jsbsim_screen_50ft_m": "JSBSim: over 50 ft [m]",
+                 "screen_50ft_vs_manual_pct": "over 50 ft vs manual [%]",
+                 "jsbsim_liftoff_t_s": "JSBSim: lift-off t [s]", "jsbsim_screen_50ft_t_s": "JSBSim: 50 ft t [s]"}
+#: ``sheets.fly_climbs``'s columns as printed
+CLIMB_HEADERS = {"pressure_altitude_ft": "pressure altitude [ft]", "oat_c": "OAT [C]",
+                 "climb_kias": "climb speed [KIAS]", "measured_at_ft": "measured at [ft]",
+                 "table_roc_fpm": "table: rate of climb [ft/min]", "c172m_roc_fpm": "c172m: rate of climb [ft/min]",
+                 "c172m_vs_table_pct": "c172m vs table [%]",
+                 "table_vy_excess_power_fpm": "table: excess power at Vy [ft/min]",
+                 "c172m_vy_excess_power_fpm": "c172m: excess power at Vy [ft/min]"}
+#: ``sheets.energy_table``'s columns as printed
+ENERGY_HEADERS = {"pressure_altitude_ft": "pressure altitude [ft]", "oat_c": "OAT [C]",
+                  "chart_air_m": "chart's air distance [m]",
+                  "chart_air_excess_power_fpm": "chart's air asks (T-D)v/W [ft/min]",
+                  "table_vy_fpm": "climb table at Vy [ft/min]", "c172m_vy_fpm": "c172m at Vy [ft/min]",
+                  "c172m_chart_speeds_fpm": "c172m at the chart's speeds [ft/min]",
+                  "table_chart_speeds_fpm": "climb table at the chart's speeds [ft/min]",
+                  "chart_over_table": "chart asks / climb table", "table_total_m": "total the climb table gives [m]",
+                  "manual_total_50ft_m": "manual: total over 50 ft [m]",
+                  "jsbsim_c172m_screen_50ft_m": "JSBSim c172m: over 50 ft [m]",
+                  sheets.TABLE_TOTAL_ERROR: "c172m vs the climb table's total [%]",
+                  "c172m_air_segment_fpm": "c172m along its air segment [ft/min]",
+                  "table_air_segment_fpm": "climb table along c172m's air segment [ft/min]",
+                  "table_total_ge_m": "total the climb table gives in ground effect [m]",
+                  sheets.TABLE_TOTAL_GE_ERROR: "c172m vs the climb table's total in ground effect [%]",
+                  "c172m_vs_manual_total_pct": "c172m vs manual total [%]"}
+#: ``sheets.air_table``'s columns as printed (the README quotes some)
+AIR_HEADERS = {"pressure_altitude_ft": "pressure altitude [ft]", "oat_c": "OAT [C]",
+               "chart_air_m": "chart's air distance [m]", "c172m_air_m": "c172m air distance [m]",
+               sheets.AIR_VS_CHART: "c172m air vs chart [%]", "energy_gain_m": "energy height gained [m]",
+               "energy_closure_pct": "energy closure [%]",
+               sheets.GROUND_EFFECT_SHARE: "its ground effect shortens it by [%]",
+               sheets.EQ10_SHARE: "Eq. (10) instead would lengthen it by [%]",
+               sheets.LIFT_SHARE: "lift not weight: lengthens it by [%]",
+               "best_technique_air_m": "best technique out of ground effect [m]",
+               sheets.THRUST_TO_CHART: "thrust to fly the chart's air [%]",
+               sheets.GROUND_WITH_THRUST: "that thrust's ground roll change [%]",
+               "power_change_pct": "engine power, lift-off to 50 ft [%]"}
 
 MANUAL_ROW = "Against the flight manual: the 172M chart's sea-level row, 2300 lb, short field"
 MANUAL_RULES = "Against the flight manual: its wind and grass rules, as factors on the no-wind paved distance"
@@ -11,6 +92,7 @@ def add(rep, processes, case_timeout_s, aircraft_root):
     section = manual.build(processes=processes, case_timeout_s=case_timeout_s, aircraft_root=aircraft_root)
     rep.failed += section.failed
     rep.tables[MANUAL_ROW] = section.row
+    rep.headers[MANUAL_ROW] = ROW_HEADERS
     rep.notes[MANUAL_ROW] = (
         "The JSBSim aircraft lift off and pass 50 ft; the hand methods end at the manual's lift-off speed, 52 KIAS "
         "= 56.4 KCAS by its airspeed calibration: (a) the document's aeroplane and m-file thrust, (b) c172m's polar "
@@ -21,6 +103,7 @@ def add(rep, processes, case_timeout_s, aircraft_root):
     rep.manual = manual.paragraphs(section)
     add_sheets(rep, processes, case_timeout_s, aircraft_root)
     rep.tables[MANUAL_RULES] = section.rules
+    rep.headers[MANUAL_RULES] = RULES_HEADERS
     rep.notes[MANUAL_RULES] = (
         "The chart's notes: -10 % per 9 kt of headwind, +10 % per 2 kt of tailwind up to 10 kt, +15 % of the ground "
         "roll on dry grass (Table 2 grass, mu = 0.05, here). Each factor is the distance with the wind or grass over "
@@ -39,6 +122,7 @@ def add_sheets(rep, processes, case_timeout_s, aircraft_root):
     # the manual's sea-level row flies c172m's and c172_roll's sea-level cells: a failed one is listed once
     rep.failed += [f for f in section.failed if f not in rep.failed]
     rep.tables[SHEET_CELLS] = section.cells
+    rep.headers[SHEET_CELLS] = CELLS_HEADERS
     rep.notes[SHEET_CELLS] = (
         "c172m and c172_roll at 2300 lb against the 172M chart (flaps up, lift-off 52 KIAS, 59 KIAS at 50 ft), "
         "c172p at 2400 lb against the 172P chart (flaps 10 deg, 51 and 56 KIAS), each flying its manual's "
@@ -49,10 +133,12 @@ def add_sheets(rep, processes, case_timeout_s, aircraft_root):
         f"c172_roll, the document's aeroplane, flies the sea-level row only (above it its C_D0 = 0.10 cannot climb "
         f"to 50 ft); the rest of its sheet is one `{sheets.rest_of_sheet_command('c172_roll')}` away.")
     rep.tables[SHEET_CLIMB] = section.climbs
+    rep.headers[SHEET_CLIMB] = CLIMB_HEADERS
     rep.notes[SHEET_CLIMB] = (
         "Steady climbs at the table's speeds (KIAS through the manual's airspeed calibration), measured from 100 to "
         "650 ft above the runway where the speed is held; the table is taken at the mean height flown. Not fitted.")
     rep.tables[SHEET_ENERGY] = section.energy
+    rep.headers[SHEET_ENERGY] = ENERGY_HEADERS
     rep.notes[SHEET_ENERGY] = (
         "Excess power (T - D) v / W in ft/min. The chart's air distance (total minus ground roll) asks for the "
         "energy height from 52 KIAS on the runway to 59 KIAS at 50 ft over its length (analytic/energy.py). The "
@@ -62,6 +148,7 @@ def add_sheets(rep, processes, case_timeout_s, aircraft_root):
         "excess power. It has no ground effect: c172m's own air segment, which accelerates in ground effect "
         "before it climbs, is shorter than that estimate.")
     rep.tables[SHEET_AIR] = section.air
+    rep.headers[SHEET_AIR] = AIR_HEADERS
     rep.notes[SHEET_AIR] = (
         "Each run's work of thrust (T cos alpha) and drag along the path, lift-off to 50 ft, against the energy "
         "height it gained (harness/sim/air_segment.py): 'energy closure' checks the books. The candidates for "

@@ -4,7 +4,7 @@ import html
 from pathlib import Path
 
 from harness.io import output
-from harness.io.render import CSS, html_table, markdown_table
+from harness.io.render import CSS, html_table, markdown_table, with_headers
 from harness.report.answer import TITLE, shown
 from harness.report.deviations import DEVIATIONS
 
@@ -24,7 +24,7 @@ def render_markdown(rep):
     for title, df in rep.tables.items():
         lines += ["", f"## {title}"]
         if len(df):
-            lines += ["", markdown_table(df)]
+            lines += ["", markdown_table(with_headers(df, rep.headers.get(title)))]
         if title in rep.notes:
             lines += ["", rep.notes[title]]
     lines += ["", "## Figures", ""] + [f"- `figures/{name}.png`: {cap}" for name, (cap, _) in rep.figures.items()]
@@ -48,7 +48,7 @@ def render_html(rep):
         parts.append("<h2>Failed cases</h2><ul>" + "".join(
             f"<li class='failed'>{e(label)}: FAILED: {e(err)}</li>" for label, err in rep.failed) + "</ul>")
     for title, df in rep.tables.items():
-        parts.append(f"<h2>{e(title)}</h2>" + (html_table(df) if len(df) else ""))
+        parts.append(f"<h2>{e(title)}</h2>" + (html_table(with_headers(df, rep.headers.get(title))) if len(df) else ""))
         if title in rep.notes:
             parts.append(f"<p>{e(rep.notes[title])}</p>")
     parts.append("<h2>Figures</h2>")

@@ -3,21 +3,37 @@
 A ``Spec`` names a model as a worker loads it (``load_session``'s arguments); a ``Flight`` is one
 case of it, ``case_fn(session, payload)``; ``fly_case`` is the take-off case of a batch.
 """
+from __future__ import annotations
+
 import pickle
+from collections.abc import Callable
 from dataclasses import dataclass, field
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
 
 from harness.sim.session import Session
+
+if TYPE_CHECKING:      # the executor's record; an import at run time would make the leaf depend on it
+    from harness.runner.executor import Outcome
+
+#: a case function: the worker's loaded session and a case's payload (pickled to it), its answer (pickled back)
+CaseFn = Callable[[Session, Any], Any]
 
 
 @dataclass(frozen=True)
 class Spec:
-    """What a worker loads: ``load_session``'s arguments."""
+    """What a worker loads: ``load_session``'s arguments.
+
+    ``root``: the JSBSim root (None: the project's); ``aircraft_root``: a folder of the user's own aircraft,
+    searched first; ``script``: a user's take-off script (``harness.sim.userscript``), or None for the
+    harness's own.
+    """
 
     aircraft: str
     rate_hz: float = 120.0
-    root: object = None
-    aircraft_root: object = None
-    script: object = None
+    root: str | Path | None = None
+    aircraft_root: str | Path | None = None
+    script: str | Path | None = None
 
 
 @dataclass(frozen=True)
@@ -29,9 +45,9 @@ class Flight:
     """
 
     spec: Spec
-    case_fn: object
-    payload: object
-    then: object = field(default=None, compare=False)
+    case_fn: CaseFn
+    payload: Any
+    then: Callable[[Outcome], list[Flight]] | None = field(default=None, compare=False)
 
     @property
     def key(self):

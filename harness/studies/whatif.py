@@ -24,7 +24,7 @@ from analytic import atmosphere, build_case
 from analytic.sweep import run_many, stack_cases
 from analytic.thrust import TabulatedThrust, TabulatedThrusts
 from harness.io import cache, output
-from harness.reconcile.compare import document_inputs, matched_case, matched_inputs
+from harness.reconcile.compare import MatchedInputs, document_inputs, matched_case, matched_inputs
 from harness.runner.batch import executor_for
 from harness.runner.executor import CASE_TIMEOUT_S
 from harness.runner.worker import Flight, Spec
@@ -65,8 +65,9 @@ def failed_rows(given, keys, error):
 def flown_payload(given, keys, result):
     """What a worker sends back for one flown case: JSBSim's rows and the inputs of (a) and (b).
 
-    A few kB (the matched thrust table is most of it), JSON as it is, so the cache stores it
-    as it comes; the hand methods run on all cases at once in the parent (``reconcile``).
+    A few kB (the matched thrust table, a ``MatchedInputs``, is most of it), pickled to the parent and
+    stored in the cache as JSON (``_as_json``); the hand methods run on all cases at once in the parent
+    (``reconcile``).
     """
     base = dict(given, **_resolved(result, keys))
     df = result.timehistory
@@ -124,12 +125,13 @@ def _sweeps(inputs):
     document = (build_case(**{k: _column([d[k] for d in documents]) for k in documents[0]}).case
                 if documents else None)
     matched = [d["jsbsim"] for d in inputs]
-    keys = matched[0]["keys"]
-    if any(m["keys"].keys() != keys.keys() or m["keys"]["ground_effect"] != keys["ground_effect"] for m in matched):
+    first = matched[0]
+    if any(m.keys.keys() != first.keys.keys() or m.ground_effect != first.ground_effect for m in matched):
         raise ValueError("the matched cases differ in their keys or ground-effect law")
-    base = build_case(**{k: _column([m["keys"][k] for m in matched]) for k in keys}).case
-    tables = TabulatedThrusts([TabulatedThrust(m["airspeed_mps"], m["thrust_n"]) for m in matched])
-    return document, replace(base, thrust=tables, g_mps2=np.array([m["g_mps2"] for m in matched]))
+    base = build_case(**{k: _column([m.keys[k] for m in matched]) for k in first.keys},
+                      ground_effect=first.ground_effect).case
+    tables = TabulatedThrusts([TabulatedThrust(m.airspeed_mps, m.thrust_n) for m in matched])
+    return document, replace(base, thrust=tables, g_mps2=np.array([m.g_mps2 for m in matched]))
 
 
 def reconcile(payloads):
@@ -187,16 +189,24 @@ def fly_and_reconcile(session, payload):
         output.write_run(result, keep_dir)
     flown = flown_payload(given, keys, result)
     if cache_key is not None:      # at once, by the worker: an interrupted grid keeps what it flew
-        cache.store(cache_key, flown, cache_folder)
+        cache.store(cache_key, _as_json(flown), cache_folder)
     return flown
 
 
+def _as_json(flown):
+    """A flown case as the cache writes it: its ``MatchedInputs`` as a dict (``json`` writes no dataclass)."""
+    inputs = flown["inputs"]
+    if inputs is None:
+        return flown
+    return dict(flown, inputs=dict(inputs, jsbsim=inputs["jsbsim"].as_json()))
+
+
 def _compact(flown):
-    """A cached case with its thrust table as arrays again (JSON gives lists of Python floats)."""
+    """A cached case as a worker sends it: its ``MatchedInputs`` again, the thrust table as arrays (JSON gives
+    lists of Python floats)."""
     matched = flown and flown.get("inputs") and flown["inputs"]["jsbsim"]
     if matched:
-        for name in ("airspeed_mps", "thrust_n"):
-            matched[name] = np.asarray(matched[name], dtype=float)
+        flown["inputs"]["jsbsim"] = MatchedInputs.from_json(matched)
     return flown
 
 
