@@ -3,15 +3,18 @@
 Exit codes: 0 success, 1 a run that did not reach its goal, 2 bad input (with a
 one-line message naming the field, no traceback).
 """
+from __future__ import annotations
+
 import argparse
 import os
 import sys
+from collections.abc import Sequence
 
 from harness.commands.defaults import DEFAULT_AIRCRAFT
 from harness.runner.executor import CASE_TIMEOUT_S
 
 
-def _processes(text):
+def _processes(text: str) -> int:
     """--processes: a whole number of worker processes, at least 1."""
     try:
         n = int(text)
@@ -22,19 +25,19 @@ def _processes(text):
     return n
 
 
-def _case_options(p):
+def _case_options(p: argparse.ArgumentParser) -> None:
     p.add_argument("--case", metavar="FILE.toml", help="case file with the keys of the README")
     p.add_argument("--set", metavar="KEY=VALUE", action="append", default=[],
                    help="override one case key (repeatable)")
 
 
-def _script_option(p):
+def _script_option(p: argparse.ArgumentParser) -> None:
     p.add_argument("--script", default=None, metavar="FILE.xml",
                    help="fly your own JSBSim take-off script as written (its aircraft, initial condition, events "
                         "and pilot) under the harness's recorder, events, run checks and reconciliation")
 
 
-def _aircraft_options(p, what="fly"):
+def _aircraft_options(p: argparse.ArgumentParser, what: str = "fly") -> None:
     from harness.sim.aircraft import known_aircraft
     found = known_aircraft()
     p.add_argument("--aircraft", default=None, metavar="NAME",
@@ -46,7 +49,7 @@ def _aircraft_options(p, what="fly"):
                         "searched first: your own aircraft, or your own copy of the project's")
 
 
-def build_parser():
+def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="harness", description=__doc__.splitlines()[0])
     sub = parser.add_subparsers(dest="command", required=True)
     hand = sub.add_parser("hand", help="every hand method of the document on one case")
@@ -147,7 +150,7 @@ def build_parser():
     return parser
 
 
-def main(argv=None):
+def main(argv: Sequence[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
     try:

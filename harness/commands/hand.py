@@ -1,12 +1,20 @@
 """``harness hand``: every hand method of the document on one case, as a table or JSON."""
+from __future__ import annotations
+
+import argparse
+from collections.abc import Mapping
+from typing import Any
+
 import numpy as np
 
-from analytic import LABELS, METHODS, build_case, run_all
+from analytic import LABELS, METHODS, GroundRoll, build_case, run_all
 from analytic.atmosphere import density_altitude_m
+from analytic.inputs import Inputs
 from harness.io import output
 
 
-def hand_results(keys, regulatory_wind=False):
+def hand_results(keys: Mapping[str, Any], regulatory_wind: bool = False
+                 ) -> tuple[Inputs, dict[str, GroundRoll], dict[str, float]]:
     """Resolve the keys and run every method: (Inputs, {method: GroundRoll}, derived quantities)."""
     inputs = build_case(regulatory_wind=regulatory_wind, **keys)
     case = inputs.case
@@ -27,7 +35,7 @@ def hand_results(keys, regulatory_wind=False):
     return inputs, results, derived
 
 
-def to_json(inputs, results, derived):
+def to_json(inputs: Inputs, results: Mapping[str, GroundRoll], derived: Mapping[str, float]) -> str:
     return output.to_json({
         "inputs": inputs.values,
         "derived": derived,
@@ -35,7 +43,7 @@ def to_json(inputs, results, derived):
     })
 
 
-def to_table(inputs, results, derived):
+def to_table(inputs: Inputs, results: Mapping[str, GroundRoll], derived: Mapping[str, float]) -> str:
     ref = results["ode"]
     v = inputs.values
     lines = [
@@ -56,7 +64,7 @@ def to_table(inputs, results, derived):
     return "\n".join(lines)
 
 
-def main(args):
+def main(args: argparse.Namespace) -> int:
     from harness.io.caseio import gather
 
     keys = gather(args.case, args.set)

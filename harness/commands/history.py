@@ -1,4 +1,7 @@
 """``harness history``: a nightly figure over time, printed and (``--plot``) plotted."""
+from __future__ import annotations
+
+import argparse
 from pathlib import Path
 
 from harness.io import figures, history, output
@@ -7,7 +10,7 @@ from harness.io.render import markdown_table
 DEFAULT_HISTORY = Path("results") / "history.sqlite"
 
 
-def main(args):
+def main(args: argparse.Namespace) -> int:
     path = Path(args.history) if args.history else DEFAULT_HISTORY
     if not path.is_file():
         raise ValueError(f"--history {path}: no history database here (`harness nightly` writes one)")

@@ -1,4 +1,8 @@
 """``harness limit``: the largest mass (or pressure altitude, OAT, tailwind) a runway allows."""
+from __future__ import annotations
+
+import argparse
+
 from analytic import LABELS
 from harness.commands.defaults import DEFAULT_AIRCRAFT
 from harness.io import output
@@ -8,7 +12,7 @@ from harness.studies.limit import NoAnswer, solve
 EXIT_NO_ANSWER = 1
 
 
-def main(args):
+def main(args: argparse.Namespace) -> int:
     fixed = gather(args.case, args.set)
     try:
         answer = solve(args.aircraft or DEFAULT_AIRCRAFT, args.solve, args.available_m, args.distance, args.factor,

@@ -6,6 +6,9 @@ baseline, suite or tolerance file, named). Writes ``DIR/nightly.md``, ``DIR/nigh
 ``DIR/figures.csv`` (this run's figures, the baseline's format), the JUnit file if asked, and
 one run in the history database (one transaction).
 """
+from __future__ import annotations
+
+import argparse
 import base64
 import datetime as dt
 import html
@@ -14,7 +17,9 @@ import os
 import shutil
 import sys
 import time
+from collections.abc import Iterable, Mapping, Sequence
 from pathlib import Path
+from typing import Any
 
 import pandas as pd
 
@@ -24,6 +29,7 @@ from harness.io.junit import write_junit
 from harness.io.render import CSS, html_table, markdown_table
 from harness.regression.nightly import (
     FIGURE_NAMES,
+    Check,
     baseline_checks,
     case_id,
     change_pct,
@@ -32,7 +38,15 @@ from harness.regression.nightly import (
     invariant_checks,
     what_changed,
 )
-from harness.regression.suite import DEFAULT_SUITE, SuiteError, load_suite, load_tolerances, tolerance_for
+from harness.regression.suite import (
+    DEFAULT_SUITE,
+    Group,
+    SuiteError,
+    Tolerance,
+    load_suite,
+    load_tolerances,
+    tolerance_for,
+)
 from harness.sim.aircraft import JSBSIM_ROOT, get_profile
 from harness.sim.paths import CHECKOUT
 
@@ -44,7 +58,7 @@ HEADLINE = ("jsbsim_liftoff.s_m", "ode(jsbsim).s_m", "jsbsim_screen_50ft.s_m", "
 EXIT_MOVED = 1
 
 
-def load_baseline(folder):
+def load_baseline(folder: str | Path) -> tuple[pd.DataFrame, list[Tolerance], dict[str, Any]]:
     """(figures, tolerances, provenance) of a baseline folder; ``SuiteError`` naming the file."""
     folder = Path(folder)
     cases = folder / "cases.csv"
@@ -68,7 +82,7 @@ def load_baseline(folder):
     return base, tolerances, before
 
 
-def run_provenance(suite_path, groups, aircraft_root):
+def run_provenance(suite_path: str | Path, groups: Iterable[Group], aircraft_root: str | Path | None) -> dict[str, Any]:
     """The commit, the versions and the hash of every file the suite's runs read, named as in a checkout."""
     hashes = provenance.file_hashes([(JSBSIM_ROOT, ["engine", "systems", "scripts", "suites", "profiles"]),
                                      (Path(provenance.__file__).resolve().parents[2], ["analytic", "harness"])])
@@ -86,7 +100,8 @@ def run_provenance(suite_path, groups, aircraft_root):
             "file_hashes": hashes, "suite": str(suite_path), "suite_hash": provenance.file_hash(suite_path)}
 
 
-def write_baseline(folder, figures, prov, reason, summary_md):
+def write_baseline(folder: str | Path, figures: pd.DataFrame, prov: Mapping[str, Any], reason: str,
+                   summary_md: str) -> None:
     """Rewrite the baseline folder in one move: a full new folder, then two renames.
 
     The tolerances (and any other file) are carried over; a new folder gets the project's.
@@ -111,13 +126,14 @@ def write_baseline(folder, figures, prov, reason, summary_md):
     shutil.rmtree(old, ignore_errors=True)
 
 
-def _checks_frame(checks):
+def _checks_frame(checks: Iterable[Check]) -> pd.DataFrame:
     return pd.DataFrame([dict(kind=c.kind, group=c.group, case=c.case, check=c.name, baseline=c.baseline,
                               now=c.now, tolerance=c.tolerance, message=c.message, known=c.skipped)
                          for c in checks])
 
 
-def render(checks, changes, trend_png, prov, exit_code, update_reason=None):
+def render(checks: Sequence[Check], changes: Sequence[str], trend_png: bytes | None, prov: Mapping[str, Any],
+           exit_code: int, update_reason: str | None = None) -> tuple[str, str]:
     failed = [c for c in checks if not c.ok and not c.skipped]
     known = [c for c in checks if not c.ok and c.skipped]
     moved = [c for c in failed if c.kind == "baseline"]
@@ -175,7 +191,7 @@ def render(checks, changes, trend_png, prov, exit_code, update_reason=None):
     return "\n".join(md), "\n".join(page)
 
 
-def _trend(history_path, groups):
+def _trend(history_path: str | Path, groups: Iterable[Group]) -> bytes | None:
     firsts = {g.name: g.cases[0] for g in groups if g.cases}
     frames = []
     for name, (aircraft, given, _) in firsts.items():
@@ -187,7 +203,7 @@ def _trend(history_path, groups):
     return plots.nightly_trends(frame, "headline figures, nightly history") if len(frame) else None
 
 
-def main(args):
+def main(args: argparse.Namespace) -> int:
     suite_path = Path(args.suite) if args.suite else DEFAULT_SUITE
     baseline_dir = Path(args.baseline) if args.baseline else DEFAULT_BASELINE
     history_path = Path(args.history) if args.history else DEFAULT_HISTORY

@@ -4,13 +4,17 @@ Each value says where it came from: the profile file (``takeoff.toml`` beside th
 project's ``profiles/NAME.toml``), the model files, a measurement on the loaded model (the
 wheels' start height, the senses of rudder and steering, the scaled pitch gains), or a default.
 """
+from __future__ import annotations
+
+import argparse
 import json
+from typing import Any
 
 from harness.sim import units
 from harness.sim.session import Session
 
 
-def rows(session):
+def rows(session: Session) -> list[tuple[str, Any, str, str]]:
     """``[(key, value, unit, source)]`` of a loaded session's profile and measurements."""
     p, m, src = session.profile, session.model, session.profile.sources
     out = [("aircraft folder", str(p.aircraft_dir), "", "found: " + ("the jsbsim package" if p.from_package
@@ -50,7 +54,7 @@ def rows(session):
     return out
 
 
-def main(args):
+def main(args: argparse.Namespace) -> int:
     session = Session(args.name, aircraft_root=args.aircraft_root)
     try:
         table = rows(session)

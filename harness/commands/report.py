@@ -4,6 +4,9 @@ Every number in the report comes from the analytic and harness APIs (``run_matri
 ``compare``, the methods); the sections (``harness.report``, one module each) arrange them into
 tables, figures and sentences. The explanation is written from the numbers of the run, not canned.
 """
+from __future__ import annotations
+
+import argparse
 import sys
 from pathlib import Path
 
@@ -13,7 +16,7 @@ from harness.report.render import write_report
 from harness.sim.aircraft import get_profile
 
 
-def main(args):
+def main(args: argparse.Namespace) -> int:
     aircraft = tuple(a.strip() for a in args.aircraft.split(",") if a.strip()) if args.aircraft else CLASS_AIRCRAFT
     if args.aircraft is not None and not aircraft:
         raise ValueError("--aircraft: give one or more aircraft names, comma-separated")

@@ -1,8 +1,14 @@
 """``harness run`` and ``harness compare``: one JSBSim take-off, alone or against the hand methods."""
+from __future__ import annotations
+
+import argparse
 import sys
+from collections.abc import Mapping
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
+import pandas as pd
 
 from analytic import LABELS
 from harness.commands.defaults import DEFAULT_AIRCRAFT
@@ -11,10 +17,13 @@ from harness.io.caseio import gather
 from harness.reconcile.compare import NO_PROPELLER, compare, gap_budget, matched_ode_m
 from harness.runner.batch import run_batch
 
+if TYPE_CHECKING:
+    from harness.sim.timehistory import RunResult
+
 EXIT_NO_LIFT_OFF = 1
 
 
-def _fly(args):
+def _fly(args: argparse.Namespace) -> RunResult:
     """One take-off, flown in a worker process: a crash of JSBSim comes back as one line."""
     keys = gather(args.case, args.set)
     aircraft = args.aircraft if (args.aircraft or args.script) else DEFAULT_AIRCRAFT
@@ -28,7 +37,7 @@ def _fly(args):
     raise RuntimeError(outcome.error)
 
 
-def _verdict(args, result):
+def _verdict(args: argparse.Namespace, result: RunResult) -> int:
     """Exit code of a run; a run that is not a valid take-off says why in one line on stderr."""
     if result.status == "ok":
         return 0
@@ -36,7 +45,7 @@ def _verdict(args, result):
     return EXIT_NO_LIFT_OFF
 
 
-def run_main(args):
+def run_main(args: argparse.Namespace) -> int:
     result = _fly(args)
     output.write_run(result, args.out)
     print(result.summary())
@@ -46,7 +55,7 @@ def run_main(args):
     return _verdict(args, result)
 
 
-def comparison_table(result, table, budget):
+def comparison_table(result: RunResult, table: pd.DataFrame, budget: Mapping[str, float]) -> str:
     ev = result.events
     lines = [result.summary(), "",
              f"JSBSim: v_LOF crossing s = {ev['v_lof_crossing']['s_m']:.1f} m, t = {ev['v_lof_crossing']['t_s']:.2f} s"
@@ -73,7 +82,7 @@ def comparison_table(result, table, budget):
     return "\n".join(lines)
 
 
-def compare_main(args):
+def compare_main(args: argparse.Namespace) -> int:
     result = _fly(args)
     if result.events["v_lof_crossing"] is None or result.checks.get("broken"):
         print(result.summary())

@@ -6,9 +6,14 @@ ground roll and total over 50 ft when both are on the grid, each hand method's e
 JSBSim over the grid, and the cases that failed with their reasons. Every case is written,
 the failed ones too; the files land atomically once everything is computed.
 """
+from __future__ import annotations
+
+import argparse
 import base64
 import html
+from collections.abc import Iterable, Mapping, Sequence
 from pathlib import Path
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 import pandas as pd
@@ -24,11 +29,15 @@ from harness.studies import spread
 from harness.studies.grid import parse_grid
 from harness.studies.whatif import run_grid
 
+if TYPE_CHECKING:
+    from harness.studies.grid import GridCase
+    from harness.studies.sampling import Dist
+
 EXIT_SOME_FAILED = 1
 UNITS = {"si": ("m", 1.0), "us": ("ft", 1.0 / units.FT_M)}
 
 
-def manual_tables(frame, unit="si"):
+def manual_tables(frame: pd.DataFrame, unit: str = "si") -> dict[str, pd.DataFrame]:
     """Rows pressure altitude, columns OAT: JSBSim's lift-off and 50 ft distances, if both are axes.
 
     Other axes (mass, wind, surface) give one table per combination. Empty where the grid has no
@@ -54,7 +63,7 @@ def manual_tables(frame, unit="si"):
     return tables
 
 
-def method_errors(frame):
+def method_errors(frame: pd.DataFrame) -> pd.DataFrame:
     """Each hand method's error against JSBSim's v_LOF crossing over the grid: distance and time [%]."""
     axes = list(frame.attrs.get("axes", ()))
     # the columns it reads, not every column of every row: a copy of the rows is a copy per case
@@ -76,7 +85,7 @@ def method_errors(frame):
     return out
 
 
-def answer_section(frame, case_columns):
+def answer_section(frame: pd.DataFrame, case_columns: Iterable[str]) -> tuple[pd.DataFrame, list[str], str] | None:
     """The table the what-if page opens with (``harness.report.answer``), over the what-if's own cases."""
     columns = [c for c in case_columns if c in frame.columns]
     if not columns or not (frame["method"] == answer.CROSSING).any():
@@ -97,7 +106,7 @@ SENSITIVITY_UNITS = {"density_altitude_m": (1000.0 * units.FT_M, "per 1000 ft of
                      "slope_deg": (1.0, "per degree of uphill slope"), "oat_c": (10.0, "per 10 C")}
 
 
-def _rule_of_thumb(axis, frame):
+def _rule_of_thumb(axis: str, frame: pd.DataFrame) -> str:
     """The document's section 8 trends (s ~ m^2, s ~ 1/rho^2) and Eq. (12) for wind, at the grid's middle."""
     from analytic import atmosphere
     ok = frame[(frame.method == "jsbsim_liftoff") & (frame.status == "ok")]
@@ -115,7 +124,7 @@ def _rule_of_thumb(axis, frame):
     return ""
 
 
-def sensitivities(frame):
+def sensitivities(frame: pd.DataFrame) -> pd.DataFrame:
     """How much JSBSim's lift-off distance and the methods' s_G change per unit of each numeric axis.
 
     The hand methods end at the run's v_R (a fixed calibrated speed), so they compare with JSBSim's
@@ -146,7 +155,7 @@ def sensitivities(frame):
     return pd.DataFrame(rows)
 
 
-def whatif_figures(frame):
+def whatif_figures(frame: pd.DataFrame) -> dict[str, bytes]:
     """The distance against density altitude (small multiples), the flight-manual style chart, and each
     method's error map over the grid: PNG bytes by caption."""
     axes = list(frame.attrs.get("axes", ()))
@@ -163,7 +172,10 @@ def whatif_figures(frame):
     return out
 
 
-def render(frame, tables, errors, failed, aircraft, unit, pngs=None, notes=(), dists=None, args=None, opening=None):
+def render(frame: pd.DataFrame, tables: Mapping[str, pd.DataFrame], errors: pd.DataFrame,
+           failed: Sequence[tuple[str, str]], aircraft: str, unit: str, pngs: Mapping[str, bytes] | None = None,
+           notes: Sequence[str] = (), dists: Mapping[str, Dist] | None = None, args: argparse.Namespace | None = None,
+           opening: tuple[pd.DataFrame, list[str], str] | None = None) -> tuple[str, str]:
     over = ", ".join(frame.attrs["axes"]) or "no grid axis"
     if dists:
         over += (f"; {args.samples} {args.sampler} samples (seed {args.seed}) of "
@@ -204,7 +216,8 @@ def render(frame, tables, errors, failed, aircraft, unit, pngs=None, notes=(), d
     return "\n".join(md), "\n".join(page)
 
 
-def sampled_sections(frame, dists, grid_axes, sampler, n_base, seed):
+def sampled_sections(frame: pd.DataFrame, dists: Mapping[str, Dist], grid_axes: Sequence[str], sampler: str,
+                     n_base: int, seed: int) -> tuple[dict[str, pd.DataFrame], list[str], dict[str, bytes]]:
     """The spread of a sampled what-if: {title: DataFrame}, warnings, figures (issue 11).
 
     With grid axes, every statistic is per grid cell.
@@ -242,7 +255,8 @@ def sampled_sections(frame, dists, grid_axes, sampler, n_base, seed):
     return sections, warnings, pngs
 
 
-def _sampled_cases(args, fixed, axes):
+def _sampled_cases(args: argparse.Namespace, fixed: Mapping[str, Any],
+                   axes: Mapping[str, Sequence[Any]]) -> tuple[dict[str, Dist], list[GridCase]]:
     from harness.studies.grid import grid_cases
     from harness.studies.sampling import check_ranges, draw, parse_samples, sample_cases
     from harness.studies.whatif import aircraft_limits
@@ -263,7 +277,7 @@ def _sampled_cases(args, fixed, axes):
     return dists, sample_cases(dists, samples, grid_cases(axes, fixed) if axes else [({}, dict(fixed))])
 
 
-def main(args):
+def main(args: argparse.Namespace) -> int:
     from harness.sim import userscript
     from harness.studies.whatif import run_cases
     if args.script:

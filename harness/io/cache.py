@@ -19,13 +19,17 @@ baseline). Pickles are code: the cache is the user's own folder, as Python's own
 Where: ``$TAKEOFF_HARNESS_CACHE``, else ``$XDG_CACHE_HOME/takeoff-harness``, else
 ``~/.cache/takeoff-harness``.
 """
+from __future__ import annotations
+
 import hashlib
 import json
 import os
 import pickle
 import re
+from collections.abc import Iterable, Mapping
 from functools import lru_cache
 from pathlib import Path
+from typing import Any
 
 from harness.io import provenance
 from harness.io.output import _plain, atomic_write_bytes, atomic_write_text
@@ -33,7 +37,7 @@ from harness.io.output import _plain, atomic_write_bytes, atomic_write_text
 PACKAGES = ("jsbsim", "numpy", "scipy", "pandas")
 
 
-def cache_dir():
+def cache_dir() -> Path:
     explicit = os.environ.get("TAKEOFF_HARNESS_CACHE")
     if explicit:
         return Path(explicit)
@@ -41,33 +45,33 @@ def cache_dir():
     return Path(base) / "takeoff-harness"
 
 
-def _digest(hashes):
+def _digest(hashes: Any) -> str:
     return hashlib.sha256(json.dumps(hashes, sort_keys=True).encode()).hexdigest()
 
 
 @lru_cache(maxsize=None)
-def code_hash():
+def code_hash() -> str:
     """The source of ``analytic/`` and ``harness/`` (as ``provenance.file_hashes`` hashes it)."""
     here = Path(__file__).resolve().parents[2]
     return _digest(provenance.file_hashes([(here, ["analytic", "harness"])]))
 
 
-def versions():
+def versions() -> dict[str, str]:
     return provenance.versions(PACKAGES)
 
 
-def case_key(context, case):
+def case_key(context: Mapping[str, Any], case: Any) -> str:
     """The cache key of one case: ``context`` (aircraft, rate, hashes, versions) and the case itself."""
     text = json.dumps({"context": context, "case": case}, sort_keys=True, default=str)
     return hashlib.sha256(text.encode()).hexdigest()
 
 
-def holds(key, folder=None):
+def holds(key: str, folder: str | Path | None = None) -> bool:
     """Whether the cache has an entry for ``key`` (``load`` reads it)."""
     return (Path(folder or cache_dir()) / f"{key}.json").is_file()
 
 
-def load(key, folder=None):
+def load(key: str, folder: str | Path | None = None) -> Any:
     path = Path(folder or cache_dir()) / f"{key}.json"
     try:
         return json.loads(path.read_text())
@@ -75,7 +79,7 @@ def load(key, folder=None):
         return None
 
 
-def store(key, rows, folder=None):
+def store(key: str, rows: Any, folder: str | Path | None = None) -> None:
     # NaN stays NaN (Python's json reads it back): a distance not reached is not a number
     atomic_write_text(Path(folder or cache_dir()) / f"{key}.json", json.dumps(_plain(rows)))
 
@@ -89,7 +93,7 @@ READ_SUFFIXES = (".xml", ".py", ".toml", ".csv")
 _FILE_ATTRIBUTE = re.compile(r"""\bfile\s*=\s*["']([^"']+)["']""")
 
 
-def _tree_hashes(folder, relative_to):
+def _tree_hashes(folder: str | Path, relative_to: str | Path) -> dict[str, str]:
     folder = Path(folder)
     if not folder.is_dir():
         return {}
@@ -97,7 +101,7 @@ def _tree_hashes(folder, relative_to):
             if f.is_file() and f.suffix in READ_SUFFIXES and "__pycache__" not in f.parts}
 
 
-def _sibling_folders(aircraft_dir):
+def _sibling_folders(aircraft_dir: str | Path) -> list[Path]:
     """The other aircraft folders beside ``aircraft_dir`` whose files its XML files include."""
     aircraft_dir = Path(aircraft_dir).resolve()
     out = set()
@@ -109,7 +113,7 @@ def _sibling_folders(aircraft_dir):
     return sorted(out)
 
 
-def aircraft_hash(aircraft_dir, profile_file, root):
+def aircraft_hash(aircraft_dir: str | Path, profile_file: str | Path | None, root: str | Path) -> str:
     """Every file one aircraft's runs may read: its folder, the folders of other aircraft its XML includes,
     its profile, and the root's ``SHARED`` folders; nothing of the other aircraft."""
     aircraft_dir = Path(aircraft_dir)
@@ -120,19 +124,19 @@ def aircraft_hash(aircraft_dir, profile_file, root):
     return _digest(hashes)
 
 
-def files_hash(paths):
+def files_hash(paths: Iterable[str | Path]) -> str:
     """The hash of some files' contents by their names (a missing file hashes as missing)."""
     return _digest({str(p): provenance.file_hash(p) if Path(p).is_file() else None for p in paths})
 
 
-def load_pickle(key, folder):
+def load_pickle(key: str, folder: str | Path) -> Any:
     try:
         return pickle.loads((Path(folder) / f"{key}.pickle").read_bytes())
     except (OSError, pickle.UnpicklingError, EOFError, AttributeError, ImportError, TypeError, ValueError):
         return None    # absent, cut short or from another version of the code: flown again
 
 
-def store_pickle(key, value, folder):
+def store_pickle(key: str, value: Any, folder: str | Path) -> None:
     # not fsynced: an entry lost to a power cut is flown again; rename keeps a cut-short one out
     atomic_write_bytes(Path(folder) / f"{key}.pickle", pickle.dumps(value, protocol=pickle.HIGHEST_PROTOCOL),
                        durable=False)

@@ -3,13 +3,17 @@
 Both end in ``analytic.inputs.build_case``; every error is a ValueError whose text
 names the key (or the file) and the reason.
 """
+from __future__ import annotations
+
 import tomllib
+from collections.abc import Iterable
 from pathlib import Path
+from typing import Any
 
 from analytic.inputs import _STRING_KEYS, KEYS
 
 
-def parse_set(items):
+def parse_set(items: Iterable[str] | None) -> dict[str, float | str]:
     """``["mass_kg=900", "surface=grass"]`` -> {"mass_kg": 900.0, "surface": "grass"}."""
     out = {}
     for item in items or ():
@@ -29,7 +33,7 @@ def parse_set(items):
     return out
 
 
-def read_case_file(path):
+def read_case_file(path: str | Path) -> dict[str, Any]:
     """Read a flat TOML case file of ``KEYS`` (e.g. ``mass_kg = 950.0``)."""
     path = Path(path)
     try:
@@ -49,7 +53,7 @@ def read_case_file(path):
     return data
 
 
-def gather(case_file=None, set_items=None):
+def gather(case_file: str | Path | None = None, set_items: Iterable[str] | None = None) -> dict[str, Any]:
     """Keys from a case file, then --set overrides on top."""
     keys = read_case_file(case_file) if case_file else {}
     keys.update(parse_set(set_items))

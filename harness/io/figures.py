@@ -3,9 +3,13 @@
 Every figure takes the numbers the analytic and harness APIs returned; none computes a
 result of its own beyond what it plots.
 """
+from __future__ import annotations
+
 import io
 import struct
 import zlib
+from collections.abc import Iterable, Iterator, Mapping, Sequence
+from typing import TYPE_CHECKING, Any
 
 import matplotlib
 import matplotlib.lines
@@ -21,6 +25,14 @@ from analytic import euler, ode_reference  # noqa: E402
 from analytic.methods import ode_time_history  # noqa: E402
 from harness.sim import units  # noqa: E402
 
+if TYPE_CHECKING:
+    import pandas as pd
+    from matplotlib.figure import Figure
+    from numpy.typing import NDArray
+
+    from analytic import Takeoff
+    from harness.sim.timehistory import RunResult
+
 EVENT_STYLE = {"v_lof_crossing": ("v_LOF crossing", "tab:red"), "nose_off": ("nose-off", "tab:purple"),
                "liftoff": ("lift-off", "tab:green"), "screen_50ft": ("50 ft", "tab:gray")}
 
@@ -35,21 +47,21 @@ MAX_WIDTH_IN = 10.4
 TEXT_KEY = b"smallest-text-pt"
 
 
-def _smallest_text_pt(fig):
+def _smallest_text_pt(fig: Figure) -> float:
     """The smallest font size of any text the figure draws (titles, labels, ticks, legends) [pt]."""
     sizes = [t.get_fontsize() for t in fig.findobj(matplotlib.text.Text)
              if t.get_visible() and t.get_text().strip() and t.figure is not None]
     return min(sizes) if sizes else np.nan
 
 
-def _with_text_chunk(png, key, value):
+def _with_text_chunk(png: bytes, key: bytes, value: str) -> bytes:
     """The PNG with a tEXt chunk ``key=value`` after its header (IHDR is always 25 bytes after the signature)."""
     data = key + b"\0" + value.encode("ascii")
     chunk = struct.pack(">I", len(data)) + b"tEXt" + data + struct.pack(">I", zlib.crc32(b"tEXt" + data))
     return png[:33] + chunk + png[33:]
 
 
-def png_text_size(png):
+def png_text_size(png: bytes) -> tuple[int, float, float]:
     """``(width [px], smallest text [pt], smallest text as the page shows it [pt])`` of a figure ``_png`` wrote.
 
     The page shows a figure at its width up to ``SHOWN_WIDTH_PX`` and scales a wider one down; a CSS
@@ -65,7 +77,7 @@ def png_text_size(png):
     return width, smallest, shown_px * 0.75
 
 
-def _png(fig):
+def _png(fig: Figure) -> bytes:
     buf = io.BytesIO()
     # no Software tag: the report must not carry any URL, not even inside an image
     fig.savefig(buf, format="png", dpi=DPI, bbox_inches="tight", metadata={"Software": None})
@@ -74,13 +86,13 @@ def _png(fig):
     return _with_text_chunk(buf.getvalue(), TEXT_KEY, f"{smallest:.2f}")
 
 
-def _euler_history(case, dt_s):
+def _euler_history(case: Takeoff, dt_s: float) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
     from analytic import euler_table
     df = euler_table(case, dt_s=dt_s)
     return df["t_n"].to_numpy(), df["v_G,n"].to_numpy(), df["s_n"].to_numpy()
 
 
-def time_histories(result, matched, document, euler_dt_s):
+def time_histories(result: RunResult, matched: Takeoff, document: Takeoff, euler_dt_s: float) -> bytes:
     """v_G(t) and s(t): JSBSim against Euler and the reference ODE, (b) matched and (a) document."""
     df = result.timehistory
     end = result.events["screen_50ft"]["t_s"] if result.events["screen_50ft"] else df["t_s"].max()
@@ -112,7 +124,7 @@ def time_histories(result, matched, document, euler_dt_s):
     return _png(fig)
 
 
-def forces_against_speed(result, document, matched):
+def forces_against_speed(result: RunResult, document: Takeoff, matched: Takeoff) -> bytes:
     """T, D, F_f and the excess thrust over ground speed; the constant excess Eq. (5) assumes."""
     fig, axes = plt.subplots(1, 2, figsize=(MAX_WIDTH_IN, 4.5), sharey=True)
     for ax, case, title in ((axes[0], document, "(a) document: m-file thrust"),
@@ -138,7 +150,7 @@ def forces_against_speed(result, document, matched):
     return _png(fig)
 
 
-def thrust_curves(runs, document):
+def thrust_curves(runs: Iterable[RunResult], document: Takeoff) -> bytes:
     """Thrust over airspeed: the m-file model against the JSBSim propellers."""
     fig, ax = plt.subplots(figsize=(7, 4.5))
     v_air = np.linspace(0.0, float(document.v_lof_tas_mps), 200)
@@ -156,12 +168,14 @@ def thrust_curves(runs, document):
     return _png(fig)
 
 
-def ground_roll_bars(labels, values_m, colors, poh_m, title):
+def ground_roll_bars(labels: Sequence[str], values_m: Sequence[float], colors: Sequence[str], poh_m: float,
+                     title: str) -> bytes:
     """s_G per method as bars, with the flight manual's figure as a line (PNG)."""
     return _png(ground_roll_bars_figure(labels, values_m, colors, poh_m, title))
 
 
-def ground_roll_bars_figure(labels, values_m, colors, poh_m, title):
+def ground_roll_bars_figure(labels: Sequence[str], values_m: Sequence[float], colors: Sequence[str], poh_m: float,
+                            title: str) -> Figure:
     fig, ax = plt.subplots(figsize=(9, 4.5))
     x = np.arange(len(labels))
     ax.bar(x, values_m, color=colors)
@@ -180,13 +194,13 @@ def ground_roll_bars_figure(labels, values_m, colors, poh_m, title):
     return fig
 
 
-def euler_convergence(case, steps_s):
+def euler_convergence(case: Takeoff, steps_s: Sequence[float]) -> tuple[bytes, NDArray[np.float64]]:
     """|Euler - reference ODE| against dt on log axes, with a first-order slope: (PNG, errors)."""
     fig, errors = euler_convergence_figure(case, steps_s)
     return _png(fig), errors
 
 
-def euler_convergence_figure(case, steps_s):
+def euler_convergence_figure(case: Takeoff, steps_s: Sequence[float]) -> tuple[Figure, NDArray[np.float64]]:
     ref = float(ode_reference(case).s_m)
     errors = np.array([abs(float(euler(case, dt_s=dt).s_m) - ref) for dt in steps_s])
     fig, ax = plt.subplots(figsize=(6, 4.5))
@@ -204,7 +218,8 @@ def euler_convergence_figure(case, steps_s):
     return fig, errors
 
 
-def distance_vs_density_altitude(frame, title, methods=("eq5", "eq23", "ode"), labels=None):
+def distance_vs_density_altitude(frame: pd.DataFrame, title: str, methods: Sequence[str] = ("eq5", "eq23", "ode"),
+                                 labels: Mapping[str, str] | None = None) -> bytes:
     """Distance against density altitude, one panel per OAT offset: JSBSim and hand methods (a), (b).
 
     ``frame`` is a what-if frame (``harness.studies.whatif``): rows per case x method with
@@ -251,7 +266,7 @@ MOST_LINES = 6
 MOST_PANELS = 3
 
 
-def _spread_values(values, most=MOST_LINES):
+def _spread_values(values: Iterable[Any], most: int = MOST_LINES) -> list[Any]:
     """At most ``most`` of the distinct ``values``, sorted and evenly spaced, the first and the last among them."""
     values = sorted(set(values))
     if len(values) <= most:
@@ -259,17 +274,17 @@ def _spread_values(values, most=MOST_LINES):
     return [values[i] for i in np.unique(np.round(np.linspace(0, len(values) - 1, most)).astype(int))]
 
 
-def _held_value(values):
+def _held_value(values: Iterable[Any]) -> Any:
     """The value an axis not drawn is held at: the middle of its sorted values (the first of names)."""
     values = sorted(set(values))
     return values[0] if isinstance(values[0], str) else values[(len(values) - 1) // 2]
 
 
-def _value_text(value):
+def _value_text(value: Any) -> str:
     return f"{value:g}" if isinstance(value, (int, float, np.floating, np.integer)) else str(value)
 
 
-def _line_colours(values):
+def _line_colours(values: Sequence[Any]) -> dict[Any, Any]:
     """A colour per value, none repeated: a sequential map for numbers, categorical colours for names."""
     if values and isinstance(values[0], str):
         return {v: f"C{k}" for k, v in enumerate(values)}
@@ -278,7 +293,8 @@ def _line_colours(values):
     return {v: cmap(a) for v, a in zip(values, at)}
 
 
-def _lines_and_bands(frame, x, colour_axis, rest):
+def _lines_and_bands(frame: pd.DataFrame, x: str, colour_axis: str | None,
+                     rest: Sequence[str]) -> tuple[list[Any], list[Any], dict[str, Any], list[tuple[Any, ...]]]:
     """What a what-if panel draws: for each value of ``colour_axis`` shown (``_spread_values``), the line at
     the ``rest`` axes' held values and the band of the distance over the rest, each against ``x``.
 
@@ -301,19 +317,19 @@ def _lines_and_bands(frame, x, colour_axis, rest):
     return shown, every, held, out
 
 
-def _legend_below(fig, handles, title):
+def _legend_below(fig: Figure, handles: Sequence[Any], title: str | None) -> None:
     """The legend outside the data, under the panels (constrained layout keeps it clear of them)."""
     fig.legend(handles=handles, loc="outside lower center", ncol=min(len(handles), 4), fontsize=8,
                title=title, title_fontsize=8, frameon=False)
 
 
-def _colour_title(colour_axis, shown, every):
+def _colour_title(colour_axis: str | None, shown: Sequence[Any], every: Sequence[Any]) -> str | None:
     if colour_axis is None:
         return None
     return colour_axis + ("" if len(shown) == len(every) else f" ({len(shown)} of its {len(every)} values)")
 
 
-def _held_text(held, band):
+def _held_text(held: Mapping[str, Any], band: bool) -> str:
     if not held:
         return ""
     return ("lines at " + ", ".join(f"{a} = {_value_text(v)}" for a, v in held.items())
@@ -325,13 +341,13 @@ WHATIF_FIGURE_COLUMNS = ("method", "thrust_model", "s_m", "density_altitude_m", 
                          "mass_kg")
 
 
-def _valid_rows(frame, axes):
+def _valid_rows(frame: pd.DataFrame, axes: Sequence[str]) -> pd.DataFrame:
     """The valid runs' rows, only the columns the figures read: a copy per case, not of every column."""
     columns = [c for c in dict.fromkeys([*axes, *WHATIF_FIGURE_COLUMNS]) if c in frame.columns]
     return frame.loc[frame["status"] == "ok", columns]
 
 
-def whatif_distance_lines_figure(frame, axes, labels):
+def whatif_distance_lines_figure(frame: pd.DataFrame, axes: Sequence[str], labels: Mapping[str, str]) -> Figure:
     """Small multiples, one panel per series (JSBSim and the hand methods): distance against density
     altitude (or the first grid axis), a line per value of the next grid axis (at most ``MOST_LINES``,
     evenly spaced, a colour each), the other axes held at their middle value, with the band of the
@@ -374,12 +390,12 @@ def whatif_distance_lines_figure(frame, axes, labels):
     return fig
 
 
-def whatif_distance_lines(frame, axes, labels):
+def whatif_distance_lines(frame: pd.DataFrame, axes: Sequence[str], labels: Mapping[str, str]) -> bytes:
     """``whatif_distance_lines_figure`` as PNG bytes."""
     return _png(whatif_distance_lines_figure(frame, axes, labels))
 
 
-def whatif_manual_chart_figure(frame, axes):
+def whatif_manual_chart_figure(frame: pd.DataFrame, axes: Sequence[str]) -> Figure | None:
     """Flight-manual style: JSBSim's ground roll and total over 50 ft against OAT, a line per pressure altitude
     (at most ``MOST_LINES``, evenly spaced), a panel per mass (at most ``MOST_PANELS``: the lightest, the
     heaviest and one between), any other axis held at its first valid value, stated above; None without both
@@ -427,21 +443,22 @@ def whatif_manual_chart_figure(frame, axes):
     return fig
 
 
-def whatif_manual_chart(frame, axes):
+def whatif_manual_chart(frame: pd.DataFrame, axes: Sequence[str]) -> bytes | None:
     """``whatif_manual_chart_figure`` as PNG bytes, or None."""
     fig = whatif_manual_chart_figure(frame, axes)
     return None if fig is None else _png(fig)
 
 
-def _thin_ticks(values, most=8):
+def _thin_ticks(values: Sequence[Any], most: int = 8) -> tuple[list[int], list[str]]:
     """Every k-th tick so that at most ``most`` are labelled: (positions, labels)."""
     step = max(1, -(-len(values) // most))
     at = list(range(0, len(values), step))
     return at, [f"{values[i]:.4g}" if not isinstance(values[i], str) else values[i] for i in at]
 
 
-def whatif_error_map(frame, axes, labels, methods=(("ode", "jsbsim"), ("eq23", "jsbsim"), ("eq5", "jsbsim"),
-                                                   ("eq23", "document"))):
+def whatif_error_map(frame: pd.DataFrame, axes: Sequence[str], labels: Mapping[str, str],
+                     methods: Sequence[tuple[str, str]] = (("ode", "jsbsim"), ("eq23", "jsbsim"), ("eq5", "jsbsim"),
+                                                           ("eq23", "document"))) -> bytes:
     """Each method's error against JSBSim's distance to v_R over the first two grid axes (mean over the rest),
     two by two."""
     ok = _valid_rows(frame, axes)
@@ -478,7 +495,7 @@ def whatif_error_map(frame, axes, labels, methods=(("ode", "jsbsim"), ("eq23", "
 MAX_RUN_TICKS = 12
 
 
-def nightly_trends(series, title):
+def nightly_trends(series: pd.DataFrame, title: str) -> bytes:
     """Each headline figure over the nightly history: one panel per figure, a line per case."""
     names = list(dict.fromkeys(series["figure"]))
     fig, axes = plt.subplots(len(names), 1, figsize=(9, 2.4 * len(names)), squeeze=False, sharex=True)
@@ -501,7 +518,8 @@ def nightly_trends(series, title):
     return _png(fig)
 
 
-def _sample_series(frame, pairs, labels):
+def _sample_series(frame: pd.DataFrame, pairs: Iterable[tuple[str, str]],
+                   labels: Mapping[str, str]) -> Iterator[tuple[str, NDArray[np.float64]]]:
     for method, tm in pairs:
         rows = frame[(frame.method == method) & (frame.thrust_model == tm) & (frame.status == "ok")]
         s = rows["s_m"].dropna().to_numpy()
@@ -511,7 +529,7 @@ def _sample_series(frame, pairs, labels):
             yield name, s
 
 
-def sample_histograms(frame, pairs, labels):
+def sample_histograms(frame: pd.DataFrame, pairs: Sequence[tuple[str, str]], labels: Mapping[str, str]) -> bytes:
     """The distances over the samples as histograms, one panel per distance."""
     series = list(_sample_series(frame, pairs, labels))
     cols = 2
@@ -529,7 +547,7 @@ def sample_histograms(frame, pairs, labels):
     return _png(fig)
 
 
-def sample_ecdfs(frame, pairs, labels):
+def sample_ecdfs(frame: pd.DataFrame, pairs: Sequence[tuple[str, str]], labels: Mapping[str, str]) -> bytes:
     """The empirical CDFs of the same distances on one axes."""
     fig, ax = plt.subplots(figsize=(9, 5))
     for name, s in _sample_series(frame, pairs, labels):
@@ -544,7 +562,7 @@ def sample_ecdfs(frame, pairs, labels):
     return _png(fig)
 
 
-def manual_sheet_errors(cells):
+def manual_sheet_errors(cells: pd.DataFrame) -> bytes:
     """Each aircraft's error against its own manual's sheet, against density altitude: ground roll and total.
 
     ``cells`` is ``harness.reconcile.sheets.SheetSection.cells``: one row per aircraft and cell.
@@ -565,7 +583,7 @@ def manual_sheet_errors(cells):
     return _png(fig)
 
 
-def class_bands(table, labels=None):
+def class_bands(table: pd.DataFrame, labels: Mapping[str, str] | None = None) -> bytes:
     """Each hand method's distance error band against JSBSim, per aircraft: (b) bars, (a) hollow bars.
 
     ``table`` is ``harness.reconcile.classes.bands``: one row per aircraft x method; three methods a row.

@@ -16,10 +16,14 @@ Each run is written in one transaction (``BEGIN IMMEDIATE``): a run killed befor
 leaves the history as it was, and two nightlies at once take turns (SQLite's own locking,
 waited for up to ``LOCK_TIMEOUT_S``) instead of corrupting it.
 """
+from __future__ import annotations
+
 import json
 import sqlite3
+from collections.abc import Iterable, Mapping
 from contextlib import closing
 from pathlib import Path
+from typing import Any
 
 import pandas as pd
 
@@ -61,7 +65,7 @@ CREATE TABLE IF NOT EXISTS baseline_updates (
 """
 
 
-def _connect(path):
+def _connect(path: str | Path) -> sqlite3.Connection:
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     conn = sqlite3.connect(path, timeout=LOCK_TIMEOUT_S, isolation_level=None)
@@ -69,12 +73,19 @@ def _connect(path):
     return conn
 
 
-def _real(x):
+def _real(x: float) -> float | None:
     x = float(x)
     return None if x != x else x      # NaN (not reached) is stored as NULL
 
 
-def record_run(path, run, results, updates=()):
+#: a ``results`` row: grp, case_id, figure, value, baseline, tolerance, status
+ResultRow = tuple[str, str, str, float, float, float, str]
+#: an ``updates`` row: grp, case_id, figure, old, new
+UpdateRow = tuple[str, str, str, float, float]
+
+
+def record_run(path: str | Path, run: Mapping[str, Any], results: Iterable[ResultRow],
+               updates: Iterable[UpdateRow] = ()) -> int:
     """Append one run (dict of the ``runs`` columns) with its results and updates; returns its id.
 
     ``results``: rows (grp, case_id, figure, value, baseline, tolerance, status); ``updates``:
@@ -105,12 +116,12 @@ def record_run(path, run, results, updates=()):
     return run_id
 
 
-def glob_literal(text):
+def glob_literal(text: str) -> str:
     """A GLOB pattern that matches ``text`` only: its *, ? and [ each in brackets."""
     return "".join(f"[{c}]" if c in "*?[" else c for c in text)
 
 
-def runs(path):
+def runs(path: str | Path) -> pd.DataFrame:
     """The ``runs`` table as a DataFrame (empty when there is no history yet)."""
     if not Path(path).exists():
         return pd.DataFrame(columns=["id", "time_utc", "git_commit", "kind", "exit_code", "reason"])
@@ -118,7 +129,7 @@ def runs(path):
         return pd.read_sql_query("SELECT * FROM runs ORDER BY id", conn)
 
 
-def series(path, figure="*", case="*"):
+def series(path: str | Path, figure: str = "*", case: str = "*") -> pd.DataFrame:
     """Every stored value of the figures and cases matching the glob patterns, oldest first."""
     if not Path(path).exists():
         return pd.DataFrame(columns=["run_id", "time_utc", "git_commit", "grp", "case_id", "figure", "value"])
@@ -130,7 +141,7 @@ def series(path, figure="*", case="*"):
             conn, params=(figure, case))
 
 
-def updates(path):
+def updates(path: str | Path) -> pd.DataFrame:
     """The ``baseline_updates`` table with each update's time."""
     if not Path(path).exists():
         return pd.DataFrame(columns=["run_id", "time_utc", "grp", "case_id", "figure", "old", "new", "reason"])

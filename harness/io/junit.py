@@ -1,10 +1,27 @@
 """JUnit XML, the report format CI systems show natively: one ``<testcase>`` per check."""
+from __future__ import annotations
+
 import xml.etree.ElementTree as ET
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Protocol
 
 from harness.io.output import atomic_write_bytes
 
 
-def junit_xml(checks, suite_name="harness nightly", time_s=0.0):
+class Check(Protocol):
+    """What a testcase reads of a check (``harness.regression.nightly.Check``, a floor above io)."""
+
+    kind: str
+    group: str
+    case: str
+    name: str
+    ok: bool
+    message: str
+    skipped: str
+
+
+def junit_xml(checks: Sequence[Check], suite_name: str = "harness nightly", time_s: float = 0.0) -> bytes:
     """The XML of a list of ``harness.regression.nightly.Check`` (bytes).
 
     A testcase is named by the case and the figure; its class is ``nightly.<group>.<kind>``.
@@ -30,5 +47,5 @@ def junit_xml(checks, suite_name="harness nightly", time_s=0.0):
     return ET.tostring(root, encoding="utf-8", xml_declaration=True) + b"\n"
 
 
-def write_junit(path, checks, time_s=0.0):
+def write_junit(path: str | Path, checks: Sequence[Check], time_s: float = 0.0) -> None:
     atomic_write_bytes(path, junit_xml(checks, time_s=time_s))

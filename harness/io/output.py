@@ -3,6 +3,8 @@
 An interrupted run therefore leaves either the previous file or the new one, never
 a half-written one.
 """
+from __future__ import annotations
+
 import contextlib
 import csv
 import io
@@ -10,14 +12,19 @@ import json
 import os
 import re
 import tempfile
+from collections.abc import Iterator
 from pathlib import Path
+from typing import IO, TYPE_CHECKING, Any
 
 import numpy as np
 import pandas as pd
 
+if TYPE_CHECKING:
+    from harness.sim.timehistory import RunResult
+
 
 @contextlib.contextmanager
-def atomic_file(path, mode="wb", durable=True):
+def atomic_file(path: str | Path, mode: str = "wb", durable: bool = True) -> Iterator[IO[Any]]:
     """``with atomic_file(path) as f:`` writes go to a temporary file beside ``path``, renamed to it when
     the block ends without an error; on an error the temporary file goes and ``path`` is as it was.
     ``durable``: fsync first, so that the file survives a power cut too (a cache entry, which can be
@@ -38,17 +45,17 @@ def atomic_file(path, mode="wb", durable=True):
         raise
 
 
-def atomic_write_bytes(path, data, durable=True):
+def atomic_write_bytes(path: str | Path, data: bytes, durable: bool = True) -> None:
     """Write ``data`` to ``path`` through a temporary file and a rename (``atomic_file``)."""
     with atomic_file(path, "wb", durable) as f:
         f.write(data)
 
 
-def atomic_write_text(path, text):
+def atomic_write_text(path: str | Path, text: str) -> None:
     atomic_write_bytes(path, text.encode("utf-8"))
 
 
-def _plain(x):
+def _plain(x: Any) -> Any:
     if isinstance(x, dict):
         return {k: _plain(v) for k, v in x.items()}
     if isinstance(x, (list, tuple)):
@@ -60,18 +67,18 @@ def _plain(x):
     return x
 
 
-def to_json(data):
+def to_json(data: Any) -> str:
     return json.dumps(_plain(data), indent=2, allow_nan=False)
 
 
-def write_json(path, data):
+def write_json(path: str | Path, data: Any) -> None:
     atomic_write_text(path, to_json(data) + "\n")
 
 
 CSV_FLOAT_FORMAT = "%.12g"
 
 
-def csv_text(df, float_format=CSV_FLOAT_FORMAT, header=True):
+def csv_text(df: pd.DataFrame, float_format: str = CSV_FLOAT_FORMAT, header: bool = True) -> str:
     """``df.to_csv(index=False, float_format=float_format)``, character for character, formatted a row at a
     time where every column holds numbers: a run's time history (30 columns, a thousand rows or more) then
     takes a fraction of the time pandas' formatter takes, value by value."""
@@ -97,7 +104,7 @@ _NAN_FIELD = re.compile(r"(?<![^,\n])nan(?![^,\n])")
 CSV_BLOCK_ROWS = 20_000
 
 
-def write_csv(path, df):
+def write_csv(path: str | Path, df: pd.DataFrame) -> None:
     """``csv_text(df)`` written atomically, a block of ``CSV_BLOCK_ROWS`` rows at a time: a 100 000-case
     what-if's rows are some 250 MB of text, which a parent that keeps a few kB a case must not hold at once."""
     with atomic_file(path, "w") as f:
@@ -105,7 +112,7 @@ def write_csv(path, df):
             f.write(csv_text(df.iloc[start:start + CSV_BLOCK_ROWS], header=start == 0))
 
 
-def write_run(result, out_dir):
+def write_run(result: RunResult, out_dir: str | Path) -> None:
     """DIR/timehistory.csv, DIR/events.json and DIR/run.json of one JSBSim take-off."""
     out = Path(out_dir)
     write_csv(out / "timehistory.csv", result.timehistory)

@@ -1,7 +1,10 @@
 """Where a result comes from: the commit, the package versions, the hash of every input file."""
+from __future__ import annotations
+
 import hashlib
 import platform
 import subprocess
+from collections.abc import Iterable, Sequence
 from importlib import metadata
 from pathlib import Path
 
@@ -10,7 +13,7 @@ from harness.sim.aircraft import REPO_ROOT
 PACKAGES = ("jsbsim", "numpy", "scipy", "pandas", "matplotlib")
 
 
-def git_commit():
+def git_commit() -> str:
     """HEAD of the checkout (marked when the work tree differs), or why there is none."""
     try:
         commit = subprocess.run(["git", "rev-parse", "HEAD"], cwd=REPO_ROOT, capture_output=True, text=True,
@@ -22,7 +25,7 @@ def git_commit():
         return "unknown (not a git checkout)"
 
 
-def versions(packages=PACKAGES):
+def versions(packages: Iterable[str] = PACKAGES) -> dict[str, str]:
     """The Python version and each package's, or "not installed"."""
     out = {"python": platform.python_version()}
     for package in packages:
@@ -33,7 +36,7 @@ def versions(packages=PACKAGES):
     return out
 
 
-def file_hashes(roots):
+def file_hashes(roots: Iterable[tuple[str | Path, Sequence[str]]]) -> dict[str, str]:
     """{name relative to its root: sha256 (16 hex digits)} of the .xml, .py and .toml files.
 
     ``roots``: (root, [subfolders]) pairs; the names are the same in a checkout and an install,
@@ -53,5 +56,5 @@ def file_hashes(roots):
     return out
 
 
-def file_hash(path):
+def file_hash(path: str | Path) -> str:
     return hashlib.sha256(Path(path).read_bytes()).hexdigest()[:16]

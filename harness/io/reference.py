@@ -2,7 +2,10 @@
 
 Every figure there carries its source; this module only converts units.
 """
+from __future__ import annotations
+
 from functools import lru_cache
+from typing import Any
 
 import pandas as pd
 
@@ -14,7 +17,7 @@ FOLDER = JSBSIM_ROOT / "reference"
 
 
 @lru_cache(maxsize=None)
-def poh_c172m_sea_level():
+def poh_c172m_sea_level() -> pd.DataFrame:
     """The 172M take-off chart's sea-level row: ``oat_c, ground_roll_m, total_50ft_m, source``."""
     df = pd.read_csv(FOLDER / "poh_c172m_takeoff_sea_level.csv")
     return pd.DataFrame({"oat_c": df["oat_c"].astype(float),
@@ -24,14 +27,14 @@ def poh_c172m_sea_level():
 
 
 @lru_cache(maxsize=None)
-def poh_c172m_figures():
+def poh_c172m_figures() -> dict[str, float]:
     """name -> value (in the unit of the file's ``unit`` column) of ``poh_c172m_figures.csv``."""
     df = pd.read_csv(FOLDER / "poh_c172m_figures.csv")
     return dict(zip(df["name"], df["value"].astype(float)))
 
 
 @lru_cache(maxsize=None)
-def poh_c172m_sheet():
+def poh_c172m_sheet() -> pd.DataFrame:
     """The 172M take-off chart, 2300 lb, every cell it prints:
     ``pressure_altitude_m, oat_c, ground_roll_m, total_50ft_m``.
 
@@ -42,12 +45,12 @@ def poh_c172m_sheet():
 
 
 @lru_cache(maxsize=None)
-def poh_c172p_sheet():
+def poh_c172p_sheet() -> pd.DataFrame:
     """The 172P take-off chart, 2400 lb, flaps 10 deg, every cell it prints (as ``poh_c172m_sheet``)."""
     return _sheet("poh_c172p_takeoff_2400lb.csv")
 
 
-def _sheet(name):
+def _sheet(name: str) -> pd.DataFrame:
     df = pd.read_csv(FOLDER / name)
     return pd.DataFrame({"pressure_altitude_ft": df["pressure_altitude_ft"].astype(float),
                          "pressure_altitude_m": df["pressure_altitude_ft"] * units.FT_M,
@@ -58,7 +61,7 @@ def _sheet(name):
 
 
 @lru_cache(maxsize=None)
-def poh_c172m_climb():
+def poh_c172m_climb() -> pd.DataFrame:
     """The 172M climb table, 2300 lb, standard temperature:
     ``pressure_altitude_m, oat_c, climb_kias, rate_of_climb_mps``."""
     df = pd.read_csv(FOLDER / "poh_c172m_climb.csv")
@@ -72,26 +75,26 @@ def poh_c172m_climb():
 
 
 @lru_cache(maxsize=None)
-def poh_c172p_figures():
+def poh_c172p_figures() -> dict[str, float]:
     """name -> value of ``poh_c172p_figures.csv`` (the 172P chart header: weight, flaps, speeds)."""
     df = pd.read_csv(FOLDER / "poh_c172p_figures.csv")
     return dict(zip(df["name"], df["value"].astype(float)))
 
 
 @lru_cache(maxsize=None)
-def document_figures():
+def document_figures() -> pd.DataFrame:
     """The reference document's printed figures (section 11, Bild 6, Bild 7), each row with its source."""
     df = pd.read_csv(FOLDER / "document_figures.csv")
     df["headwind_kt"] = df["headwind_kt"].astype(float)
     return df
 
 
-def document_table(name, method):
+def document_table(name: str, method: str) -> dict[tuple[Any, float], float]:
     """``{(surface, headwind_kt): value}`` of one printed quantity and method (``document_figures.csv``)."""
     df = document_figures()
     rows = df[(df["name"] == name) & (df["method"] == method)]
     return {(r.surface, r.headwind_kt): float(r.value) for r in rows.itertuples()}
 
 
-def document_value(name, method, surface="concrete", headwind_kt=0.0):
+def document_value(name: str, method: str, surface: str = "concrete", headwind_kt: float = 0.0) -> float:
     return document_table(name, method)[(surface, float(headwind_kt))]

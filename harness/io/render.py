@@ -1,22 +1,27 @@
 """Tables as Markdown and HTML, and the pages' style: one renderer for the report and the what-if page."""
+from __future__ import annotations
+
 import html
+from collections.abc import Mapping
+from typing import Any
 
 import numpy as np
+import pandas as pd
 
 
-def fmt(x):
+def fmt(x: Any) -> str:
     if isinstance(x, (float, np.floating)):
         return "" if np.isnan(x) else f"{x:.2f}" if abs(x) < 10 else f"{x:.1f}"
     return str(x)
 
 
-def with_headers(df, headers=None):
+def with_headers(df: pd.DataFrame, headers: Mapping[str, str] | None = None) -> pd.DataFrame:
     """``df`` with its columns under the headers a rendered table prints (``{column: header}``; a column not
     in ``headers`` keeps its name): frames are keyed by machine names, a page by what a reader reads."""
     return df.rename(columns=headers) if headers else df
 
 
-def markdown_table(df):
+def markdown_table(df: pd.DataFrame) -> str:
     head = "| " + " | ".join(str(c) for c in df.columns) + " |"
     rule = "|" + "|".join("---" for _ in df.columns) + "|"
     body = ["| " + " | ".join(fmt(v).replace("|", "/") for v in row) + " |" for row in df.itertuples(index=False)]
@@ -39,7 +44,7 @@ MAX_COLUMNS = 12
 KEY_COLUMNS = 3
 
 
-def _key_width(df):
+def _key_width(df: pd.DataFrame) -> int | None:
     """How many leading columns it takes to tell the rows apart (None if KEY_COLUMNS do not)."""
     for k in range(1, min(KEY_COLUMNS, len(df.columns) - 1) + 1):
         if not df.iloc[:, :k].duplicated().any():
@@ -47,7 +52,7 @@ def _key_width(df):
     return None
 
 
-def transposed(df):
+def transposed(df: pd.DataFrame) -> tuple[list[str], list[list[Any]]]:
     """The table turned: a column per row, named by the leading columns that tell the rows apart, and a
     row per other column."""
     k = _key_width(df)
@@ -57,7 +62,7 @@ def transposed(df):
     return head, body
 
 
-def html_table(df):
+def html_table(df: pd.DataFrame) -> str:
     if len(df.columns) > MAX_COLUMNS and len(df.columns) > len(df) and _key_width(df):
         head, body = transposed(df)
         cells = "".join(f"<th>{html.escape(c)}</th>" for c in head)

@@ -8,8 +8,15 @@ where the aircraft has propellers, is set against JSBSim's distance and time to 
 the band is the smallest and largest error over the aircraft's cases. The class is what the model
 files say (engines, propeller or jet, fixed or variable pitch) and the profile's word on the wing.
 """
+from __future__ import annotations
+
+from collections.abc import Callable, Iterable, Mapping, Sequence
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
 import numpy as np
 import pandas as pd
+from numpy.typing import ArrayLike
 
 import analytic
 from analytic import LABELS
@@ -20,13 +27,17 @@ from harness.runner.executor import CASE_TIMEOUT_S
 from harness.runner.worker import Flight, Spec
 from harness.sim.units import KT_MPS
 
+if TYPE_CHECKING:
+    from harness.runner.executor import Outcome
+    from harness.sim.session import Session
+
 SURFACES = ("concrete", "grass")
 HEADWINDS_KT = (0.0, 10.0)
 #: the hand methods of the table, in the document's order (compare()'s names)
 METHODS = tuple(analytic.METHODS)
 
 
-def describe(session, _payload=None):
+def describe(session: Session, _payload: Any = None) -> dict[str, Any]:
     """A worker's answer: the aircraft's class and the mass it takes off at [kg], and why."""
     m, p = session.model, session.profile
     engines = session.xml.engines
@@ -60,21 +71,22 @@ def describe(session, _payload=None):
 REGULATORY_WIND = False
 
 
-def _cases(aircraft, described):
+def _cases(aircraft: str, described: Mapping[str, Any]) -> list[Case]:
     """An aircraft's small matrix at the take-off mass its description gives."""
     return [Case(aircraft, s, w, extra=(("mass_kg", round(described["mass_kg"], 3)),))
             for s in SURFACES for w in HEADWINDS_KT]
 
 
-def flights(aircraft, aircraft_root=None):
+def flights(aircraft: Iterable[str], aircraft_root: str | Path | None = None) -> list[Flight]:
     """What ``build`` flies, for a flight plan: each description, and on it the aircraft's matrix."""
-    def then(aircraft):
+    def then(aircraft: str) -> Callable[[Outcome], list[Flight]]:
         return lambda outcome: (matrix.flights(_cases(aircraft, outcome.value), REGULATORY_WIND, aircraft_root)
                                 if outcome.ok else [])
     return [Flight(Spec(a, aircraft_root=aircraft_root), describe, None, then=then(a)) for a in aircraft]
 
 
-def _describe_all(aircraft, aircraft_root, case_timeout_s):
+def _describe_all(aircraft: Iterable[str], aircraft_root: str | Path | None,
+                  case_timeout_s: float) -> tuple[dict[str, dict[str, Any]], list[tuple[str, str]]]:
     out, failed = {}, []
     for a in aircraft:
         outcome = executor_for(a, 1, describe, 1, aircraft_root=aircraft_root,
@@ -86,13 +98,13 @@ def _describe_all(aircraft, aircraft_root, case_timeout_s):
     return out, failed
 
 
-def _band(x):
+def _band(x: ArrayLike) -> tuple[float, float]:
     x = np.asarray(x, dtype=float)
     x = x[np.isfinite(x)]
     return (float(np.min(x)), float(np.max(x))) if len(x) else (np.nan, np.nan)
 
 
-def bands(frame, info):
+def bands(frame: pd.DataFrame, info: Mapping[str, Mapping[str, Any]]) -> pd.DataFrame:
     """One row per aircraft x method: its distance and time error bands against JSBSim, (b) and (a) [%].
 
     Columns: ``aircraft``, ``class``, ``mass_kg``, ``method`` (an ``analytic.METHODS`` id) and, per thrust
@@ -119,8 +131,11 @@ def bands(frame, info):
     return pd.DataFrame(rows)
 
 
-def build(aircraft, processes=None, case_timeout_s=CASE_TIMEOUT_S, aircraft_root=None):
-    """Fly each aircraft's matrix; ``(table, figure data, results, failed)``."""
+def build(aircraft: Sequence[str], processes: int | None = None, case_timeout_s: float = CASE_TIMEOUT_S,
+          aircraft_root: str | Path | None = None
+          ) -> tuple[pd.DataFrame, dict[str, dict[str, Any]], list[tuple[str, str]]]:
+    """Fly each aircraft's matrix; ``(table, info, failed)``: ``bands``' table, each aircraft's ``describe``, and
+    the (label, reason) of each case that failed."""
     info, failed = _describe_all(aircraft, aircraft_root, case_timeout_s)
     cases = [c for a in info for c in _cases(a, info[a])]
     results = run_matrix(cases, processes=processes, regulatory_wind=REGULATORY_WIND, case_timeout_s=case_timeout_s,
@@ -132,7 +147,7 @@ def build(aircraft, processes=None, case_timeout_s=CASE_TIMEOUT_S, aircraft_root
     return table, info, failed
 
 
-def paragraphs(table, info):
+def paragraphs(table: pd.DataFrame, info: Mapping[str, Mapping[str, Any]]) -> list[str]:
     """One plain sentence per method: its band over every aircraft flown, (b) and (a)."""
     out = []
     if table.empty:

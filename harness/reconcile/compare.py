@@ -12,8 +12,11 @@ The hand methods run twice on the conditions of the run:
 ``gap_budget`` splits the remaining difference between the reference ODE of (b) and
 JSBSim by replacing the modelled forces with the ones JSBSim recorded, one at a time.
 """
+from __future__ import annotations
+
+from collections.abc import Sequence
 from dataclasses import asdict, dataclass, replace
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 import pandas as pd
@@ -21,15 +24,20 @@ from numpy.typing import NDArray
 
 from analytic import METHODS, Takeoff, build_case
 from analytic.aero import aspect_ratio, ground_effect_factor
+from analytic.inputs import Inputs
 from analytic.methods import integrate_table_to_speed
 from analytic.sweep import ode_reference_many, run_many, stack_cases
 from analytic.thrust import TabulatedThrust
+
+if TYPE_CHECKING:
+    from harness.sim.timehistory import RunResult
 
 #: samples (1/30 s each) the thrust table reaches past the lift-off speed
 THRUST_TABLE_MARGIN = 30
 
 
-def roll_window(result, with_rest=False, v_lof_cas_mps=None, extra_samples=0):
+def roll_window(result: RunResult, with_rest: bool = False, v_lof_cas_mps: float | None = None,
+                extra_samples: int = 0) -> pd.DataFrame:
     """Rows after brake release up to the second sample past the v_LOF crossing.
 
     ``with_rest`` adds the last row before brake release: the aircraft at rest at full
@@ -58,18 +66,18 @@ def roll_window(result, with_rest=False, v_lof_cas_mps=None, extra_samples=0):
     return df.iloc[max(start - (1 if with_rest else 0), 0):end + 1]
 
 
-def _increasing(x, *ys):
+def _increasing(x: NDArray[np.float64], *ys: NDArray[np.float64]) -> tuple[NDArray[np.float64], ...]:
     """Keep the samples where x rises strictly (tables need a monotonic abscissa)."""
     keep = np.concatenate([[True], np.diff(np.maximum.accumulate(x)) > 0])
     return (x[keep],) + tuple(y[keep] for y in ys)
 
 
-def effective_thrust(window, mu):
+def effective_thrust(window: pd.DataFrame, mu: float) -> NDArray[np.float64]:
     """Propulsive force along the runway plus the friction its upward component saves [N]."""
     return window["thrust_along_n"].to_numpy() + mu * window["thrust_up_n"].to_numpy()
 
 
-def effective_gravity_mps2(window, mass_kg):
+def effective_gravity_mps2(window: pd.DataFrame, mass_kg: float) -> float:
     """g as JSBSim's roll felt it: (L + T_up + N) / m, the vertical balance while rolling.
 
     On a rotating Earth this is gravitation less the centrifugal relief (9.812 m/s^2 at
@@ -115,14 +123,14 @@ class MatchedInputs:
         return asdict(self)
 
     @classmethod
-    def from_json(cls, data: dict[str, Any]) -> "MatchedInputs":
+    def from_json(cls, data: dict[str, Any]) -> MatchedInputs:
         """``as_json``'s dict as read back: the thrust table as arrays again (JSON gives lists)."""
         return cls(keys=dict(data["keys"]), ground_effect=data["ground_effect"],
                    airspeed_mps=np.asarray(data["airspeed_mps"], dtype=float),
                    thrust_n=np.asarray(data["thrust_n"], dtype=float), g_mps2=float(data["g_mps2"]))
 
 
-def matched_inputs(result, v_lof_cas_mps=None):
+def matched_inputs(result: RunResult, v_lof_cas_mps: float | None = None) -> MatchedInputs:
     """What case (b) is made of, as plain numbers: ``build_case`` keys, the thrust table, g (``MatchedInputs``)."""
     c, model = result.conditions, result.model
     v_lof = c.v_lof_cas_mps if v_lof_cas_mps is None else v_lof_cas_mps
@@ -168,7 +176,7 @@ def matched_inputs(result, v_lof_cas_mps=None):
                          g_mps2=gravity_mps2)
 
 
-def matched_case(result_or_inputs, v_lof_cas_mps=None):
+def matched_case(result_or_inputs: RunResult | MatchedInputs, v_lof_cas_mps: float | None = None) -> Takeoff:
     """The hand-method case (b): thrust, aero, mu, mass, g and rho as JSBSim had them.
 
     Takes a run, or its ``matched_inputs``. ``v_lof_cas_mps``: the methods' lift-off speed,
@@ -182,7 +190,7 @@ def matched_case(result_or_inputs, v_lof_cas_mps=None):
     return replace(base, thrust=TabulatedThrust(d.airspeed_mps, d.thrust_n), g_mps2=d.g_mps2)
 
 
-def document_inputs(result, v_lof_cas_mps=None):
+def document_inputs(result: RunResult, v_lof_cas_mps: float | None = None) -> dict[str, float]:
     """The ``build_case`` keys of case (a): the document's aircraft under this run's conditions."""
     c = result.conditions
     return dict(mass_kg=c.mass_kg, mu=c.mu, headwind_mps=c.headwind_mps,
@@ -191,12 +199,12 @@ def document_inputs(result, v_lof_cas_mps=None):
                 v_lof_mps=c.v_lof_cas_mps if v_lof_cas_mps is None else v_lof_cas_mps)
 
 
-def document_case(result, v_lof_cas_mps=None):
+def document_case(result: RunResult, v_lof_cas_mps: float | None = None) -> Inputs:
     """The hand-method case (a): the document's aircraft under this run's conditions."""
     return build_case(**document_inputs(result, v_lof_cas_mps))
 
 
-def gap_budget(result, matched, s_model_m=None):
+def gap_budget(result: RunResult, matched: Takeoff, s_model_m: float | None = None) -> dict[str, float]:
     """Where the reference ODE of (b) and JSBSim part, in metres to the v_LOF crossing.
 
     Successive integrations replace one modelled force at a time by what JSBSim recorded
@@ -236,7 +244,7 @@ NO_PROPELLER = ("(a) does not apply: the document's thrust model is a propeller'
                 "this aircraft's engines drive none")
 
 
-def hand_methods_many(cases):
+def hand_methods_many(cases: Sequence[Takeoff]) -> list[dict[str, tuple[float, float, str]]]:
     """Every method of ``METHODS`` on each of ``cases`` (single ``Takeoff``s) at once.
 
     The cases are stacked into sweeps (``analytic.sweep``: the ODEs' vectorised twins give the
@@ -260,7 +268,8 @@ def hand_methods_many(cases):
     return out
 
 
-def _row(method, thrust_model, s, t, note, crossing, liftoff):
+def _row(method: str, thrust_model: str, s: float, t: float, note: str, crossing: dict[str, float],
+         liftoff: dict[str, float] | None) -> dict[str, Any]:
     return dict(method=method, thrust_model=thrust_model, s_m=s, t_s=t, note=note,
                 ds_vs_crossing_pct=100.0 * (s / crossing["s_m"] - 1.0),
                 dt_vs_crossing_pct=100.0 * (t / crossing["t_s"] - 1.0),
@@ -304,7 +313,7 @@ class Comparison:
         return {"document": self.document, "jsbsim": self.matched}
 
 
-def compare_many(results):
+def compare_many(results: Sequence[RunResult]) -> list[Comparison]:
     """``compare`` for many runs, the hand methods vectorised over all of them (``hand_methods_many``).
 
     Returns, in order, one ``Comparison`` per run: its table and cases, or the message of the
@@ -340,14 +349,14 @@ def compare_many(results):
     return out
 
 
-def matched_ode_m(table):
+def matched_ode_m(table: pd.DataFrame) -> float | None:
     """The reference ODE's distance of (b) in a ``compare`` table [m], or None where it could not lift off
     (``gap_budget`` then integrates it itself)."""
     ode = table[(table.method == "ode") & (table.thrust_model == "jsbsim")].s_m
     return float(ode.iloc[0]) if len(ode) and ode.notna().all() else None
 
 
-def compare(result):
+def compare(result: RunResult) -> tuple[pd.DataFrame, dict[str, Takeoff]]:
     """Hand methods (a) and (b) against one JSBSim run: ``(table, cases)``, a ``Comparison``'s ``table`` (one row
     per method x thrust model) and ``cases``; ValueError where the cases cannot be built."""
     [got] = compare_many([result])

@@ -18,10 +18,16 @@ the document's aeroplane and m-file thrust under the cell's conditions, (b) with
 the c172m run's propeller produced up to that speed and c172m's own polar at its roll
 attitude.
 """
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
+from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 import pandas as pd
+from numpy.typing import ArrayLike, NDArray
 
 import analytic
 from analytic import LABELS
@@ -30,10 +36,14 @@ from analytic.energy import mean_specific_excess_power_mps
 from harness.io.reference import kias_to_kcas, poh_c172m_figures, poh_c172m_sea_level
 from harness.reconcile import matrix, sheets
 from harness.reconcile.compare import document_case, hand_methods_many, matched_case
-from harness.reconcile.matrix import Case, run_matrix
+from harness.reconcile.matrix import Case, CaseResult, run_matrix
 from harness.reconcile.sheets import span_pct
 from harness.runner.executor import CASE_TIMEOUT_S
 from harness.sim import units
+
+if TYPE_CHECKING:
+    from harness.runner.worker import Flight
+    from harness.sim.timehistory import RunResult
 
 AIRCRAFT = ("c172m", "c172_roll", "c172p")
 #: the hand methods and the converged ODE they are judged by
@@ -49,12 +59,12 @@ CHART_WEIGHT_LB = sheets.SHEETS["c172m"][2]
 RULES_KEYS = (("mass_kg", CHART_WEIGHT_LB * units.LB_KG), ("oat_c", STANDARD_OAT_C))
 
 
-def _row_case(aircraft, oat_c):
+def _row_case(aircraft: str, oat_c: float) -> Case:
     """The sea-level row's case: the 172M sheet's cell at sea level and ``oat_c``, for any aircraft."""
     return sheets.cell_case(aircraft, 0.0, oat_c, CHART_WEIGHT_LB)
 
 
-def _cases():
+def _cases() -> tuple[list[Case], list[Case]]:
     row = [_row_case(a, oat) for a in AIRCRAFT for oat in poh_c172m_sea_level()["oat_c"]]
     rules = [Case("c172m", "concrete", w, extra=RULES_KEYS) for w in (0.0,) + HEADWINDS_KT]
     rules += [Case("c172m", "concrete", -w, extra=RULES_KEYS) for w in TAILWINDS_KT]
@@ -66,13 +76,13 @@ def _cases():
 TAGS = ("a", "b")
 
 
-def hand_column(method, tag, quantity):
+def hand_column(method: str, tag: str, quantity: str) -> str:
     """The sea-level row's column of a hand method: ``quantity`` "s_m" (s_G [m]) or "t_s" (its time [s]) of
     ``method`` (an ``analytic.METHODS`` id) with thrust ``tag`` "a" or "b", e.g. ``eq5_b_s_m``."""
     return f"{method}_{tag}_{quantity}"
 
 
-def hand_factor_column(method, tag):
+def hand_factor_column(method: str, tag: str) -> str:
     """The rules table's column of a hand method: its s_G with the wind or grass over the one without."""
     return f"{method}_{tag}_factor"
 
@@ -93,10 +103,10 @@ class ManualSection:
 
     row: pd.DataFrame       # the sea-level row: manual, JSBSim aircraft, hand methods (a), (b)
     rules: pd.DataFrame     # the chart's wind and grass rules against c172m and the methods
-    failed: list            # (label, reason)
+    failed: list[tuple[str, str]]       # (label, reason)
 
 
-def _hands(runs, v_lof_cas_mps):
+def _hands(runs: Sequence[RunResult], v_lof_cas_mps: float) -> list[dict[str, float]]:
     """Per run: s_G [m] and time [s] of every hand method, (a) and (b), to the manual's lift-off speed; NaN
     where one cannot lift off. The methods run on all the runs at once (``hand_methods_many``)."""
     blank = {hand_column(m, tag, q): np.nan for tag in TAGS for m in HAND for q in ("s_m", "t_s")}
@@ -115,7 +125,7 @@ def _hands(runs, v_lof_cas_mps):
     return out
 
 
-def flights(aircraft_root=None):
+def flights(aircraft_root: str | Path | None = None) -> list[Flight]:
     """What ``build`` flies, for a flight plan."""
     row_cases, rule_cases = _cases()
     return matrix.flights(row_cases + rule_cases, REGULATORY_WIND, aircraft_root)
@@ -125,7 +135,8 @@ def flights(aircraft_root=None):
 REGULATORY_WIND = False
 
 
-def build(processes=None, case_timeout_s=CASE_TIMEOUT_S, aircraft_root=None):
+def build(processes: int | None = None, case_timeout_s: float = CASE_TIMEOUT_S,
+          aircraft_root: str | Path | None = None) -> ManualSection:
     """Fly the section's cases (a batch per aircraft) and tabulate them."""
     row_cases, rule_cases = _cases()
     results = run_matrix(row_cases + rule_cases, processes=processes, regulatory_wind=REGULATORY_WIND,
@@ -135,7 +146,7 @@ def build(processes=None, case_timeout_s=CASE_TIMEOUT_S, aircraft_root=None):
     failed = [(r.case.label, r.error) for r in results if not r.ok]
     v_lof = kias_to_kcas(poh_c172m_figures()["liftoff_kias"]) * units.KT_MPS
 
-    def s(case, event, quantity="s_m"):
+    def s(case: Case, event: str, quantity: str = "s_m") -> float:
         r = by_case[case]
         return r.run.events[event][quantity] if r.ok and r.run.events.get(event) else np.nan
 
@@ -168,7 +179,7 @@ def build(processes=None, case_timeout_s=CASE_TIMEOUT_S, aircraft_root=None):
     return ManualSection(row, _rules(by_case, v_lof), failed)
 
 
-def chart_excess_power_fpm(oat_c, air_distance_m):
+def chart_excess_power_fpm(oat_c: ArrayLike, air_distance_m: ArrayLike) -> NDArray[np.float64] | np.float64:
     """Mean specific excess power [ft/min] the chart's air distance needs at sea level and ``oat_c``.
 
     From the chart's speeds, lift-off 52 KIAS and 59 KIAS at 50 ft, through the manual's
@@ -181,7 +192,8 @@ def chart_excess_power_fpm(oat_c, air_distance_m):
     return mean_specific_excess_power_mps(np.asarray(air_distance_m, dtype=float), v1, v2) / units.FT_M * 60.0
 
 
-def manual_factor(headwind_kt=0.0, grass=False, ground_roll=True, s_ground_m=1.0, s_total_m=1.0):
+def manual_factor(headwind_kt: float = 0.0, grass: bool = False, ground_roll: bool = True, s_ground_m: float = 1.0,
+                  s_total_m: float = 1.0) -> float:
     """The chart's correction of a distance as a factor on the no-wind, paved figure (notes 2, 3)."""
     f = poh_c172m_figures()
     if headwind_kt >= 0.0:
@@ -194,7 +206,7 @@ def manual_factor(headwind_kt=0.0, grass=False, ground_roll=True, s_ground_m=1.0
     return wind * (base + grass_add) / base
 
 
-def _rules(by_case, v_lof):
+def _rules(by_case: Mapping[Case, CaseResult], v_lof: float) -> pd.DataFrame:
     base = by_case[Case("c172m", "concrete", 0.0, extra=RULES_KEYS)]
     if not base.ok:
         return pd.DataFrame()
@@ -220,7 +232,7 @@ def _rules(by_case, v_lof):
     return pd.DataFrame(rows)
 
 
-def paragraphs(section):
+def paragraphs(section: ManualSection) -> list[str]:
     """The section in sentences, written from its numbers."""
     row, rules = section.row, section.rules
     if row.empty:

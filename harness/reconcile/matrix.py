@@ -4,7 +4,12 @@ Default (issue 4): the built-in Cessna 172 at MTOW on c172_roll and on the jsbsi
 package's c172p, concrete and grass, headwind 0, 10 and 20 kt counted at 50 % (the
 document's Bild 7), sea-level ISA.
 """
+from __future__ import annotations
+
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 import pandas as pd
@@ -15,6 +20,11 @@ from harness.runner import batch
 from harness.runner.batch import run_batch
 from harness.runner.executor import CASE_TIMEOUT_S
 from harness.sim import units
+
+if TYPE_CHECKING:
+    from analytic import Takeoff
+    from harness.runner.worker import Flight
+    from harness.sim.timehistory import RunResult
 
 AIRCRAFT = ("c172_roll", "c172m", "c172p")
 SURFACES = ("concrete", "grass")
@@ -27,48 +37,50 @@ class Case:
     aircraft: str
     surface: str
     headwind_kt: float
-    extra: tuple = ()          # further keys, e.g. (("mass_kg", 950.0),)
+    extra: tuple[tuple[str, float], ...] = ()          # further keys, e.g. (("mass_kg", 950.0),)
 
     @property
-    def keys(self):
+    def keys(self) -> dict[str, Any]:
         keys = dict(BUILTIN, surface=self.surface, headwind_mps=self.headwind_kt * units.KT_MPS)
         keys.update(dict(self.extra))
         return keys
 
     @property
-    def label(self):
+    def label(self) -> str:
         extra = "".join(f"_{k}{v:g}" for k, v in self.extra)
         return f"{self.aircraft}_{self.surface}_{self.headwind_kt:g}kt{extra}"
 
 
-def default_matrix():
+def default_matrix() -> list[Case]:
     return [Case(a, s, w) for a in AIRCRAFT for s in SURFACES for w in HEADWINDS_KT]
 
 
 @dataclass
 class CaseResult:
     case: Case
-    run: object = None             # RunResult
-    table: pd.DataFrame = None     # compare(): one row per method x thrust model
-    matched: object = None         # the (b) Takeoff
-    document: object = None        # the (a) Takeoff
-    budget: dict = field(default_factory=dict)
+    run: RunResult | None = None
+    table: pd.DataFrame | None = None     # compare(): one row per method x thrust model
+    matched: Takeoff | None = None        # the (b) case
+    document: Takeoff | None = None       # the (a) case
+    budget: dict[str, float] = field(default_factory=dict)      # gap_budget's [m]
     error: str | None = None
 
     @property
-    def ok(self):
+    def ok(self) -> bool:
         return self.error is None
 
 
-def flights(cases, regulatory_wind=True, aircraft_root=None):
+def flights(cases: Sequence[Case], regulatory_wind: bool = True,
+            aircraft_root: str | Path | None = None) -> list[Flight]:
     """The flights ``run_matrix`` asks for, for a flight plan (``harness.runner.flightplan``)."""
     return [f for aircraft in dict.fromkeys(c.aircraft for c in cases)
             for f in batch.flights(aircraft, [c.keys for c in cases if c.aircraft == aircraft], regulatory_wind,
                                    aircraft_root=aircraft_root)]
 
 
-def run_matrix(cases, processes=None, regulatory_wind=True, case_timeout_s=CASE_TIMEOUT_S, aircraft_root=None,
-               reconcile="budget"):
+def run_matrix(cases: Sequence[Case], processes: int | None = None, regulatory_wind: bool = True,
+               case_timeout_s: float = CASE_TIMEOUT_S, aircraft_root: str | Path | None = None,
+               reconcile: str | None = "budget") -> list[CaseResult]:
     """Fly every case (a batch per aircraft, all cores) and compare each with the hand methods.
 
     ``reconcile``: "budget" compares each run with the hand methods (``compare``) and works out
@@ -105,7 +117,7 @@ def run_matrix(cases, processes=None, regulatory_wind=True, case_timeout_s=CASE_
     return sorted(out, key=lambda r: order[r.case])
 
 
-def _reconciled(flown, reconcile):
+def _reconciled(flown: Sequence[tuple[Case, RunResult]], reconcile: str) -> list[CaseResult]:
     """The hand methods on every flown case at once (``compare_many``), and each gap budget if asked."""
     out = []
     for (case, result), got in zip(flown, compare_many([r for _, r in flown])):
@@ -131,7 +143,7 @@ POH_M = document_table("ground_roll", "poh")   # Bild 7
 NUMERICAL = ("euler", "ode23", "ode")
 
 
-def document_value_m(method, surface, headwind_kt):
+def document_value_m(method: str, surface: str, headwind_kt: float) -> float:
     """The document's printed ground roll for this method and case, or NaN where it prints none."""
     if method in DOCUMENT_CLOSED_FORM_M:
         return DOCUMENT_CLOSED_FORM_M[method] if (surface, headwind_kt) == ("concrete", 0.0) else np.nan
@@ -140,7 +152,7 @@ def document_value_m(method, surface, headwind_kt):
     return np.nan
 
 
-def cases_frame(results):
+def cases_frame(results: Iterable[CaseResult]) -> pd.DataFrame:
     """cases.csv: one row per case x method (hand methods (a) and (b), and JSBSim itself).
 
     ``ds_vs_jsbsim_pct`` and ``dt_vs_jsbsim_pct``: the distance and the time to v_LOF against

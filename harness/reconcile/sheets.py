@@ -18,10 +18,16 @@ P_s,c172m(Vy; PA, ISA). The air distance at that excess power, added to the char
 is the total the climb table allows: where the chart asks for more, this is the total an
 aeroplane whose climb matches the table can fly.
 """
+from __future__ import annotations
+
+from collections.abc import Collection, Iterable
 from dataclasses import dataclass
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 import pandas as pd
+from numpy.typing import ArrayLike
 
 from analytic.atmosphere import density_altitude_m, density_kgm3, isa_temperature_c, tas_from_cas_mps
 from analytic.energy import constant_cas_climb_factor, energy_height_gain_m, mean_specific_excess_power_mps
@@ -35,6 +41,9 @@ from harness.sim import units
 from harness.sim.air_segment import air_budget, share_of_air
 from harness.sim.climb import excess_power_between, measure_climb
 from harness.sim.technique import TECHNIQUES
+
+if TYPE_CHECKING:
+    from harness.sim.session import Session
 
 #: which manual's sheet each aircraft is measured against, and its chart weight [lb]
 SHEETS = {"c172m": ("172M, 2300 lb, flaps up", poh_c172m_sheet, 2300.0),
@@ -56,25 +65,25 @@ TABLE_TOTAL_GE_ERROR = "c172m_vs_table_total_ge_pct"
 REGULATORY_WIND = False
 
 
-def cell_case(aircraft, pressure_altitude_m, oat_c, weight_lb):
+def cell_case(aircraft: str, pressure_altitude_m: float, oat_c: float, weight_lb: float) -> Case:
     """One cell of a sheet: concrete, no wind, at the chart's weight. The flight manual's sea-level row
     (``manual``) asks for the same cases, so a flight plan flies each once."""
     return Case(aircraft, "concrete", 0.0, extra=(("mass_kg", weight_lb * units.LB_KG), ("oat_c", float(oat_c)),
                                                   ("pressure_altitude_m", float(pressure_altitude_m))))
 
 
-def sheet_of(aircraft):
+def sheet_of(aircraft: str) -> pd.DataFrame:
     """The chart cells ``aircraft`` flies: its manual's whole sheet, or its sea-level row (``SEA_LEVEL_ONLY``)."""
     sheet = SHEETS[aircraft][1]()
     return sheet[sheet["pressure_altitude_m"] == 0.0] if aircraft in SEA_LEVEL_ONLY else sheet
 
 
-def sheet_cases(aircraft=AIRCRAFT):
+def sheet_cases(aircraft: Iterable[str] = AIRCRAFT) -> list[Case]:
     return [cell_case(a, cell.pressure_altitude_m, cell.oat_c, SHEETS[a][2])
             for a in aircraft for cell in sheet_of(a).itertuples()]
 
 
-def rest_of_sheet_command(aircraft):
+def rest_of_sheet_command(aircraft: str) -> str:
     """The ``harness whatif`` that flies the cells of ``aircraft``'s sheet the report leaves out."""
     sheet = SHEETS[aircraft][1]()
     above = sheet[sheet["pressure_altitude_m"] > 0.0]
@@ -87,21 +96,21 @@ def rest_of_sheet_command(aircraft):
             f"--grid oat_c={oat[0]:g}:{oat[-1]:g}:{oat_step:g} --out DIR")
 
 
-def _climb_case(session, payload):
+def _climb_case(session: Session, payload: tuple[float, float, float]) -> dict[str, Any]:
     pressure_altitude_m, oat_c, v_cas_mps = payload
     return measure_climb(session, pressure_altitude_m, oat_c, v_cas_mps)
 
 
-def _climb_table():
+def _climb_table() -> pd.DataFrame:
     table = poh_c172m_climb()
     return table[table["pressure_altitude_ft"] <= CLIMB_TOP_FT]
 
 
-def _climb_payloads(table):
+def _climb_payloads(table: pd.DataFrame) -> list[tuple[float, float, float]]:
     return [(r.pressure_altitude_m, r.oat_c, kias_to_kcas(r.climb_kias) * units.KT_MPS) for r in table.itertuples()]
 
 
-def flights(aircraft=AIRCRAFT, aircraft_root=None):
+def flights(aircraft: Collection[str] = AIRCRAFT, aircraft_root: str | Path | None = None) -> list[Flight]:
     """What ``build`` flies (every cell of each sheet, c172m's climbs), for a flight plan."""
     out = matrix.flights(sheet_cases(aircraft), REGULATORY_WIND, aircraft_root)
     if "c172m" in aircraft:
@@ -110,7 +119,8 @@ def flights(aircraft=AIRCRAFT, aircraft_root=None):
     return out
 
 
-def fly_climbs(processes=None, case_timeout_s=CASE_TIMEOUT_S, aircraft_root=None):
+def fly_climbs(processes: int | None = None, case_timeout_s: float = CASE_TIMEOUT_S,
+               aircraft_root: str | Path | None = None) -> tuple[pd.DataFrame, list[tuple[str, str]]]:
     """c172m's steady climbs at the climb table's speeds and standard temperatures, sea level to 8000 ft.
 
     One row per table row: the table's rate of climb and c172m's, measured from 100 to 650 ft
@@ -147,7 +157,7 @@ def fly_climbs(processes=None, case_timeout_s=CASE_TIMEOUT_S, aircraft_root=None
     return pd.DataFrame(rows), failed
 
 
-def _cas_factor(v_cas_mps, pressure_altitude_m, oat_c, dh_m=50.0):
+def _cas_factor(v_cas_mps: float, pressure_altitude_m: float, oat_c: float, dh_m: float = 50.0) -> float:
     """1 + (v/g) dv/dh of a climb at constant CAS in an atmosphere of constant ISA offset."""
     offset = oat_c - float(isa_temperature_c(pressure_altitude_m))
     lo, hi = pressure_altitude_m - dh_m, pressure_altitude_m + dh_m
@@ -171,11 +181,12 @@ class SheetSection:
     cells: pd.DataFrame      # every cell of every aircraft's sheet: the manual and JSBSim
     energy: pd.DataFrame     # the 172M sheet per cell: the excess power asked, the climb table's, c172m's
     climbs: pd.DataFrame     # c172m's climbs against the climb table
-    failed: list
-    air: pd.DataFrame = None  # c172m's air segment per cell as an energy budget: the candidates measured
+    failed: list[tuple[str, str]]       # (label, reason)
+    air: pd.DataFrame | None = None     # c172m's air segment per cell as an energy budget: the candidates measured
 
 
-def build(processes=None, case_timeout_s=CASE_TIMEOUT_S, aircraft_root=None, aircraft=AIRCRAFT):
+def build(processes: int | None = None, case_timeout_s: float = CASE_TIMEOUT_S, aircraft_root: str | Path | None = None,
+          aircraft: Collection[str] = AIRCRAFT) -> SheetSection:
     cases = sheet_cases(aircraft)
     results = run_matrix(cases, processes=processes, regulatory_wind=REGULATORY_WIND, case_timeout_s=case_timeout_s,
                          aircraft_root=aircraft_root, reconcile=None)     # JSBSim's events only
@@ -222,7 +233,7 @@ THRUST_TO_CHART = "thrust_to_chart_pct"
 GROUND_WITH_THRUST = "ground_roll_with_that_thrust_pct"
 
 
-def air_table(cells):
+def air_table(cells: pd.DataFrame) -> pd.DataFrame:
     """Per cell of the 172M sheet, c172m's air segment as an energy budget (``harness.sim.air_segment``;
     ``cells["_budget"]``, computed once in ``build``).
 
@@ -251,7 +262,7 @@ def air_table(cells):
     return pd.DataFrame(out)
 
 
-def energy_table(cells, climbs):
+def energy_table(cells: pd.DataFrame, climbs: pd.DataFrame) -> pd.DataFrame:
     """Per cell of the 172M sheet: the excess power its air distance asks, the climb table's and c172m's.
 
     Columns: ``pressure_altitude_ft``, ``oat_c``, ``chart_air_m``; excess powers (T - D) v / W [ft/min]:
@@ -307,13 +318,13 @@ def energy_table(cells, climbs):
     return pd.DataFrame(out)
 
 
-def span_pct(x):
+def span_pct(x: ArrayLike) -> str:
     """The span of errors in % as prose: "-1.2 to +3.4 %" (NaN ignored)."""
     x = np.asarray(x, dtype=float)
     return f"{np.nanmin(x):+.1f} to {np.nanmax(x):+.1f} %"
 
 
-def paragraphs(section):
+def paragraphs(section: SheetSection) -> list[str]:
     cells, energy, climbs = section.cells, section.energy, section.climbs
     out = []
     for a in dict.fromkeys(cells["aircraft"]):

@@ -16,16 +16,22 @@ one such table. Three kinds of check come out of a run, each a ``Check``:
 Every case flies through ``run_cases`` (the batch runner of issue 10: a dead worker costs
 only its case).
 """
+from __future__ import annotations
+
 import json
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pandas as pd
 
 from analytic import METHODS
 from harness.io.reference import poh_c172m_sea_level
-from harness.regression.suite import tolerance_for
+from harness.regression.suite import Band, Group, Tolerance, tolerance_for
 from harness.runner.executor import CASE_TIMEOUT_S
+from harness.studies.grid import GridCase
 from harness.studies.whatif import JSBSIM_EVENTS, run_cases
 
 FIGURE_COLUMNS = ["group", "case", "aircraft", "given", "figure", "value"]
@@ -52,13 +58,14 @@ class Check:
     tolerance: float = np.nan
 
 
-def case_id(aircraft, given):
+def case_id(aircraft: str, given: Mapping[str, Any]) -> str:
     """How reports, JUnit and the history name a case: the aircraft, then the keys the suite varies."""
     parts = [aircraft] + [f"{k} {v:g}" if isinstance(v, float) else f"{k} {v}" for k, v in given.items()]
     return ", ".join(parts)
 
 
-def fly_suite(groups, processes=None, case_timeout_s=CASE_TIMEOUT_S, aircraft_root=None):
+def fly_suite(groups: Iterable[Group], processes: int | None = None, case_timeout_s: float = CASE_TIMEOUT_S,
+              aircraft_root: str | Path | None = None) -> dict[str, list[tuple[str, list[GridCase], pd.DataFrame]]]:
     """Every case of every group flown and reconciled: {group name: [(aircraft, given, rows frame)]}."""
     out = {}
     for group in groups:
@@ -71,14 +78,15 @@ def fly_suite(groups, processes=None, case_timeout_s=CASE_TIMEOUT_S, aircraft_ro
     return out
 
 
-def _rows_of_case(frame, given):
+def _rows_of_case(frame: pd.DataFrame, given: Mapping[str, Any]) -> pd.DataFrame:
     mask = np.ones(len(frame), dtype=bool)
     for k, v in given.items():
         mask &= (frame[k] == v).to_numpy()
     return frame[mask]
 
 
-def figures_and_status(flown):
+def figures_and_status(flown: Mapping[str, Iterable[tuple[str, Sequence[GridCase], pd.DataFrame]]]
+                       ) -> tuple[pd.DataFrame, dict[tuple[str, str], str]]:
     """The figures of a flown suite (a long DataFrame) and each case's status."""
     rows, status = [], {}
     for group, parts in flown.items():
@@ -105,16 +113,17 @@ def figures_and_status(flown):
     return pd.DataFrame(rows, columns=FIGURE_COLUMNS), status
 
 
-def change_pct(now, baseline):
+def change_pct(now: float, baseline: float) -> float:
     """Relative change of a figure against its baseline [%]; NaN from a baseline of zero."""
     return 100.0 * (now / baseline - 1.0) if baseline else float("nan")
 
 
-def _percent(now, baseline):
+def _percent(now: float, baseline: float) -> str:
     return f"{change_pct(now, baseline):+.3f} %" if baseline else "from zero"
 
 
-def baseline_checks(now, base, tolerances, tolerance_path):
+def baseline_checks(now: pd.DataFrame, base: pd.DataFrame, tolerances: Sequence[Tolerance],
+                    tolerance_path: str | Path) -> list[Check]:
     """Each figure against the baseline's; figures new or gone are failures too."""
     merged = now.merge(base[["group", "case", "figure", "value"]], on=["group", "case", "figure"], how="outer",
                        suffixes=("", "_baseline"), indicator="presence")
@@ -139,12 +148,13 @@ def baseline_checks(now, base, tolerances, tolerance_path):
     return checks
 
 
-def _value(figs, figure):
+def _value(figs: pd.DataFrame, figure: str) -> float:
     hit = figs[figs.figure == figure]
     return float(hit.value.iloc[0]) if len(hit) else np.nan
 
 
-def invariant_checks(figures, status, groups):
+def invariant_checks(figures: pd.DataFrame, status: Mapping[tuple[str, str], str],
+                     groups: Sequence[Group]) -> list[Check]:
     """What holds without a baseline: every case ran and is a valid take-off, events in order,
     the matched ODE within 1 % of JSBSim, and the suite's flight-manual bands."""
     checks = []
@@ -176,7 +186,7 @@ def invariant_checks(figures, status, groups):
     return checks
 
 
-def _band_check(band, group, cid, figs, fixed):
+def _band_check(band: Band, group: str, cid: str, figs: pd.DataFrame, fixed: Mapping[str, Any]) -> Check:
     given = dict(fixed, **json.loads(figs.given.iloc[0]))
     chart = poh_c172m_sea_level().set_index("oat_c")
     oat = given.get("oat_c")
@@ -192,7 +202,7 @@ def _band_check(band, group, cid, figs, fixed):
                  baseline=want, now=got, tolerance=band.within_pct)
 
 
-def what_changed(before, now):
+def what_changed(before: Mapping[str, Any], now: Mapping[str, Any]) -> list[str]:
     """Sentences on what differs between the baseline's provenance and this run's."""
     lines = []
     if before.get("git_commit") != now.get("git_commit"):

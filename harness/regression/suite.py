@@ -3,11 +3,15 @@
 Both are reviewed TOML files. Anything wrong in them is a ``SuiteError`` (exit 2) that names
 the file and the entry, before anything flies.
 """
+from __future__ import annotations
+
 import fnmatch
 import itertools
 import tomllib
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 from harness.sim import units
 from harness.sim.aircraft import JSBSIM_ROOT, get_profile
@@ -32,19 +36,23 @@ class Band:
     known: str = ""
 
 
+#: one case of a suite: (aircraft, given (the grid values as the suite gives them), run_keys)
+SuiteCase = tuple[str, dict[str, Any], dict[str, Any]]
+
+
 @dataclass
 class Group:
     name: str
     description: str
-    aircraft: tuple
-    fixed: dict
-    axes: dict                  # key -> values as the suite gives them
+    aircraft: tuple[str, ...]
+    fixed: dict[str, Any]
+    axes: dict[str, Any]        # key -> values as the suite gives them
     regulatory_wind: bool = False
-    bands: tuple = ()
-    cases: list = field(default_factory=list)   # (aircraft, given, run_keys)
+    bands: tuple[Band, ...] = ()
+    cases: list[SuiteCase] = field(default_factory=list)
 
 
-def _read_toml(path, what):
+def _read_toml(path: str | Path, what: str) -> dict[str, Any]:
     path = Path(path)
     if not path.is_file():
         raise SuiteError(f"{path}: no such {what}")
@@ -54,7 +62,7 @@ def _read_toml(path, what):
         raise SuiteError(f"{path}: malformed {what}: {exc}") from None
 
 
-def _expand(group, where):
+def _expand(group: Group, where: str) -> list[SuiteCase]:
     """The group's cases: every aircraft x every combination of its axes."""
     values = {}
     for key, spec in group.axes.items():
@@ -77,7 +85,7 @@ def _expand(group, where):
     return cases
 
 
-def load_suite(path=DEFAULT_SUITE):
+def load_suite(path: str | Path = DEFAULT_SUITE) -> list[Group]:
     """The groups of a suite file, each with its cases; ``SuiteError`` naming the file and entry."""
     data = _read_toml(path, "suite file")
     groups = []
@@ -141,17 +149,17 @@ class Tolerance:
     abs: float
     reason: str
 
-    def allows(self, baseline, now):
+    def allows(self, baseline: float, now: float) -> bool:
         """|now - baseline| <= abs + rel |baseline|; NaN (not reached) only matches NaN."""
         if baseline != baseline or now != now:
             return baseline != baseline and now != now
         return abs(now - baseline) <= self.abs + self.rel * abs(baseline)
 
-    def width(self, baseline):
+    def width(self, baseline: float) -> float:
         return self.abs + self.rel * abs(baseline) if baseline == baseline else 0.0
 
 
-def load_tolerances(path):
+def load_tolerances(path: str | Path) -> list[Tolerance]:
     """The tolerances of a baseline folder, in file order (the first match applies)."""
     data = _read_toml(path, "tolerance file")
     entries = data.get("tolerance")
@@ -170,7 +178,7 @@ def load_tolerances(path):
     return out
 
 
-def tolerance_for(tolerances, group, figure, path):
+def tolerance_for(tolerances: Sequence[Tolerance], group: str, figure: str, path: str | Path) -> Tolerance:
     """The first tolerance whose pattern matches ``group/figure``; a figure none covers is an error."""
     name = f"{group}/{figure}"
     for tol in tolerances:

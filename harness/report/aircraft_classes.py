@@ -1,4 +1,10 @@
 """How far each hand method can be trusted, per aircraft class (``harness report --aircraft a,b,c``)."""
+from __future__ import annotations
+
+from collections.abc import Sequence
+from pathlib import Path
+from typing import TYPE_CHECKING
+
 import numpy as np
 import pandas as pd
 
@@ -6,11 +12,15 @@ from analytic import LABELS
 from harness.io import figures
 from harness.reconcile import classes
 
+if TYPE_CHECKING:
+    from harness.report.core import Report
+
 CLASS_AIRCRAFT = ("c172_roll", "c172m", "c172p")
 CLASS_TITLE = "How far each hand method can be trusted, per aircraft class: error bands against JSBSim's v_LOF crossing"
 
 
-def add(rep, aircraft, processes, case_timeout_s, aircraft_root):
+def add(rep: Report, aircraft: Sequence[str], processes: int | None, case_timeout_s: float,
+        aircraft_root: str | Path | None) -> None:
     table, info, failed = classes.build(aircraft, processes, case_timeout_s, aircraft_root)
     rep.failed += failed
     if table.empty:
@@ -29,11 +39,11 @@ def add(rep, aircraft, processes, case_timeout_s, aircraft_root):
                                   figures.class_bands(table, LABELS))
 
 
-def _text(lo, hi):
+def _text(lo: float, hi: float) -> str:
     return "does not apply" if not np.isfinite(lo) else f"{lo:+.1f} to {hi:+.1f}"
 
 
-def shown(table):
+def shown(table: pd.DataFrame) -> pd.DataFrame:
     """``classes.bands``'s table as printed: the method by its label, each band as text under its header."""
     out = pd.DataFrame({"aircraft": table["aircraft"], "class": table["class"],
                         # Python's round of the float, as the table always printed it

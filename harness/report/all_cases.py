@@ -1,6 +1,10 @@
 """Every case of the matrix: the distances, each method's error spread, the closest method, the gap budget
 of the matched ODE against JSBSim, the waterfall from the document's 306 m, and the explanation in words."""
+from __future__ import annotations
+
+from collections.abc import Iterable
 from dataclasses import replace
+from typing import TYPE_CHECKING
 
 import numpy as np
 import pandas as pd
@@ -10,8 +14,12 @@ from harness.reconcile.matrix import DOCUMENT_NUMERICAL_M, POH_M
 from harness.report.core import BUILTIN, HAND, find_case, jsbsim_s, method_s
 from harness.report.document_example import BILD7_RATIOS, wind_paragraph
 
+if TYPE_CHECKING:
+    from harness.reconcile.matrix import CaseResult
+    from harness.report.core import Report
 
-def matrix_table(cases, quantity="s_m"):
+
+def matrix_table(cases: pd.DataFrame, quantity: str = "s_m") -> pd.DataFrame:
     """Every case, JSBSim's crossing and lift-off beside each hand method (b) and (a): ``quantity`` s_m or t_s."""
     ok = cases[cases.method != "failed"]
     keep = ok[ok.method.isin(("jsbsim_v_lof_crossing", "jsbsim_liftoff") + HAND + ("ode",))].copy()
@@ -24,7 +32,7 @@ def matrix_table(cases, quantity="s_m"):
     return wide[[c for c in order if c in wide.columns]]
 
 
-def gap_waterfall(r):
+def gap_waterfall(r: CaseResult) -> pd.DataFrame:
     """306 m of the document down to JSBSim's lift-off, step by step, for one case."""
     doc_case, matched = r.document, r.matched
     s_doc = DOCUMENT_NUMERICAL_M.get((r.case.surface, r.case.headwind_kt), np.nan)
@@ -43,7 +51,7 @@ def gap_waterfall(r):
     return pd.DataFrame(steps, columns=["step", "s [m]", "change [m]"])
 
 
-def method_spread(cases):
+def method_spread(cases: pd.DataFrame) -> pd.DataFrame:
     """Per hand method and thrust model: the range of its distance and time errors against JSBSim's v_LOF crossing."""
     ok = cases[cases.method.isin(HAND + ("ode23", "ode"))]
     out = {}
@@ -55,7 +63,7 @@ def method_spread(cases):
     return pd.DataFrame(out).reset_index()
 
 
-def budget_table(results):
+def budget_table(results: Iterable[CaseResult]) -> pd.DataFrame:
     """The gap budget of every case: where the (b) reference ODE and JSBSim part."""
     rows = []
     for r in results:
@@ -70,7 +78,7 @@ def budget_table(results):
     return pd.DataFrame(rows)
 
 
-def budget_note(budget):
+def budget_note(budget: pd.DataFrame) -> str:
     """How close the (b) ODE comes to JSBSim per aircraft, and which force explains the rest."""
     parts = ["Each column replaces one modelled force of the (b) ODE by the force JSBSim recorded (over "
              "ground speed); the last is what is not a function of speed (attitude, gear, propeller transients)."]
@@ -85,7 +93,7 @@ def budget_note(budget):
 
 
 
-def closest_methods(cases):
+def closest_methods(cases: pd.DataFrame) -> pd.DataFrame:
     rows = []
     ok = cases[cases.method.isin(HAND)]
     for (aircraft, surface, wind), grp in ok.groupby(["aircraft", "surface", "headwind_kt"], sort=False):
@@ -102,7 +110,7 @@ def closest_methods(cases):
 
 
 
-def explanation(report, waterfall, spread, closest):
+def explanation(report: Report, waterfall: pd.DataFrame, spread: pd.DataFrame, closest: pd.DataFrame) -> list[str]:
     r = find_case(report.results, *BUILTIN)
     if r is None:
         return ["The built-in case (c172_roll, concrete, no wind) failed, so no explanation can be written."]
@@ -168,7 +176,7 @@ CLOSEST = "Closest hand method per case"
 BUDGET = "Gap budget: the (b) ODE against JSBSim, per case"
 
 
-def add_matrix(rep, frame):
+def add_matrix(rep: Report, frame: pd.DataFrame) -> None:
     rep.tables[MATRIX] = matrix_table(frame)
     rep.tables[MATRIX_TIME] = matrix_table(frame, "t_s")
     rep.notes[MATRIX_TIME] = (
@@ -179,7 +187,7 @@ def add_matrix(rep, frame):
         "the cases, are in the spread table below.")
 
 
-def add_analysis(rep, builtin, results, frame):
+def add_analysis(rep: Report, builtin: CaseResult, results: Iterable[CaseResult], frame: pd.DataFrame) -> list[str]:
     """The waterfall, spread, closest methods and gap budget; returns the explanation's sentences."""
     waterfall = gap_waterfall(builtin)
     rep.tables[WATERFALL] = waterfall

@@ -9,10 +9,15 @@ the what-if's own cases.
 The frames read are long, one row per case x method (``cases.csv``, a what-if's ``cases.csv``):
 ``method``, ``thrust_model``, ``s_m``, ``t_s``, and columns naming the case.
 """
+from __future__ import annotations
+
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
+from typing import Any, Protocol
 
 import numpy as np
 import pandas as pd
+from numpy.typing import ArrayLike
 
 import analytic
 from analytic import LABELS
@@ -25,12 +30,12 @@ TITLE = "The answer: how far each hand method can be trusted (error bands agains
 NOT_FLOWN = "-"
 
 
-def columns_read(case_columns):
+def columns_read(case_columns: Iterable[str]) -> list[str]:
     """The columns ``errors`` reads: a what-if of 100 000 cases copies these, not every column."""
     return list(dict.fromkeys(list(case_columns) + ["method", "thrust_model", "s_m", "t_s"]))
 
 
-def errors(frame, case_columns):
+def errors(frame: pd.DataFrame, case_columns: Sequence[str]) -> pd.DataFrame:
     """Per case and hand method: ``ds_pct`` and ``dt_pct`` against the JSBSim v_LOF crossing of that case.
 
     Failed cases and methods that did not lift off are left out (they have no number to band).
@@ -44,7 +49,7 @@ def errors(frame, case_columns):
         list(case_columns) + ["method", "thrust_model", "ds_pct", "dt_pct"]]
 
 
-def band_text(values, digits=1):
+def band_text(values: ArrayLike, digits: int = 1) -> str:
     values = np.asarray(values, dtype=float)
     values = values[np.isfinite(values)]
     if not len(values):
@@ -52,7 +57,7 @@ def band_text(values, digits=1):
     return _text(values.min(), values.max(), digits)
 
 
-def _text(lo, hi, digits):
+def _text(lo: float, hi: float, digits: int) -> str:
     return NOT_FLOWN if not np.isfinite(lo) else f"{lo:+.{digits}f} to {hi:+.{digits}f}"
 
 
@@ -81,14 +86,15 @@ class Answer:
     bands: pd.DataFrame
     manual_name: str = "the flight manual"
 
-    def band(self, method, thrust_model, basis="jsbsim", quantity="distance"):
+    def band(self, method: str, thrust_model: str, basis: str = "jsbsim",
+             quantity: str = "distance") -> pd.Series | None:
         """The band's row (a Series of ``BAND_COLUMNS``), or None where the answer has none (no manual)."""
         b = self.bands
         mine = b[(b["method"] == method) & (b["thrust_model"] == thrust_model) & (b["basis"] == basis)
                  & (b["quantity"] == quantity)]
         return mine.iloc[0] if len(mine) else None
 
-    def text(self, method, thrust_model, basis="jsbsim", quantity="distance"):
+    def text(self, method: str, thrust_model: str, basis: str = "jsbsim", quantity: str = "distance") -> str | None:
         """The band as printed, "-1.0 to +2.0" (``NOT_FLOWN`` where no case lifted off), or None where absent.
 
         Against JSBSim the reference ODE's band has two decimals: it lies within a tenth of a per cent.
@@ -100,11 +106,11 @@ class Answer:
         return _text(row["err_min_pct"], row["err_max_pct"], digits)
 
     @property
-    def has_manual(self):
+    def has_manual(self) -> bool:
         return bool((self.bands["basis"] == "manual").any())
 
 
-def _band(method, thrust_model, basis, quantity, values):
+def _band(method: str, thrust_model: str, basis: str, quantity: str, values: ArrayLike) -> dict[str, Any]:
     values = np.asarray(values, dtype=float)
     values = values[np.isfinite(values)]
     lo, hi = (values.min(), values.max()) if len(values) else (np.nan, np.nan)
@@ -112,7 +118,8 @@ def _band(method, thrust_model, basis, quantity, values):
                 err_max_pct=float(hi), n=len(values))
 
 
-def table(jsbsim_errors, manual_errors=None, manual_name="the flight manual"):
+def table(jsbsim_errors: pd.DataFrame, manual_errors: pd.DataFrame | None = None,
+          manual_name: str = "the flight manual") -> Answer:
     """The answer's bands (an ``Answer``): per method and thrust model, distance and time against JSBSim.
 
     ``jsbsim_errors``: ``errors()``'s rows (any number of sources concatenated). ``manual_errors``:
@@ -131,7 +138,7 @@ def table(jsbsim_errors, manual_errors=None, manual_name="the flight manual"):
     return Answer(pd.DataFrame(rows, columns=BAND_COLUMNS), manual_name)
 
 
-def sentences(answer, n_cases):
+def sentences(answer: Answer, n_cases: int) -> list[str]:
     """One plain sentence per method, from the answer's own bands as the table prints them."""
     out = []
     manual_name = answer.manual_name
@@ -155,7 +162,7 @@ def sentences(answer, n_cases):
     return out
 
 
-def manual_errors_from_row(row_table):
+def manual_errors_from_row(row_table: pd.DataFrame) -> pd.DataFrame:
     """The hand methods against the manual's ground roll, from the flight-manual section's sea-level row
     (``harness.reconcile.manual``'s columns: ``manual_ground_roll_m`` and ``hand_column(method, tag, "s_m")``)."""
     rows = []
@@ -168,7 +175,16 @@ def manual_errors_from_row(row_table):
     return pd.DataFrame(rows, columns=["method", "thrust_model", "ds_pct"])
 
 
-def add(rep, sources, manual_row=None, manual_name="the 172M manual"):
+class _Opened(Protocol):
+    """What ``add`` writes of a ``core.Report`` (named so, not imported: the report imports ``Answer`` from here)."""
+
+    answer: Answer | None
+    answer_sentences: list[str]
+    notes: dict[str, str]
+
+
+def add(rep: _Opened, sources: Sequence[tuple[pd.DataFrame, Sequence[str]]], manual_row: pd.DataFrame | None = None,
+        manual_name: str = "the 172M manual") -> None:
     """The answer table and its sentences, from ``sources``: ``[(long frame, case columns), ...]``."""
     found = [errors(frame, columns) for frame, columns in sources if len(frame)]
     jsbsim = pd.concat(found, ignore_index=True) if found else errors(pd.DataFrame(
@@ -186,7 +202,7 @@ def add(rep, sources, manual_row=None, manual_name="the 172M manual"):
         "manual's lift-off speed, against the chart's ground roll (sea-level row, 2300 lb). The details follow.")
 
 
-def shown(answer):
+def shown(answer: Answer) -> pd.DataFrame:
     """The answer as printed: a row per method (its label), the bands as text under their display headers."""
     rows = []
     for m in METHODS:

@@ -1,9 +1,13 @@
 """The report's sections in order: every number from the reconcile layer, arranged by the section modules."""
+from __future__ import annotations
+
 import copy
 import datetime as dt
 import platform
 import time
+from collections.abc import Sequence
 from pathlib import Path
+from typing import TYPE_CHECKING, Any
 
 import pandas as pd
 
@@ -25,10 +29,16 @@ from harness.runner.executor import CASE_TIMEOUT_S
 from harness.runner.flightcache import FlightCache
 from harness.runner.flightplan import FlightPlan
 
+if TYPE_CHECKING:
+    from harness.reconcile.matrix import Case
+    from harness.runner.worker import Flight
 
-def build_report(cases=None, processes=None, baseline=regression.BASELINE, with_manual=True,
-                 case_timeout_s=CASE_TIMEOUT_S, aircraft_root=None, class_aircraft=aircraft_classes.CLASS_AIRCRAFT,
-                 use_cache=False, cache_folder=None):
+
+def build_report(cases: Sequence[Case] | None = None, processes: int | None = None,
+                 baseline: str | Path = regression.BASELINE, with_manual: bool = True,
+                 case_timeout_s: float = CASE_TIMEOUT_S, aircraft_root: str | Path | None = None,
+                 class_aircraft: Sequence[str] | None = aircraft_classes.CLASS_AIRCRAFT, use_cache: bool = False,
+                 cache_folder: str | Path | None = None) -> Report:
     """Fly the matrix and the sections' own cases; a ``Report`` with every table, note and figure.
 
     All the flights go into one ``FlightPlan`` first: each section below reads its own from it as
@@ -72,13 +82,14 @@ def build_report(cases=None, processes=None, baseline=regression.BASELINE, with_
     return rep
 
 
-def _when(started, t0):
+def _when(started: dt.datetime, t0: float) -> dict[str, Any]:
     """The provenance of this build, not of the one it was read from."""
     return {"date (UTC)": started.isoformat(timespec="seconds"), "git commit": provenance.git_commit(),
             "run time [s]": round(time.perf_counter() - t0, 1)}
 
 
-def report_key(planned, flight_cache, baseline, cases, with_manual, class_aircraft):
+def report_key(planned: Sequence[Flight], flight_cache: FlightCache, baseline: str | Path, cases: Sequence[Case],
+               with_manual: bool, class_aircraft: Sequence[str] | None) -> str | None:
     """A whole report's cache key: every planned flight's key (its aircraft's files, its case, the code),
     the baseline it is compared with, and the options that choose its sections; None where a flight
     cannot be kept. The flights that depend on another's outcome (a class aircraft's take-offs) follow
@@ -93,7 +104,8 @@ def report_key(planned, flight_cache, baseline, cases, with_manual, class_aircra
     return cache.case_key({"code": cache.code_hash(), "versions": cache.versions(), "report": options}, keys)
 
 
-def flights(cases, with_manual, class_aircraft, aircraft_root):
+def flights(cases: Sequence[Case], with_manual: bool, class_aircraft: Sequence[str] | None,
+            aircraft_root: str | Path | None) -> list[Flight]:
     """Every flight of the report, in the order its sections read them: the class aircraft's descriptions
     first (their take-offs queue as they land, at the end), then the matrix, the flight manual's row and
     rules, the sheets and climbs, density altitude."""
@@ -109,7 +121,9 @@ def flights(cases, with_manual, class_aircraft, aircraft_root):
 MATRIX_REGULATORY_WIND = True
 
 
-def _build(cases, started, t0, processes, baseline, with_manual, case_timeout_s, aircraft_root, class_aircraft):
+def _build(cases: Sequence[Case], started: dt.datetime, t0: float, processes: int | None, baseline: str | Path,
+           with_manual: bool, case_timeout_s: float, aircraft_root: str | Path | None,
+           class_aircraft: Sequence[str] | None) -> Report:
     results = run_matrix(cases, processes=processes, regulatory_wind=MATRIX_REGULATORY_WIND,
                          case_timeout_s=case_timeout_s, aircraft_root=aircraft_root)
     frame = cases_frame(results)

@@ -1,12 +1,20 @@
 """The built-in case's figures: time histories, forces, thrust curves, ground roll bars, Euler convergence."""
+from __future__ import annotations
+
+from collections.abc import Iterable
+from typing import TYPE_CHECKING
+
 from analytic import LABELS, METHODS
 from harness.io import figures
 from harness.reconcile.matrix import POH_M
 from harness.report.core import jsbsim_s, method_s
 from harness.report.document_example import EULER_DT_S, EULER_STEPS_S
 
+if TYPE_CHECKING:
+    from harness.reconcile.matrix import CaseResult
 
-def figures_of(builtin, results):
+
+def figures_of(builtin: CaseResult, results: Iterable[CaseResult]) -> dict[str, tuple[str, bytes]]:
     """The built-in case's figures: {name: (caption, PNG bytes)}."""
     out = {}
     out["time_histories"] = (

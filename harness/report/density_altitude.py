@@ -1,10 +1,22 @@
 """Density altitude: c172m from sea level to 8000 ft at ISA and ISA+20, JSBSim and the hand methods."""
+from __future__ import annotations
+
+from collections.abc import Sequence
+from pathlib import Path
+from typing import TYPE_CHECKING
+
 import numpy as np
+import pandas as pd
 
 from analytic import LABELS, atmosphere
 from harness.io import figures
 from harness.sim import units
 from harness.studies import whatif
+from harness.studies.grid import GridCase
+
+if TYPE_CHECKING:
+    from harness.report.core import Report
+    from harness.runner.worker import Flight
 
 DENSITY_ALTITUDE = "Density altitude: c172m from sea level to 8000 ft at ISA and ISA+20, JSBSim and the hand methods"
 AIRCRAFT = "c172m"
@@ -18,7 +30,7 @@ TIME_COLUMNS = ["jsbsim_liftoff", "jsbsim_v_lof_crossing", "ode (b)", "euler (b)
                 "euler (a)", "eq23 (a)", "eq5 (a)"]
 
 
-def _pivot(frame, quantity, columns):
+def _pivot(frame: pd.DataFrame, quantity: str, columns: Sequence[str]) -> pd.DataFrame:
     """One row per point flown, one column per JSBSim event and hand method (b), (a): ``quantity`` s_m or t_s."""
     jsbsim = [c for c in columns if c.startswith("jsbsim")]
     keep = frame[frame.method.isin(jsbsim + ["eq5", "eq23", "euler", "ode"])]
@@ -30,7 +42,7 @@ def _pivot(frame, quantity, columns):
     return table[INDEX + [c for c in columns if c in table.columns]]
 
 
-def _cases():
+def _cases() -> list[GridCase]:
     """(given, run keys) per point: ISA and ISA+20 K at each pressure altitude."""
     out = []
     for offset in DA_ISA_OFFSETS_K:
@@ -41,12 +53,12 @@ def _cases():
     return out
 
 
-def flights(aircraft_root=None):
+def flights(aircraft_root: str | Path | None = None) -> list[Flight]:
     """What ``add`` flies, for a flight plan."""
     return whatif.flights(AIRCRAFT, _cases(), aircraft_root=aircraft_root)
 
 
-def add(rep, processes, case_timeout_s, aircraft_root):
+def add(rep: Report, processes: int | None, case_timeout_s: float, aircraft_root: str | Path | None) -> None:
     """c172m (the real aeroplane) over pressure altitude at ISA and ISA+20 K: the trend, in the main report."""
     frame = whatif.run_cases(AIRCRAFT, _cases(), processes=processes, case_timeout_s=case_timeout_s,
                              aircraft_root=aircraft_root)

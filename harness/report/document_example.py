@@ -1,5 +1,10 @@
 """The document's own example against this project: section 11's ground rolls, Bild 7's wind and grass,
 Table 3's Euler layout (the built-in case, c172_roll on concrete without wind)."""
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import TYPE_CHECKING
+
 import numpy as np
 import pandas as pd
 
@@ -10,6 +15,10 @@ from harness.reconcile.matrix import DOCUMENT_CLOSED_FORM_M, DOCUMENT_NUMERICAL_
 from harness.report.core import BUILTIN, find_case, jsbsim_s, jsbsim_t, method_s, method_t
 from harness.sim import units
 
+if TYPE_CHECKING:
+    from harness.reconcile.matrix import CaseResult
+    from harness.report.core import Report
+
 EULER_DT_S = 0.05
 EULER_STEPS_S = (0.4, 0.2, 0.1, 0.05, 0.025, 0.0125)
 #: Bild 7 of the document: its ratios to no wind and Eq. (12) as printed (reference/document_figures.csv)
@@ -19,7 +28,7 @@ POH_RATIO = {w: v for (_, w), v in document_table("wind_ratio", "poh").items()}
 DOC_GRASS_ADD = {w: v for (_, w), v in document_table("grass_add_pct", "numerical").items()}
 
 
-def section11_table(results):
+def section11_table(results: Sequence[CaseResult]) -> pd.DataFrame:
     """The document's printed ground rolls beside this project's, and each method's time to v_LOF [s].
 
     The document prints no times; the times here are this project's, (a) and (b), and JSBSim's.
@@ -42,7 +51,7 @@ def section11_table(results):
     return pd.DataFrame(rows)
 
 
-def bild7_tables(results):
+def bild7_tables(results: Sequence[CaseResult]) -> tuple[pd.DataFrame, pd.DataFrame]:
     dist, ratio = [], []
     for w in HEADWINDS_KT:
         row = {"headwind [kt] (50 % counted)": w}
@@ -76,13 +85,13 @@ def bild7_tables(results):
 
 
 
-def wind_paragraph(ratio):
+def wind_paragraph(ratio: pd.DataFrame) -> str | None:
     """Wind: the document's, this project's, JSBSim's and the POH's ratios to no wind, against Eq. (12)."""
     rows = ratio[ratio["headwind [kt] (50 % counted)"] > 0]
     if rows.empty or rows["ratio: JSBSim c172_roll"].isna().any():
         return None
 
-    def series(column):
+    def series(column: str) -> str:
         return "/".join(f"{v:.2f}" for v in rows[column])
 
     winds = "/".join(f"{w:g}" for w in rows["headwind [kt] (50 % counted)"])
@@ -105,7 +114,7 @@ BILD7_RATIOS = "Bild 7: grass add-on and ratios to no wind"
 TABLE3 = "Table 3: Euler layout, built-in case (a), first and last rows"
 
 
-def add_tables(rep, results):
+def add_tables(rep: Report, results: Sequence[CaseResult]) -> None:
     """Section 11 and Bild 7, from the matrix's c172_roll and c172p cases."""
     rep.tables[SECTION11] = section11_table(results)
     dist, ratio = bild7_tables(results)
@@ -113,7 +122,7 @@ def add_tables(rep, results):
     rep.tables[BILD7_RATIOS] = ratio
 
 
-def add_builtin_notes(rep, builtin):
+def add_builtin_notes(rep: Report, builtin: CaseResult) -> None:
     """Section 11's mean airspeed and thrust, and Table 3, for the built-in case."""
     mean_a = builtin.document.forces(builtin.document.v_mean_air_mps - builtin.document.headwind_mps)
     mean_b = builtin.matched.forces(builtin.matched.v_mean_air_mps - builtin.matched.headwind_mps)

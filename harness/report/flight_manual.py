@@ -4,13 +4,21 @@ each aircraft's own take-off sheet (with the 172M sheet's climb, energy and air-
 The reconcile layer's frames are keyed by machine names (``harness.reconcile.manual``, ``.sheets``); the
 headers below are how the report prints them, applied only when a table is rendered (``Report.headers``).
 """
+from __future__ import annotations
+
+from pathlib import Path
+from typing import TYPE_CHECKING
+
 from analytic import LABELS
 from harness.io import figures
 from harness.reconcile import manual, sheets
 from harness.reconcile.manual import HAND, TAGS, hand_column, hand_factor_column
 
+if TYPE_CHECKING:
+    from harness.report.core import Report
 
-def _row_headers():
+
+def _row_headers() -> dict[str, str]:
     headers = {"oat_c": "OAT [C]", "manual_ground_roll_m": "manual: ground roll [m]"}
     for a in manual.AIRCRAFT:
         headers[f"jsbsim_{a}_liftoff_m"] = f"JSBSim {a}: lift-off [m]"
@@ -88,7 +96,7 @@ MANUAL_ROW = "Against the flight manual: the 172M chart's sea-level row, 2300 lb
 MANUAL_RULES = "Against the flight manual: its wind and grass rules, as factors on the no-wind paved distance"
 
 
-def add(rep, processes, case_timeout_s, aircraft_root):
+def add(rep: Report, processes: int | None, case_timeout_s: float, aircraft_root: str | Path | None) -> None:
     section = manual.build(processes=processes, case_timeout_s=case_timeout_s, aircraft_root=aircraft_root)
     rep.failed += section.failed
     rep.tables[MANUAL_ROW] = section.row
@@ -117,7 +125,7 @@ SHEET_CLIMB = "c172m's rate of climb against the 172M climb table (standard temp
 SHEET_AIR = "c172m's air segment (lift-off to 50 ft) per cell of the 172M sheet, as an energy budget"
 
 
-def add_sheets(rep, processes, case_timeout_s, aircraft_root):
+def add_sheets(rep: Report, processes: int | None, case_timeout_s: float, aircraft_root: str | Path | None) -> None:
     section = sheets.build(processes=processes, case_timeout_s=case_timeout_s, aircraft_root=aircraft_root)
     # the manual's sea-level row flies c172m's and c172_roll's sea-level cells: a failed one is listed once
     rep.failed += [f for f in section.failed if f not in rep.failed]

@@ -1,12 +1,18 @@
 """The matrix against the committed nightly baseline: the rows that moved beyond its tolerances."""
+from __future__ import annotations
+
 import json
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 import pandas as pd
 
 from analytic import METHODS
 from harness.sim.aircraft import REPO_ROOT
+
+if TYPE_CHECKING:
+    from harness.report.core import Report
 
 BASELINE = REPO_ROOT / "results" / "baseline" / "cases.csv"
 TITLE = "Regression against the committed baseline (results/baseline/cases.csv)"
@@ -16,7 +22,7 @@ KEY_COLUMNS = ["aircraft", "surface", "headwind_kt", "method", "thrust_model"]
 REPORT_METHODS = ("jsbsim_v_lof_crossing", "jsbsim_liftoff") + tuple(METHODS)
 
 
-def baseline_matrix(baseline_path):
+def baseline_matrix(baseline_path: str | Path) -> pd.DataFrame:
     """The matrix group of the nightly baseline (long: one row per case x figure) as report rows,
     with each row's tolerance on s and t from the baseline's ``tolerances.toml``."""
     from harness.regression.suite import load_tolerances, tolerance_for
@@ -41,7 +47,7 @@ def baseline_matrix(baseline_path):
     return wide.reset_index()
 
 
-def regression_table(cases, baseline_path):
+def regression_table(cases: pd.DataFrame, baseline_path: str | Path) -> tuple[pd.DataFrame | None, str]:
     """Differences of s_m and t_s against the nightly baseline's matrix group beyond its tolerances.
 
     Returns (DataFrame of the rows that moved, appeared or vanished, a sentence), or
@@ -72,7 +78,7 @@ def regression_table(cases, baseline_path):
 
 
 
-def add(rep, frame, baseline):
+def add(rep: Report, frame: pd.DataFrame, baseline: str | Path) -> None:
     regression, sentence = regression_table(frame, baseline)
     rep.tables[TITLE] = regression if regression is not None else pd.DataFrame()
     rep.notes[TITLE] = sentence

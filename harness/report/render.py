@@ -1,15 +1,21 @@
 """The report as markdown and HTML, and its files written atomically."""
+from __future__ import annotations
+
 import base64
 import html
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from harness.io import output
 from harness.io.render import CSS, html_table, markdown_table, with_headers
 from harness.report.answer import TITLE, shown
 from harness.report.deviations import DEVIATIONS
 
+if TYPE_CHECKING:
+    from harness.report.core import Report
 
-def render_markdown(rep):
+
+def render_markdown(rep: Report) -> str:
     lines = ["# Take-off ground roll: hand methods against JSBSim", "",
              "Reconciliation of the reference document's hand methods with JSBSim take-offs of a Cessna 172 "
              "(see README.md for how to read it).", ""]
@@ -32,7 +38,7 @@ def render_markdown(rep):
     return "\n".join(lines) + "\n"
 
 
-def render_html(rep):
+def render_html(rep: Report) -> str:
     e = html.escape
     parts = [f"<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'><title>Take-off ground roll report</title>"
              f"<style>{CSS}</style></head><body>",
@@ -61,7 +67,7 @@ def render_html(rep):
     return "\n".join(parts)
 
 
-def write_report(rep, out_dir):
+def write_report(rep: Report, out_dir: str | Path) -> None:
     """Everything is computed before the first byte is written; each file lands atomically."""
     out = Path(out_dir)
     md, page = render_markdown(rep), render_html(rep)

@@ -4,34 +4,44 @@ The cases go through ``harness.runner.executor.LocalExecutor``: a case that fail
 refusing it, a worker that dies or hangs) comes back as an error record and the other cases go
 on; a model that does not load stops the batch at once (``ModelLoadError``, exit 2).
 """
-import os
-from dataclasses import dataclass
+from __future__ import annotations
 
-from harness.runner.executor import CASE_TIMEOUT_S, LocalExecutor
+import os
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+from harness.runner.executor import CASE_TIMEOUT_S, Executor, LocalExecutor
 from harness.runner.flightplan import current_plan
-from harness.runner.worker import Flight, Spec, describe, fly_case, load_session
+from harness.runner.worker import CaseFn, Flight, Spec, describe, fly_case, load_session
 from harness.sim import userscript
 from harness.sim.aircraft import get_profile
+
+if TYPE_CHECKING:
+    from harness.sim.timehistory import RunResult
 
 
 @dataclass
 class CaseOutcome:
     index: int
-    keys: dict
-    result: object = None      # RunResult
+    keys: dict[str, Any]
+    result: RunResult | None = None
     error: str | None = None
     kind: str = ""             # of an error: "input", "run" or "worker" (harness.runner.executor.Outcome)
 
     @property
-    def ok(self):
+    def ok(self) -> bool:
         return self.error is None
 
 
 EXECUTORS = ("local", "dask")
 
 
-def executor_for(aircraft, n_cases, case_fn=fly_case, processes=None, rate_hz=120.0, root=None,
-                 aircraft_root=None, case_timeout_s=CASE_TIMEOUT_S, executor="local", scheduler=None, script=None):
+def executor_for(aircraft: str | None, n_cases: int, case_fn: CaseFn = fly_case, processes: int | None = None,
+                 rate_hz: float = 120.0, root: str | Path | None = None, aircraft_root: str | Path | None = None,
+                 case_timeout_s: float = CASE_TIMEOUT_S, executor: str = "local", scheduler: str | None = None,
+                 script: str | Path | None = None) -> Executor:
     """The executor whose workers each load ``aircraft``: all cores, at most one per case.
 
     ``executor``: "local" (``LocalExecutor``, processes on this machine) or "dask"
@@ -44,7 +54,7 @@ def executor_for(aircraft, n_cases, case_fn=fly_case, processes=None, rate_hz=12
     load_args = (aircraft, rate_hz, root, aircraft_root, script)
     what = describe(aircraft, root, aircraft_root, script)
 
-    def local():
+    def local() -> LocalExecutor:
         return LocalExecutor(load_session, load_args, case_fn, what, processes, case_timeout_s)
     plan = current_plan()
     spec = Spec(*load_args)
@@ -61,14 +71,17 @@ def executor_for(aircraft, n_cases, case_fn=fly_case, processes=None, rate_hz=12
     return local()
 
 
-def flights(aircraft, cases, regulatory_wind=False, rate_hz=120.0, root=None, aircraft_root=None):
+def flights(aircraft: str, cases: Iterable[Mapping[str, Any]], regulatory_wind: bool = False, rate_hz: float = 120.0,
+            root: str | Path | None = None, aircraft_root: str | Path | None = None) -> list[Flight]:
     """``run_batch``'s cases as a flight plan's flights (``harness.runner.flightplan``)."""
     spec = Spec(aircraft, rate_hz, root, aircraft_root, None)
     return [Flight(spec, fly_case, (dict(keys), regulatory_wind)) for keys in cases]
 
 
-def run_batch(aircraft, cases, regulatory_wind=False, processes=None, rate_hz=120.0, root=None,
-              aircraft_root=None, case_timeout_s=CASE_TIMEOUT_S, script=None):
+def run_batch(aircraft: str | None, cases: Iterable[Mapping[str, Any]], regulatory_wind: bool = False,
+              processes: int | None = None, rate_hz: float = 120.0, root: str | Path | None = None,
+              aircraft_root: str | Path | None = None, case_timeout_s: float = CASE_TIMEOUT_S,
+              script: str | Path | None = None) -> list[CaseOutcome]:
     """Fly every case of ``cases`` (a list of key dicts) on ``aircraft``; outcomes in input order.
 
     ``script``: a user's own take-off script (``harness.sim.userscript``); ``aircraft`` None takes its.

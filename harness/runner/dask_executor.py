@@ -15,9 +15,13 @@
 Without a scheduler address it starts a local cluster of ``processes`` single-threaded
 workers. Dask is an optional extra: ``pip install .[dask]``.
 """
+from __future__ import annotations
+
 import importlib.util
 import os
 import signal
+from collections.abc import Callable, Iterable
+from typing import Any
 
 from harness.runner.executor import ModelLoadError, Outcome
 
@@ -38,14 +42,15 @@ WORKER_SATURATION = 1.0
 _STATES = {}
 
 
-def _state(load, load_args):
+def _state(load: Callable[..., Any], load_args: tuple[Any, ...]) -> Any:
     key = (load.__module__, load.__qualname__, repr(load_args))
     if key not in _STATES:
         _STATES[key] = load(*load_args)
     return _STATES[key]
 
 
-def run_chunk(load, load_args, case_fn, items):
+def run_chunk(load: Callable[..., Any], load_args: tuple[Any, ...], case_fn: Callable[[Any, Any], Any],
+              items: Iterable[tuple[int, Any]]) -> list[tuple[Any, ...]]:
     """A Dask task: the chunk's cases on this worker's model; (index, value, error, kind) each."""
     try:
         state = _state(load, load_args)
@@ -65,7 +70,7 @@ def run_chunk(load, load_args, case_fn, items):
     return out
 
 
-def chunk_size(n_cases, n_workers):
+def chunk_size(n_cases: int, n_workers: int) -> int:
     """Cases per task: about eight tasks per worker, at most 16 cases (what a lost worker costs)."""
     return max(1, min(16, n_cases // max(1, 8 * n_workers)))
 
@@ -73,14 +78,15 @@ def chunk_size(n_cases, n_workers):
 class DaskExecutor:
     """``LocalExecutor``'s interface on a Dask cluster (``scheduler``: its address, or None for a local one)."""
 
-    def __init__(self, load, load_args, case_fn, what, processes=1, scheduler=None):
+    def __init__(self, load: Callable[..., Any], load_args: tuple[Any, ...], case_fn: Callable[[Any, Any], Any],
+                 what: str, processes: int = 1, scheduler: str | None = None) -> None:
         if importlib.util.find_spec("distributed") is None:
             raise ValueError("--executor dask: Dask is not installed; pip install 'takeoff-harness[dask]'")
         self.load, self.load_args, self.case_fn, self.what = load, load_args, case_fn, what
         self.processes = max(1, int(processes))
         self.scheduler = scheduler
 
-    def _client(self):
+    def _client(self) -> tuple[Any, Any]:
         import logging
 
         import dask
@@ -97,7 +103,8 @@ class DaskExecutor:
                                    dashboard_address=None, silence_logs=logging.CRITICAL)
         return Client(cluster), cluster
 
-    def map(self, payloads, progress=None, done=None):
+    def map(self, payloads: Iterable[Any], progress: Callable[[int], object] | None = None,
+            done: Callable[[Outcome], object] | None = None) -> list[Outcome] | None:
         """``LocalExecutor.map``: the outcomes in order, or each handed to ``done`` as it lands."""
         from distributed import as_completed
         payloads = list(payloads)
@@ -105,7 +112,7 @@ class DaskExecutor:
         if not payloads:
             return [] if done is None else None
 
-        def land(outcome):
+        def land(outcome: Outcome) -> None:
             if done is None:
                 outcomes[outcome.index] = outcome
             else:
@@ -138,3 +145,6 @@ class DaskExecutor:
             if cluster is not None:
                 cluster.close()
         return outcomes if done is None else None
+
+    def close(self) -> None:
+        """Nothing to release: each ``map`` closes the client (and the local cluster) it opened."""

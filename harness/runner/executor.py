@@ -20,12 +20,17 @@ one ``Outcome`` per payload, in order. What it guarantees:
 The workers are ``multiprocessing`` processes joined by pipes: unlike ``Pool.map``, the parent
 knows which case each worker holds, so a death is charged to the right case.
 """
+from __future__ import annotations
+
 import multiprocessing as mp
 import os
 import signal
 import time
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass
-from multiprocessing.connection import wait
+from multiprocessing.connection import Connection, wait
+from multiprocessing.context import BaseContext
+from typing import Any, Protocol
 
 #: default wall-clock limit of one case [s]: a few times the slowest take-off on a loaded machine
 CASE_TIMEOUT_S = 60.0
@@ -34,32 +39,52 @@ LOAD_TIMEOUT_S = 60.0
 HANG_HOOK = "TAKEOFF_HARNESS_TEST_HANG_CASE"
 
 
+class Feed(Protocol):
+    """What ``LocalExecutor.serve`` flies from: ``ListFeed``, or a flight plan's queue that grows as it flies."""
+
+    aborted: bool         # stop: the busy workers are killed
+    open: bool            # more may come: wait for it
+
+    def pending(self) -> bool: ...
+    def take(self) -> tuple[int, Any] | None: ...
+    def idle(self, timeout: float) -> None: ...
+    def drain(self) -> list[int]: ...
+
+
 class ListFeed:
     """The cases of one ``map``: a fixed list, handed out in order."""
 
     aborted = False
     open = False          # nothing comes after the list
 
-    def __init__(self, payloads):
+    def __init__(self, payloads: list[Any]) -> None:
         self.payloads = payloads
         self._queue = list(range(len(payloads)))[::-1]
 
-    def pending(self):
+    def pending(self) -> bool:
         return bool(self._queue)
 
-    def take(self):
+    def take(self) -> tuple[int, Any] | None:
         """The next ``(index, payload)``, or None."""
         if not self._queue:
             return None
         index = self._queue.pop()
         return index, self.payloads[index]
 
-    def idle(self, timeout):
+    def idle(self, timeout: float) -> None:
         pass
 
-    def drain(self):
+    def drain(self) -> list[int]:
         out, self._queue = self._queue[::-1], []
         return out
+
+
+class Executor(Protocol):
+    """What ``batch.executor_for`` gives: ``LocalExecutor``, ``DaskExecutor`` or a flight plan's."""
+
+    def map(self, payloads: Iterable[Any], progress: Callable[[int], object] | None = None,
+            done: Callable[[Outcome], object] | None = None) -> list[Outcome] | None: ...
+    def close(self) -> None: ...
 
 
 class ModelLoadError(ValueError):
@@ -69,16 +94,16 @@ class ModelLoadError(ValueError):
 @dataclass
 class Outcome:
     index: int
-    value: object = None       # what the case function returned
+    value: Any = None          # what the case function returned
     error: str | None = None
     kind: str = ""             # of an error: "input" (ValueError), "run" (RuntimeError), "worker" (died, hung)
 
     @property
-    def ok(self):
+    def ok(self) -> bool:
         return self.error is None
 
 
-def _signal_name(exitcode):
+def _signal_name(exitcode: int | None) -> str:
     if exitcode is not None and exitcode < 0:
         try:
             return f"signal {-exitcode} ({signal.Signals(-exitcode).name})"
@@ -87,7 +112,8 @@ def _signal_name(exitcode):
     return f"exit code {exitcode}"
 
 
-def _worker(conn, load, load_args, case_fn):
+def _worker(conn: Connection, load: Callable[..., Any], load_args: tuple[Any, ...],
+            case_fn: Callable[[Any, Any], Any]) -> None:
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     try:
         state = load(*load_args)
@@ -121,14 +147,15 @@ def _worker(conn, load, load_args, case_fn):
 
 
 class _Worker:
-    def __init__(self, ctx, load, load_args, case_fn):
+    def __init__(self, ctx: BaseContext, load: Callable[..., Any], load_args: tuple[Any, ...],
+                 case_fn: Callable[[Any, Any], Any]) -> None:
         self.conn, child = ctx.Pipe()
         self.process = ctx.Process(target=_worker, args=(child, load, load_args, case_fn), daemon=True)
         self.process.start()
         child.close()
         self.task = None          # (index, started)
 
-    def wait_ready(self, what):
+    def wait_ready(self, what: str) -> None:
         """Block until the worker has loaded the model; ModelLoadError if it could not."""
         deadline = time.monotonic() + LOAD_TIMEOUT_S
         while time.monotonic() < deadline:
@@ -149,7 +176,7 @@ class _Worker:
         self.kill()
         raise ModelLoadError(f"{what}: the model did not load within {LOAD_TIMEOUT_S:g} s")
 
-    def kill(self):
+    def kill(self) -> None:
         if self.process.is_alive():
             self.process.kill()
         self.process.join()
@@ -167,7 +194,8 @@ class LocalExecutor:
     case_timeout_s : wall-clock limit of one case [s]
     """
 
-    def __init__(self, load, load_args, case_fn, what, processes=1, case_timeout_s=CASE_TIMEOUT_S):
+    def __init__(self, load: Callable[..., Any], load_args: tuple[Any, ...], case_fn: Callable[[Any, Any], Any],
+                 what: str, processes: int = 1, case_timeout_s: float = CASE_TIMEOUT_S) -> None:
         if not case_timeout_s > 0:
             raise ValueError(f"--case-timeout-s: must be > 0, got {case_timeout_s}")
         self.load, self.load_args, self.case_fn, self.what = load, load_args, case_fn, what
@@ -177,10 +205,10 @@ class LocalExecutor:
         self.workers = []
 
     @property
-    def worker_pids(self):
+    def worker_pids(self) -> list[int | None]:
         return [w.process.pid for w in self.workers if w.process.is_alive()]
 
-    def _start(self):
+    def _start(self) -> _Worker:
         worker = _Worker(self.ctx, self.load, self.load_args, self.case_fn)
         try:
             worker.wait_ready(self.what)
@@ -190,7 +218,7 @@ class LocalExecutor:
         self.workers.append(worker)
         return worker
 
-    def start_workers(self, n):
+    def start_workers(self, n: int) -> None:
         """Fork ``n`` workers and wait until all have loaded (in parallel); ModelLoadError if one cannot."""
         started = [_Worker(self.ctx, self.load, self.load_args, self.case_fn) for _ in range(n)]
         try:
@@ -202,7 +230,8 @@ class LocalExecutor:
             raise
         self.workers += started
 
-    def map(self, payloads, progress=None, done=None):
+    def map(self, payloads: Iterable[Any], progress: Callable[[int], object] | None = None,
+            done: Callable[[Outcome], object] | None = None) -> list[Outcome] | None:
         """One ``Outcome`` per payload, in order; ``progress(n)`` is called as n more cases finish.
 
         ``done(outcome)``: each outcome handed over as it lands, and not kept (``map`` returns None), so
@@ -211,7 +240,7 @@ class LocalExecutor:
         payloads = list(payloads)
         outcomes = [None] * len(payloads) if done is None else None
 
-        def landed(outcome):
+        def landed(outcome: Outcome) -> None:
             if done is None:
                 outcomes[outcome.index] = outcome
             else:
@@ -222,7 +251,7 @@ class LocalExecutor:
             self.serve(ListFeed(payloads), landed)
         return outcomes
 
-    def serve(self, feed, done):
+    def serve(self, feed: Feed, done: Callable[[Outcome], object]) -> None:
         """Fly what ``feed`` hands out until it is closed and empty; ``done(outcome)`` as each case finishes.
 
         ``feed``: a ``ListFeed`` (``map``), or a queue that grows while the workers fly (a flight plan,
@@ -285,7 +314,7 @@ class LocalExecutor:
         finally:
             self.close()
 
-    def close(self):
+    def close(self) -> None:
         """Idle workers are asked to leave (and clean up); busy or stuck ones are killed."""
         for w in self.workers:
             if w.process.is_alive() and w.task is None:

@@ -10,12 +10,19 @@ What is kept is the outcome a worker sent back: its value (a ``RunResult``, a cl
 its error. An error of the case itself (bad input, JSBSim refusing the case) is as deterministic
 as a value and is kept; a worker's death or time-out is not, and is flown again next time.
 """
+from __future__ import annotations
+
 import hashlib
 import pickle
+from collections.abc import Callable
 from pathlib import Path
+from typing import TYPE_CHECKING, Any
 
 from harness.io import cache
 from harness.sim.aircraft import JSBSIM_ROOT, get_profile
+
+if TYPE_CHECKING:
+    from harness.runner.worker import Spec
 
 #: the kinds of error a flight gives every time it is flown (``executor.Outcome.kind``)
 KEPT_ERRORS = ("input", "run")
@@ -27,12 +34,12 @@ class FlightCache:
     ``read`` counts the flights found since it was made.
     """
 
-    def __init__(self, folder=None):
+    def __init__(self, folder: str | Path | None = None) -> None:
         self.folder = Path(folder) if folder is not None else cache.cache_dir() / "flights"
         self._contexts = {}
         self.read = 0
 
-    def _context(self, spec):
+    def _context(self, spec: Spec) -> dict[str, Any] | None:
         """The part of a key that every flight of ``spec`` shares; None for a user's script (not hashed)."""
         if spec not in self._contexts:
             if spec.script is not None:
@@ -45,7 +52,7 @@ class FlightCache:
                                         "code": cache.code_hash(), "versions": cache.versions()}
         return self._contexts[spec]
 
-    def key(self, spec, case_fn, payload):
+    def key(self, spec: Spec, case_fn: Callable[..., Any], payload: Any) -> str | None:
         """The key of one flight, or None where it cannot be kept (a user's script)."""
         context = self._context(spec)
         if context is None:
@@ -53,14 +60,14 @@ class FlightCache:
         case = hashlib.sha256(pickle.dumps(payload, protocol=pickle.HIGHEST_PROTOCOL)).hexdigest()
         return cache.case_key(context, {"fn": f"{case_fn.__module__}.{case_fn.__qualname__}", "payload": case})
 
-    def load(self, key):
+    def load(self, key: str | None) -> tuple[Any, str | None, str] | None:
         """``(value, error, kind)`` of a kept flight, or None."""
         got = cache.load_pickle(key, self.folder) if key is not None else None
         if got is not None:
             self.read += 1
         return got
 
-    def store(self, key, value, error, kind):
+    def store(self, key: str | None, value: Any, error: str | None, kind: str) -> None:
         """Keep a flight's outcome, unless it cannot be kept (no key, a worker's death or time-out)."""
         if key is not None and (error is None or kind in KEPT_ERRORS):
             cache.store_pickle(key, (value, error, kind), self.folder)

@@ -18,13 +18,22 @@ not load still ends the job with ``ModelLoadError``. One difference: a worker ho
 aircraft and resets its model between cases, so a case is rarely its worker's first flight;
 reset runs agree with a fresh load to about 1e-8 relative (``Session.run``).
 """
+from __future__ import annotations
+
 import copy
 import os
 import threading
 from collections import Counter, deque
+from collections.abc import Callable, Iterable, Sequence
+from types import TracebackType
+from typing import TYPE_CHECKING, Any
 
 from harness.runner.executor import CASE_TIMEOUT_S, LocalExecutor, ModelLoadError, Outcome
-from harness.runner.worker import Flight, flight_key, load_session
+from harness.runner.worker import CaseFn, Flight, Spec, flight_key, load_session
+
+if TYPE_CHECKING:
+    from harness.runner.executor import Executor
+    from harness.runner.flightcache import FlightCache
 
 #: how the plan's pool signs a worker's death or time-out, until the batch names its model instead
 POOL_WHAT = "the flight plan's pool"
@@ -32,14 +41,14 @@ POOL_WHAT = "the flight plan's pool"
 _CURRENT = []
 
 
-def current_plan():
+def current_plan() -> FlightPlan | None:
     return _CURRENT[-1] if _CURRENT else None
 
 
 class _Sessions:
     """A plan worker's state: a loaded ``Session`` per spec of the plan."""
 
-    def __init__(self, specs):
+    def __init__(self, specs: Iterable[Spec]) -> None:
         self.sessions = {}
         try:
             for spec in specs:
@@ -49,12 +58,12 @@ class _Sessions:
             self.close()
             raise
 
-    def close(self):
+    def close(self) -> None:
         for session in self.sessions.values():
             session.close()
 
 
-def _fly(state, item):
+def _fly(state: _Sessions, item: tuple[Spec, CaseFn, Any]) -> Any:
     spec, case_fn, payload = item
     if spec not in state.sessions:
         raise RuntimeError(f"{spec.aircraft}: not loaded in the flight plan's workers")
@@ -64,30 +73,30 @@ def _fly(state, item):
 class _Feed:
     """The plan's queue: flights join it while the pool flies (``LocalExecutor.serve``)."""
 
-    def __init__(self, lock):
+    def __init__(self, lock: threading.Condition) -> None:
         self._lock = lock
         self._queue = deque()
         self.open = True
         self.aborted = False
 
-    def put(self, index, item):
+    def put(self, index: int, item: Any) -> None:
         self._queue.append((index, item))
         self._lock.notify_all()
 
-    def pending(self):
+    def pending(self) -> bool:
         with self._lock:
             return bool(self._queue)
 
-    def take(self):
+    def take(self) -> tuple[int, Any] | None:
         with self._lock:
             return self._queue.popleft() if self._queue else None
 
-    def idle(self, timeout):
+    def idle(self, timeout: float) -> None:
         with self._lock:
             if not self._queue and self.open and not self.aborted:
                 self._lock.wait(timeout)
 
-    def drain(self):
+    def drain(self) -> list[int]:
         with self._lock:
             out = [index for index, _ in self._queue]
             self._queue.clear()
@@ -104,7 +113,9 @@ class FlightPlan:
     plan (``executor``); a case it does not hold joins the plan's queue while the plan is open.
     """
 
-    def __init__(self, flights, processes=None, case_timeout_s=CASE_TIMEOUT_S, load=None, flight_cache=None):
+    def __init__(self, flights: Iterable[Flight], processes: int | None = None, case_timeout_s: float = CASE_TIMEOUT_S,
+                 load: Callable[[tuple[Spec, ...]], Any] | None = None,
+                 flight_cache: FlightCache | None = None) -> None:
         flights = list(flights)
         self.flight_cache = flight_cache   # a ``flightcache.FlightCache``: kept flights land at once
         self._cache_keys = []          # the cache key of each flight, by the pool's index
@@ -127,7 +138,7 @@ class FlightPlan:
             self._queue(flights)
 
     # -- the pool -------------------------------------------------------------------
-    def _queue(self, flights):
+    def _queue(self, flights: Iterable[Flight]) -> None:
         """Add flights (under the lock); one flight per key, however often it is asked for. A flight
         of an aircraft the workers did not load is left to its section's own batch."""
         for f in flights:
@@ -148,7 +159,7 @@ class FlightPlan:
             else:                      # flown before with the same files, case and code: it lands now
                 self._landed_now(Outcome(index, *kept))
 
-    def _landed_now(self, outcome):
+    def _landed_now(self, outcome: Outcome) -> None:
         """(Under the lock.) An outcome is there: its readers may take it, its dependent flights queue."""
         flight, key = self._flights[outcome.index]
         self._landed[key] = outcome
@@ -156,7 +167,7 @@ class FlightPlan:
             self._queue(flight.then(outcome))
         self._lock.notify_all()
 
-    def _land(self, outcome):
+    def _land(self, outcome: Outcome) -> None:
         if self.flight_cache is not None:      # kept before anyone reads it: an interrupted job keeps it
             self.flight_cache.store(self._cache_keys[outcome.index], outcome.value, outcome.error, outcome.kind)
         with self._lock:
@@ -164,11 +175,11 @@ class FlightPlan:
             self.unsettled = self.unsettled or outcome.kind == "worker"
             self._landed_now(outcome)
 
-    def _pool(self):
+    def _pool(self) -> LocalExecutor:
         # a worker's death or time-out names the pool; each batch puts its own model's name there
         return LocalExecutor(self.load, (self.specs,), _fly, POOL_WHAT, self.processes, self.case_timeout_s)
 
-    def _serve(self, pool):
+    def _serve(self, pool: LocalExecutor) -> None:
         try:
             pool.serve(self._feed, self._land)
         except Exception as exc:       # never lose the job to the plan: the batches fly as before
@@ -178,7 +189,7 @@ class FlightPlan:
                 self._over = True
                 self._lock.notify_all()
 
-    def __enter__(self):
+    def __enter__(self) -> FlightPlan:
         if not self._feed.pending():
             self._over = True          # every flight was kept: no worker needs to load anything
             _CURRENT.append(self)
@@ -197,7 +208,8 @@ class FlightPlan:
         _CURRENT.append(self)
         return self
 
-    def __exit__(self, kind, value, traceback):
+    def __exit__(self, kind: type[BaseException] | None, value: BaseException | None,
+                 traceback: TracebackType | None) -> bool:
         _CURRENT.remove(self)
         with self._lock:
             # what is still queued, nobody reads (a section skipped): the workers stop now
@@ -209,10 +221,11 @@ class FlightPlan:
         return False
 
     # -- the sections' side -----------------------------------------------------------
-    def serves(self, spec):
+    def serves(self, spec: Spec) -> bool:
         return spec in self.specs and self.broken is None
 
-    def fetch(self, spec, case_fn, payloads, progress=None):
+    def fetch(self, spec: Spec, case_fn: CaseFn, payloads: Sequence[Any],
+              progress: Callable[[int], object] | None = None) -> list[Outcome | None]:
         """Each payload's ``Outcome`` (its index in ``payloads``), or None where the plan cannot serve it.
 
         A payload the plan does not hold joins its queue while the plan is open. Each read uses up
@@ -240,7 +253,7 @@ class FlightPlan:
             out.append(None if got is None else Outcome(i, got.value, got.error, got.kind))
         return out
 
-    def executor(self, spec, case_fn, what, fallback):
+    def executor(self, spec: Spec, case_fn: CaseFn, what: str, fallback: Callable[[], Executor]) -> _PlanExecutor:
         """A batch's executor that takes its cases from the plan; ``fallback()`` flies what the plan cannot.
 
         ``what``: the batch's model as its messages name it (``worker.describe``).
@@ -251,10 +264,12 @@ class FlightPlan:
 class _PlanExecutor:
     """``LocalExecutor.map``'s contract, served by a ``FlightPlan``."""
 
-    def __init__(self, plan, spec, case_fn, what, fallback):
+    def __init__(self, plan: FlightPlan, spec: Spec, case_fn: CaseFn, what: str,
+                 fallback: Callable[[], Executor]) -> None:
         self.plan, self.spec, self.case_fn, self.what, self.fallback = plan, spec, case_fn, what, fallback
 
-    def map(self, payloads, progress=None, done=None):
+    def map(self, payloads: Iterable[Any], progress: Callable[[int], object] | None = None,
+            done: Callable[[Outcome], object] | None = None) -> list[Outcome] | None:
         payloads = list(payloads)
         outcomes = [o if o is None or o.kind != "worker" else
                     Outcome(o.index, o.value, o.error.replace(POOL_WHAT, self.what), o.kind)
@@ -270,5 +285,5 @@ class _PlanExecutor:
             done(o)
         return None
 
-    def close(self):
+    def close(self) -> None:
         pass

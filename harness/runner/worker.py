@@ -15,6 +15,7 @@ from harness.sim.session import Session
 
 if TYPE_CHECKING:      # the executor's record; an import at run time would make the leaf depend on it
     from harness.runner.executor import Outcome
+    from harness.sim.timehistory import RunResult
 
 #: a case function: the worker's loaded session and a case's payload (pickled to it), its answer (pickled back)
 CaseFn = Callable[[Session, Any], Any]
@@ -50,11 +51,11 @@ class Flight:
     then: Callable[[Outcome], list[Flight]] | None = field(default=None, compare=False)
 
     @property
-    def key(self):
+    def key(self) -> tuple[Spec, CaseFn, bytes]:
         return flight_key(self.spec, self.case_fn, self.payload)
 
 
-def flight_key(spec, case_fn, payload):
+def flight_key(spec: Spec, case_fn: CaseFn, payload: Any) -> tuple[Spec, CaseFn, bytes]:
     """A flight's identity: its spec, its case function and its payload's pickle.
 
     The pickle tells apart what equality would merge (0.0 and -0.0, 1 and 1.0, a numpy float and a
@@ -64,16 +65,18 @@ def flight_key(spec, case_fn, payload):
     return (spec, case_fn, pickle.dumps(payload, protocol=pickle.HIGHEST_PROTOCOL))
 
 
-def load_session(aircraft, rate_hz, root, aircraft_root, script=None):
+def load_session(aircraft: str, rate_hz: float, root: str | Path | None, aircraft_root: str | Path | None,
+                 script: str | Path | None = None) -> Session:
     return Session(aircraft, rate_hz=rate_hz, root=root, aircraft_root=aircraft_root, script=script)
 
 
-def fly_case(session, payload):
+def fly_case(session: Session, payload: tuple[dict[str, Any], bool]) -> RunResult:
     keys, regulatory_wind = payload
     return session.run(keys, regulatory_wind=regulatory_wind)
 
 
-def describe(aircraft, root=None, aircraft_root=None, script=None):
+def describe(aircraft: str, root: str | Path | None = None, aircraft_root: str | Path | None = None,
+             script: str | Path | None = None) -> str:
     """How a message names the model: the aircraft and where its files are."""
     where = f" from {aircraft_root}" if aircraft_root else f" in {root}" if root else ""
     return f"aircraft {aircraft}{where}, script {script or 'scripts/takeoff.xml'}"

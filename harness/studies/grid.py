@@ -5,7 +5,11 @@ Every run key can be an axis, and so can ``density_altitude_m``: with ``oat_c`` 
 grid or by ``--set``) the pressure altitude that gives that density at that temperature is
 solved for; alone, the ISA temperature of the density altitude is taken.
 """
+from __future__ import annotations
+
 import itertools
+from collections.abc import Callable, Iterable, Mapping, Sequence
+from typing import Any, TypeVar
 
 import numpy as np
 
@@ -14,11 +18,14 @@ from analytic.surfaces import SURFACES
 from harness.sim.session import RUN_KEYS
 
 GRID_KEYS = RUN_KEYS + ("density_altitude_m",)
+#: one case of a grid: ``(given, run_keys)``, the values as the user gave them and what a run takes
+GridCase = tuple[dict[str, Any], dict[str, Any]]
+_Parsed = TypeVar("_Parsed")
 #: a grid larger than this is refused before anything runs (a typo in a step, most likely)
 MAX_CASES = 100_000
 
 
-def parse_spec(key, spec):
+def parse_spec(key: str, spec: str) -> list[float] | list[str]:
     """The values of one axis; ValueError naming the axis for a bad spec."""
     where = f"--grid {key}"
     if key not in GRID_KEYS:
@@ -55,7 +62,8 @@ def parse_spec(key, spec):
     return values
 
 
-def parse_keyed(items, option, form, parse):
+def parse_keyed(items: Iterable[str], option: str, form: str,
+                parse: Callable[[str, str], _Parsed]) -> dict[str, _Parsed]:
     """``["KEY=TEXT", ...]`` of a repeatable option -> ``{key: parse(key, text)}`` in the order given."""
     out = {}
     for item in items:
@@ -69,7 +77,7 @@ def parse_keyed(items, option, form, parse):
     return out
 
 
-def parse_grid(items):
+def parse_grid(items: Iterable[str]) -> dict[str, list[float] | list[str]]:
     """``["KEY=SPEC", ...]`` -> ``{key: [values]}`` in the order given."""
     axes = parse_keyed(items, "--grid", "KEY=SPEC", parse_spec)
     if not axes:
@@ -82,7 +90,7 @@ def parse_grid(items):
     return axes
 
 
-def grid_cases(axes, fixed):
+def grid_cases(axes: Mapping[str, Sequence[Any]], fixed: Mapping[str, Any]) -> list[GridCase]:
     """Every combination of the axes over the fixed keys: a list of ``(given, run_keys)``.
 
     ``given`` holds the grid values as the user gave them; ``run_keys`` what a run takes, with a

@@ -12,7 +12,12 @@ the method's closed form or integration), (a) with the document's aeroplane and 
 lift-off speed that run had. They give a ground roll only, so they answer the lift-off
 distance, not the distance to 50 ft.
 """
+from __future__ import annotations
+
+from collections.abc import Mapping
 from dataclasses import replace
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from scipy.optimize import brentq
@@ -21,6 +26,11 @@ from analytic import METHODS, atmosphere, build_case
 from harness.reconcile.compare import matched_case
 from harness.runner.batch import run_batch
 from harness.runner.executor import CASE_TIMEOUT_S
+
+if TYPE_CHECKING:
+    from analytic import Takeoff
+    from harness.runner.batch import CaseOutcome
+    from harness.sim.timehistory import RunResult
 
 TOLERANCE = 1e-3          # of the available distance
 EVENTS = {"liftoff": "liftoff", "50ft": "screen_50ft"}
@@ -32,7 +42,7 @@ class NoAnswer(Exception):
     """Nothing fits, or everything fits, within the key's range (exit 1)."""
 
 
-def search_range(key, result):
+def search_range(key: str, result: RunResult) -> tuple[float, float]:
     """``(lo, hi)`` of the key, its physical range: the empty aircraft with a pilot to 1.5 x MTOW
     (the run checks' bounds), sea level to 3000 m, -60 to +60 C (the input range), and a
     tailwind up to 0.95 v_R to calm (v_R as that aircraft's run had it; stock models carry none)."""
@@ -45,14 +55,15 @@ def search_range(key, result):
     return -0.95 * result.conditions.v_lof_cas_mps, 0.0
 
 
-def _distance(outcome, event):
+def _distance(outcome: CaseOutcome, event: str) -> float:
     if not outcome.ok or outcome.result.status != "ok" or outcome.result.events.get(event) is None:
         return np.inf
     return outcome.result.events[event]["s_m"]
 
 
-def solve(aircraft, key, available_m, distance="liftoff", factor=1.0, fixed=None,
-          case_timeout_s=CASE_TIMEOUT_S, aircraft_root=None):
+def solve(aircraft: str, key: str, available_m: float, distance: str = "liftoff", factor: float = 1.0,
+          fixed: Mapping[str, Any] | None = None, case_timeout_s: float = CASE_TIMEOUT_S,
+          aircraft_root: str | Path | None = None) -> dict[str, Any]:
     """JSBSim's answer and each hand method's. Returns a dict as ``harness limit --json`` prints it."""
     if key not in SOLVABLE:
         raise ValueError(f"--solve: {key!r} is not solvable; choose one of {', '.join(SOLVABLE)}")
@@ -67,7 +78,7 @@ def solve(aircraft, key, available_m, distance="liftoff", factor=1.0, fixed=None
         raise ValueError(f"--set {key}: it is the key being solved for")
     event, runs = EVENTS[distance], []
 
-    def needed(x):
+    def needed(x: float) -> tuple[float, CaseOutcome]:
         [o] = run_batch(aircraft, [dict(fixed, **{key: float(x)})], processes=1, case_timeout_s=case_timeout_s,
                         aircraft_root=aircraft_root)
         s = _distance(o, event)
@@ -112,13 +123,14 @@ def solve(aircraft, key, available_m, distance="liftoff", factor=1.0, fixed=None
             else {"note": "the hand methods give a ground roll only: no answer for the distance to 50 ft"}}
 
 
-def _with(case_keys, key, x):
+def _with(case_keys: Mapping[str, Any], key: str, x: float) -> dict[str, Any]:
     keys = dict(case_keys)
     keys[key] = x
     return keys
 
 
-def hand_answers(result, key, s_target_m, lo, hi):
+def hand_answers(result: RunResult, key: str, s_target_m: float, lo: float,
+                 hi: float) -> dict[str, dict[str, float | None]]:
     """Each hand method's own answer to the same question, (a) and (b), ending at JSBSim's lift-off speed."""
     df = result.timehistory
     k = int(np.searchsorted(df["t_s"].to_numpy(), result.events["liftoff"]["t_s"]))
@@ -128,10 +140,10 @@ def hand_answers(result, key, s_target_m, lo, hi):
                     oat_c=c.oat_c, slope_deg=float(np.degrees(c.slope_rad)), v_lof_mps=v_lof)
     matched = matched_case(result, v_lof)
 
-    def case_a(x):
+    def case_a(x: float) -> Takeoff:
         return build_case(**_with(doc_keys, key, x)).case
 
-    def case_b(x):
+    def case_b(x: float) -> Takeoff:
         if key == "mass_kg":
             return replace(matched, mass_kg=x)
         if key == "headwind_mps":
@@ -144,7 +156,7 @@ def hand_answers(result, key, s_target_m, lo, hi):
     for m, fn in METHODS.items():
         out[m] = {}
         for tag, case_of in (("document", case_a), ("jsbsim", case_b)):
-            def gap(x):
+            def gap(x: float) -> float:
                 try:
                     return float(fn(case_of(x)).s_m) - s_target_m
                 except ValueError:

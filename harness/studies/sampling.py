@@ -8,17 +8,22 @@ indices. The same seed and N give the same samples bit for bit, whatever runs th
 is the inverse CDF of its distribution at a uniform number (scipy.stats), so each marginal is
 exactly the distribution asked for.
 """
+from __future__ import annotations
+
 import re
+from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 from scipy import stats
 from scipy.stats import qmc
 
 from analytic.inputs import PHYSICAL_RANGES
 from analytic.surfaces import SURFACES
 from harness.sim.session import RUN_KEYS
-from harness.studies.grid import parse_keyed
+from harness.studies.grid import GridCase, parse_keyed
 
 SAMPLERS = ("lhs", "random", "saltelli")
 #: where a sampled key is refused before anything runs (besides the aircraft's mass limits and
@@ -32,9 +37,9 @@ class Dist:
     """One key's distribution; ``ppf`` maps uniform numbers in [0, 1) to its values."""
 
     kind: str
-    params: tuple
+    params: tuple[float, ...] | tuple[str, ...]      # a choice of surfaces: their names
 
-    def ppf(self, u):
+    def ppf(self, u: NDArray[np.float64]) -> NDArray[Any]:
         if self.kind == "normal":
             return stats.norm.ppf(u, loc=self.params[0], scale=self.params[1])
         if self.kind == "uniform":
@@ -46,7 +51,7 @@ class Dist:
         k = np.minimum((np.asarray(u) * len(self.params)).astype(int), len(self.params) - 1)
         return np.asarray(self.params, dtype=object)[k]
 
-    def cdf(self, x):
+    def cdf(self, x: ArrayLike) -> NDArray[np.float64]:
         """The distribution's CDF (numeric kinds), for the tests' Kolmogorov-Smirnov check."""
         if self.kind == "normal":
             return stats.norm.cdf(x, loc=self.params[0], scale=self.params[1])
@@ -58,7 +63,7 @@ class Dist:
         raise ValueError("choice has no continuous CDF")
 
 
-def parse_dist(key, text):
+def parse_dist(key: str, text: str) -> Dist:
     """``KEY=DIST`` -> Dist; ValueError naming the key for anything it cannot use."""
     where = f"--sample {key}"
     if key not in RUN_KEYS:
@@ -95,12 +100,12 @@ def parse_dist(key, text):
     return Dist(kind, values)
 
 
-def parse_samples(items):
+def parse_samples(items: Iterable[str]) -> dict[str, Dist]:
     """The ``--sample KEY=DIST`` options -> {key: Dist}, in the order given."""
     return parse_keyed(items, "--sample", "KEY=DIST", parse_dist)
 
 
-def unit_samples(d, n, seed, sampler="lhs"):
+def unit_samples(d: int, n: int, seed: int, sampler: str = "lhs") -> NDArray[np.float64]:
     """n points in [0, 1)^d: the sampler's design, reproducible from the seed."""
     if n < 1:
         raise ValueError(f"--samples: must be >= 1, got {n}")
@@ -116,13 +121,13 @@ def unit_samples(d, n, seed, sampler="lhs"):
     raise ValueError(f"--sampler: {sampler!r}; choose one of {', '.join(SAMPLERS)}")
 
 
-def draw(dists, n, seed=0, sampler="lhs"):
+def draw(dists: Mapping[str, Dist], n: int, seed: int = 0, sampler: str = "lhs") -> dict[str, NDArray[Any]]:
     """{key: values} of the samples (length n, or n (d + 2) for Saltelli)."""
     u = unit_samples(len(dists), n, seed, sampler)
     return {key: dist.ppf(u[:, j]) for j, (key, dist) in enumerate(dists.items())}
 
 
-def check_ranges(samples, limits):
+def check_ranges(samples: Mapping[str, ArrayLike], limits: Mapping[str, tuple[float, float]]) -> None:
     """Refuse, naming the key, any sample outside its physical range.
 
     ``limits``: the aircraft's own bounds, {"mass_kg": (lo, hi), "headwind_mps": (lo, hi),
@@ -140,7 +145,8 @@ def check_ranges(samples, limits):
                              f"range {lo:g}..{hi:g} (first {x[bad][0]:g}); narrow the distribution")
 
 
-def sample_cases(dists, samples, cells):
+def sample_cases(dists: Mapping[str, Dist], samples: Mapping[str, NDArray[Any]],
+                 cells: Iterable[GridCase]) -> list[GridCase]:
     """Every grid cell with every sample: (given, run_keys) with the sample's index and values."""
     n = len(next(iter(samples.values())))
     out = []

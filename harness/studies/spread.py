@@ -3,8 +3,13 @@
 All from scipy (``stats.bootstrap``, ``stats.spearmanr``) and SALib (Sobol indices from a
 Saltelli design); none of it is code of our own beyond arranging the columns.
 """
+from __future__ import annotations
+
+from collections.abc import Iterable, Sequence
+
 import numpy as np
 import pandas as pd
+from numpy.typing import NDArray
 from scipy import stats
 
 PERCENTILES = (5, 50, 95, 99)
@@ -16,7 +21,7 @@ CONVERGED_P95 = 0.005
 JSBSIM = (("jsbsim_liftoff", "jsbsim"), ("jsbsim_screen_50ft", "jsbsim"))
 
 
-def quantities(frame):
+def quantities(frame: pd.DataFrame) -> list[tuple[str, str]]:
     """(method, thrust_model) pairs present in a sampled frame, JSBSim's first."""
     ok = frame[frame.status == "ok"]
     pairs = [p for p in JSBSIM if ((ok.method == p[0]) & (ok.thrust_model == p[1])).any()]
@@ -25,13 +30,13 @@ def quantities(frame):
     return pairs
 
 
-def distances(frame, method, thrust_model):
+def distances(frame: pd.DataFrame, method: str, thrust_model: str) -> pd.Series:
     """s [m] per sample (index: sample), the valid ones."""
     rows = frame[(frame.method == method) & (frame.thrust_model == thrust_model) & (frame.status == "ok")]
     return rows.set_index("sample")["s_m"].dropna()
 
 
-def percentile_table(frame, seed=0):
+def percentile_table(frame: pd.DataFrame, seed: int = 0) -> pd.DataFrame:
     """One row per distance: n, mean, sd, and each percentile with its bootstrap interval.
 
     One bootstrap per distance gives the intervals of all of ``PERCENTILES`` (the statistic is
@@ -55,7 +60,7 @@ def percentile_table(frame, seed=0):
     return pd.DataFrame(rows)
 
 
-def conservative_share(frame):
+def conservative_share(frame: pd.DataFrame) -> pd.DataFrame:
     """Per hand method: the share of samples in which it is longer than JSBSim (conservative).
 
     Two references: JSBSim's lift-off, the distance a runway must hold, and its v_R crossing,
@@ -78,7 +83,8 @@ def conservative_share(frame):
     return pd.DataFrame(rows)
 
 
-def rank_correlations(frame, keys, target=("jsbsim_liftoff", "jsbsim")):
+def rank_correlations(frame: pd.DataFrame, keys: Iterable[str],
+                      target: tuple[str, str] = ("jsbsim_liftoff", "jsbsim")) -> pd.DataFrame:
     """Spearman's rank correlation of each sampled numeric key with the target distance."""
     s = distances(frame, *target)
     per_sample = frame.drop_duplicates("sample").set_index("sample")
@@ -92,7 +98,8 @@ def rank_correlations(frame, keys, target=("jsbsim_liftoff", "jsbsim")):
     return pd.DataFrame(rows)
 
 
-def sobol_indices(frame, keys, n_base, target=("jsbsim_liftoff", "jsbsim")):
+def sobol_indices(frame: pd.DataFrame, keys: Sequence[str], n_base: int,
+                  target: tuple[str, str] = ("jsbsim_liftoff", "jsbsim")) -> pd.DataFrame | None:
     """First-order and total Sobol indices of the target (SALib), from a Saltelli design.
 
     Needs every sample's distance: a failed sample leaves no index.
@@ -108,11 +115,12 @@ def sobol_indices(frame, keys, n_base, target=("jsbsim_liftoff", "jsbsim")):
                          "ST CI": res["ST_conf"]})
 
 
-def _p95_change(s):
+def _p95_change(s: NDArray[np.float64]) -> float:
     return abs(np.percentile(s, 95) / np.percentile(s[: len(s) // 2], 95) - 1.0)
 
 
-def convergence(frame, target=("jsbsim_liftoff", "jsbsim")):
+def convergence(frame: pd.DataFrame, target: tuple[str, str] = ("jsbsim_liftoff", "jsbsim")
+                ) -> tuple[float, float, float, bool, int | None]:
     """(P95 of all samples, P95 of the first half, relative change, converged?, samples needed).
 
     Samples needed: the smallest of 16, 32, 64, ... (and N) from which on the P95 of the first n

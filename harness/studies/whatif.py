@@ -11,9 +11,13 @@ rows are the run's events ``jsbsim_v_lof_crossing``, ``jsbsim_rotation``, ``jsbs
 run-up on the brakes, ``static_rpm`` and ``static_thrust_n``, and the JSBSim steps it took,
 ``jsbsim_steps`` (the run-up included).
 """
+from __future__ import annotations
+
 import sys
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import replace
 from pathlib import Path
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 import pandas as pd
@@ -30,7 +34,12 @@ from harness.runner.executor import CASE_TIMEOUT_S
 from harness.runner.worker import Flight, Spec
 from harness.sim.aircraft import JSBSIM_ROOT, get_profile
 from harness.sim.session import V_ROTATE_DOCUMENT_MPS
-from harness.studies.grid import grid_cases
+from harness.studies.grid import GridCase, grid_cases
+
+if TYPE_CHECKING:
+    from analytic import Takeoff
+    from harness.sim.session import Session
+    from harness.sim.timehistory import RunResult
 
 PROGRESS_AFTER_S = 3.0   # the bar shows only once a grid has run this long
 #: cases reconciled at once: the hand methods' fixed cost of a call (~0.1 s) spread thin enough (0.8 ms a
@@ -40,7 +49,7 @@ JSBSIM_EVENTS = {"jsbsim_v_lof_crossing": "v_lof_crossing", "jsbsim_rotation": "
                  "jsbsim_nose_off": "nose_off", "jsbsim_liftoff": "liftoff", "jsbsim_screen_50ft": "screen_50ft"}
 
 
-def _resolved(result, keys):
+def _resolved(result: RunResult | None, keys: Mapping[str, Any]) -> dict[str, Any]:
     if result is not None:
         c = result.conditions
         pa, oat, mass = c.pressure_altitude_m, c.oat_c, c.mass_kg
@@ -57,12 +66,12 @@ def _resolved(result, keys):
     return {"pressure_altitude_m": pa, "oat_c": oat, "density_altitude_m": da, "mass_kg": mass}
 
 
-def failed_rows(given, keys, error):
+def failed_rows(given: Mapping[str, Any], keys: Mapping[str, Any], error: str) -> list[dict[str, Any]]:
     return [dict(given, **_resolved(None, keys), method="failed", thrust_model="", s_m=np.nan, t_s=np.nan,
                  status=error)]
 
 
-def flown_payload(given, keys, result):
+def flown_payload(given: Mapping[str, Any], keys: Mapping[str, Any], result: RunResult) -> dict[str, Any]:
     """What a worker sends back for one flown case: JSBSim's rows and the inputs of (a) and (b).
 
     A few kB (the matched thrust table, a ``MatchedInputs``, is most of it), pickled to the parent and
@@ -91,7 +100,7 @@ def flown_payload(given, keys, result):
     return payload
 
 
-def _jsbsim_rows(p):
+def _jsbsim_rows(p: Mapping[str, Any]) -> list[dict[str, Any]]:
     rows = []
     for method, e in p["events"].items():
         rows.append(dict(p["base"], method=method, thrust_model="jsbsim", s_m=e["s_m"] if e else np.nan,
@@ -99,7 +108,8 @@ def _jsbsim_rows(p):
     return rows
 
 
-def _method_rows(payloads, thrust_model, sweep):
+def _method_rows(payloads: Sequence[Mapping[str, Any]], thrust_model: str,
+                 sweep: Takeoff) -> list[list[dict[str, Any]]]:
     """Every hand method on one sweep of one thrust model (a case per payload): rows per payload index."""
     results = run_many(sweep)
     rows = [[] for _ in payloads]
@@ -110,11 +120,11 @@ def _method_rows(payloads, thrust_model, sweep):
     return rows
 
 
-def _column(values):
+def _column(values: Sequence[Any]) -> Any:
     return values[0] if isinstance(values[0], str) else np.array(values, dtype=float)
 
 
-def _sweeps(inputs):
+def _sweeps(inputs: Sequence[Mapping[str, Any]]) -> tuple[Takeoff | None, Takeoff]:
     """The (a) and (b) sweeps of many cases' inputs, each built by one ``build_case`` over arrays.
 
     One validation for all cases instead of one per case: at 10 000 cases, building them one by
@@ -134,7 +144,7 @@ def _sweeps(inputs):
     return document, replace(base, thrust=tables, g_mps2=np.array([m.g_mps2 for m in matched]))
 
 
-def reconcile(payloads):
+def reconcile(payloads: Sequence[Mapping[str, Any]]) -> list[list[dict[str, Any]]]:
     """The rows of flown cases: JSBSim's, then each hand method (a) and (b), vectorised over all.
 
     A case whose inputs cannot be built keeps JSBSim's rows and a ``compare`` row with the reason,
@@ -177,7 +187,7 @@ def reconcile(payloads):
     return out
 
 
-def fly_and_reconcile(session, payload):
+def fly_and_reconcile(session: Session, payload: tuple[Any, ...]) -> dict[str, Any]:
     """A worker's case: fly, and send back only what the tables need (and write the run if asked).
 
     The time history stays in the worker: what crosses back is a few kB per case, so memory
@@ -193,7 +203,7 @@ def fly_and_reconcile(session, payload):
     return flown
 
 
-def _as_json(flown):
+def _as_json(flown: dict[str, Any]) -> dict[str, Any]:
     """A flown case as the cache writes it: its ``MatchedInputs`` as a dict (``json`` writes no dataclass)."""
     inputs = flown["inputs"]
     if inputs is None:
@@ -201,7 +211,7 @@ def _as_json(flown):
     return dict(flown, inputs=dict(inputs, jsbsim=inputs["jsbsim"].as_json()))
 
 
-def _compact(flown):
+def _compact(flown: dict[str, Any] | None) -> dict[str, Any] | None:
     """A cached case as a worker sends it: its ``MatchedInputs`` again, the thrust table as arrays (JSON gives
     lists of Python floats)."""
     matched = flown and flown.get("inputs") and flown["inputs"]["jsbsim"]
@@ -210,7 +220,8 @@ def _compact(flown):
     return flown
 
 
-def run_grid(aircraft, axes, fixed, **options):
+def run_grid(aircraft: str, axes: Mapping[str, Sequence[Any]], fixed: Mapping[str, Any],
+             **options: Any) -> pd.DataFrame:
     """Fly the grid; the DataFrame of every case's rows in grid order, failed cases included.
 
     ``options`` are those of ``run_cases``.
@@ -220,13 +231,14 @@ def run_grid(aircraft, axes, fixed, **options):
     return frame
 
 
-def model_limits(session, _payload):
+def model_limits(session: Session, _payload: Any) -> dict[str, float | None]:
     """A worker's answer: the loaded aircraft's mass limits and rotation speed."""
     m = session.model
     return {"min_mass_kg": m.min_mass_kg, "max_mass_kg": m.max_mass_kg, "v_rotate_cas_mps": m.v_rotate_cas_mps}
 
 
-def aircraft_limits(aircraft, aircraft_root=None, script=None):
+def aircraft_limits(aircraft: str, aircraft_root: str | Path | None = None,
+                    script: str | Path | None = None) -> dict[str, tuple[float, float]]:
     """The physical ranges a sampled key must keep on this aircraft (asked of a worker, not loaded here):
     mass from the empty aircraft with a pilot to 1.5 x MTOW (the run checks' bounds), wind within
     0.95 of the rotation speed either way, a rotation speed within -20/+50 % of the aircraft's."""
@@ -239,20 +251,24 @@ def aircraft_limits(aircraft, aircraft_root=None, script=None):
             "headwind_mps": (-0.95 * v_r, 0.95 * v_r), "v_lof_mps": (0.8 * v_r, 1.5 * v_r)}
 
 
-def _payload(given, keys, regulatory_wind, keep_dir=None, cache_key=None, cache_folder=None):
+def _payload(given: Mapping[str, Any], keys: Mapping[str, Any], regulatory_wind: bool, keep_dir: Path | None = None,
+             cache_key: str | None = None, cache_folder: str | Path | None = None) -> tuple[Any, ...]:
     """A worker's case (``fly_and_reconcile``)."""
     return given, keys, regulatory_wind, keep_dir, cache_key, cache_folder
 
 
-def flights(aircraft, cases, regulatory_wind=False, aircraft_root=None):
+def flights(aircraft: str, cases: Iterable[GridCase], regulatory_wind: bool = False,
+            aircraft_root: str | Path | None = None) -> list[Flight]:
     """``run_cases``'s flights without the cache or kept time histories, for a flight plan."""
     spec = Spec(aircraft, aircraft_root=aircraft_root)
     return [Flight(spec, fly_and_reconcile, _payload(given, keys, regulatory_wind)) for given, keys in cases]
 
 
-def run_cases(aircraft, cases, regulatory_wind=False, processes=None, case_timeout_s=CASE_TIMEOUT_S,
-              aircraft_root=None, keep_timehistories=None, use_cache=False, cache_folder=None,
-              executor="local", scheduler=None, script=None):
+def run_cases(aircraft: str, cases: Sequence[GridCase], regulatory_wind: bool = False, processes: int | None = None,
+              case_timeout_s: float = CASE_TIMEOUT_S, aircraft_root: str | Path | None = None,
+              keep_timehistories: str | Path | None = None, use_cache: bool = False,
+              cache_folder: str | Path | None = None, executor: str = "local", scheduler: str | None = None,
+              script: str | Path | None = None) -> pd.DataFrame:
     """Fly a list of ``(given, run_keys)`` cases (``grid_cases``) and reconcile them: the rows.
 
     ``keep_timehistories``: a folder; each case's run is written to ``caseNNNNN/`` in it (those
@@ -301,17 +317,18 @@ class _ChunkedRows:
     read when its chunk is made. Once a chunk's rows are made its payloads are let go.
     """
 
-    def __init__(self, cases, cached, keys_of, cache_folder):
+    def __init__(self, cases: Sequence[GridCase], cached: set[int], keys_of: Sequence[str | None],
+                 cache_folder: str | Path | None) -> None:
         self.cases, self.cached, self.keys_of, self.cache_folder = cases, cached, keys_of, cache_folder
         self.landed = {}
         self.frames = []
         self.first = 0                 # the first case of the chunk to be made next
 
-    def land(self, i, flown):
+    def land(self, i: int, flown: dict[str, Any] | str) -> None:
         self.landed[i] = flown
         self.advance()
 
-    def advance(self):
+    def advance(self) -> None:
         while self.first < len(self.cases):
             chunk = range(self.first, min(self.first + RECONCILE_CHUNK, len(self.cases)))
             if not all(i in self.landed or i in self.cached for i in chunk):
@@ -321,13 +338,13 @@ class _ChunkedRows:
                 self.landed.pop(i, None)
             self.first = chunk.stop
 
-    def _flown(self, i):
+    def _flown(self, i: int) -> dict[str, Any] | str:
         if i in self.landed:
             return self.landed[i]
         kept = _compact(cache.load(self.keys_of[i], self.cache_folder))
         return kept if kept is not None else "the cache lost this case while the grid flew: run the what-if again"
 
-    def _rows(self, chunk):
+    def _rows(self, chunk: range) -> dict[str, pd.Series]:
         """The chunk's rows as columns (name -> Series), which ``frame`` joins a column at a time."""
         flown_of = {i: self._flown(i) for i in chunk}
         ok = [i for i in chunk if isinstance(flown_of[i], dict)]
@@ -339,7 +356,7 @@ class _ChunkedRows:
         return {name: (rows[name] if pd.api.types.is_numeric_dtype(rows[name]) else rows[name].astype("category"))
                 .reset_index(drop=True) for name in rows.columns}
 
-    def frame(self):
+    def frame(self) -> pd.DataFrame:
         """The chunks' rows as one frame, the words still categories (``pd.concat`` would make them strings).
 
         Joined a column at a time, each chunk's part let go as its column is made, so that the rows are
