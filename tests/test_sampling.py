@@ -91,6 +91,15 @@ def test_percentiles_of_eq5_with_a_normal_thrust_match_the_closed_form():
         assert low - 0.1 <= want <= high + 0.1, q      # the bootstrap interval holds the exact value
 
 
+def test_the_bootstrap_drawn_a_batch_at_a_time_gives_the_intervals_drawn_at_once(monkeypatch):
+    # issue 26 item 4: BOOTSTRAP_BATCH bounds the resamples held at once; the draws, so the intervals, are the same
+    s = np.random.default_rng(2).normal(300.0, 20.0, 3000)
+    batched = spread.percentile_table(_frame("eq5", s), seed=0)
+    monkeypatch.setattr(spread, "BOOTSTRAP_BATCH", None)        # scipy's default: every resample at once
+    pd.testing.assert_frame_equal(batched, spread.percentile_table(_frame("eq5", s), seed=0))
+    assert spread.BOOTSTRAP_BATCH is None and batched["P95 CI"].iloc[0] != "too few"
+
+
 def test_the_convergence_check_says_when_n_is_too_small():
     thrust = draw(parse_samples(["mass_kg=normal(2100,100)"]), 4000, seed=5)["mass_kg"].astype(float)
     s = eq5(build_case(thrust_n=thrust).case).s_m

@@ -8,8 +8,15 @@ where the aircraft has propellers, is set against JSBSim's distance and time to 
 the band is the smallest and largest error over the aircraft's cases. The class is what the model
 files say (engines, propeller or jet, fixed or variable pitch) and the profile's word on the wing.
 """
+from __future__ import annotations
+
+from collections.abc import Callable, Iterable, Mapping, Sequence
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
 import numpy as np
 import pandas as pd
+from numpy.typing import ArrayLike
 
 import analytic
 from analytic import LABELS
@@ -20,13 +27,17 @@ from harness.runner.executor import CASE_TIMEOUT_S
 from harness.runner.worker import Flight, Spec
 from harness.sim.units import KT_MPS
 
+if TYPE_CHECKING:
+    from harness.runner.executor import Outcome
+    from harness.sim.session import Session
+
 SURFACES = ("concrete", "grass")
 HEADWINDS_KT = (0.0, 10.0)
 #: the hand methods of the table, in the document's order (compare()'s names)
 METHODS = tuple(analytic.METHODS)
 
 
-def describe(session, _payload=None):
+def describe(session: Session, _payload: Any = None) -> dict[str, Any]:
     """A worker's answer: the aircraft's class and the mass it takes off at [kg], and why."""
     m, p = session.model, session.profile
     engines = session.xml.engines
@@ -60,21 +71,22 @@ def describe(session, _payload=None):
 REGULATORY_WIND = False
 
 
-def _cases(aircraft, described):
+def _cases(aircraft: str, described: Mapping[str, Any]) -> list[Case]:
     """An aircraft's small matrix at the take-off mass its description gives."""
     return [Case(aircraft, s, w, extra=(("mass_kg", round(described["mass_kg"], 3)),))
             for s in SURFACES for w in HEADWINDS_KT]
 
 
-def flights(aircraft, aircraft_root=None):
+def flights(aircraft: Iterable[str], aircraft_root: str | Path | None = None) -> list[Flight]:
     """What ``build`` flies, for a flight plan: each description, and on it the aircraft's matrix."""
-    def then(aircraft):
+    def then(aircraft: str) -> Callable[[Outcome], list[Flight]]:
         return lambda outcome: (matrix.flights(_cases(aircraft, outcome.value), REGULATORY_WIND, aircraft_root)
                                 if outcome.ok else [])
     return [Flight(Spec(a, aircraft_root=aircraft_root), describe, None, then=then(a)) for a in aircraft]
 
 
-def _describe_all(aircraft, aircraft_root, case_timeout_s):
+def _describe_all(aircraft: Iterable[str], aircraft_root: str | Path | None,
+                  case_timeout_s: float) -> tuple[dict[str, dict[str, Any]], list[tuple[str, str]]]:
     out, failed = {}, []
     for a in aircraft:
         outcome = executor_for(a, 1, describe, 1, aircraft_root=aircraft_root,
@@ -86,14 +98,19 @@ def _describe_all(aircraft, aircraft_root, case_timeout_s):
     return out, failed
 
 
-def _band(x):
+def _band(x: ArrayLike) -> tuple[float, float]:
     x = np.asarray(x, dtype=float)
     x = x[np.isfinite(x)]
     return (float(np.min(x)), float(np.max(x))) if len(x) else (np.nan, np.nan)
 
 
-def bands(frame, info):
-    """One row per aircraft x method: its distance and time error bands against JSBSim, (b) and (a) [%]."""
+def bands(frame: pd.DataFrame, info: Mapping[str, Mapping[str, Any]]) -> pd.DataFrame:
+    """One row per aircraft x method: its distance and time error bands against JSBSim, (b) and (a) [%].
+
+    Columns: ``aircraft``, ``class``, ``mass_kg``, ``method`` (an ``analytic.METHODS`` id) and, per thrust
+    tag ``b`` (the run's own) and ``a`` (the document's propeller), ``<tag>_ds_min_pct``, ``<tag>_ds_max_pct``,
+    ``<tag>_dt_min_pct``, ``<tag>_dt_max_pct``: NaN where the method has no case (a jet's (a)).
+    """
     rows = []
     ok = frame[frame.method != "failed"]
     for aircraft in info:
@@ -102,26 +119,23 @@ def bands(frame, info):
             continue
         crossing = mine[mine.method == "jsbsim_v_lof_crossing"].set_index(["surface", "headwind_kt"])
         for method in METHODS:
-            row = {"aircraft": aircraft, "class": info[aircraft]["class"],
-                   "mass [kg]": round(info[aircraft]["mass_kg"], 1), "method": LABELS[method]}
-            for thrust, tag in (("jsbsim", "(b)"), ("document", "(a)")):
+            row = {"aircraft": aircraft, "class": info[aircraft]["class"], "mass_kg": info[aircraft]["mass_kg"],
+                   "method": method}
+            for thrust, tag in (("jsbsim", "b"), ("document", "a")):
                 m = mine[(mine.method == method) & (mine.thrust_model == thrust)].set_index(["surface", "headwind_kt"])
                 ds = m["s_m"] / crossing.loc[m.index, "s_m"] * 100.0 - 100.0 if len(m) else pd.Series(dtype=float)
                 dt = m["t_s"] / crossing.loc[m.index, "t_s"] * 100.0 - 100.0 if len(m) else pd.Series(dtype=float)
-                (d_lo, d_hi), (t_lo, t_hi) = _band(ds), _band(dt)
-                row[f"{tag} distance [%]"] = _text(d_lo, d_hi)
-                row[f"{tag} time [%]"] = _text(t_lo, t_hi)
-                row[f"_{tag} d"] = (d_lo, d_hi)
+                row[f"{tag}_ds_min_pct"], row[f"{tag}_ds_max_pct"] = _band(ds)
+                row[f"{tag}_dt_min_pct"], row[f"{tag}_dt_max_pct"] = _band(dt)
             rows.append(row)
     return pd.DataFrame(rows)
 
 
-def _text(lo, hi):
-    return "does not apply" if not np.isfinite(lo) else f"{lo:+.1f} to {hi:+.1f}"
-
-
-def build(aircraft, processes=None, case_timeout_s=CASE_TIMEOUT_S, aircraft_root=None):
-    """Fly each aircraft's matrix; ``(table, figure data, results, failed)``."""
+def build(aircraft: Sequence[str], processes: int | None = None, case_timeout_s: float = CASE_TIMEOUT_S,
+          aircraft_root: str | Path | None = None
+          ) -> tuple[pd.DataFrame, dict[str, dict[str, Any]], list[tuple[str, str]]]:
+    """Fly each aircraft's matrix; ``(table, info, failed)``: ``bands``' table, each aircraft's ``describe``, and
+    the (label, reason) of each case that failed."""
     info, failed = _describe_all(aircraft, aircraft_root, case_timeout_s)
     cases = [c for a in info for c in _cases(a, info[a])]
     results = run_matrix(cases, processes=processes, regulatory_wind=REGULATORY_WIND, case_timeout_s=case_timeout_s,
@@ -133,15 +147,15 @@ def build(aircraft, processes=None, case_timeout_s=CASE_TIMEOUT_S, aircraft_root
     return table, info, failed
 
 
-def paragraphs(table, info):
+def paragraphs(table: pd.DataFrame, info: Mapping[str, Mapping[str, Any]]) -> list[str]:
     """One plain sentence per method: its band over every aircraft flown, (b) and (a)."""
     out = []
     if table.empty:
         return out
     for method in METHODS:
-        mine = table[table.method == LABELS[method]]
-        b = np.array([r for r in mine["_(b) d"]], dtype=float)
-        a = np.array([r for r in mine["_(a) d"]], dtype=float)
+        mine = table[table.method == method]
+        b = mine[["b_ds_min_pct", "b_ds_max_pct"]].to_numpy(dtype=float)
+        a = mine[["a_ds_min_pct", "a_ds_max_pct"]].to_numpy(dtype=float)
         text = (f"{LABELS[method]}: with the run's thrust (b), {np.nanmin(b):+.1f} to {np.nanmax(b):+.1f} % from "
                 f"JSBSim's distance to v_LOF over {len(mine)} aircraft")
         if np.isfinite(a).any():

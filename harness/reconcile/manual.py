@@ -18,10 +18,16 @@ the document's aeroplane and m-file thrust under the cell's conditions, (b) with
 the c172m run's propeller produced up to that speed and c172m's own polar at its roll
 attitude.
 """
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
+from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 import pandas as pd
+from numpy.typing import ArrayLike, NDArray
 
 import analytic
 from analytic import LABELS
@@ -30,10 +36,14 @@ from analytic.energy import mean_specific_excess_power_mps
 from harness.io.reference import kias_to_kcas, poh_c172m_figures, poh_c172m_sea_level
 from harness.reconcile import matrix, sheets
 from harness.reconcile.compare import document_case, hand_methods_many, matched_case
-from harness.reconcile.matrix import Case, run_matrix
+from harness.reconcile.matrix import Case, CaseResult, run_matrix
 from harness.reconcile.sheets import span_pct
 from harness.runner.executor import CASE_TIMEOUT_S
 from harness.sim import units
+
+if TYPE_CHECKING:
+    from harness.runner.worker import Flight
+    from harness.sim.timehistory import RunResult
 
 AIRCRAFT = ("c172m", "c172_roll", "c172p")
 #: the hand methods and the converged ODE they are judged by
@@ -49,12 +59,12 @@ CHART_WEIGHT_LB = sheets.SHEETS["c172m"][2]
 RULES_KEYS = (("mass_kg", CHART_WEIGHT_LB * units.LB_KG), ("oat_c", STANDARD_OAT_C))
 
 
-def _row_case(aircraft, oat_c):
+def _row_case(aircraft: str, oat_c: float) -> Case:
     """The sea-level row's case: the 172M sheet's cell at sea level and ``oat_c``, for any aircraft."""
     return sheets.cell_case(aircraft, 0.0, oat_c, CHART_WEIGHT_LB)
 
 
-def _cases():
+def _cases() -> tuple[list[Case], list[Case]]:
     row = [_row_case(a, oat) for a in AIRCRAFT for oat in poh_c172m_sea_level()["oat_c"]]
     rules = [Case("c172m", "concrete", w, extra=RULES_KEYS) for w in (0.0,) + HEADWINDS_KT]
     rules += [Case("c172m", "concrete", -w, extra=RULES_KEYS) for w in TAILWINDS_KT]
@@ -62,17 +72,44 @@ def _cases():
     return row, rules
 
 
+#: the thrust models as the columns name them: (a) the document's m-file propeller, (b) the run's own
+TAGS = ("a", "b")
+
+
+def hand_column(method: str, tag: str, quantity: str) -> str:
+    """The sea-level row's column of a hand method: ``quantity`` "s_m" (s_G [m]) or "t_s" (its time [s]) of
+    ``method`` (an ``analytic.METHODS`` id) with thrust ``tag`` "a" or "b", e.g. ``eq5_b_s_m``."""
+    return f"{method}_{tag}_{quantity}"
+
+
+def hand_factor_column(method: str, tag: str) -> str:
+    """The rules table's column of a hand method: its s_G with the wind or grass over the one without."""
+    return f"{method}_{tag}_factor"
+
+
 @dataclass
 class ManualSection:
+    """The section's frames, keyed by machine names (the report gives them their display headers).
+
+    ``row``, one row per cell of the sea-level row: ``oat_c``, ``manual_ground_roll_m``,
+    ``manual_total_50ft_m``, ``manual_air_m`` (the chart's total less its ground roll),
+    ``manual_air_excess_power_fpm`` (the excess power that air distance needs [ft/min]); per aircraft
+    ``jsbsim_<aircraft>_liftoff_m``, ``_liftoff_t_s``, ``_screen_50ft_m``, ``_liftoff_vs_manual_pct``,
+    ``_screen_50ft_vs_manual_pct``, and ``jsbsim_c172m_air_vs_manual_pct``; per hand method ``hand_column``'s.
+    ``rules``, one row per wind or grass case: ``case``, ``manual_ground_roll_factor``,
+    ``manual_total_50ft_factor``, ``jsbsim_c172m_liftoff_factor``, ``jsbsim_c172m_screen_50ft_factor`` and
+    ``hand_factor_column``'s.
+    """
+
     row: pd.DataFrame       # the sea-level row: manual, JSBSim aircraft, hand methods (a), (b)
     rules: pd.DataFrame     # the chart's wind and grass rules against c172m and the methods
-    failed: list            # (label, reason)
+    failed: list[tuple[str, str]]       # (label, reason)
 
 
-def _hands(runs, v_lof_cas_mps):
+def _hands(runs: Sequence[RunResult], v_lof_cas_mps: float) -> list[dict[str, float]]:
     """Per run: s_G [m] and time [s] of every hand method, (a) and (b), to the manual's lift-off speed; NaN
     where one cannot lift off. The methods run on all the runs at once (``hand_methods_many``)."""
-    blank = {f"{LABELS[m]} ({tag}) {q}": np.nan for tag in ("a", "b") for m in HAND for q in ("[m]", "t [s]")}
+    blank = {hand_column(m, tag, q): np.nan for tag in TAGS for m in HAND for q in ("s_m", "t_s")}
     todo = []
     for i, run in enumerate(runs):
         try:
@@ -84,11 +121,11 @@ def _hands(runs, v_lof_cas_mps):
         for m in HAND:
             s, t, error = got[m]
             if not error:                # one that cannot lift off stays NaN
-                out[i][f"{LABELS[m]} ({tag}) [m]"], out[i][f"{LABELS[m]} ({tag}) t [s]"] = s, t
+                out[i][hand_column(m, tag, "s_m")], out[i][hand_column(m, tag, "t_s")] = s, t
     return out
 
 
-def flights(aircraft_root=None):
+def flights(aircraft_root: str | Path | None = None) -> list[Flight]:
     """What ``build`` flies, for a flight plan."""
     row_cases, rule_cases = _cases()
     return matrix.flights(row_cases + rule_cases, REGULATORY_WIND, aircraft_root)
@@ -98,7 +135,8 @@ def flights(aircraft_root=None):
 REGULATORY_WIND = False
 
 
-def build(processes=None, case_timeout_s=CASE_TIMEOUT_S, aircraft_root=None):
+def build(processes: int | None = None, case_timeout_s: float = CASE_TIMEOUT_S,
+          aircraft_root: str | Path | None = None) -> ManualSection:
     """Fly the section's cases (a batch per aircraft) and tabulate them."""
     row_cases, rule_cases = _cases()
     results = run_matrix(row_cases + rule_cases, processes=processes, regulatory_wind=REGULATORY_WIND,
@@ -108,7 +146,7 @@ def build(processes=None, case_timeout_s=CASE_TIMEOUT_S, aircraft_root=None):
     failed = [(r.case.label, r.error) for r in results if not r.ok]
     v_lof = kias_to_kcas(poh_c172m_figures()["liftoff_kias"]) * units.KT_MPS
 
-    def s(case, event, quantity="s_m"):
+    def s(case: Case, event: str, quantity: str = "s_m") -> float:
         r = by_case[case]
         return r.run.events[event][quantity] if r.ok and r.run.events.get(event) else np.nan
 
@@ -117,33 +155,31 @@ def build(processes=None, case_timeout_s=CASE_TIMEOUT_S, aircraft_root=None):
     hands = iter(_hands([r.run for r in c172m_cells if r.ok], v_lof))
     rows = []
     for cell, c172m in zip(sea_level.itertuples(), c172m_cells):
-        line = {"OAT [C]": cell.oat_c, "manual: ground roll [m]": cell.ground_roll_m}
+        line = {"oat_c": cell.oat_c, "manual_ground_roll_m": cell.ground_roll_m}
         for a in AIRCRAFT:
             case = _row_case(a, cell.oat_c)
-            line[f"JSBSim {a}: lift-off [m]"] = s(case, "liftoff")
-            line[f"JSBSim {a}: lift-off t [s]"] = s(case, "liftoff", "t_s")      # the manual prints no times
+            line[f"jsbsim_{a}_liftoff_m"] = s(case, "liftoff")
+            line[f"jsbsim_{a}_liftoff_t_s"] = s(case, "liftoff", "t_s")      # the manual prints no times
         if c172m.ok:
             line.update(next(hands))
-        line["manual: total over 50 ft [m]"] = cell.total_50ft_m
+        line["manual_total_50ft_m"] = cell.total_50ft_m
         for a in AIRCRAFT:
-            line[f"JSBSim {a}: over 50 ft [m]"] = s(_row_case(a, cell.oat_c), "screen_50ft")
+            line[f"jsbsim_{a}_screen_50ft_m"] = s(_row_case(a, cell.oat_c), "screen_50ft")
         rows.append(line)
     row = pd.DataFrame(rows)
-    row["manual: air distance [m]"] = row["manual: total over 50 ft [m]"] - row["manual: ground roll [m]"]
-    row["manual: air distance needs (T-D)v/W [ft/min]"] = chart_excess_power_fpm(row["OAT [C]"],
-                                                                                   row["manual: air distance [m]"])
-    row["JSBSim c172m: air distance vs manual [%]"] = 100.0 * ((row["JSBSim c172m: over 50 ft [m]"]
-                                                                 - row["JSBSim c172m: lift-off [m]"])
-                                                                / row["manual: air distance [m]"] - 1.0)
+    row["manual_air_m"] = row["manual_total_50ft_m"] - row["manual_ground_roll_m"]
+    row["manual_air_excess_power_fpm"] = chart_excess_power_fpm(row["oat_c"], row["manual_air_m"])
+    row["jsbsim_c172m_air_vs_manual_pct"] = 100.0 * ((row["jsbsim_c172m_screen_50ft_m"]
+                                                      - row["jsbsim_c172m_liftoff_m"]) / row["manual_air_m"] - 1.0)
     for a in AIRCRAFT:
-        row[f"JSBSim {a}: lift-off vs manual [%]"] = 100.0 * (row[f"JSBSim {a}: lift-off [m]"]
-                                                             / row["manual: ground roll [m]"] - 1.0)
-        row[f"JSBSim {a}: over 50 ft vs manual [%]"] = 100.0 * (row[f"JSBSim {a}: over 50 ft [m]"]
-                                                               / row["manual: total over 50 ft [m]"] - 1.0)
+        row[f"jsbsim_{a}_liftoff_vs_manual_pct"] = 100.0 * (row[f"jsbsim_{a}_liftoff_m"]
+                                                            / row["manual_ground_roll_m"] - 1.0)
+        row[f"jsbsim_{a}_screen_50ft_vs_manual_pct"] = 100.0 * (row[f"jsbsim_{a}_screen_50ft_m"]
+                                                                / row["manual_total_50ft_m"] - 1.0)
     return ManualSection(row, _rules(by_case, v_lof), failed)
 
 
-def chart_excess_power_fpm(oat_c, air_distance_m):
+def chart_excess_power_fpm(oat_c: ArrayLike, air_distance_m: ArrayLike) -> NDArray[np.float64] | np.float64:
     """Mean specific excess power [ft/min] the chart's air distance needs at sea level and ``oat_c``.
 
     From the chart's speeds, lift-off 52 KIAS and 59 KIAS at 50 ft, through the manual's
@@ -156,7 +192,8 @@ def chart_excess_power_fpm(oat_c, air_distance_m):
     return mean_specific_excess_power_mps(np.asarray(air_distance_m, dtype=float), v1, v2) / units.FT_M * 60.0
 
 
-def manual_factor(headwind_kt=0.0, grass=False, ground_roll=True, s_ground_m=1.0, s_total_m=1.0):
+def manual_factor(headwind_kt: float = 0.0, grass: bool = False, ground_roll: bool = True, s_ground_m: float = 1.0,
+                  s_total_m: float = 1.0) -> float:
     """The chart's correction of a distance as a factor on the no-wind, paved figure (notes 2, 3)."""
     f = poh_c172m_figures()
     if headwind_kt >= 0.0:
@@ -169,7 +206,7 @@ def manual_factor(headwind_kt=0.0, grass=False, ground_roll=True, s_ground_m=1.0
     return wind * (base + grass_add) / base
 
 
-def _rules(by_case, v_lof):
+def _rules(by_case: Mapping[Case, CaseResult], v_lof: float) -> pd.DataFrame:
     base = by_case[Case("c172m", "concrete", 0.0, extra=RULES_KEYS)]
     if not base.ok:
         return pd.DataFrame()
@@ -181,32 +218,33 @@ def _rules(by_case, v_lof):
     rows = []
     for (w, surface), r in zip(variants, flown):
         what = (f"headwind {w:g} kt" if w > 0 else f"tailwind {-w:g} kt" if w < 0 else "dry grass")
-        line = {"case (15 C, sea level)": what,
-                "manual: ground roll factor": manual_factor(w, surface == "grass"),
-                "JSBSim c172m: lift-off factor": r.run.events["liftoff"]["s_m"] / g0 if r.ok else np.nan,
-                "manual: over 50 ft factor": manual_factor(w, surface == "grass", False, g0, t0),
-                "JSBSim c172m: over 50 ft factor": (r.run.events["screen_50ft"]["s_m"] / t0
+        line = {"case": what,
+                "manual_ground_roll_factor": manual_factor(w, surface == "grass"),
+                "jsbsim_c172m_liftoff_factor": r.run.events["liftoff"]["s_m"] / g0 if r.ok else np.nan,
+                "manual_total_50ft_factor": manual_factor(w, surface == "grass", False, g0, t0),
+                "jsbsim_c172m_screen_50ft_factor": (r.run.events["screen_50ft"]["s_m"] / t0
                                                     if r.ok and r.run.events.get("screen_50ft") else np.nan)}
         if r.ok:
             hand = next(hands)
-            line.update({k.replace(" [m]", " factor"): hand[k] / hand0[k] for k in hand if k.endswith(") [m]")})
+            line.update({hand_factor_column(m, tag): hand[c] / hand0[c]
+                         for tag in TAGS for m in HAND for c in [hand_column(m, tag, "s_m")]})
         rows.append(line)
     return pd.DataFrame(rows)
 
 
-def paragraphs(section):
+def paragraphs(section: ManualSection) -> list[str]:
     """The section in sentences, written from its numbers."""
     row, rules = section.row, section.rules
     if row.empty:
         return []
-    manual_g = row["manual: ground roll [m]"]
+    manual_g = row["manual_ground_roll_m"]
     out = ["Against the flight manual's sea-level row (2300 lb, short field): "
-           + "; ".join(f"JSBSim {a} lifts off {span_pct(row[f'JSBSim {a}: lift-off vs manual [%]'])} from the chart's "
-                       f"ground roll and passes 50 ft {span_pct(row[f'JSBSim {a}: over 50 ft vs manual [%]'])} "
+           + "; ".join(f"JSBSim {a} lifts off {span_pct(row[f'jsbsim_{a}_liftoff_vs_manual_pct'])} from the chart's "
+                       f"ground roll and passes 50 ft {span_pct(row[f'jsbsim_{a}_screen_50ft_vs_manual_pct'])} "
                        f"from its total" for a in AIRCRAFT) + "."]
-    if "manual: air distance needs (T-D)v/W [ft/min]" in row:
-        need = row["manual: air distance needs (T-D)v/W [ft/min]"]
-        oat, air = row["OAT [C]"].to_numpy(dtype=float), row["manual: air distance [m]"].to_numpy(dtype=float)
+    if "manual_air_excess_power_fpm" in row:
+        need = row["manual_air_excess_power_fpm"]
+        oat, air = row["oat_c"].to_numpy(dtype=float), row["manual_air_m"].to_numpy(dtype=float)
         at_standard = float(chart_excess_power_fpm(STANDARD_OAT_C, np.interp(STANDARD_OAT_C, oat, air)))
         f = poh_c172m_figures()
         out.append(f"The chart's air distance (total over 50 ft minus ground roll) needs a mean specific excess power "
@@ -215,20 +253,22 @@ def paragraphs(section):
                    f"{f['speed_50ft_kias']:g} KIAS at 50 ft. The manual's maximum rate of climb at sea level and "
                    f"{STANDARD_OAT_C:g} C, {f['max_climb_sl_fpm']:g} ft/min at {f['max_climb_sl_kias']:g} KIAS, "
                    f"is the most the aircraft has out of ground effect at any speed. c172m's air distance is "
-                   f"{span_pct(row['JSBSim c172m: air distance vs manual [%]'])} from the chart's.")
-    methods = [c for c in row.columns if c.endswith(") [m]")]
+                   f"{span_pct(row['jsbsim_c172m_air_vs_manual_pct'])} from the chart's.")
+    methods = [(m, tag) for tag in TAGS for m in HAND if hand_column(m, tag, "s_m") in row]
     if methods:
         out.append("The hand methods, ending at the manual's lift-off speed, against the chart's ground roll: "
-                   + "; ".join(f"{c[:-4]} {span_pct(100.0 * (row[c] / manual_g - 1.0))}" for c in methods) + ".")
+                   + "; ".join(f"{LABELS[m]} ({tag}) "
+                               f"{span_pct(100.0 * (row[hand_column(m, tag, 's_m')] / manual_g - 1.0))}"
+                               for m, tag in methods) + ".")
     if not rules.empty:
-        wind = rules[rules["case (15 C, sea level)"] != "dry grass"]
-        flown = wind[np.isfinite(wind["JSBSim c172m: lift-off factor"].to_numpy(dtype=float))]
-        safe = flown["JSBSim c172m: lift-off factor"] <= flown["manual: ground roll factor"] + 1e-9
-        missing = [c for c in wind["case (15 C, sea level)"] if c not in set(flown["case (15 C, sea level)"])]
+        wind = rules[rules["case"] != "dry grass"]
+        flown = wind[np.isfinite(wind["jsbsim_c172m_liftoff_factor"].to_numpy(dtype=float))]
+        safe = flown["jsbsim_c172m_liftoff_factor"] <= flown["manual_ground_roll_factor"] + 1e-9
+        missing = [c for c in wind["case"] if c not in set(flown["case"])]
         out.append("The chart's wind rules against c172m's ground roll: "
                    + ", ".join(f"{c}: manual {m:.2f}, c172m " + (f"{j:.2f}" if np.isfinite(j) else "not a take-off")
-                               for c, m, j in zip(rules["case (15 C, sea level)"], rules["manual: ground roll factor"],
-                                                  rules["JSBSim c172m: lift-off factor"]))
+                               for c, m, j in zip(rules["case"], rules["manual_ground_roll_factor"],
+                                                  rules["jsbsim_c172m_liftoff_factor"]))
                    + f". The rule is on the safe side (longer than c172m) in {int(safe.sum())} of {len(flown)} wind "
                      f"cases flown"
                    + (f" ({', '.join(missing)}: not a take-off, see the failed cases)" if missing else "")

@@ -1,15 +1,21 @@
 """The report as markdown and HTML, and its files written atomically."""
+from __future__ import annotations
+
 import base64
 import html
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from harness.io import output
-from harness.io.render import CSS, html_table, markdown_table
+from harness.io.render import CSS, html_table, markdown_table, with_headers
 from harness.report.answer import TITLE, shown
 from harness.report.deviations import DEVIATIONS
 
+if TYPE_CHECKING:
+    from harness.report.core import Report
 
-def render_markdown(rep):
+
+def render_markdown(rep: Report) -> str:
     lines = ["# Take-off ground roll: hand methods against JSBSim", "",
              "Reconciliation of the reference document's hand methods with JSBSim take-offs of a Cessna 172 "
              "(see README.md for how to read it).", ""]
@@ -24,7 +30,7 @@ def render_markdown(rep):
     for title, df in rep.tables.items():
         lines += ["", f"## {title}"]
         if len(df):
-            lines += ["", markdown_table(df)]
+            lines += ["", markdown_table(with_headers(df, rep.headers.get(title)))]
         if title in rep.notes:
             lines += ["", rep.notes[title]]
     lines += ["", "## Figures", ""] + [f"- `figures/{name}.png`: {cap}" for name, (cap, _) in rep.figures.items()]
@@ -32,7 +38,7 @@ def render_markdown(rep):
     return "\n".join(lines) + "\n"
 
 
-def render_html(rep):
+def render_html(rep: Report) -> str:
     e = html.escape
     parts = [f"<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'><title>Take-off ground roll report</title>"
              f"<style>{CSS}</style></head><body>",
@@ -48,7 +54,7 @@ def render_html(rep):
         parts.append("<h2>Failed cases</h2><ul>" + "".join(
             f"<li class='failed'>{e(label)}: FAILED: {e(err)}</li>" for label, err in rep.failed) + "</ul>")
     for title, df in rep.tables.items():
-        parts.append(f"<h2>{e(title)}</h2>" + (html_table(df) if len(df) else ""))
+        parts.append(f"<h2>{e(title)}</h2>" + (html_table(with_headers(df, rep.headers.get(title))) if len(df) else ""))
         if title in rep.notes:
             parts.append(f"<p>{e(rep.notes[title])}</p>")
     parts.append("<h2>Figures</h2>")
@@ -61,7 +67,7 @@ def render_html(rep):
     return "\n".join(parts)
 
 
-def write_report(rep, out_dir):
+def write_report(rep: Report, out_dir: str | Path) -> None:
     """Everything is computed before the first byte is written; each file lands atomically."""
     out = Path(out_dir)
     md, page = render_markdown(rep), render_html(rep)
