@@ -13,8 +13,14 @@ README = Path(__file__).resolve().parents[1] / "README.md"
 
 
 def _commit():
-    got = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=README.parent, capture_output=True, text=True)
+    """The checkout's commit, and whether files differ from it (as ``git describe --dirty`` says)."""
+    got = subprocess.run(["git", "describe", "--always", "--dirty=+changes", "--abbrev=7"], cwd=README.parent,
+                         capture_output=True, text=True)
     return got.stdout.strip() or "unknown"
+
+
+#: the commit the bench measures: read when it starts (a bench of half an hour outlives many commits)
+COMMIT = _commit()
 
 
 def write_block(name, lines, readme=README):
@@ -23,6 +29,6 @@ def write_block(name, lines, readme=README):
     text = readme.read_text()
     if start not in text or end not in text:
         raise ValueError(f"README.md: no block {start} ... {end} to write bench/{name}'s figures into")
-    stamp = f"measured {dt.date.today().isoformat()} at commit {_commit()} by `python bench/{name}.py --readme`"
+    stamp = f"measured {dt.date.today().isoformat()} at commit {COMMIT} by `python bench/{name}.py --readme`"
     body = f"{start}\n{stamp}:\n\n```\n{lines.rstrip()}\n```\n{end}"
     readme.write_text(re.sub(re.escape(start) + ".*?" + re.escape(end), lambda _: body, text, flags=re.S))
