@@ -6,7 +6,7 @@ import pandas as pd
 import pytest
 
 from analytic import LABELS
-from harness.report import answer
+from harness.report import answer, bands
 
 
 def _frame():
@@ -36,7 +36,7 @@ def test_the_band_is_the_smallest_and_largest_error_against_the_crossing():
     assert table.loc[LABELS["eq5"], "(b) distance vs JSBSim [%]"] == "-1.0 to +2.0"
     assert table.loc[LABELS["eq5"], "(b) time vs JSBSim [%]"] == "-1.0 to +2.0"
     assert table.loc[LABELS["eq5"], "(a) distance vs JSBSim [%]"] == "+10.0 to +10.0"
-    assert table.loc[LABELS["eq23"], "(b) distance vs JSBSim [%]"] == answer.NOT_FLOWN
+    assert table.loc[LABELS["eq23"], "(b) distance vs JSBSim [%]"] == bands.NOT_FLOWN
     assert not any(c.startswith("_") for c in table.columns)
 
 
@@ -60,4 +60,12 @@ def test_the_manual_errors_come_from_the_sea_level_row():
     got = answer.manual_errors_from_row(row)
     b = got[(got.method == "eq5") & (got.thrust_model == "jsbsim")]["ds_pct"].to_numpy()
     assert b == pytest.approx([-5.0, 4.0])
-    assert answer.band_text(got[(got.method == "eq5") & (got.thrust_model == "document")]["ds_pct"]) == "+10.0 to +10.0"
+    assert bands.band_text(got[(got.method == "eq5") & (got.thrust_model == "document")]["ds_pct"]) == "+10.0 to +10.0"
+
+
+def test_a_band_reads_signed_with_one_word_for_no_number():
+    # one formatter for every section's bands (issue 27: the copies of _range/_text made one)
+    assert bands.band(-1.24, 3.46) == "-1.2 to +3.5" and bands.band(0.5, 0.5, digits=2) == "+0.50 to +0.50"
+    assert bands.band(np.nan, 1.0) == bands.NOT_FLOWN and bands.band(np.nan, np.nan, missing="n/a") == "n/a"
+    assert bands.span_pct([1.0, np.nan, -2.0]) == "-2.0 to +1.0 %"
+    assert bands.band_text([np.nan, np.inf]) == bands.NOT_FLOWN

@@ -64,6 +64,20 @@ def _no_fallback():
     raise AssertionError("the plan should have served every case")
 
 
+def test_the_plan_is_the_blocks_own_an_inner_one_gives_it_back_and_a_new_thread_has_none():
+    # a plan with no flights starts no pool; what current_plan answers is the with-block's (a context variable)
+    import threading
+    seen = []
+    with FlightPlan([]) as outer:
+        with FlightPlan([]) as inner:
+            assert current_plan() is inner
+        assert current_plan() is outer
+        thread = threading.Thread(target=lambda: seen.append(current_plan()))
+        thread.start()
+        thread.join()
+    assert current_plan() is None and seen == [None]
+
+
 def test_each_batch_gets_what_its_own_batch_would_from_one_pool(tmp_path):
     log = str(tmp_path / "log")
     a_payloads = [(log, x) for x in range(6)]

@@ -19,7 +19,7 @@ from analytic import LABELS
 from harness.io import output
 from harness.reconcile.compare import compare
 from harness.reconcile.matrix import Case
-from harness.report import density_altitude, flight_manual
+from harness.report import bands, density_altitude, flight_manual
 from harness.report.build import build_report
 from harness.report.render import write_report
 from harness.sim.session import Session
@@ -346,7 +346,7 @@ def test_the_report_opens_with_the_answer(built):
         assert table.loc[LABELS[m], "(b) distance vs JSBSim [%]"] == f"{d.min():+.{digits}f} to {d.max():+.{digits}f}"
         assert table.loc[LABELS[m], "(b) time vs JSBSim [%]"] == f"{t.min():+.{digits}f} to {t.max():+.{digits}f}"
     # against the 172M manual: c172m's methods in the flight-manual section's sea-level row
-    assert table.loc[LABELS["eq5"], "(b) vs the 172M manual [%]"] != answer.NOT_FLOWN
+    assert table.loc[LABELS["eq5"], "(b) vs the 172M manual [%]"] != bands.NOT_FLOWN
     said = rep.answer_sentences[answer.METHODS.index("eq23")]
     assert said.startswith(LABELS["eq23"]) and table.loc[LABELS["eq23"], "(b) distance vs JSBSim [%]"] in said
 

@@ -19,7 +19,6 @@ import pandas as pd
 from numpy.typing import ArrayLike
 
 import analytic
-from analytic import LABELS
 from harness.reconcile import matrix
 from harness.reconcile.matrix import Case, cases_frame, run_matrix
 from harness.runner.batch import executor_for
@@ -145,21 +144,3 @@ def build(aircraft: Sequence[str], processes: int | None = None, case_timeout_s:
     frame = cases_frame([r for r in results if not r.ok or r.run.status == "ok"])
     table = bands(frame, info) if len(frame) else pd.DataFrame()
     return table, info, failed
-
-
-def paragraphs(table: pd.DataFrame, info: Mapping[str, Mapping[str, Any]]) -> list[str]:
-    """One plain sentence per method: its band over every aircraft flown, (b) and (a)."""
-    out = []
-    if table.empty:
-        return out
-    for method in METHODS:
-        mine = table[table.method == method]
-        b = mine[["b_ds_min_pct", "b_ds_max_pct"]].to_numpy(dtype=float)
-        a = mine[["a_ds_min_pct", "a_ds_max_pct"]].to_numpy(dtype=float)
-        text = (f"{LABELS[method]}: with the run's thrust (b), {np.nanmin(b):+.1f} to {np.nanmax(b):+.1f} % from "
-                f"JSBSim's distance to v_LOF over {len(mine)} aircraft")
-        if np.isfinite(a).any():
-            text += (f"; with the document's propeller model (a), {np.nanmin(a):+.1f} to {np.nanmax(a):+.1f} % "
-                     f"(propeller aircraft only)")
-        out.append(text + ".")
-    return out

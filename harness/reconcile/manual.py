@@ -30,14 +30,12 @@ import pandas as pd
 from numpy.typing import ArrayLike, NDArray
 
 import analytic
-from analytic import LABELS
 from analytic.atmosphere import density_kgm3, tas_from_cas_mps
 from analytic.energy import mean_specific_excess_power_mps
 from harness.io.reference import kias_to_kcas, poh_c172m_figures, poh_c172m_sea_level
 from harness.reconcile import matrix, sheets
 from harness.reconcile.compare import document_case, hand_methods_many, matched_case
 from harness.reconcile.matrix import Case, CaseResult, run_matrix
-from harness.reconcile.sheets import span_pct
 from harness.runner.executor import CASE_TIMEOUT_S
 from harness.sim import units
 
@@ -230,47 +228,3 @@ def _rules(by_case: Mapping[Case, CaseResult], v_lof: float) -> pd.DataFrame:
                          for tag in TAGS for m in HAND for c in [hand_column(m, tag, "s_m")]})
         rows.append(line)
     return pd.DataFrame(rows)
-
-
-def paragraphs(section: ManualSection) -> list[str]:
-    """The section in sentences, written from its numbers."""
-    row, rules = section.row, section.rules
-    if row.empty:
-        return []
-    manual_g = row["manual_ground_roll_m"]
-    out = ["Against the flight manual's sea-level row (2300 lb, short field): "
-           + "; ".join(f"JSBSim {a} lifts off {span_pct(row[f'jsbsim_{a}_liftoff_vs_manual_pct'])} from the chart's "
-                       f"ground roll and passes 50 ft {span_pct(row[f'jsbsim_{a}_screen_50ft_vs_manual_pct'])} "
-                       f"from its total" for a in AIRCRAFT) + "."]
-    if "manual_air_excess_power_fpm" in row:
-        need = row["manual_air_excess_power_fpm"]
-        oat, air = row["oat_c"].to_numpy(dtype=float), row["manual_air_m"].to_numpy(dtype=float)
-        at_standard = float(chart_excess_power_fpm(STANDARD_OAT_C, np.interp(STANDARD_OAT_C, oat, air)))
-        f = poh_c172m_figures()
-        out.append(f"The chart's air distance (total over 50 ft minus ground roll) needs a mean specific excess power "
-                   f"(T - D) v / W of {at_standard:.0f} ft/min at {STANDARD_OAT_C:g} C (the row: {need.min():.0f} to "
-                   f"{need.max():.0f} ft/min from 0 to 40 C), from {f['liftoff_kias']:g} KIAS at lift-off to "
-                   f"{f['speed_50ft_kias']:g} KIAS at 50 ft. The manual's maximum rate of climb at sea level and "
-                   f"{STANDARD_OAT_C:g} C, {f['max_climb_sl_fpm']:g} ft/min at {f['max_climb_sl_kias']:g} KIAS, "
-                   f"is the most the aircraft has out of ground effect at any speed. c172m's air distance is "
-                   f"{span_pct(row['jsbsim_c172m_air_vs_manual_pct'])} from the chart's.")
-    methods = [(m, tag) for tag in TAGS for m in HAND if hand_column(m, tag, "s_m") in row]
-    if methods:
-        out.append("The hand methods, ending at the manual's lift-off speed, against the chart's ground roll: "
-                   + "; ".join(f"{LABELS[m]} ({tag}) "
-                               f"{span_pct(100.0 * (row[hand_column(m, tag, 's_m')] / manual_g - 1.0))}"
-                               for m, tag in methods) + ".")
-    if not rules.empty:
-        wind = rules[rules["case"] != "dry grass"]
-        flown = wind[np.isfinite(wind["jsbsim_c172m_liftoff_factor"].to_numpy(dtype=float))]
-        safe = flown["jsbsim_c172m_liftoff_factor"] <= flown["manual_ground_roll_factor"] + 1e-9
-        missing = [c for c in wind["case"] if c not in set(flown["case"])]
-        out.append("The chart's wind rules against c172m's ground roll: "
-                   + ", ".join(f"{c}: manual {m:.2f}, c172m " + (f"{j:.2f}" if np.isfinite(j) else "not a take-off")
-                               for c, m, j in zip(rules["case"], rules["manual_ground_roll_factor"],
-                                                  rules["jsbsim_c172m_liftoff_factor"]))
-                   + f". The rule is on the safe side (longer than c172m) in {int(safe.sum())} of {len(flown)} wind "
-                     f"cases flown"
-                   + (f" ({', '.join(missing)}: not a take-off, see the failed cases)" if missing else "")
-                   + ".")
-    return out

@@ -27,7 +27,6 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 import pandas as pd
-from numpy.typing import ArrayLike
 
 from analytic.atmosphere import density_altitude_m, density_kgm3, isa_temperature_c, tas_from_cas_mps
 from analytic.energy import constant_cas_climb_factor, energy_height_gain_m, mean_specific_excess_power_mps
@@ -316,48 +315,3 @@ def energy_table(cells: pd.DataFrame, climbs: pd.DataFrame) -> pd.DataFrame:
                     TABLE_TOTAL_GE_ERROR: 100.0 * (c["jsbsim_screen_50ft_m"] / total_table_ge - 1.0),
                     "c172m_vs_manual_total_pct": c["screen_50ft_vs_manual_pct"]})
     return pd.DataFrame(out)
-
-
-def span_pct(x: ArrayLike) -> str:
-    """The span of errors in % as prose: "-1.2 to +3.4 %" (NaN ignored)."""
-    x = np.asarray(x, dtype=float)
-    return f"{np.nanmin(x):+.1f} to {np.nanmax(x):+.1f} %"
-
-
-def paragraphs(section: SheetSection) -> list[str]:
-    cells, energy, climbs = section.cells, section.energy, section.climbs
-    out = []
-    for a in dict.fromkeys(cells["aircraft"]):
-        mine = cells[cells["aircraft"] == a]
-        which = "sea-level row" if a in SEA_LEVEL_ONLY else "whole sheet"
-        out.append(f"Against its own manual's {which} ({mine['manual'].iloc[0]}, {len(mine)} cells): JSBSim {a} "
-                   f"lifts off {span_pct(mine['liftoff_vs_manual_pct'])} from the chart's ground roll and passes "
-                   f"50 ft {span_pct(mine['screen_50ft_vs_manual_pct'])} from its total.")
-    if not climbs.empty:
-        out.append(f"c172m's rate of climb at the 172M climb table's speeds, standard temperature, sea level to "
-                   f"{CLIMB_TOP_FT:g} ft: {span_pct(climbs['c172m_vs_table_pct'])} from the table.")
-    if not energy.empty:
-        asks = energy["chart_over_table"]
-        out.append(f"The 172M chart's air distance asks for {asks.min():.2f} to {asks.max():.2f} times the excess "
-                   f"power the climb table gives at the chart's speeds ({int((asks > 1.0).sum())} of {len(asks)} "
-                   f"cells ask for more). c172m's total over 50 ft is {span_pct(energy[TABLE_TOTAL_ERROR])} "
-                   f"from the total the climb table gives (the chart's ground roll plus the air distance at the climb "
-                   f"table's excess power, out of ground effect), and {span_pct(energy[TABLE_TOTAL_GE_ERROR])} from "
-                   f"that total in ground effect (the climb table's excess power carried to the chart's speeds by "
-                   f"c172m's air segment as flown).")
-    air = section.air
-    if air is not None and not air.empty:
-        out.append(f"c172m's air distance (lift-off to 50 ft) is {span_pct(air[AIR_VS_CHART])} from the chart's. "
-                   f"Its energy budget closes to {span_pct(air['energy_closure_pct'])} (work of thrust and drag "
-                   f"against the energy height gained). The candidates for the rest, measured on each run: "
-                   f"its lifting-line ground effect shortens the air distance by {span_pct(air[GROUND_EFFECT_SHARE])} "
-                   f"(the document's Eq. (10) would have lengthened it by {span_pct(air[EQ10_SHARE])}); flying a lift "
-                   f"other than the weight (the pull-up, the climb angle) lengthens it by {span_pct(air[LIFT_SHARE])}; "
-                   f"the engine's power changes by {span_pct(air['power_change_pct'])} from "
-                   f"lift-off to 50 ft (the mixture set for the field holds); a thrust "
-                   f"{span_pct(air[THRUST_TO_CHART])} higher "
-                   f"would fly the chart's air distance but would also change the ground roll by "
-                   f"{span_pct(air[GROUND_WITH_THRUST])}, where c172m's ground roll now lies within "
-                   f"{span_pct(section.cells.loc[section.cells['aircraft'] == 'c172m', 'liftoff_vs_manual_pct'])} "
-                   f"of the chart's.")
-    return out

@@ -1,9 +1,9 @@
 """How far each hand method can be trusted, per aircraft class (``harness report --aircraft a,b,c``)."""
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 import pandas as pd
@@ -11,6 +11,7 @@ import pandas as pd
 from analytic import LABELS
 from harness.io import figures
 from harness.reconcile import classes
+from harness.report.bands import band
 
 if TYPE_CHECKING:
     from harness.report.core import Report
@@ -34,13 +35,9 @@ def add(rep: Report, aircraft: Sequence[str], processes: int | None, case_timeou
         "aerodynamics and friction, which isolates the method; (a) with the document's m-file propeller, which "
         "shows what a hand calculation without the aircraft's thrust data gives. (a) does not apply to a jet. "
         "The class is the model files' (engines, propeller or jet, its pitch) and the profile's wing.")
-    rep.manual += classes.paragraphs(table, info)
+    rep.manual += class_paragraphs(table, info)
     rep.figures["class_bands"] = ("Each hand method's error band against JSBSim per aircraft: (b) thick, (a) thin.",
                                   figures.class_bands(table, LABELS))
-
-
-def _text(lo: float, hi: float) -> str:
-    return "does not apply" if not np.isfinite(lo) else f"{lo:+.1f} to {hi:+.1f}"
 
 
 def shown(table: pd.DataFrame) -> pd.DataFrame:
@@ -51,6 +48,24 @@ def shown(table: pd.DataFrame) -> pd.DataFrame:
                         "method": table["method"].map(LABELS)})
     for tag in ("b", "a"):
         for quantity, what in (("ds", "distance"), ("dt", "time")):
-            out[f"({tag}) {what} [%]"] = [_text(lo, hi) for lo, hi in
+            out[f"({tag}) {what} [%]"] = [band(lo, hi, missing="does not apply") for lo, hi in
                                           zip(table[f"{tag}_{quantity}_min_pct"], table[f"{tag}_{quantity}_max_pct"])]
+    return out
+
+
+def class_paragraphs(table: pd.DataFrame, info: Mapping[str, Mapping[str, Any]]) -> list[str]:
+    """One plain sentence per method: its band over every aircraft flown, (b) and (a)."""
+    out = []
+    if table.empty:
+        return out
+    for method in classes.METHODS:
+        mine = table[table.method == method]
+        b = mine[["b_ds_min_pct", "b_ds_max_pct"]].to_numpy(dtype=float)
+        a = mine[["a_ds_min_pct", "a_ds_max_pct"]].to_numpy(dtype=float)
+        text = (f"{LABELS[method]}: with the run's thrust (b), {np.nanmin(b):+.1f} to {np.nanmax(b):+.1f} % from "
+                f"JSBSim's distance to v_LOF over {len(mine)} aircraft")
+        if np.isfinite(a).any():
+            text += (f"; with the document's propeller model (a), {np.nanmin(a):+.1f} to {np.nanmax(a):+.1f} % "
+                     f"(propeller aircraft only)")
+        out.append(text + ".")
     return out

@@ -22,14 +22,12 @@ from numpy.typing import ArrayLike
 import analytic
 from analytic import LABELS
 from harness.reconcile.manual import hand_column
+from harness.report.bands import NOT_FLOWN, band
 
 #: the hand methods in the document's order, then the references (compare()'s names)
 METHODS = tuple(analytic.METHODS)
 CROSSING = "jsbsim_v_lof_crossing"
 TITLE = "The answer: how far each hand method can be trusted (error bands against JSBSim and the flight manual)"
-NOT_FLOWN = "-"
-
-
 def columns_read(case_columns: Iterable[str]) -> list[str]:
     """The columns ``errors`` reads: a what-if of 100 000 cases copies these, not every column."""
     return list(dict.fromkeys(list(case_columns) + ["method", "thrust_model", "s_m", "t_s"]))
@@ -47,18 +45,6 @@ def errors(frame: pd.DataFrame, case_columns: Sequence[str]) -> pd.DataFrame:
                        dt_pct=100.0 * (hand["t_s"] / hand["t_s_jsbsim"] - 1.0))
     return hand[np.isfinite(hand["ds_pct"]) & np.isfinite(hand["dt_pct"])][
         list(case_columns) + ["method", "thrust_model", "ds_pct", "dt_pct"]]
-
-
-def band_text(values: ArrayLike, digits: int = 1) -> str:
-    values = np.asarray(values, dtype=float)
-    values = values[np.isfinite(values)]
-    if not len(values):
-        return NOT_FLOWN
-    return _text(values.min(), values.max(), digits)
-
-
-def _text(lo: float, hi: float, digits: int) -> str:
-    return NOT_FLOWN if not np.isfinite(lo) else f"{lo:+.{digits}f} to {hi:+.{digits}f}"
 
 
 #: the answer's bands, one row per method x thrust model x basis x quantity: ``basis`` "jsbsim" (against
@@ -103,7 +89,7 @@ class Answer:
         if row is None:
             return None
         digits = 2 if method == "ode" and basis == "jsbsim" else 1
-        return _text(row["err_min_pct"], row["err_max_pct"], digits)
+        return band(row["err_min_pct"], row["err_max_pct"], digits)
 
     @property
     def has_manual(self) -> bool:

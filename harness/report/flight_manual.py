@@ -9,10 +9,35 @@ from __future__ import annotations
 from pathlib import Path
 from typing import TYPE_CHECKING
 
+import numpy as np
+
 from analytic import LABELS
 from harness.io import figures
+from harness.io.reference import poh_c172m_figures
 from harness.reconcile import manual, sheets
-from harness.reconcile.manual import HAND, TAGS, hand_column, hand_factor_column
+from harness.reconcile.manual import (
+    HAND,
+    STANDARD_OAT_C,
+    TAGS,
+    ManualSection,
+    chart_excess_power_fpm,
+    hand_column,
+    hand_factor_column,
+)
+from harness.reconcile.sheets import (
+    AIR_VS_CHART,
+    CLIMB_TOP_FT,
+    EQ10_SHARE,
+    GROUND_EFFECT_SHARE,
+    GROUND_WITH_THRUST,
+    LIFT_SHARE,
+    SEA_LEVEL_ONLY,
+    TABLE_TOTAL_ERROR,
+    TABLE_TOTAL_GE_ERROR,
+    THRUST_TO_CHART,
+    SheetSection,
+)
+from harness.report.bands import span_pct
 
 if TYPE_CHECKING:
     from harness.report.core import Report
@@ -39,15 +64,15 @@ def _row_headers() -> dict[str, str]:
     return headers
 
 
-#: ``manual.ManualSection.row``'s columns as printed
+#: ``ManualSection.row``'s columns as printed
 ROW_HEADERS = _row_headers()
-#: ``manual.ManualSection.rules``'s columns as printed
+#: ``ManualSection.rules``'s columns as printed
 RULES_HEADERS = {"case": "case (15 C, sea level)", "manual_ground_roll_factor": "manual: ground roll factor",
                  "jsbsim_c172m_liftoff_factor": "JSBSim c172m: lift-off factor",
                  "manual_total_50ft_factor": "manual: over 50 ft factor",
                  "jsbsim_c172m_screen_50ft_factor": "JSBSim c172m: over 50 ft factor",
                  **{hand_factor_column(m, tag): f"{LABELS[m]} ({tag}) factor" for tag in TAGS for m in HAND}}
-#: ``sheets.SheetSection.cells``'s columns as printed
+#: ``SheetSection.cells``'s columns as printed
 CELLS_HEADERS = {"aircraft": "aircraft", "manual": "manual", "pressure_altitude_ft": "pressure altitude [ft]",
                  "oat_c": "OAT [C]", "density_altitude_m": "density altitude [m]",
                  "manual_ground_roll_m": "manual: ground roll [m]", "jsbsim_liftoff_m": "JSBSim: lift-off [m]",
@@ -73,23 +98,23 @@ ENERGY_HEADERS = {"pressure_altitude_ft": "pressure altitude [ft]", "oat_c": "OA
                   "chart_over_table": "chart asks / climb table", "table_total_m": "total the climb table gives [m]",
                   "manual_total_50ft_m": "manual: total over 50 ft [m]",
                   "jsbsim_c172m_screen_50ft_m": "JSBSim c172m: over 50 ft [m]",
-                  sheets.TABLE_TOTAL_ERROR: "c172m vs the climb table's total [%]",
+                  TABLE_TOTAL_ERROR: "c172m vs the climb table's total [%]",
                   "c172m_air_segment_fpm": "c172m along its air segment [ft/min]",
                   "table_air_segment_fpm": "climb table along c172m's air segment [ft/min]",
                   "table_total_ge_m": "total the climb table gives in ground effect [m]",
-                  sheets.TABLE_TOTAL_GE_ERROR: "c172m vs the climb table's total in ground effect [%]",
+                  TABLE_TOTAL_GE_ERROR: "c172m vs the climb table's total in ground effect [%]",
                   "c172m_vs_manual_total_pct": "c172m vs manual total [%]"}
 #: ``sheets.air_table``'s columns as printed (the README quotes some)
 AIR_HEADERS = {"pressure_altitude_ft": "pressure altitude [ft]", "oat_c": "OAT [C]",
                "chart_air_m": "chart's air distance [m]", "c172m_air_m": "c172m air distance [m]",
-               sheets.AIR_VS_CHART: "c172m air vs chart [%]", "energy_gain_m": "energy height gained [m]",
+               AIR_VS_CHART: "c172m air vs chart [%]", "energy_gain_m": "energy height gained [m]",
                "energy_closure_pct": "energy closure [%]",
-               sheets.GROUND_EFFECT_SHARE: "its ground effect shortens it by [%]",
-               sheets.EQ10_SHARE: "Eq. (10) instead would lengthen it by [%]",
-               sheets.LIFT_SHARE: "lift not weight: lengthens it by [%]",
+               GROUND_EFFECT_SHARE: "its ground effect shortens it by [%]",
+               EQ10_SHARE: "Eq. (10) instead would lengthen it by [%]",
+               LIFT_SHARE: "lift not weight: lengthens it by [%]",
                "best_technique_air_m": "best technique out of ground effect [m]",
-               sheets.THRUST_TO_CHART: "thrust to fly the chart's air [%]",
-               sheets.GROUND_WITH_THRUST: "that thrust's ground roll change [%]",
+               THRUST_TO_CHART: "thrust to fly the chart's air [%]",
+               GROUND_WITH_THRUST: "that thrust's ground roll change [%]",
                "power_change_pct": "engine power, lift-off to 50 ft [%]"}
 
 MANUAL_ROW = "Against the flight manual: the 172M chart's sea-level row, 2300 lb, short field"
@@ -108,7 +133,7 @@ def add(rep: Report, processes: int | None, case_timeout_s: float, aircraft_root
         "totals over 50 ft and the chart's lift-off speed (three constants, aircraft/c172m/README.md). "
         "c172_roll flies the document's polar (C_D0 = 0.10) and c172p is the jsbsim package's model, all three at the "
         "chart's 2300 lb (c172m's and c172_roll's cells are their sheets' sea-level cells below, flown once for both).")
-    rep.manual = manual.paragraphs(section)
+    rep.manual = manual_paragraphs(section)
     add_sheets(rep, processes, case_timeout_s, aircraft_root)
     rep.tables[MANUAL_RULES] = section.rules
     rep.headers[MANUAL_RULES] = RULES_HEADERS
@@ -168,8 +193,90 @@ def add_sheets(rep: Report, processes: int | None, case_timeout_s: float, aircra
         "take with c172m's steady climb gradient out of ground effect. 'Thrust to fly the chart's air' is the "
         "uniform change of thrust that would give the chart's air distance; the ground roll the same change "
         "would give is beside it, against a chart whose ground roll c172m already meets.")
-    rep.manual += sheets.paragraphs(section)
+    rep.manual += sheet_paragraphs(section)
     rep.figures["manual_sheets"] = (
         "Each aircraft against its own manual's sheet, every cell, against density altitude: ground roll and total "
         "over 50 ft.", figures.manual_sheet_errors(section.cells))
 
+
+def manual_paragraphs(section: ManualSection) -> list[str]:
+    """The section in sentences, written from its numbers."""
+    row, rules = section.row, section.rules
+    if row.empty:
+        return []
+    manual_g = row["manual_ground_roll_m"]
+    out = ["Against the flight manual's sea-level row (2300 lb, short field): "
+           + "; ".join(f"JSBSim {a} lifts off {span_pct(row[f'jsbsim_{a}_liftoff_vs_manual_pct'])} from the chart's "
+                       f"ground roll and passes 50 ft {span_pct(row[f'jsbsim_{a}_screen_50ft_vs_manual_pct'])} "
+                       f"from its total" for a in manual.AIRCRAFT) + "."]
+    if "manual_air_excess_power_fpm" in row:
+        need = row["manual_air_excess_power_fpm"]
+        oat, air = row["oat_c"].to_numpy(dtype=float), row["manual_air_m"].to_numpy(dtype=float)
+        at_standard = float(chart_excess_power_fpm(STANDARD_OAT_C, np.interp(STANDARD_OAT_C, oat, air)))
+        f = poh_c172m_figures()
+        out.append(f"The chart's air distance (total over 50 ft minus ground roll) needs a mean specific excess power "
+                   f"(T - D) v / W of {at_standard:.0f} ft/min at {STANDARD_OAT_C:g} C (the row: {need.min():.0f} to "
+                   f"{need.max():.0f} ft/min from 0 to 40 C), from {f['liftoff_kias']:g} KIAS at lift-off to "
+                   f"{f['speed_50ft_kias']:g} KIAS at 50 ft. The manual's maximum rate of climb at sea level and "
+                   f"{STANDARD_OAT_C:g} C, {f['max_climb_sl_fpm']:g} ft/min at {f['max_climb_sl_kias']:g} KIAS, "
+                   f"is the most the aircraft has out of ground effect at any speed. c172m's air distance is "
+                   f"{span_pct(row['jsbsim_c172m_air_vs_manual_pct'])} from the chart's.")
+    methods = [(m, tag) for tag in TAGS for m in HAND if hand_column(m, tag, "s_m") in row]
+    if methods:
+        out.append("The hand methods, ending at the manual's lift-off speed, against the chart's ground roll: "
+                   + "; ".join(f"{LABELS[m]} ({tag}) "
+                               f"{span_pct(100.0 * (row[hand_column(m, tag, 's_m')] / manual_g - 1.0))}"
+                               for m, tag in methods) + ".")
+    if not rules.empty:
+        wind = rules[rules["case"] != "dry grass"]
+        flown = wind[np.isfinite(wind["jsbsim_c172m_liftoff_factor"].to_numpy(dtype=float))]
+        safe = flown["jsbsim_c172m_liftoff_factor"] <= flown["manual_ground_roll_factor"] + 1e-9
+        missing = [c for c in wind["case"] if c not in set(flown["case"])]
+        out.append("The chart's wind rules against c172m's ground roll: "
+                   + ", ".join(f"{c}: manual {m:.2f}, c172m " + (f"{j:.2f}" if np.isfinite(j) else "not a take-off")
+                               for c, m, j in zip(rules["case"], rules["manual_ground_roll_factor"],
+                                                  rules["jsbsim_c172m_liftoff_factor"]))
+                   + f". The rule is on the safe side (longer than c172m) in {int(safe.sum())} of {len(flown)} wind "
+                     f"cases flown"
+                   + (f" ({', '.join(missing)}: not a take-off, see the failed cases)" if missing else "")
+                   + ".")
+    return out
+
+
+def sheet_paragraphs(section: SheetSection) -> list[str]:
+    cells, energy, climbs = section.cells, section.energy, section.climbs
+    out = []
+    for a in dict.fromkeys(cells["aircraft"]):
+        mine = cells[cells["aircraft"] == a]
+        which = "sea-level row" if a in SEA_LEVEL_ONLY else "whole sheet"
+        out.append(f"Against its own manual's {which} ({mine['manual'].iloc[0]}, {len(mine)} cells): JSBSim {a} "
+                   f"lifts off {span_pct(mine['liftoff_vs_manual_pct'])} from the chart's ground roll and passes "
+                   f"50 ft {span_pct(mine['screen_50ft_vs_manual_pct'])} from its total.")
+    if not climbs.empty:
+        out.append(f"c172m's rate of climb at the 172M climb table's speeds, standard temperature, sea level to "
+                   f"{CLIMB_TOP_FT:g} ft: {span_pct(climbs['c172m_vs_table_pct'])} from the table.")
+    if not energy.empty:
+        asks = energy["chart_over_table"]
+        out.append(f"The 172M chart's air distance asks for {asks.min():.2f} to {asks.max():.2f} times the excess "
+                   f"power the climb table gives at the chart's speeds ({int((asks > 1.0).sum())} of {len(asks)} "
+                   f"cells ask for more). c172m's total over 50 ft is {span_pct(energy[TABLE_TOTAL_ERROR])} "
+                   f"from the total the climb table gives (the chart's ground roll plus the air distance at the climb "
+                   f"table's excess power, out of ground effect), and {span_pct(energy[TABLE_TOTAL_GE_ERROR])} from "
+                   f"that total in ground effect (the climb table's excess power carried to the chart's speeds by "
+                   f"c172m's air segment as flown).")
+    air = section.air
+    if air is not None and not air.empty:
+        out.append(f"c172m's air distance (lift-off to 50 ft) is {span_pct(air[AIR_VS_CHART])} from the chart's. "
+                   f"Its energy budget closes to {span_pct(air['energy_closure_pct'])} (work of thrust and drag "
+                   f"against the energy height gained). The candidates for the rest, measured on each run: "
+                   f"its lifting-line ground effect shortens the air distance by {span_pct(air[GROUND_EFFECT_SHARE])} "
+                   f"(the document's Eq. (10) would have lengthened it by {span_pct(air[EQ10_SHARE])}); flying a lift "
+                   f"other than the weight (the pull-up, the climb angle) lengthens it by {span_pct(air[LIFT_SHARE])}; "
+                   f"the engine's power changes by {span_pct(air['power_change_pct'])} from "
+                   f"lift-off to 50 ft (the mixture set for the field holds); a thrust "
+                   f"{span_pct(air[THRUST_TO_CHART])} higher "
+                   f"would fly the chart's air distance but would also change the ground roll by "
+                   f"{span_pct(air[GROUND_WITH_THRUST])}, where c172m's ground roll now lies within "
+                   f"{span_pct(section.cells.loc[section.cells['aircraft'] == 'c172m', 'liftoff_vs_manual_pct'])} "
+                   f"of the chart's.")
+    return out

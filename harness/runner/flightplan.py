@@ -20,6 +20,7 @@ reset runs agree with a fresh load to about 1e-8 relative (``Session.run``).
 """
 from __future__ import annotations
 
+import contextvars
 import copy
 import os
 import threading
@@ -37,12 +38,15 @@ if TYPE_CHECKING:
 
 #: how the plan's pool signs a worker's death or time-out, until the batch names its model instead
 POOL_WHAT = "the flight plan's pool"
-#: the plan whose pool is running, if any (``FlightPlan.__enter__``)
-_CURRENT = []
+#: the plan whose ``with`` block the code runs in, if any (``FlightPlan.__enter__``): a context variable, so
+#: that the batches deep in a section find their plan without it being passed through every section, and a
+#: thread or task of its own starts outside any plan
+_CURRENT: contextvars.ContextVar[FlightPlan | None] = contextvars.ContextVar("flight_plan", default=None)
 
 
 def current_plan() -> FlightPlan | None:
-    return _CURRENT[-1] if _CURRENT else None
+    """The flight plan of the ``with FlightPlan(...)`` block this code runs in, or None."""
+    return _CURRENT.get()
 
 
 class _Sessions:
@@ -192,7 +196,7 @@ class FlightPlan:
     def __enter__(self) -> FlightPlan:
         if not self._feed.pending():
             self._over = True          # every flight was kept: no worker needs to load anything
-            _CURRENT.append(self)
+            self._token = _CURRENT.set(self)
             return self
         pool = self._pool()
         try:
@@ -205,12 +209,12 @@ class FlightPlan:
         else:
             self._thread = threading.Thread(target=self._serve, args=(pool,), name="flight plan", daemon=True)
             self._thread.start()
-        _CURRENT.append(self)
+        self._token = _CURRENT.set(self)
         return self
 
     def __exit__(self, kind: type[BaseException] | None, value: BaseException | None,
                  traceback: TracebackType | None) -> bool:
-        _CURRENT.remove(self)
+        _CURRENT.reset(self._token)
         with self._lock:
             # what is still queued, nobody reads (a section skipped): the workers stop now
             self._feed.open = False
