@@ -84,15 +84,15 @@ def test_cases_csv_has_the_issue_columns(built):
 def test_documents_figures_appear_in_the_comparison(built):
     rep, out = built
     s11 = rep.tables["Section 11: the document's example against this project"]
-    printed = s11.set_index("method")["document [m]"]
+    printed = s11.set_index("method")["document_s_m"]
     assert [printed[m] for m in ("Eq. (15) estimate", "Eq. (5)", "Eq. (23)", "numerical integration (ODE)",
                                  "flight manual (POH)")] == [232.0, 298.0, 309.0, 306.0, 264.0]   # section 11
     assert np.isnan(printed["Euler, Table 3"])                                  # Table 3 prints no s_G of its own
     bild7 = rep.tables["Bild 7: ground roll with wind (50 % counted) on concrete and grass"]
-    assert list(bild7["concrete: document [m]"]) == [306.0, 223.0, 157.0]             # Bild 7
-    assert list(bild7["grass: document [m]"]) == [359.0, 254.0, 176.0]
+    assert list(bild7["concrete_document_s_m"]) == [306.0, 223.0, 157.0]               # Bild 7
+    assert list(bild7["grass_document_s_m"]) == [359.0, 254.0, 176.0]
     ratios = rep.tables["Bild 7: grass add-on and ratios to no wind"]
-    assert list(ratios["Eq. (12): document"].iloc[1:]) == [0.82, 0.65]                  # Bild 7, as printed
+    assert list(ratios["eq12_document"].iloc[1:]) == [0.82, 0.65]                       # Bild 7, as printed
     # and each printed figure stands in its own table of report.md, not merely somewhere on the page
     md = (out / "report.md").read_text()
     for title, figures in (("Section 11: the document's example against this project",
@@ -301,15 +301,15 @@ def test_density_altitude_section(built):
     # issue 8, point 5: c172m from sea level to 8000 ft at ISA and ISA+20; section 8: hot and high lengthen the roll
     rep, out = built
     table = rep.tables[density_altitude.DENSITY_ALTITUDE]
-    assert len(table) == 10 and table["jsbsim_liftoff"].notna().all()
+    assert len(table) == 10 and table["jsbsim_liftoff_s_m"].notna().all()
     for offset in (0.0, 20.0):
         part = table[table.isa_offset_k == offset].sort_values("pressure_altitude_ft")
-        assert part["jsbsim_liftoff"].is_monotonic_increasing and part["ode (b)"].is_monotonic_increasing
-    isa = table[table.isa_offset_k == 0.0].set_index("pressure_altitude_ft")["jsbsim_liftoff"]
-    hot = table[table.isa_offset_k == 20.0].set_index("pressure_altitude_ft")["jsbsim_liftoff"]
+        assert part["jsbsim_liftoff_s_m"].is_monotonic_increasing and part["ode_b_s_m"].is_monotonic_increasing
+    isa = table[table.isa_offset_k == 0.0].set_index("pressure_altitude_ft")["jsbsim_liftoff_s_m"]
+    hot = table[table.isa_offset_k == 20.0].set_index("pressure_altitude_ft")["jsbsim_liftoff_s_m"]
     assert (hot > isa).all()
     # the matched ODE follows JSBSim to its v_LOF crossing at every density altitude (issue 3 bound)
-    assert ((table["ode (b)"] / table["jsbsim_v_lof_crossing"] - 1.0).abs() < 0.01).all()
+    assert ((table["ode_b_s_m"] / table["jsbsim_v_lof_crossing_s_m"] - 1.0).abs() < 0.01).all()
     assert (out / "figures" / "density_altitude.png").stat().st_size > 10_000
 
 
@@ -361,20 +361,37 @@ def test_every_comparison_shows_the_time_beside_the_distance(built):
     # Eq. (5) accelerates uniformly: s = v t / 2, so t = 2 s_G / (v_LOF - v_W) (a kinematic identity)
     v_ground = builtin.document.v_ground_lof_mps
     eq5 = s11.loc["Eq. (5)"]
-    assert eq5["(a) t [s]"] == pytest.approx(2.0 * eq5["this project, m-file model (a) [m]"] / v_ground, rel=1e-9)
-    crossing, liftoff = (s11.loc[f"JSBSim c172_roll, to {w}", "(b) t [s]"] for w in ("the v_LOF crossing", "lift-off"))
+    assert eq5["a_t_s"] == pytest.approx(2.0 * eq5["a_s_m"] / v_ground, rel=1e-9)
+    crossing, liftoff = (s11.loc[f"JSBSim c172_roll, to {w}", "b_t_s"] for w in ("the v_LOF crossing", "lift-off"))
     assert 0.0 < crossing < liftoff
     # the code-to-code bound of issue 3 holds in time as in distance: the matched ODE's event time
-    assert s11.loc["numerical integration (ODE)", "(b) t [s]"] == pytest.approx(crossing, rel=0.01)
+    assert s11.loc["numerical integration (ODE)", "b_t_s"] == pytest.approx(crossing, rel=0.01)
     times = rep.tables[all_cases.MATRIX_TIME]
-    assert ((times["ode (b)"] / times["jsbsim_v_lof_crossing"] - 1.0).abs() < 0.01).all()
-    assert (times["jsbsim_liftoff"] > times["jsbsim_v_lof_crossing"]).all()
+    assert ((times["ode_b_t_s"] / times["jsbsim_v_lof_crossing_t_s"] - 1.0).abs() < 0.01).all()
+    assert (times["jsbsim_liftoff_t_s"] > times["jsbsim_v_lof_crossing_t_s"]).all()
     spread = rep.tables[all_cases.SPREAD]
-    assert {"time min [%]", "time max [%]", "distance min [%]"} <= set(spread.columns)
+    assert {"time_min_pct", "time_max_pct", "distance_min_pct"} <= set(spread.columns)
     da = rep.tables[density_altitude.DENSITY_ALTITUDE_TIME]
-    assert ((da["ode (b)"] / da["jsbsim_v_lof_crossing"] - 1.0).abs() < 0.01).all()
+    assert ((da["ode_b_t_s"] / da["jsbsim_v_lof_crossing_t_s"] - 1.0).abs() < 0.01).all()
     for offset in (0.0, 20.0):
         part = da[da.isa_offset_k == offset].sort_values("pressure_altitude_ft")
-        assert part["jsbsim_liftoff"].is_monotonic_increasing          # thinner air, longer to lift-off
+        assert part["jsbsim_liftoff_t_s"].is_monotonic_increasing      # thinner air, longer to lift-off
     md = (out / "report.md").read_text()
     assert "## " + all_cases.MATRIX_TIME in md and "## " + density_altitude.DENSITY_ALTITUDE_TIME in md
+
+
+def test_the_sections_tables_are_keyed_by_machine_names_and_printed_under_their_headers(built):
+    # issue 27 item 3: the frames the sentences read are keyed by machine names; the page prints each column
+    # under its header, in the frame's order
+    from harness.report import all_cases, density_altitude, document_example
+    rep, out = built
+    md = (out / "report.md").read_text()
+    for title in (document_example.SECTION11, document_example.BILD7_DISTANCES, document_example.BILD7_RATIOS,
+                  all_cases.MATRIX, all_cases.MATRIX_TIME, all_cases.WATERFALL, all_cases.SPREAD, all_cases.CLOSEST,
+                  all_cases.BUDGET, density_altitude.DENSITY_ALTITUDE, density_altitude.DENSITY_ALTITUDE_TIME):
+        table, headers = rep.tables[title], rep.headers[title]
+        assert all(re.fullmatch(r"[a-z0-9_]+", c) for c in table.columns), (title, list(table.columns))
+        assert set(table.columns) <= set(headers), title
+        printed = md.split(f"## {title}\n", 1)[1].split("\n## ", 1)[0]
+        assert "\n| " + " | ".join(headers[c] for c in table.columns) + " |\n" in printed, title
+    assert "| method | document [m] | this project, m-file model (a) [m] |" in md

@@ -11,7 +11,7 @@ import pandas as pd
 
 from analytic import LABELS, ode_reference
 from harness.reconcile.matrix import DOCUMENT_NUMERICAL_M, POH_M
-from harness.report.core import BUILTIN, HAND, find_case, jsbsim_s, method_s
+from harness.report.core import BUILTIN, HAND, find_case, jsbsim_s, method_s, series_column, series_header
 from harness.report.document_example import BILD7_RATIOS, wind_paragraph
 
 if TYPE_CHECKING:
@@ -19,21 +19,45 @@ if TYPE_CHECKING:
     from harness.report.core import Report
 
 
+#: the columns that name a case of the matrix tables
+MATRIX_INDEX = ["aircraft", "surface", "headwind_kt"]
+#: the matrix tables' series: JSBSim's events, then each hand method and the ODE, (b) and (a)
+MATRIX_SERIES = ([("jsbsim_v_lof_crossing", None), ("jsbsim_liftoff", None)]
+                 + [(m, tag) for tag in ("b", "a") for m in HAND + ("ode",)])
+
+
+def matrix_headers(quantity: str) -> dict[str, str]:
+    """``matrix_table``'s columns as printed: the case's keys, then the series' names (the quantity is in the title)."""
+    return {**{c: c for c in MATRIX_INDEX},
+            **{series_column(m, tag, quantity): series_header(m, tag) for m, tag in MATRIX_SERIES}}
+
+
 def matrix_table(cases: pd.DataFrame, quantity: str = "s_m") -> pd.DataFrame:
-    """Every case, JSBSim's crossing and lift-off beside each hand method (b) and (a): ``quantity`` s_m or t_s."""
+    """Every case, JSBSim's crossing and lift-off beside each hand method (b) and (a): ``quantity`` s_m or t_s.
+
+    Columns: ``MATRIX_INDEX``, then a column per series (``series_column``: ``jsbsim_liftoff_s_m``,
+    ``ode_b_s_m``, ...; ``matrix_headers``).
+    """
     ok = cases[cases.method != "failed"]
     keep = ok[ok.method.isin(("jsbsim_v_lof_crossing", "jsbsim_liftoff") + HAND + ("ode",))].copy()
-    keep["column"] = np.where(keep.thrust_model == "jsbsim", keep.method, keep.method + " (a)")
-    keep.loc[keep.method.isin(HAND + ("ode",)) & (keep.thrust_model == "jsbsim"), "column"] = keep.method + " (b)"
-    wide = keep.pivot_table(index=["aircraft", "surface", "headwind_kt"], columns="column", values=quantity,
-                            sort=False).reset_index()
-    order = ["aircraft", "surface", "headwind_kt", "jsbsim_v_lof_crossing", "jsbsim_liftoff"]
-    order += [f"{m} (b)" for m in HAND + ("ode",)] + [f"{m} (a)" for m in HAND + ("ode",)]
-    return wide[[c for c in order if c in wide.columns]]
+    keep["column"] = np.where(keep.thrust_model == "jsbsim", keep.method + f"_{quantity}",
+                              keep.method + f"_a_{quantity}")
+    keep.loc[keep.method.isin(HAND + ("ode",)) & (keep.thrust_model == "jsbsim"), "column"] = (
+        keep.method + f"_b_{quantity}")
+    wide = keep.pivot_table(index=MATRIX_INDEX, columns="column", values=quantity, sort=False).reset_index()
+    return wide[[c for c in matrix_headers(quantity) if c in wide.columns]]
+
+
+#: ``gap_waterfall``'s columns as printed
+WATERFALL_HEADERS = {"step": "step", "s_m": "s [m]", "change_m": "change [m]"}
 
 
 def gap_waterfall(r: CaseResult) -> pd.DataFrame:
-    """306 m of the document down to JSBSim's lift-off, step by step, for one case."""
+    """306 m of the document down to JSBSim's lift-off, step by step, for one case.
+
+    Columns (``WATERFALL_HEADERS``): ``step`` (as printed), ``s_m`` the distance after it, ``change_m`` what it
+    changed.
+    """
     doc_case, matched = r.document, r.matched
     s_doc = DOCUMENT_NUMERICAL_M.get((r.case.surface, r.case.headwind_kt), np.nan)
     s_a = method_s(r, "ode", "document")                      # computed once, by compare()
@@ -48,33 +72,55 @@ def gap_waterfall(r: CaseResult) -> pd.DataFrame:
         ("JSBSim, to the v_LOF crossing", s_cross, s_cross - s_b),
         ("JSBSim, to lift-off (rotation at v_R, lift-off dynamics)", s_lof, s_lof - s_cross),
     ]
-    return pd.DataFrame(steps, columns=["step", "s [m]", "change [m]"])
+    return pd.DataFrame(steps, columns=list(WATERFALL_HEADERS))
+
+
+#: ``method_spread``'s columns as printed
+SPREAD_HEADERS = {"method": "method", "thrust_model": "thrust_model",
+                  **{f"{what}_{stat}_pct": f"{what} {words} [%]" for what in ("distance", "time")
+                     for stat, words in (("min", "min"), ("max", "max"), ("mean_abs", "mean |error|"))}}
 
 
 def method_spread(cases: pd.DataFrame) -> pd.DataFrame:
-    """Per hand method and thrust model: the range of its distance and time errors against JSBSim's v_LOF crossing."""
+    """Per hand method and thrust model: the range of its distance and time errors against JSBSim's v_LOF crossing.
+
+    Columns (``SPREAD_HEADERS``): ``method``, ``thrust_model``, then per quantity (``distance``, ``time``)
+    ``{quantity}_min_pct``, ``{quantity}_max_pct`` and ``{quantity}_mean_abs_pct`` (the mean |error|).
+    """
     ok = cases[cases.method.isin(HAND + ("ode23", "ode"))]
     out = {}
     for column, what in (("ds_vs_jsbsim_pct", "distance"), ("dt_vs_jsbsim_pct", "time")):
         g = ok.groupby(["method", "thrust_model"], sort=False)[column]
-        out[f"{what} min [%]"] = g.min()
-        out[f"{what} max [%]"] = g.max()
-        out[f"{what} mean |error| [%]"] = g.apply(lambda x: x.abs().mean())
+        out[f"{what}_min_pct"] = g.min()
+        out[f"{what}_max_pct"] = g.max()
+        out[f"{what}_mean_abs_pct"] = g.apply(lambda x: x.abs().mean())
     return pd.DataFrame(out).reset_index()
 
 
+#: the gap budget's parts (``compare.gap_budget``'s keys), as the budget table and its note name them
+BUDGET_COMPONENTS = {"from_aero_coefficients_m": "lift/drag as recorded",
+                     "from_gear_friction_m": "gear force as recorded",
+                     "from_non_quasi_steady_m": "not a function of speed"}
+#: ``budget_table``'s columns as printed
+BUDGET_HEADERS = {"aircraft": "aircraft", "case": "case", "ode_b_m": "ODE (b) [m]",
+                  **{c: f"{words} [m]" for c, words in BUDGET_COMPONENTS.items()},
+                  "jsbsim_v_lof_crossing_m": "JSBSim v_LOF crossing [m]",
+                  "ode_b_minus_jsbsim_pct": "ODE (b) - JSBSim [%]"}
+
+
 def budget_table(results: Iterable[CaseResult]) -> pd.DataFrame:
-    """The gap budget of every case: where the (b) reference ODE and JSBSim part."""
+    """The gap budget of every case: where the (b) reference ODE and JSBSim part.
+
+    Columns (``BUDGET_HEADERS``): ``aircraft``, ``case``, ``ode_b_m``, the parts (``BUDGET_COMPONENTS``),
+    ``jsbsim_v_lof_crossing_m`` and ``ode_b_minus_jsbsim_pct``.
+    """
     rows = []
     for r in results:
         if r.ok:
             b = r.budget
-            rows.append({"aircraft": r.case.aircraft, "case": r.case.label, "ODE (b) [m]": b["ode_matched_m"],
-                         "lift/drag as recorded [m]": b["from_aero_coefficients_m"],
-                         "gear force as recorded [m]": b["from_gear_friction_m"],
-                         "not a function of speed [m]": b["from_non_quasi_steady_m"],
-                         "JSBSim v_LOF crossing [m]": b["jsbsim_m"],
-                         "ODE (b) - JSBSim [%]": 100.0 * (b["ode_matched_m"] / b["jsbsim_m"] - 1.0)})
+            rows.append({"aircraft": r.case.aircraft, "case": r.case.label, "ode_b_m": b["ode_matched_m"],
+                         **{c: b[c] for c in BUDGET_COMPONENTS}, "jsbsim_v_lof_crossing_m": b["jsbsim_m"],
+                         "ode_b_minus_jsbsim_pct": 100.0 * (b["ode_matched_m"] / b["jsbsim_m"] - 1.0)})
     return pd.DataFrame(rows)
 
 
@@ -82,29 +128,35 @@ def budget_note(budget: pd.DataFrame) -> str:
     """How close the (b) ODE comes to JSBSim per aircraft, and which force explains the rest."""
     parts = ["Each column replaces one modelled force of the (b) ODE by the force JSBSim recorded (over "
              "ground speed); the last is what is not a function of speed (attitude, gear, propeller transients)."]
-    components = ["lift/drag as recorded [m]", "gear force as recorded [m]", "not a function of speed [m]"]
     for aircraft, grp in budget.groupby("aircraft", sort=False):
-        worst = grp.loc[grp["ODE (b) - JSBSim [%]"].abs().idxmax()]
-        biggest = max(components, key=lambda c: abs(worst[c]))
-        parts.append(f"{aircraft}: the (b) ODE within {abs(worst['ODE (b) - JSBSim [%]']):.2f} % of JSBSim in all "
-                     f"its cases; in the worst ({worst['case']}) the largest part is '{biggest[:-4]}' "
+        worst = grp.loc[grp["ode_b_minus_jsbsim_pct"].abs().idxmax()]
+        biggest = max(BUDGET_COMPONENTS, key=lambda c: abs(worst[c]))
+        parts.append(f"{aircraft}: the (b) ODE within {abs(worst['ode_b_minus_jsbsim_pct']):.2f} % of JSBSim in all "
+                     f"its cases; in the worst ({worst['case']}) the largest part is '{BUDGET_COMPONENTS[biggest]}' "
                      f"({worst[biggest]:+.2f} m).")
     return " ".join(parts)
 
 
 
+#: ``closest_methods``'s columns as printed
+CLOSEST_HEADERS = {"aircraft": "aircraft", "surface": "surface", "headwind_kt": "headwind_kt",
+                   "closest_a": "closest (a)", "closest_b": "closest (b)"}
+
+
 def closest_methods(cases: pd.DataFrame) -> pd.DataFrame:
+    """Per case, the hand method closest to JSBSim's v_LOF crossing with each thrust model: ``closest_a`` and
+    ``closest_b`` as printed (the method's label and its error, or "none lifts off"; ``CLOSEST_HEADERS``)."""
     rows = []
     ok = cases[cases.method.isin(HAND)]
     for (aircraft, surface, wind), grp in ok.groupby(["aircraft", "surface", "headwind_kt"], sort=False):
         row = {"aircraft": aircraft, "surface": surface, "headwind_kt": wind}
-        for tm, tag in (("document", "(a)"), ("jsbsim", "(b)")):
+        for tm, tag in (("document", "a"), ("jsbsim", "b")):
             sub = grp[(grp.thrust_model == tm) & grp.ds_vs_jsbsim_pct.notna()]
             if sub.empty:
-                row[f"closest {tag}"] = "none lifts off"
+                row[f"closest_{tag}"] = "none lifts off"
                 continue
             best = sub.loc[sub.ds_vs_jsbsim_pct.abs().idxmin()]
-            row[f"closest {tag}"] = f"{LABELS[best.method]} ({best.ds_vs_jsbsim_pct:+.1f} %)"
+            row[f"closest_{tag}"] = f"{LABELS[best.method]} ({best.ds_vs_jsbsim_pct:+.1f} %)"
         rows.append(row)
     return pd.DataFrame(rows)
 
@@ -114,8 +166,8 @@ def explanation(report: Report, waterfall: pd.DataFrame, spread: pd.DataFrame, c
     r = find_case(report.results, *BUILTIN)
     if r is None:
         return ["The built-in case (c172_roll, concrete, no wind) failed, so no explanation can be written."]
-    w = dict(zip(waterfall["step"], waterfall["s [m]"]))
-    ch = dict(zip(waterfall["step"], waterfall["change [m]"]))
+    w = dict(zip(waterfall["step"], waterfall["s_m"]))
+    ch = dict(zip(waterfall["step"], waterfall["change_m"]))
     keys = list(w)
     s_doc, s_a, s_t, s_b, s_x, s_l = (w[k] for k in keys)
     run = r.run
@@ -149,22 +201,23 @@ def explanation(report: Report, waterfall: pd.DataFrame, spread: pd.DataFrame, c
     out.append(
         "Method approximation, isolated by the matched thrust (b) over the "
         f"{n_cases} cases: " + "; ".join(
-            f"{LABELS[m]} {b.loc[m, 'distance min [%]']:+.1f} to {b.loc[m, 'distance max [%]']:+.1f} %"
+            f"{LABELS[m]} {b.loc[m, 'distance_min_pct']:+.1f} to {b.loc[m, 'distance_max_pct']:+.1f} %"
             for m in HAND if m in b.index)
-        + f"; the ODE {b.loc['ode', 'distance min [%]']:+.2f} to {b.loc['ode', 'distance max [%]']:+.2f} %. "
+        + f"; the ODE {b.loc['ode', 'distance_min_pct']:+.2f} to {b.loc['ode', 'distance_max_pct']:+.2f} %. "
         "With the m-file thrust (a) "
         "the same methods are off by " + "; ".join(
-            f"{LABELS[m]} {a.loc[m, 'distance min [%]']:+.0f} to {a.loc[m, 'distance max [%]']:+.0f} %"
+            f"{LABELS[m]} {a.loc[m, 'distance_min_pct']:+.0f} to {a.loc[m, 'distance_max_pct']:+.0f} %"
             for m in HAND if m in a.index)
         + ": there the thrust model, not the method, decides.")
     wind = wind_paragraph(report.tables[BILD7_RATIOS])
     if wind:
         out.append(wind)
-    for tag in ("(a)", "(b)"):
-        counts = closest[f"closest {tag}"].str.extract(r"^(.*) \(")[0].dropna().value_counts()
+    for tag in ("a", "b"):
+        counts = closest[f"closest_{tag}"].str.extract(r"^(.*) \(")[0].dropna().value_counts()
         out.append(f"Closest hand method to JSBSim's v_LOF crossing with "
-                   f"{'the m-file thrust' if tag == '(a)' else 'matched thrust'} "
-                   f"{tag}: " + ", ".join(f"{name} in {n} of {len(closest)} cases" for name, n in counts.items()) + ".")
+                   f"{'the m-file thrust' if tag == 'a' else 'matched thrust'} "
+                   f"({tag}): "
+                   + ", ".join(f"{name} in {n} of {len(closest)} cases" for name, n in counts.items()) + ".")
     return out
 
 
@@ -178,7 +231,9 @@ BUDGET = "Gap budget: the (b) ODE against JSBSim, per case"
 
 def add_matrix(rep: Report, frame: pd.DataFrame) -> None:
     rep.tables[MATRIX] = matrix_table(frame)
+    rep.headers[MATRIX] = matrix_headers("s_m")
     rep.tables[MATRIX_TIME] = matrix_table(frame, "t_s")
+    rep.headers[MATRIX_TIME] = matrix_headers("t_s")
     rep.notes[MATRIX_TIME] = (
         "Seconds from brake release. JSBSim's to its v_LOF crossing and to lift-off; each hand method's to the end "
         "of its s_G at v_LOF: Eq. (5)'s from its constant excess thrust (t = m (v_LOF - v_W) / T_excess), Eq. (15)'s "
@@ -191,11 +246,15 @@ def add_analysis(rep: Report, builtin: CaseResult, results: Iterable[CaseResult]
     """The waterfall, spread, closest methods and gap budget; returns the explanation's sentences."""
     waterfall = gap_waterfall(builtin)
     rep.tables[WATERFALL] = waterfall
+    rep.headers[WATERFALL] = WATERFALL_HEADERS
     spread = method_spread(frame)
     rep.tables[SPREAD] = spread
+    rep.headers[SPREAD] = SPREAD_HEADERS
     closest = closest_methods(frame)
     rep.tables[CLOSEST] = closest
+    rep.headers[CLOSEST] = CLOSEST_HEADERS
     budget = budget_table(results)
     rep.tables[BUDGET] = budget
+    rep.headers[BUDGET] = BUDGET_HEADERS
     rep.notes[BUDGET] = budget_note(budget)
     return explanation(rep, waterfall, spread, closest)

@@ -59,6 +59,18 @@ def _jsbsim_value(r: CaseResult | None, event: str, key: str) -> float:
     return np.nan if r is None or r.run.events.get(event) is None else r.run.events[event][key]
 
 
+def series_column(method: str, tag: str | None, quantity: str) -> str:
+    """A pivot's column of one series: a JSBSim event (``tag`` None: ``jsbsim_liftoff_s_m``) or a hand method
+    with thrust ``tag`` "a" or "b" (``ode_b_s_m``, as ``harness.reconcile.manual.hand_column``); ``quantity``
+    "s_m" or "t_s"."""
+    return f"{method}_{quantity}" if tag is None else f"{method}_{tag}_{quantity}"
+
+
+def series_header(method: str, tag: str | None) -> str:
+    """How a pivot's table prints that series: the event (``jsbsim_liftoff``) or the method (``ode (b)``)."""
+    return method if tag is None else f"{method} ({tag})"
+
+
 def method_s(r: CaseResult | None, method: str, thrust_model: str) -> float:
     """A hand method's s_G [m] in one case (NaN where it does not lift off or the case failed)."""
     return _method_value(r, method, thrust_model, "s_m")

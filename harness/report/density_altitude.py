@@ -10,6 +10,7 @@ import pandas as pd
 
 from analytic import LABELS, atmosphere
 from harness.io import figures
+from harness.report.core import series_column, series_header
 from harness.sim import units
 from harness.studies import whatif
 from harness.studies.grid import GridCase
@@ -24,22 +25,33 @@ DA_PRESSURE_ALTITUDES_FT = (0, 2000, 4000, 6000, 8000)
 DA_ISA_OFFSETS_K = (0.0, 20.0)
 DENSITY_ALTITUDE_TIME = "Density altitude: the time to v_LOF and to lift-off, c172m, JSBSim and the hand methods"
 INDEX = ["isa_offset_k", "pressure_altitude_ft", "density_altitude_m"]
-DISTANCE_COLUMNS = ["jsbsim_liftoff", "jsbsim_screen_50ft", "jsbsim_v_lof_crossing", "ode (b)", "euler (b)", "eq23 (b)",
-                    "eq5 (b)", "ode (a)", "eq23 (a)", "eq5 (a)"]
-TIME_COLUMNS = ["jsbsim_liftoff", "jsbsim_v_lof_crossing", "ode (b)", "euler (b)", "eq23 (b)", "eq5 (b)", "ode (a)",
-                "euler (a)", "eq23 (a)", "eq5 (a)"]
+#: the distance table's series (``core.series_column``): JSBSim's events, the hand methods (b) and (a)
+DISTANCE_SERIES = (("jsbsim_liftoff", None), ("jsbsim_screen_50ft", None), ("jsbsim_v_lof_crossing", None),
+                   ("ode", "b"), ("euler", "b"), ("eq23", "b"), ("eq5", "b"), ("ode", "a"), ("eq23", "a"), ("eq5", "a"))
+#: the time table's series
+TIME_SERIES = (("jsbsim_liftoff", None), ("jsbsim_v_lof_crossing", None), ("ode", "b"), ("euler", "b"), ("eq23", "b"),
+               ("eq5", "b"), ("ode", "a"), ("euler", "a"), ("eq23", "a"), ("eq5", "a"))
 
 
-def _pivot(frame: pd.DataFrame, quantity: str, columns: Sequence[str]) -> pd.DataFrame:
-    """One row per point flown, one column per JSBSim event and hand method (b), (a): ``quantity`` s_m or t_s."""
-    jsbsim = [c for c in columns if c.startswith("jsbsim")]
+def headers(series: Sequence[tuple[str, str | None]], quantity: str) -> dict[str, str]:
+    """``_pivot``'s columns as printed: ``INDEX`` as they are, each series by its name (``ode (b)``; the quantity
+    is in the title)."""
+    return {**{c: c for c in INDEX}, **{series_column(m, tag, quantity): series_header(m, tag) for m, tag in series}}
+
+
+def _pivot(frame: pd.DataFrame, quantity: str, series: Sequence[tuple[str, str | None]]) -> pd.DataFrame:
+    """One row per point flown, one column per JSBSim event and hand method (b), (a): ``quantity`` s_m or t_s.
+
+    Columns: ``INDEX``, then ``series_column(method, tag, quantity)`` of each series flown (``headers``).
+    """
+    jsbsim = [m for m, tag in series if tag is None]
     keep = frame[frame.method.isin(jsbsim + ["eq5", "eq23", "euler", "ode"])]
     method = keep.method.astype(str)         # a what-if's words are categories, which do not add
-    keep = keep.assign(column=np.where(method.str.startswith("jsbsim"), method,
-                                       method + np.where(keep.thrust_model == "jsbsim", " (b)", " (a)")))
+    keep = keep.assign(column=np.where(method.str.startswith("jsbsim"), method + f"_{quantity}",
+                                       method + np.where(keep.thrust_model == "jsbsim", "_b", "_a") + f"_{quantity}"))
     table = keep.pivot_table(index=INDEX, columns="column", values=quantity, sort=False).reset_index()
     table["density_altitude_m"] = table["density_altitude_m"].round(1) + 0.0     # no negative zero at sea level
-    return table[INDEX + [c for c in columns if c in table.columns]]
+    return table[[c for c in headers(series, quantity) if c in table.columns]]
 
 
 def _cases() -> list[GridCase]:
@@ -65,13 +77,15 @@ def add(rep: Report, processes: int | None, case_timeout_s: float, aircraft_root
     for _, row in frame[frame.method == "failed"].iterrows():
         rep.failed.append((f"c172m PA {row.pressure_altitude_ft} ft ISA{row.isa_offset_k:+g}", row.status))
     rep.frames["density_altitude"] = (frame, ["isa_offset_k", "pressure_altitude_ft"])
-    rep.tables[DENSITY_ALTITUDE] = _pivot(frame, "s_m", DISTANCE_COLUMNS)
+    rep.tables[DENSITY_ALTITUDE] = _pivot(frame, "s_m", DISTANCE_SERIES)
+    rep.headers[DENSITY_ALTITUDE] = headers(DISTANCE_SERIES, "s_m")
     rep.notes[DENSITY_ALTITUDE] = (
         "Distances in m. The hand methods end at c172m's v_R (the matched thrust (b) is each run's own), so they "
         "compare with JSBSim's v_LOF crossing; JSBSim's lift-off and 50 ft are the flight-manual figures. Above "
         "3000 ft each run leans for maximum rpm. c172m was fitted on the chart's sea-level row alone; its rows "
         "above sea level, which nothing was fitted to, check this trend in the sheet section.")
-    rep.tables[DENSITY_ALTITUDE_TIME] = _pivot(frame, "t_s", TIME_COLUMNS)
+    rep.tables[DENSITY_ALTITUDE_TIME] = _pivot(frame, "t_s", TIME_SERIES)
+    rep.headers[DENSITY_ALTITUDE_TIME] = headers(TIME_SERIES, "t_s")
     rep.notes[DENSITY_ALTITUDE_TIME] = (
         "Seconds from brake release, the same runs: JSBSim's to its v_LOF crossing and to lift-off, each hand "
         "method's to v_LOF.")
