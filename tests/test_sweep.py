@@ -145,13 +145,13 @@ def test_grid_rows_equal_the_scalar_methods_case_by_case():
     from analytic import METHODS
     from harness.reconcile.compare import document_case, matched_case
     from harness.sim.session import Session
-    from harness.studies.whatif import flown_payload, reconcile
+    from harness.studies.whatif import flown_case, reconcile
 
     session = Session("c172m")
     keys_list = [{}, {"surface": "grass", "headwind_mps": -2.0}, {"pressure_altitude_m": 1500.0, "oat_c": 30.0}]
     results = [session.run(k) for k in keys_list]
     session.close()
-    rows = reconcile([flown_payload({}, k, r) for k, r in zip(keys_list, results)])
+    rows = reconcile([flown_case({}, k, r) for k, r in zip(keys_list, results)])
     tolerance = {"ode23": 1e-9, "ode": 1e-6}
     for r, case_rows in zip(results, rows):
         for model, case in (("document", document_case(r).case), ("jsbsim", matched_case(r))):
@@ -168,17 +168,16 @@ def test_a_case_whose_inputs_do_not_build_fails_alone_in_a_grid():
     """reconcile builds all cases' (a) and (b) in one go; one whose inputs do not build (a mass below
     zero, refused by build_case) gets the 'compare' row with the reason, and the others the rows they
     have without it."""
-    import copy
-
     from harness.sim.session import Session
-    from harness.studies.whatif import flown_payload, reconcile
+    from harness.studies.whatif import flown_case, reconcile
 
     session = Session("c172m")
     keys_list = [{}, {"surface": "grass"}, {"headwind_mps": 3.0}]
-    payloads = [flown_payload({}, k, session.run(k)) for k in keys_list]
+    payloads = [flown_case({}, k, session.run(k)) for k in keys_list]
     session.close()
-    alone = reconcile([copy.deepcopy(payloads[0]), copy.deepcopy(payloads[2])])
-    payloads[1]["inputs"]["document"]["mass_kg"] = -5.0
+    alone = reconcile([payloads[0], payloads[2]])
+    bad_inputs = replace(payloads[1].inputs, document={**payloads[1].inputs.document, "mass_kg": -5.0})
+    payloads[1] = replace(payloads[1], inputs=bad_inputs)
     rows = reconcile(payloads)
     [bad] = [r for r in rows[1] if r["method"] == "compare"]
     assert bad["status"].startswith("comparison failed: mass_kg")

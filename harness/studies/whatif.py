@@ -15,9 +15,9 @@ from __future__ import annotations
 
 import sys
 from collections.abc import Iterable, Mapping, Sequence
-from dataclasses import replace
+from dataclasses import dataclass, field, replace
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, NamedTuple
 
 import numpy as np
 import pandas as pd
@@ -43,7 +43,7 @@ if TYPE_CHECKING:
 
 PROGRESS_AFTER_S = 3.0   # the bar shows only once a grid has run this long
 #: cases reconciled at once: the hand methods' fixed cost of a call (~0.1 s) spread thin enough (0.8 ms a
-#: case, measured), while a chunk's payloads and sweeps (~36 kB a case while reconciled) stay a few MB
+#: case, measured), while a chunk's flown cases and sweeps (~36 kB a case while reconciled) stay a few MB
 RECONCILE_CHUNK = 500
 JSBSIM_EVENTS = {"jsbsim_v_lof_crossing": "v_lof_crossing", "jsbsim_rotation": "rotation",
                  "jsbsim_nose_off": "nose_off", "jsbsim_liftoff": "liftoff", "jsbsim_screen_50ft": "screen_50ft"}
@@ -71,12 +71,98 @@ def failed_rows(given: Mapping[str, Any], keys: Mapping[str, Any], error: str) -
                  status=error)]
 
 
-def flown_payload(given: Mapping[str, Any], keys: Mapping[str, Any], result: RunResult) -> dict[str, Any]:
+class Reached(NamedTuple):
+    """Where and when a run reached one of its events, from brake release."""
+
+    s_m: float
+    t_s: float
+
+
+@dataclass(frozen=True, eq=False, slots=True)      # eq=False: MatchedInputs' arrays have no single truth value
+class HandInputs:
+    """What one flown case's hand methods are made of.
+
+    Parameters
+    ----------
+    document : dict of str to float, or None
+        The ``build_case`` keys of case (a), the document's aircraft under the run's conditions
+        (``compare.document_inputs``); None for a jet, which has no propeller for the m-file's thrust.
+    jsbsim : MatchedInputs
+        Case (b), the run's own thrust, aerodynamics and friction (``compare.matched_inputs``).
+    """
+
+    document: dict[str, float] | None
+    jsbsim: MatchedInputs
+
+
+@dataclass(frozen=True, eq=False, slots=True)
+class FlownCase:
+    """A worker's answer for one what-if case (``flown_case``), or why the case has none (``failed``).
+
+    A few kB, most of it the matched thrust table; the parent keeps it only until its chunk of
+    ``RECONCILE_CHUNK`` cases is reconciled (``_ChunkedRows``), and the cache stores it as JSON
+    (``as_json``).
+
+    Parameters
+    ----------
+    base : dict of str to Any
+        The columns every row of the case carries: the grid keys as given, the resolved conditions, the
+        static run-up and the JSBSim steps.
+    status : str
+        The run's status: "ok", or why it stopped.
+    events : dict of str to Reached or None
+        JSBSim's rows by their method (``JSBSIM_EVENTS``' keys): where the run reached the event, or None.
+    inputs : HandInputs or None
+        The hand methods' inputs; None where the run did not reach v_LOF or the comparison failed.
+    comparison_error : str
+        Why the hand methods' inputs could not be made ("comparison failed: ..."), else "".
+    failure : str
+        Why the case did not fly (its worker's error, a time-out, a cache that lost it), else "": a failed
+        case has no other field.
+    """
+
+    base: dict[str, Any] = field(default_factory=dict)
+    status: str = ""
+    events: dict[str, Reached | None] = field(default_factory=dict)
+    inputs: HandInputs | None = None
+    comparison_error: str = ""
+    failure: str = ""
+
+    @classmethod
+    def failed(cls, reason: str) -> FlownCase:
+        """A case that did not fly, and why."""
+        return cls(failure=reason)
+
+    @property
+    def flew(self) -> bool:
+        return not self.failure
+
+    def as_json(self) -> dict[str, Any]:
+        """The case as a dict that ``json`` writes (the what-if cache): ``MatchedInputs`` as its own dict."""
+        inputs = None if self.inputs is None else {"document": self.inputs.document,
+                                                   "jsbsim": self.inputs.jsbsim.as_json()}
+        return {"base": self.base, "status": self.status,
+                "events": {k: None if e is None else list(e) for k, e in self.events.items()},
+                "inputs": inputs, "comparison_error": self.comparison_error, "failure": self.failure}
+
+    @classmethod
+    def from_json(cls, data: Mapping[str, Any]) -> FlownCase:
+        """``as_json``'s dict as read back: the events and the thrust table typed again (JSON gives lists)."""
+        inputs = data["inputs"]
+        return cls(base=dict(data["base"]), status=str(data["status"]),
+                   events={k: None if e is None else Reached(float(e[0]), float(e[1]))
+                           for k, e in data["events"].items()},
+                   inputs=None if inputs is None else HandInputs(
+                       None if inputs["document"] is None else {k: float(v) for k, v in inputs["document"].items()},
+                       MatchedInputs.from_json(inputs["jsbsim"])),
+                   comparison_error=str(data["comparison_error"]), failure=str(data["failure"]))
+
+
+def flown_case(given: Mapping[str, Any], keys: Mapping[str, Any], result: RunResult) -> FlownCase:
     """What a worker sends back for one flown case: JSBSim's rows and the inputs of (a) and (b).
 
-    A few kB (the matched thrust table, a ``MatchedInputs``, is most of it), pickled to the parent and
-    stored in the cache as JSON (``_as_json``); the hand methods run on all cases at once in the parent
-    (``reconcile``).
+    Pickled to the parent and stored in the cache as JSON (``FlownCase.as_json``); the hand methods
+    run on all cases at once in the parent (``reconcile``).
     """
     base = dict(given, **_resolved(result, keys))
     df = result.timehistory
@@ -86,36 +172,37 @@ def flown_payload(given: Mapping[str, Any], keys: Mapping[str, Any], result: Run
     base["static_rpm"] = float(df["rpm"].iloc[release])
     base["static_thrust_n"] = float(df["thrust_n"].iloc[release])
     base["jsbsim_steps"] = int(result.n_steps)     # what the flight cost: a bench sets it against bare stepping
-    events = {method: result.events.get(event) for method, event in JSBSIM_EVENTS.items()}
-    payload = {"base": base, "status": result.status, "events": events, "inputs": None, "error": ""}
+    events: dict[str, Reached | None] = {}
+    for method, event in JSBSIM_EVENTS.items():
+        e = result.events.get(event)
+        events[method] = Reached(float(e["s_m"]), float(e["t_s"])) if e else None
+    flown = FlownCase(base, result.status, events)
     if result.status != "ok" or result.events.get("v_lof_crossing") is None:
-        return payload
+        return flown
     try:
         # a jet has no propeller for the document's thrust model (a): its cases get (b) only
-        payload["inputs"] = {"document": ({k: float(v) for k, v in document_inputs(result).items()}
-                                          if result.model.propeller_driven else None),
-                             "jsbsim": matched_inputs(result)}
+        inputs = HandInputs({k: float(v) for k, v in document_inputs(result).items()}
+                            if result.model.propeller_driven else None, matched_inputs(result))
     except ValueError as exc:
-        payload["error"] = f"comparison failed: {exc}"
-    return payload
+        return replace(flown, comparison_error=f"comparison failed: {exc}")
+    return replace(flown, inputs=inputs)
 
 
-def _jsbsim_rows(p: Mapping[str, Any]) -> list[dict[str, Any]]:
+def _jsbsim_rows(p: FlownCase) -> list[dict[str, Any]]:
     rows = []
-    for method, e in p["events"].items():
-        rows.append(dict(p["base"], method=method, thrust_model="jsbsim", s_m=e["s_m"] if e else np.nan,
-                         t_s=e["t_s"] if e else np.nan, status=p["status"] if e else f"not reached; {p['status']}"))
+    for method, e in p.events.items():
+        rows.append(dict(p.base, method=method, thrust_model="jsbsim", s_m=e.s_m if e else np.nan,
+                         t_s=e.t_s if e else np.nan, status=p.status if e else f"not reached; {p.status}"))
     return rows
 
 
-def _method_rows(payloads: Sequence[Mapping[str, Any]], thrust_model: str,
-                 sweep: Takeoff) -> list[list[dict[str, Any]]]:
-    """Every hand method on one sweep of one thrust model (a case per payload): rows per payload index."""
+def _method_rows(flown_cases: Sequence[FlownCase], thrust_model: str, sweep: Takeoff) -> list[list[dict[str, Any]]]:
+    """Every hand method on one sweep of one thrust model (a case per flown case): rows per index."""
     results = run_many(sweep)
-    rows = [[] for _ in payloads]
-    for i, p in enumerate(payloads):
+    rows: list[list[dict[str, Any]]] = [[] for _ in flown_cases]
+    for i, p in enumerate(flown_cases):
         for method, (s, t, errors) in results.items():
-            rows[i].append(dict(p["base"], method=method, thrust_model=thrust_model, s_m=float(s[i]),
+            rows[i].append(dict(p.base, method=method, thrust_model=thrust_model, s_m=float(s[i]),
                                 t_s=float(t[i]), status="ok" if not errors[i] else f"no lift-off: {errors[i]}"))
     return rows
 
@@ -124,17 +211,17 @@ def _column(values: Sequence[Any]) -> Any:
     return values[0] if isinstance(values[0], str) else np.array(values, dtype=float)
 
 
-def _sweeps(inputs: Sequence[Mapping[str, Any]]) -> tuple[Takeoff | None, Takeoff]:
+def _sweeps(inputs: Sequence[HandInputs]) -> tuple[Takeoff | None, Takeoff]:
     """The (a) and (b) sweeps of many cases' inputs, each built by one ``build_case`` over arrays.
 
     One validation for all cases instead of one per case: at 10 000 cases, building them one by
     one and stacking cost as much as the methods. ValueError if any case's inputs do not build
     (then ``reconcile`` builds them one by one, to tell which).
     """
-    documents = [d["document"] for d in inputs if d["document"] is not None]
+    documents = [d.document for d in inputs if d.document is not None]
     document = (build_case(**{k: _column([d[k] for d in documents]) for k in documents[0]}).case
                 if documents else None)
-    matched = [d["jsbsim"] for d in inputs]
+    matched = [d.jsbsim for d in inputs]
     first = matched[0]
     if any(m.keys.keys() != first.keys.keys() or m.ground_effect != first.ground_effect for m in matched):
         raise ValueError("the matched cases differ in their keys or ground-effect law")
@@ -144,50 +231,50 @@ def _sweeps(inputs: Sequence[Mapping[str, Any]]) -> tuple[Takeoff | None, Takeof
     return document, replace(base, thrust=tables, g_mps2=np.array([m.g_mps2 for m in matched]))
 
 
-def reconcile(payloads: Sequence[Mapping[str, Any]]) -> list[list[dict[str, Any]]]:
+def reconcile(flown_cases: Sequence[FlownCase]) -> list[list[dict[str, Any]]]:
     """The rows of flown cases: JSBSim's, then each hand method (a) and (b), vectorised over all.
 
     A case whose inputs cannot be built keeps JSBSim's rows and a ``compare`` row with the reason,
     as ``compare`` would fail for it alone.
     """
-    out = [_jsbsim_rows(p) for p in payloads]
-    flown = []
-    for i, p in enumerate(payloads):
-        if p["error"]:
-            out[i].append(dict(p["base"], method="compare", thrust_model="", s_m=np.nan, t_s=np.nan,
-                               status=p["error"]))
-        elif p["inputs"] is not None:
-            flown.append(i)
-    if not flown:
+    out = [_jsbsim_rows(p) for p in flown_cases]
+    with_inputs = []
+    for i, p in enumerate(flown_cases):
+        if p.comparison_error:
+            out[i].append(dict(p.base, method="compare", thrust_model="", s_m=np.nan, t_s=np.nan,
+                               status=p.comparison_error))
+        elif p.inputs is not None:
+            with_inputs.append(i)
+    if not with_inputs:
         return out
+    inputs = {i: flown_cases[i].inputs for i in with_inputs}
     try:
-        ready, (document, matched) = flown, _sweeps([payloads[i]["inputs"] for i in flown])
+        ready, (document, matched) = with_inputs, _sweeps([inputs[i] for i in with_inputs])
     except ValueError:
         ready, built = [], []
-        for i in flown:      # one by one: each case that does not build says why, the others go on
+        for i in with_inputs:      # one by one: each case that does not build says why, the others go on
             try:
-                inputs = payloads[i]["inputs"]
-                built.append((build_case(**inputs["document"]).case if inputs["document"] is not None else None,
-                              matched_case(inputs["jsbsim"])))
+                built.append((build_case(**inputs[i].document).case if inputs[i].document is not None else None,
+                              matched_case(inputs[i].jsbsim)))
                 ready.append(i)
             except ValueError as exc:
-                out[i].append(dict(payloads[i]["base"], method="compare", thrust_model="", s_m=np.nan, t_s=np.nan,
+                out[i].append(dict(flown_cases[i].base, method="compare", thrust_model="", s_m=np.nan, t_s=np.nan,
                                    status=f"comparison failed: {exc}"))
         if not ready:
             return out
         documents = [c[0] for c in built if c[0] is not None]
         document = stack_cases(documents) if documents else None
         matched = stack_cases([c[1] for c in built])
-    with_document = [i for i in ready if payloads[i]["inputs"]["document"] is not None]
+    with_document = [i for i in ready if inputs[i].document is not None]
     for model, sweep, mine in (("document", document, with_document), ("jsbsim", matched, ready)):
         if mine:
-            rows = _method_rows([payloads[i] for i in mine], model, sweep)
+            rows = _method_rows([flown_cases[i] for i in mine], model, sweep)
             for j, i in enumerate(mine):
                 out[i] += rows[j]
     return out
 
 
-def fly_and_reconcile(session: Session, payload: tuple[Any, ...]) -> dict[str, Any]:
+def fly_and_reconcile(session: Session, payload: tuple[Any, ...]) -> FlownCase:
     """A worker's case: fly, and send back only what the tables need (and write the run if asked).
 
     The time history stays in the worker: what crosses back is a few kB per case, so memory
@@ -197,26 +284,9 @@ def fly_and_reconcile(session: Session, payload: tuple[Any, ...]) -> dict[str, A
     result = session.run(keys, regulatory_wind=regulatory_wind)
     if keep_dir is not None:
         output.write_run(result, keep_dir)
-    flown = flown_payload(given, keys, result)
+    flown = flown_case(given, keys, result)
     if cache_key is not None:      # at once, by the worker: an interrupted grid keeps what it flew
-        cache.store(cache_key, _as_json(flown), cache_folder)
-    return flown
-
-
-def _as_json(flown: dict[str, Any]) -> dict[str, Any]:
-    """A flown case as the cache writes it: its ``MatchedInputs`` as a dict (``json`` writes no dataclass)."""
-    inputs = flown["inputs"]
-    if inputs is None:
-        return flown
-    return dict(flown, inputs=dict(inputs, jsbsim=inputs["jsbsim"].as_json()))
-
-
-def _compact(flown: dict[str, Any] | None) -> dict[str, Any] | None:
-    """A cached case as a worker sends it: its ``MatchedInputs`` again, the thrust table as arrays (JSON gives
-    lists of Python floats)."""
-    matched = flown and flown.get("inputs") and flown["inputs"]["jsbsim"]
-    if matched:
-        flown["inputs"]["jsbsim"] = MatchedInputs.from_json(matched)
+        cache.store(cache_key, flown.as_json(), cache_folder)
     return flown
 
 
@@ -278,7 +348,7 @@ def run_cases(aircraft: str, cases: Sequence[GridCase], regulatory_wind: bool = 
 
     The cases are reconciled ``RECONCILE_CHUNK`` at a time as they land, in grid order, and what a
     worker sent back is let go once its chunk's rows are made: the parent holds the rows, a few kB
-    a case, not every case's payload until the last has flown (issue 26 item 4).
+    a case, not every case's ``FlownCase`` until the last has flown (issue 26 item 4).
     """
     profile = get_profile(aircraft, aircraft_root)
     keep = Path(keep_timehistories) if keep_timehistories else None
@@ -302,8 +372,8 @@ def run_cases(aircraft: str, cases: Sequence[GridCase], regulatory_wind: bool = 
                   disable=not sys.stderr.isatty(), file=sys.stderr) as bar:
             runner.map([_payload(*cases[i], regulatory_wind, keep / f"case{i:05d}" if keep else None,
                                  keys_of[i], cache_folder) for i in todo], progress=bar.update,
-                       done=lambda outcome: rows.land(todo[outcome.index],
-                                                      outcome.value if outcome.ok else outcome.error))
+                       done=lambda outcome: rows.land(todo[outcome.index], outcome.value if outcome.ok
+                                                      else FlownCase.failed(outcome.error)))
     frame = rows.frame()
     frame.attrs.update(axes=sorted({k for given, _ in cases for k in given}), n_cases=len(cases),
                        n_flown=len(todo))
@@ -313,18 +383,18 @@ def run_cases(aircraft: str, cases: Sequence[GridCase], regulatory_wind: bool = 
 class _ChunkedRows:
     """The rows of a what-if, made a chunk of ``RECONCILE_CHUNK`` cases at a time in grid order as its cases land.
 
-    A landed case is its worker's payload (a dict) or its error (a string); a case the cache holds is
-    read when its chunk is made. Once a chunk's rows are made its payloads are let go.
+    A landed case is its worker's ``FlownCase``, or ``FlownCase.failed`` with the worker's error; a case the
+    cache holds is read when its chunk is made. Once a chunk's rows are made its cases are let go.
     """
 
     def __init__(self, cases: Sequence[GridCase], cached: set[int], keys_of: Sequence[str | None],
                  cache_folder: str | Path | None) -> None:
         self.cases, self.cached, self.keys_of, self.cache_folder = cases, cached, keys_of, cache_folder
-        self.landed = {}
-        self.frames = []
+        self.landed: dict[int, FlownCase] = {}
+        self.frames: list[dict[str, pd.Series]] = []
         self.first = 0                 # the first case of the chunk to be made next
 
-    def land(self, i: int, flown: dict[str, Any] | str) -> None:
+    def land(self, i: int, flown: FlownCase) -> None:
         self.landed[i] = flown
         self.advance()
 
@@ -338,19 +408,22 @@ class _ChunkedRows:
                 self.landed.pop(i, None)
             self.first = chunk.stop
 
-    def _flown(self, i: int) -> dict[str, Any] | str:
+    def _flown(self, i: int) -> FlownCase:
         if i in self.landed:
             return self.landed[i]
-        kept = _compact(cache.load(self.keys_of[i], self.cache_folder))
-        return kept if kept is not None else "the cache lost this case while the grid flew: run the what-if again"
+        kept = cache.load(self.keys_of[i], self.cache_folder)
+        try:
+            return FlownCase.from_json(kept)
+        except (KeyError, TypeError, ValueError, IndexError):     # absent, or not a case as this code writes it
+            return FlownCase.failed("the cache lost this case while the grid flew: run the what-if again")
 
     def _rows(self, chunk: range) -> dict[str, pd.Series]:
         """The chunk's rows as columns (name -> Series), which ``frame`` joins a column at a time."""
         flown_of = {i: self._flown(i) for i in chunk}
-        ok = [i for i in chunk if isinstance(flown_of[i], dict)]
+        ok = [i for i in chunk if flown_of[i].flew]
         rows_of = dict(zip(ok, reconcile([flown_of[i] for i in ok])))
         rows = pd.DataFrame([row for i in chunk for row in
-                             (rows_of[i] if i in rows_of else failed_rows(*self.cases[i], flown_of[i]))])
+                             (rows_of[i] if i in rows_of else failed_rows(*self.cases[i], flown_of[i].failure))])
         # a word per row (the method, its thrust model, the surface, the status) is a Python string of some
         # 60 bytes, 17 rows a case: as categories it is a byte (issue 26 item 4: the parent's memory per case)
         return {name: (rows[name] if pd.api.types.is_numeric_dtype(rows[name]) else rows[name].astype("category"))
