@@ -27,9 +27,11 @@ flights. Printed, not asserted: this machine is shared and noisy.
 """
 import contextlib
 import io
+import json
 import os
 import resource
 import shutil
+import subprocess
 import sys
 import tempfile
 import time
@@ -37,6 +39,7 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).parent))
 
+import numpy as np  # noqa: E402
 from bare_runs import bare_cpu_s, recording  # noqa: E402
 from bench_harness_run import bare_loop  # noqa: E402
 from readme_block import write_block  # noqa: E402
@@ -74,11 +77,8 @@ def _cpu_s():
     return me.ru_utime + me.ru_stime, children.ru_utime + children.ru_stime
 
 
-def main(argv=()):
-    """``--readme``: write the lines it prints into the README's block (``bench/readme_block.py``)."""
-    readme = "--readme" in argv
-    session = Session("c172_roll")
-    n_steps = session.run({}).n_steps
+def measure(session, n_steps, say):
+    """One measurement: the report on a fresh cache, again on the same cache, the floor; its ratios."""
     bare = min(bare_loop(n_steps) for _ in range(5))
     spent = {}
     for module, name in ((flight_manual, "add"), (density_altitude, "add"), (aircraft_classes, "add"),
@@ -112,12 +112,6 @@ def main(argv=()):
         shutil.rmtree(cache_folder, ignore_errors=True)
         shutil.rmtree(out, ignore_errors=True)
     rep, again = built
-    lines = []
-
-    def say(line):
-        print(line)
-        lines.append(line)
-
     # the machine's speed drifts: the bare take-off before and after the report, and their mean
     after = min(bare_loop(n_steps) for _ in range(5))
     say(f"bare take-off before {bare * 1e3:.1f} ms, after {after * 1e3:.1f} ms")
@@ -150,9 +144,47 @@ def main(argv=()):
     say(f"  matrix and the rest               {matrix:8.1f} s")
     for name, seconds in spent.items():
         say(f"  {name:<32}  {seconds:8.1f} s")
-    if readme and code == 0 and code_again == 0:
+    return {"ok": code == 0 and code_again == 0, "first": wall / bare, "second": wall_again / bare,
+            "floor": wall / floor, "cpu_bound": (workers_cpu + parent_cpu) / PROCESSES / floor}
+
+
+def main(argv=()):
+    """``--repeat N``: N measurements, each in a fresh process as a user's ``harness report`` runs, and their
+    medians (this machine's speed drifts by a third within a minute); ``--readme``: write the lines it
+    prints into the README's block (``bench/readme_block.py``)."""
+    argv = list(argv)
+    if "--child" in argv:
+        session = Session("c172_roll")
+        got = measure(session, session.run({}).n_steps, print)
+        print(json.dumps(got))
+        return 0
+    readme = "--readme" in argv
+    repeat = int(argv[argv.index("--repeat") + 1]) if "--repeat" in argv else 3
+    lines = []
+
+    def say(line):
+        print(line, flush=True)
+        lines.append(line)
+
+    got = []
+    for k in range(repeat):
+        say(f"-- measurement {k + 1} of {repeat}, in a fresh process")
+        proc = subprocess.run([sys.executable, __file__, "--child"], capture_output=True, text=True)
+        if proc.returncode != 0:
+            print(proc.stderr[-3000:])
+            return 1
+        *printed, summary = proc.stdout.strip().splitlines()
+        for line in printed:
+            say(line)
+        got.append(json.loads(summary))
+    median = {key: float(np.median([g[key] for g in got])) for key in ("first", "second", "floor", "cpu_bound")}
+    say(f"-- medians of {repeat}: the first report {median['first']:.0f} bare take-offs (issue 26: <= 150), the "
+        f"second {median['second']:.1f} (<= 30), the first over its floor {median['floor']:.2f} (<= 1.25); the "
+        f"parent's and the workers' CPU over the cores alone is {median['cpu_bound']:.2f} floors")
+    if readme and all(g["ok"] for g in got):
         write_block("bench_report", "\n".join(lines))
+    return 0
 
 
 if __name__ == "__main__":
-    main(sys.argv[1:])
+    sys.exit(main(sys.argv[1:]))
