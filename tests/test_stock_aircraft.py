@@ -164,7 +164,7 @@ def test_the_report_section_per_aircraft_class():
     from analytic import LABELS
     from harness.io.figures import class_bands
     from harness.reconcile import classes
-    from harness.report.aircraft_classes import shown
+    from harness.report.aircraft_classes import class_paragraphs, shown
     table, info, failed = classes.build(("c172m", "737"))
     assert failed == []
     assert set(table["aircraft"]) == {"c172m", "737"} and len(table) == 2 * len(classes.METHODS)
@@ -179,7 +179,7 @@ def test_the_report_section_per_aircraft_class():
     for lo, hi in zip(ode["b_ds_min_pct"], ode["b_ds_max_pct"]):
         assert -1.0 < lo <= hi < 1.0              # the code-to-code bound, issue 3
     assert class_bands(table, LABELS)[:8] == b"\x89PNG\r\n\x1a\n"
-    sentences = classes.paragraphs(table, info)
+    sentences = class_paragraphs(table, info)
     assert len(sentences) == len(classes.METHODS) and all("over 2 aircraft" in s for s in sentences)
 
 
