@@ -9,6 +9,7 @@ import contextlib
 import csv
 import io
 import json
+import math
 import os
 import re
 import tempfile
@@ -67,8 +68,21 @@ def _plain(x: Any) -> Any:
     return x
 
 
+def _nulled(x: Any) -> Any:
+    """``x`` with every NaN and infinity as None: JSON has no such numbers, and a reader's parser may refuse
+    Python's ``NaN`` token (issue 28 item 1: a method that cannot be built for a run has no number)."""
+    if isinstance(x, dict):
+        return {k: _nulled(v) for k, v in x.items()}
+    if isinstance(x, list):
+        return [_nulled(v) for v in x]
+    if isinstance(x, float) and not math.isfinite(x):
+        return None
+    return x
+
+
 def to_json(data: Any) -> str:
-    return json.dumps(_plain(data), indent=2, allow_nan=False)
+    """``data`` as standard JSON: numpy numbers as Python's, NaN and infinity as ``null``."""
+    return json.dumps(_nulled(_plain(data)), indent=2, allow_nan=False)
 
 
 def write_json(path: str | Path, data: Any) -> None:
