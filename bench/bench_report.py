@@ -77,7 +77,7 @@ def _cpu_s():
     return me.ru_utime + me.ru_stime, children.ru_utime + children.ru_stime
 
 
-def measure(session, n_steps, say):
+def measure(n_steps, say):
     """One measurement: the report on a fresh cache, again on the same cache, the floor; its ratios."""
     bare = min(bare_loop(n_steps) for _ in range(5))
     spent = {}
@@ -154,8 +154,7 @@ def main(argv=()):
     prints into the README's block (``bench/readme_block.py``)."""
     argv = list(argv)
     if "--child" in argv:
-        session = Session("c172_roll")
-        got = measure(session, session.run({}).n_steps, print)
+        got = measure(Session("c172_roll").run({}).n_steps, print)
         print(json.dumps(got))
         return 0
     readme = "--readme" in argv

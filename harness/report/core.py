@@ -9,6 +9,7 @@ import numpy as np
 import pandas as pd
 
 import analytic
+from harness.reconcile.manual import hand_column
 
 if TYPE_CHECKING:
     from harness.reconcile.matrix import CaseResult
@@ -63,7 +64,7 @@ def series_column(method: str, tag: str | None, quantity: str) -> str:
     """A pivot's column of one series: a JSBSim event (``tag`` None: ``jsbsim_liftoff_s_m``) or a hand method
     with thrust ``tag`` "a" or "b" (``ode_b_s_m``, as ``harness.reconcile.manual.hand_column``); ``quantity``
     "s_m" or "t_s"."""
-    return f"{method}_{quantity}" if tag is None else f"{method}_{tag}_{quantity}"
+    return f"{method}_{quantity}" if tag is None else hand_column(method, tag, quantity)
 
 
 def series_header(method: str, tag: str | None) -> str:

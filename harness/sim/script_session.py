@@ -18,7 +18,6 @@ from harness.sim import units, userscript
 from harness.sim.apply_case import apply_mass_and_friction
 from harness.sim.conditions import CLIMB_LIMIT_S, RunConditions, resolve_conditions
 from harness.sim.quiet import quiet_stdout
-from harness.sim.recorder import Recorder
 from harness.sim.session import ModelPaths, Session
 from harness.sim.timehistory import LATCHED, RunResult, to_timehistory
 from harness.sim.userscript import UserScript
@@ -78,7 +77,6 @@ class ScriptSession(Session):
         userscript.refuse(keys, self.user_script)
         if not self._first:
             self.fdm = self.load_fdm()
-            self.recorder = None
         self._first = False
         fdm = self.fdm
         # start new output files (the load's first record is dropped) and reset the models, without the
@@ -103,19 +101,18 @@ class ScriptSession(Session):
             fdm["atmosphere/wind-north-fps"] = -c.headwind_mps * np.cos(psi) / units.FPS_MPS
             fdm["atmosphere/wind-east-fps"] = -c.headwind_mps * np.sin(psi) / units.FPS_MPS
         mass_kg = fdm["inertia/mass-slugs"] * units.SLUG_KG
-        if self.recorder is None:
-            self.recorder = Recorder(fdm, self.xml, bool(self.profile.document_aero), self.rate_hz)
+        recorder = self._recorder()
         try:
-            rows, nose_on, step, latched, end_s = self.recorder.fly_script(self.runway_heading_rad)
+            rows, nose_on, step, latched, end_s = recorder.fly_script(self.runway_heading_rad)
         except jsbsim.BaseError as exc:
             raise RuntimeError(f"{self.profile.name}: JSBSim failed during the script ({exc})") from None
         v_lof = latched.pop("vcas at lift-off")
         airborne_start = latched.pop("airborne start", None)
         if latched["takeoff/liftoff-time-sec"] < 0.0:
             # never airborne: the highest airspeed it reached stands in (the run is not a take-off)
-            v_lof = float(np.nanmax(rows[:, self.recorder.names.index("velocities/vc-kts")])) * units.KT_MPS
+            v_lof = float(np.nanmax(rows[:, recorder.names.index("velocities/vc-kts")])) * units.KT_MPS
         c = replace(c, v_lof_cas_mps=float(v_lof), v_screen_cas_mps=None)
-        result = to_timehistory(rows, self.recorder.names, nose_on, step, latched, self._flown(), c, mass_kg)
+        result = to_timehistory(rows, recorder.names, nose_on, step, latched, self._flown(), c, mass_kg)
         if latched["takeoff/liftoff-time-sec"] < 0.0:
             top = float(result.timehistory["vcas_mps"].max()) / units.KT_MPS
             result.checks["broken"].append(

@@ -124,7 +124,6 @@ class Session:
         if self.profile.from_package:
             aircraft_dir = without_output(aircraft_dir, self.profile.name, self.sandbox, self._outputs_to())
         self._load_from = (self.root, aircraft_dir)
-        self.recorder: Recorder | None = None
         self.fdm = self.load_fdm()
         self._first = True
 
@@ -137,6 +136,8 @@ class Session:
     def load_fdm(self) -> jsbsim.FGFDMExec:
         """A freshly loaded FDM on the session's script, as a run flies it; sets ``model`` and ``stations``."""
         root, aircraft_dir = self._load_from
+        #: bound to this FDM at its first run (``_recorder``), after the case's run_ic
+        self.recorder: Recorder | None = None
         with quiet_stdout():
             fdm = jsbsim.FGFDMExec(str(root))
         fdm.set_debug_level(0)
@@ -324,8 +325,6 @@ class Session:
         """One flight of the take-off script with the run-up on the brakes at ``runup_throttle``."""
         fdm = self.fdm
         fdm_mass_kg = self.prepare(c, runup_throttle)
-        if self.recorder is None:
-            self.recorder = Recorder(fdm, self.xml, bool(self.profile.document_aero), self.rate_hz)
         for name in LATCHED:
             fdm[name] = -1.0
         # the manual's mixture: full rich at or below 3000 ft, else leaned for maximum rpm on the
@@ -341,14 +340,21 @@ class Session:
         if self._release_at_s is None:
             raise RuntimeError(f"{self.profile.name}: no run-up time loaded (a user's script flies its own run)")
         fdm["takeoff/release-at-sec"] = 1e9 if lean else self._release_at_s
+        recorder = self._recorder()
         try:
-            raw, nose_on, step = self.recorder.fly_takeoff(lean, 0 if lean else -1, self.climb_limit_s)
+            raw, nose_on, step = recorder.fly_takeoff(lean, 0 if lean else -1, self.climb_limit_s)
         except jsbsim.BaseError as exc:
             raise RuntimeError(f"{self.profile.name}: JSBSim failed during the run ({exc})") from None
         latched = {name: fdm[name] for name in LATCHED}
-        result = to_timehistory(raw, self.recorder.names, nose_on, step, latched, self._flown(), c, fdm_mass_kg)
+        result = to_timehistory(raw, recorder.names, nose_on, step, latched, self._flown(), c, fdm_mass_kg)
         result.engine = engine
         return result
+
+    def _recorder(self) -> Recorder:
+        """The recorder of the loaded FDM, bound at its first run."""
+        if self.recorder is None:
+            self.recorder = Recorder(self.fdm, self.xml, bool(self.profile.document_aero), self.rate_hz)
+        return self.recorder
 
     def _flown(self) -> Flown:
         return Flown(self.profile.name, self.model, tuple(self.xml.contacts), bool(self.profile.document_aero),
