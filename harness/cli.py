@@ -113,14 +113,18 @@ def build_parser() -> argparse.ArgumentParser:
     va = sub.add_parser("validate", help="an aircraft over every cell of a flight manual's take-off chart(s): "
                                          "JSBSim against the chart, as the manual's page")
     _aircraft_options(va, "validate")
-    va.add_argument("--chart", required=True, action="append", metavar="FILE.csv",
+    va.add_argument("--chart", action="append", default=[], metavar="FILE.csv",
                     help="a manual's take-off chart (harness/io/manual_chart.py: units in the column names, a "
                          "source per row); repeatable")
+    va.add_argument("--climb", action="append", default=[], metavar="FILE.csv",
+                    help="a manual's climb table (rate of climb at the climb speed, the same format with "
+                         "climb_speed_kias and rate_of_climb_fpm); repeatable; validate_climb.csv, .json")
     va.add_argument("--processes", type=_processes, default=None, help="worker processes (default: all cores)")
     va.add_argument("--case-timeout-s", type=float, default=CASE_TIMEOUT_S,
                     help=f"wall-clock limit of one cell [s] (default {CASE_TIMEOUT_S:g})")
     va.add_argument("--no-cache", action="store_true", help="fly every cell; neither read nor write the cache")
-    va.add_argument("--out", required=True, metavar="DIR", help="directory for validate.csv, .json, .png")
+    va.add_argument("--out", required=True, metavar="DIR", help="directory for validate.csv, .json, .png "
+                                                                   "(and validate_climb.csv, .json)")
     li = sub.add_parser("limit", help="the largest mass (or altitude, OAT, tailwind) that fits a runway")
     li.add_argument("--available-m", type=float, required=True, metavar="M", help="runway available [m]")
     li.add_argument("--distance", choices=["liftoff", "50ft"], default="liftoff", help="lift-off or to 50 ft")

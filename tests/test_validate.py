@@ -8,12 +8,20 @@ read from its cache: validate flies none of them again.
 """
 import csv
 import json
+import re
+from pathlib import Path
+from types import SimpleNamespace
 
 import matplotlib.image as mpimg
 import pytest
 from clirun import run
 
+from harness.reconcile.climb_check import FPM, _table_rate_at, read_tables
+from harness.reconcile.validate import chart_air_excess_power_mps
+from harness.sim.air_segment import air_budget
+from harness.sim.climb import measure_climb
 from harness.sim.session import Session
+from harness.sim.technique import kias_to_kcas
 
 FT = 0.3048        # m, by definition
 LB = 0.45359237    # kg, by definition
@@ -167,3 +175,102 @@ def test_a_cell_that_cannot_fly_exits_1_and_the_others_are_written(sheet_flights
     record = _strict((out / "validate.json").read_text())
     assert record["summary"]["cells_failed"] == 1 and len(record["figure"]["panels"]) == 4     # two weights
     assert (out / "validate.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+# -- the energy check: the excess power the chart's air distance asks, and the run's -----------------------------
+def test_the_charts_air_distance_asks_the_energy_height_over_the_time_it_takes():
+    """A hand calculation (energy height h + v^2 / 2g, ``analytic.energy``): at sea level and 15 C (ISA, so TAS is
+    CAS), lift-off and 50 ft both at 30 m/s and 200 m of air distance take 200 / 30 s to gain 50 ft."""
+    cell = SimpleNamespace(liftoff_mps=30.0, at_50ft_mps=30.0, speeds_unit="kcas", flaps_deg=0.0, mass_kg=1000.0,
+                           pressure_altitude_m=0.0, oat_c=15.0, ground_roll_m=300.0, total_50ft_m=500.0)
+    assert chart_air_excess_power_mps(cell, None) == pytest.approx(50 * FT * 30.0 / 200.0, rel=1e-3)
+
+
+@pytest.mark.jsbsim
+def test_the_runs_air_excess_power_is_its_air_segments_energy_budget(sea_level, sheet_flights):
+    """Two routes to c172m's mean excess power from lift-off to 50 ft: validate's column, and the energy
+    budget of ``harness.sim.air_segment.air_budget`` on the same cell flown again."""
+    _, out = sea_level
+    with open(out / "validate.csv") as f:
+        row = next(r for r in csv.DictReader(f) if float(r["oat_c"]) == 20.0)
+    with Session("c172m") as session:
+        budget = air_budget(session.run({"mass_kg": 2300 * LB, "oat_c": 20.0, "pressure_altitude_m": 0.0}))
+    assert float(row["jsbsim_air_fpm"]) == pytest.approx(budget["energy_gain_m"] / budget["t_air_s"] * 60 / FT,
+                                                         rel=0.01)
+    # what the chart's 680 ft of air distance asks at its 52 -> 59 KIAS (the 172M header): a few hundred ft/min
+    assert 300.0 < float(row["chart_air_fpm"]) < 900.0
+
+
+# -- the climb table -----------------------------------------------------------------------------------------
+C172S_CLIMB = "reference/poh_c172s_climb.csv"
+CLIMB_HEADER = ("pressure_altitude_ft", "oat_c", "weight_lb", "flaps_deg", "climb_speed_kias", "rate_of_climb_fpm",
+                "source")
+
+
+@pytest.mark.parametrize("header, row, why", [
+    (CLIMB_HEADER[:5] + ("source",), (0, 15, 2300, 0, 78, "x"), "missing column: rate_of_climb"),
+    (CLIMB_HEADER[:4] + ("climb_speed",) + CLIMB_HEADER[5:], (0, 15, 2300, 0, 78, 645, "x"),
+     "climb_speed: no unit given"),
+    (CLIMB_HEADER, (0, 15, 2300, 20, 78, 645, "x"), "flaps_deg: 20 deg: the profile's flap command is known for"),
+])
+def test_a_malformed_climb_table_exits_2_with_one_line_and_writes_nothing(tmp_path, header, row, why):
+    table = _chart(tmp_path / "climb.csv", [row], header)
+    out = tmp_path / "out"
+    got = run(["validate", "--aircraft", "c172m", "--climb", table, "--out", out])
+    assert got.returncode == 2 and why in got.stderr and len(got.stderr.strip().splitlines()) == 1, got.stderr
+    assert not out.exists()
+
+
+def test_validate_without_a_chart_or_a_climb_table_exits_2(tmp_path):
+    got = run(["validate", "--aircraft", "c172m", "--out", tmp_path / "out"])
+    assert got.returncode == 2 and "--chart FILE.csv" in got.stderr and not (tmp_path / "out").exists()
+
+
+def test_the_tables_rate_is_taken_at_the_height_flown():
+    """The 172M climb table (reference/poh_c172m_climb.csv) interpolated by hand: 645 ft/min at sea level and
+    605 at 1000 ft, standard temperature, give 625 at 500 ft; a table of one altitude gives its own row."""
+    rows = read_tables(["reference/poh_c172m_climb.csv"])
+    rate, note = _table_rate_at(rows, next(rows.itertuples()), 500.0)
+    assert (rate * FPM, note) == (pytest.approx(625.0, abs=1e-6), "")
+    one = read_tables([C172S_CLIMB])
+    rate, note = _table_rate_at(one, next(one.itertuples()), 400.0)
+    assert rate * FPM == pytest.approx(785.0, abs=1e-6) and "measured 400 ft above it" in note
+
+
+@pytest.fixture(scope="module")
+def c172s_climb(tmp_path_factory):
+    """``harness validate --climb`` on c172s over the 172S climb table (three climbs at sea level)."""
+    out = tmp_path_factory.mktemp("climb")
+    got = run(["validate", "--aircraft", "c172s", "--climb", C172S_CLIMB, "--out", out, "--processes", "2"])
+    assert got.returncode == 0, got.stderr
+    with open(out / "validate_climb.csv") as f:
+        return got, list(csv.DictReader(f)), _strict((out / "validate_climb.json").read_text())
+
+
+@pytest.mark.jsbsim
+def test_each_climb_is_the_rate_a_direct_climb_measures(c172s_climb):
+    """validate's rows against ``measure_climb`` called here: 74 KIAS through the 172S calibration flaps up
+    (reference/airspeed_calibration.csv), 2550 lb, flaps up; the error is JSBSim / table - 1."""
+    _, rows, record = c172s_climb
+    assert [float(r["oat_c"]) for r in rows] == [0.0, 20.0, 40.0]
+    with Session("c172s") as session:
+        for r in rows[::2]:
+            kcas = float(kias_to_kcas(74.0, "172S", 0.0))
+            assert float(r["climb_kcas"]) == pytest.approx(kcas, abs=1e-9)
+            m = measure_climb(session, 0.0, float(r["oat_c"]), kcas * 0.514444444, mass_kg=2550 * LB,
+                              flap_cmd_norm=0.0)
+            assert float(r["jsbsim_roc_fpm"]) == pytest.approx(m["roc_mps"] * 60 / FT, rel=1e-6)
+            assert float(r["roc_error_pct"]) == pytest.approx(
+                100.0 * (float(r["jsbsim_roc_fpm"]) / float(r["table_roc_fpm"]) - 1.0), abs=1e-6)
+    assert record["summary"]["flown"] == 3 and record["summary"]["failed"] == []
+
+
+@pytest.mark.jsbsim
+def test_the_readme_quotes_c172s_climb_as_measured(c172s_climb):
+    """README's accuracy row for c172s's climb: the range it quotes is the range flown here, to the point."""
+    _, rows, _ = c172s_climb
+    text = (Path(__file__).parent.parent / "README.md").read_text()
+    quoted = re.search(r"c172s climbs ([+-]\d+) to ([+-]\d+) % against the 172S climb table", text)
+    assert quoted, "README: the c172s climb row is missing"
+    errors = [float(r["roc_error_pct"]) for r in rows]
+    assert (int(quoted[1]), int(quoted[2])) == (round(min(errors)), round(max(errors)))

@@ -23,9 +23,14 @@ the reason: a missing column, a quantity without its unit, an unknown column, a 
 a distance that is not positive, a total below its ground roll, a row without its source. A KIAS is
 kept as given beside its m/s: which airspeed calibration turns it into KCAS is the aircraft's
 (``harness.sim.technique.kias_to_kcas``), not the chart's.
+
+A manual's climb table (``read_climb_table``, ``harness validate --climb``) has the same altitude, OAT,
+weight, flaps and source columns, and ``climb_speed_kias`` (or ``_kcas``) and ``rate_of_climb_fpm``
+(or ``_mps``) in place of the distances and speeds; flaps up where it has no ``flaps_deg``.
 """
 from __future__ import annotations
 
+from collections.abc import Iterable
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -43,14 +48,39 @@ QUANTITIES: dict[str, dict[str, float]] = {
     "total_50ft": {"ft": units.FT_M, "m": 1.0},
     "liftoff": {"kias": units.KT_MPS, "kcas": units.KT_MPS},
     "at_50ft": {"kias": units.KT_MPS, "kcas": units.KT_MPS},
+    "climb_speed": {"kias": units.KT_MPS, "kcas": units.KT_MPS},
+    "rate_of_climb": {"fpm": units.FT_M / 60.0, "mps": 1.0},
 }
 #: quantity -> its SI column in ``ManualChart.cells``
 SI_NAME: dict[str, str] = {"pressure_altitude": "pressure_altitude_m", "weight": "mass_kg",
                            "ground_roll": "ground_roll_m", "total_50ft": "total_50ft_m", "liftoff": "liftoff_mps",
-                           "at_50ft": "at_50ft_mps"}
+                           "at_50ft": "at_50ft_mps", "climb_speed": "climb_speed_mps",
+                           "rate_of_climb": "rate_of_climb_mps"}
 #: columns that carry their unit in their name already
 PLAIN = ("oat_c", "flaps_deg", "source")
-REQUIRED = ("pressure_altitude", "oat_c", "weight", "ground_roll", "total_50ft", "source")
+
+
+@dataclass(frozen=True)
+class TableFormat:
+    """What a manual's table file holds: its quantities (of ``QUANTITIES``), the required ones, those that
+    must be positive, and a pair given together or not at all."""
+
+    what: str                                   # "a take-off chart", in messages
+    quantities: tuple[str, ...]
+    required: tuple[str, ...]
+    positive: tuple[str, ...]
+    together: tuple[str, ...] = ()
+
+
+TAKEOFF = TableFormat("a take-off chart",
+                      ("pressure_altitude", "weight", "ground_roll", "total_50ft", "liftoff", "at_50ft"),
+                      ("pressure_altitude", "oat_c", "weight", "ground_roll", "total_50ft", "source"),
+                      ("weight", "ground_roll", "total_50ft", "liftoff", "at_50ft"), ("liftoff", "at_50ft"))
+#: a manual's climb table (its maximum rate of climb): one row per altitude and temperature
+CLIMB = TableFormat("a climb table", ("pressure_altitude", "weight", "climb_speed", "rate_of_climb"),
+                    ("pressure_altitude", "oat_c", "weight", "climb_speed", "rate_of_climb", "source"),
+                    ("weight", "climb_speed"))
+REQUIRED = TAKEOFF.required
 
 
 class ChartError(ValueError):
@@ -71,10 +101,10 @@ class ManualChart:
         return self.given_units.get("liftoff") == "kias"
 
 
-def _split(column: str) -> tuple[str, str | None]:
+def _split(column: str, quantities: Iterable[str]) -> tuple[str, str | None]:
     """``"ground_roll_ft"`` -> ``("ground_roll", "ft")``; a bare quantity -> ``(name, None)``."""
-    for quantity, unit_factors in QUANTITIES.items():
-        for unit in unit_factors:
+    for quantity in (*quantities, "mass"):
+        for unit in QUANTITIES[quantity]:
             if column == f"{quantity}_{unit}":
                 return quantity, unit
     return column, None
@@ -89,6 +119,30 @@ def _units_hint(quantity: str) -> str:
 
 def read_chart(path: str | Path) -> ManualChart:
     """The take-off chart in ``path`` (the module's format), in SI; ``ChartError`` naming what is wrong."""
+    chart = read_table(path, TAKEOFF)
+    frame = chart.cells
+    below = np.nonzero(frame["total_50ft_m"].to_numpy() < frame["ground_roll_m"].to_numpy())[0]
+    if len(below):
+        column = f"total_50ft_{chart.given_units['total_50ft']}"
+        raise ChartError(f"{chart.path}: row {int(below[0]) + 2}: {column}: the total over 50 ft is shorter "
+                         "than the ground roll")
+    return chart
+
+
+def read_climb_table(path: str | Path) -> ManualChart:
+    """A manual's climb table in ``path``, in SI: ``pressure_altitude_m``, ``oat_c``, ``mass_kg``,
+    ``climb_speed_mps`` (its KIAS or KCAS, ``given_units["climb_speed"]`` says which), ``rate_of_climb_mps``,
+    ``flaps_deg`` (0, flaps up, where the file has no such column) and ``source``; ``ChartError`` naming
+    what is wrong. The columns are those of a take-off chart's format for altitude, OAT, weight, flaps and
+    source, and ``climb_speed_kias`` (or ``_kcas``) and ``rate_of_climb_fpm`` (or ``_mps``)."""
+    chart = read_table(path, CLIMB)
+    if "flaps_deg" not in chart.cells:
+        chart.cells["flaps_deg"] = 0.0
+    return chart
+
+
+def read_table(path: str | Path, fmt: TableFormat) -> ManualChart:
+    """A manual's table in ``path`` in the format ``fmt``, in SI; ``ChartError`` naming what is wrong."""
     path = Path(path)
     try:
         raw = pd.read_csv(path, dtype=str, keep_default_na=False, skipinitialspace=True)
@@ -98,28 +152,28 @@ def read_chart(path: str | Path) -> ManualChart:
         raise ChartError(f"{path}: not a CSV file ({str(exc).splitlines()[0]})") from None
     raw.columns = [str(c).strip() for c in raw.columns]
     if raw.empty:
-        raise ChartError(f"{path}: no rows: a chart gives one row per cell")
+        raise ChartError(f"{path}: no rows: {fmt.what} gives one row per cell")
     given: dict[str, str] = {}
     for column in raw.columns:
-        quantity, unit = _split(column)
+        quantity, unit = _split(column, fmt.quantities)
         if unit is not None:
             if quantity == "mass":
                 quantity = "weight"
             if quantity in given:
                 raise ChartError(f"{path}: {column}: {quantity} is given twice")
             given[quantity] = unit
-        elif column in QUANTITIES or column in ("weight", "mass"):
+        elif column in fmt.quantities or column in ("weight", "mass"):
             hint = _units_hint("weight" if column in ("weight", "mass") else column)
             raise ChartError(f"{path}: {column}: no unit given (name the column {hint})")
         elif column not in PLAIN:
-            raise ChartError(f"{path}: {column}: not a column of a take-off chart (harness.io.manual_chart)")
-    for need in REQUIRED:
+            raise ChartError(f"{path}: {column}: not a column of {fmt.what} (harness.io.manual_chart)")
+    for need in fmt.required:
         if need not in given and need not in raw.columns:
             what = "the source of its numbers" if need == "source" else (need if need == "oat_c" else _units_hint(need))
             raise ChartError(f"{path}: missing column: {need} ({what})")
-    if ("liftoff" in given) != ("at_50ft" in given):
-        raise ChartError(f"{path}: {'at_50ft' if 'liftoff' in given else 'liftoff'}: give the lift-off speed and the "
-                         "speed at 50 ft together (the chart's technique)")
+    if fmt.together and (fmt.together[0] in given) != (fmt.together[1] in given):
+        raise ChartError(f"{path}: {fmt.together[1] if fmt.together[0] in given else fmt.together[0]}: give the "
+                         "lift-off speed and the speed at 50 ft together (the chart's technique)")
 
     def number(column: str) -> np.ndarray:
         values = pd.to_numeric(raw[column].str.strip(), errors="coerce").to_numpy(dtype=float)
@@ -139,15 +193,11 @@ def read_chart(path: str | Path) -> ManualChart:
         cells["flaps_deg"] = number("flaps_deg")
     cells["source"] = raw["source"].str.strip().to_numpy()
     frame = pd.DataFrame(cells)
-    for quantity in ("weight", "ground_roll", "total_50ft", "liftoff", "at_50ft"):
+    for quantity in fmt.positive:
         if quantity in columns:
             bad = np.nonzero(frame[SI_NAME[quantity]].to_numpy() <= 0.0)[0]
             if len(bad):
                 raise ChartError(f"{path}: row {int(bad[0]) + 2}: {columns[quantity]}: must be positive")
-    below = np.nonzero(frame["total_50ft_m"].to_numpy() < frame["ground_roll_m"].to_numpy())[0]
-    if len(below):
-        raise ChartError(f"{path}: row {int(below[0]) + 2}: {columns['total_50ft']}: the total over 50 ft is shorter "
-                         "than the ground roll")
     unsourced = np.nonzero(frame["source"].to_numpy() == "")[0]
     if len(unsourced):
         raise ChartError(f"{path}: row {int(unsourced[0]) + 2}: source: empty (every number names its source)")

@@ -35,16 +35,29 @@ def poh_c172m_figures() -> dict[str, float]:
 
 @lru_cache(maxsize=None)
 def poh_c172m_climb() -> pd.DataFrame:
-    """The 172M climb table, 2300 lb, standard temperature:
-    ``pressure_altitude_m, oat_c, climb_kias, rate_of_climb_mps``."""
-    df = pd.read_csv(FOLDER / "poh_c172m_climb.csv")
-    return pd.DataFrame({"pressure_altitude_ft": df["pressure_altitude_ft"].astype(float),
-                         "pressure_altitude_m": df["pressure_altitude_ft"] * units.FT_M,
-                         "oat_c": df["oat_c"].astype(float),
-                         "climb_kias": df["climb_kias"].astype(float),
-                         "rate_of_climb_fpm": df["rate_of_climb_fpm"].astype(float),
-                         "rate_of_climb_mps": df["rate_of_climb_fpm"] * units.FT_M / 60.0,
-                         "source": df["source"]})
+    """The 172M climb table, 2300 lb, flaps up, standard temperature (``manual_chart.read_climb_table``):
+    ``pressure_altitude_ft, pressure_altitude_m, oat_c, climb_kias, rate_of_climb_fpm, rate_of_climb_mps, source``."""
+    return climb_table("poh_c172m_climb.csv")
+
+
+def climb_table(name: str) -> pd.DataFrame:
+    """A manual's climb table in ``reference/`` (``manual_chart.read_climb_table``'s format) in SI and in the
+    manual's units: ``pressure_altitude_ft, pressure_altitude_m, oat_c, weight_lb, mass_kg, flaps_deg,
+    climb_kias, rate_of_climb_fpm, rate_of_climb_mps, source``."""
+    from harness.io.manual_chart import read_climb_table
+    table = read_climb_table(FOLDER / name)
+    if table.given_units["climb_speed"] != "kias":
+        raise ValueError(f"reference/{name}: its climb speeds are not KIAS, as a manual prints them")
+    cells = table.cells
+    return pd.DataFrame({"pressure_altitude_ft": (cells["pressure_altitude_m"] / units.FT_M).round(6),
+                         "pressure_altitude_m": cells["pressure_altitude_m"],
+                         "oat_c": cells["oat_c"].astype(float),
+                         "weight_lb": (cells["mass_kg"] / units.LB_KG).round(6), "mass_kg": cells["mass_kg"],
+                         "flaps_deg": cells["flaps_deg"].astype(float),
+                         "climb_kias": (cells["climb_speed_mps"] / units.KT_MPS).round(6),
+                         "rate_of_climb_fpm": (cells["rate_of_climb_mps"] * 60.0 / units.FT_M).round(6),
+                         "rate_of_climb_mps": cells["rate_of_climb_mps"],
+                         "source": cells["source"]})
 
 
 @lru_cache(maxsize=None)

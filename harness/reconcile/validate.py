@@ -20,7 +20,8 @@ import numpy as np
 import pandas as pd
 
 from analytic.aero import stall_speed_mps
-from analytic.atmosphere import G0_MPS2, RHO_SL_KGM3, density_altitude_m, density_kgm3
+from analytic.atmosphere import G0_MPS2, RHO_SL_KGM3, density_altitude_m, density_kgm3, tas_from_cas_mps
+from analytic.energy import energy_height_gain_m, mean_specific_excess_power_mps
 from harness.io.chart_page import QUANTITIES, chart_pages
 from harness.io.manual_chart import ChartError, read_chart
 from harness.reconcile import matrix
@@ -42,7 +43,8 @@ FLAPS_NOTE_DEG = 0.5
 #: validate.csv's columns, in order (the rows carry the SI position of each cell besides)
 CSV_COLUMNS = ("weight_lb", "pressure_altitude_ft", "oat_c", "chart_ground_roll_m", "chart_total_m",
                "jsbsim_ground_roll_m", "jsbsim_total_m", "ground_roll_error_pct", "total_error_pct",
-               "t_liftoff_s", "t_50ft_s", "liftoff_kcas", "chart", "source", "status", "note")
+               "t_liftoff_s", "t_50ft_s", "liftoff_kcas", "chart_air_fpm", "jsbsim_air_fpm", "chart", "source",
+               "status", "note")
 
 
 def read_charts(paths: Iterable[str | Path]) -> pd.DataFrame:
@@ -217,6 +219,42 @@ def _liftoff_kcas(result: CaseResult) -> float:
     return float(np.interp(t, th["t_s"].to_numpy(), th["vcas_mps"].to_numpy())) / units.KT_MPS
 
 
+#: ft/min per m/s
+FPM = 60.0 / units.FT_M
+
+
+def chart_air_excess_power_mps(cell: Any, technique: Technique | None) -> float:
+    """The mean specific excess power [m/s] that the chart's air distance (total minus ground roll) asks from
+    lift-off to 50 ft, at the chart's speeds (or, where it prints none, the profile's technique at the cell's
+    mass) as true airspeeds in the cell's air (``analytic.energy.mean_specific_excess_power_mps``); NaN
+    where neither gives speeds."""
+    if np.isfinite(cell.liftoff_mps):
+        flaps = _chart_flaps(cell, technique)
+        v1_cas, v2_cas = (chart_kcas(v / units.KT_MPS, cell.speeds_unit, technique, flaps)[0] * units.KT_MPS
+                          for v in (cell.liftoff_mps, cell.at_50ft_mps))
+    elif technique is not None:
+        v1_cas, v2_cas = technique.liftoff_at(cell.mass_kg), technique.screen_at(cell.mass_kg)
+    else:
+        return float("nan")
+    rho = density_kgm3(cell.pressure_altitude_m, cell.oat_c)
+    return float(mean_specific_excess_power_mps(cell.total_50ft_m - cell.ground_roll_m,
+                                                tas_from_cas_mps(v1_cas, rho), tas_from_cas_mps(v2_cas, rho)))
+
+
+def run_air_excess_power_mps(result: CaseResult) -> float:
+    """The mean specific excess power [m/s] of a run's air segment: its energy height gained from lift-off to
+    50 ft (``analytic.energy.energy_height_gain_m``, true airspeeds) over the time it took; NaN without one."""
+    t1, t2 = _event(result, "liftoff", "t_s"), _event(result, "screen_50ft", "t_s")
+    if not (np.isfinite(t1) and np.isfinite(t2)) or t2 <= t1:
+        return float("nan")
+    th = result.run.timehistory
+    t, v = th["t_s"].to_numpy(), th["vtas_mps"].to_numpy()
+    h = th["h_agl_m"].to_numpy()
+    gain = float(energy_height_gain_m(np.interp(t1, t, v), np.interp(t2, t, v),
+                                      screen_height_m=np.interp(t2, t, h) - np.interp(t1, t, h)))
+    return gain / (t2 - t1)
+
+
 def cell_rows(cells: pd.DataFrame, results: Sequence[CaseResult], technique: Technique | None) -> pd.DataFrame:
     """One row per cell: the chart's distances, JSBSim's and their errors [%], the times, the lift-off CAS.
 
@@ -224,6 +262,9 @@ def cell_rows(cells: pd.DataFrame, results: Sequence[CaseResult], technique: Tec
     ``density_altitude_m``), which ``harness.io.chart_page`` reads. JSBSim's ground roll is its distance
     to lift-off and its total the distance to 50 ft, both from brake release; an error is JSBSim / chart - 1.
     A cell that did not fly is ``status`` "failed" with its reason in ``note`` and no JSBSim numbers.
+    The energy check (``analytic.energy``): ``chart_air_fpm``, the mean specific excess power the chart's air
+    distance asks, and ``jsbsim_air_fpm``, the run's over its own air segment [ft/min], beside the manual's climb
+    table (``harness validate --climb``) they say whether the air distance is the aeroplane's or the technique's.
     """
     rows = []
     for cell, result in zip(cells.itertuples(), results):
@@ -236,7 +277,10 @@ def cell_rows(cells: pd.DataFrame, results: Sequence[CaseResult], technique: Tec
                      "ground_roll_error_pct": 100.0 * (ground / cell.ground_roll_m - 1.0),
                      "total_error_pct": 100.0 * (total / cell.total_50ft_m - 1.0),
                      "t_liftoff_s": _event(result, "liftoff", "t_s"), "t_50ft_s": _event(result, "screen_50ft", "t_s"),
-                     "liftoff_kcas": _liftoff_kcas(result), "chart": cell.chart, "source": cell.source,
+                     "liftoff_kcas": _liftoff_kcas(result),
+                     "chart_air_fpm": chart_air_excess_power_mps(cell, technique) * FPM,
+                     "jsbsim_air_fpm": run_air_excess_power_mps(result) * FPM if result.ok else np.nan,
+                     "chart": cell.chart, "source": cell.source,
                      "status": "ok" if result.ok else "failed", "note": "; ".join(n for n in notes if n),
                      "mass_kg": cell.mass_kg, "pressure_altitude_m": cell.pressure_altitude_m,
                      "density_altitude_m": float(np.round(density_altitude_m(density_kgm3(cell.pressure_altitude_m,

@@ -129,10 +129,13 @@ class ClimbSession(Protocol):
 
 
 def measure_climb(session: ClimbSession, pressure_altitude_m: float, oat_c: float, v_climb_cas_mps: float,
-                  mass_kg: float | None = None, window_ft: tuple[float, float] = CLIMB_WINDOW_FT) -> dict[str, Any]:
+                  mass_kg: float | None = None, window_ft: tuple[float, float] = CLIMB_WINDOW_FT,
+                  flap_cmd_norm: float | None = None) -> dict[str, Any]:
     """Fly a take-off and a climb at ``v_climb_cas_mps`` to above ``window_ft``; its steady rate of climb.
 
-    The take-off is the aircraft's own; after 50 ft the pilot holds the climb speed. Within the
+    The take-off is the aircraft's own (at ``flap_cmd_norm``, the flap command of the climb, where given:
+    a manual's climb table is flown flaps up, the whole flight, since the take-off before the window does not
+    enter the rate); after 50 ft the pilot holds the climb speed. Within the
     window, where the speed is held, the rate of climb dh/dt is the slope of a straight line fit
     of height against time.
 
@@ -152,6 +155,8 @@ def measure_climb(session: ClimbSession, pressure_altitude_m: float, oat_c: floa
     session.properties.update({"ap/pilot/vcas-cmd-kts": v_climb_cas_mps / units.KT_MPS,
                                "takeoff/vclimb-kcas": v_climb_cas_mps / units.KT_MPS,
                                "takeoff/screen-height-ft": top_ft})
+    if flap_cmd_norm is not None:
+        session.properties["takeoff/flap-cmd-norm"] = float(flap_cmd_norm)
     session.climb_limit_s = max(session.climb_limit_s, CLIMB_RUN_LIMIT_S)
     try:
         result = session.run(keys)
