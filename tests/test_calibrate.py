@@ -10,12 +10,14 @@ import re
 import tomllib
 import xml.etree.ElementTree as ET
 from pathlib import Path
+from types import SimpleNamespace
 
 import numpy as np
 import pandas as pd
 import pytest
 
 from harness.cli import main
+from harness.commands.calibrate import CLIMB_ATTITUDE_SETTLED_DEG, climb_attitude_deg
 from harness.io.manual_chart import read_chart
 from harness.sim import units
 from harness.sim.aircraft import get_profile
@@ -127,7 +129,8 @@ def test_a_jet_has_no_propeller_to_calibrate(tmp_path):
         calibrated_propellers(root, tmp_path, tmp_path, tmp_path, 1.1)
 
 
-@pytest.mark.parametrize("field, value", [("ct_factor", 0.0), ("v_rotate_cas_mps", -1.0), ("rotate_rate_degps", 0.0)])
+@pytest.mark.parametrize("field, value", [("ct_factor", 0.0), ("v_rotate_cas_mps", -1.0), ("rotate_rate_degps", 0.0),
+                                          ("theta_rotate_deg", 40.0)])
 def test_calibration_constants_outside_their_range_are_refused(field, value):
     args = {"ct_factor": 1.0, "v_rotate_cas_mps": 25.0, "v_rotate_mass_kg": 1000.0, "rotate_rate_degps": 5.0}
     with pytest.raises(ValueError, match=f"calibration {field}"):
@@ -293,3 +296,67 @@ def test_readme_says_what_the_c172s_record_says():
     row = next(line for line in readme.splitlines() if line.startswith("| c172s (c172r calibrated"))
     assert ("missed" in row) == (not c172s_record()["fit"]["within_tolerances"])
     assert (C172S / "README.md").read_text() == cal.readme_text(c172s_record())
+
+
+# -- the generic pilot's third constant: theta_R, and its climb attitude ------------------------------------------
+def test_the_generic_pilots_fit_varies_theta_r_and_keeps_q_r_neutral():
+    """Fit.constants by pilot kind (harness.sim.calibration): the generic pilot's third constant is theta_R, its
+    q_R at NEUTRAL_RATE_DEGPS; the project's pilot's is q_R."""
+    row = SimpleNamespace(mass_kg=1000.0)
+    generic = cal.Fit("x", row, Path("."), 30.0, pilot="generic").constants(np.array([1.05, 50.0, 10.5]))
+    assert (generic.theta_rotate_deg, generic.rotate_rate_degps) == (10.5, cal.NEUTRAL_RATE_DEGPS)
+    own = cal.Fit("x", row, Path("."), 30.0, pilot="own").constants(np.array([1.05, 50.0, 10.5]))
+    assert (own.theta_rotate_deg, own.rotate_rate_degps) == (None, 10.5)
+    # clipped into its bounds: 2-20 deg
+    assert cal.Fit("x", row, Path("."), 30.0, pilot="generic").constants(np.array([1.0, 50.0, 45.0])
+                                                                      ).theta_rotate_deg == 20.0
+
+
+def test_theta_r_is_refused_for_the_projects_own_pilot():
+    from harness.sim.session import Session
+    with pytest.raises(ValueError, match="only the generic pilot flies a commanded rotation attitude"):
+        Session("c172m", calibration=Calibration(1.0, 25.0, 1043.0, 5.0, theta_rotate_deg=10.0))
+
+
+@pytest.mark.jsbsim
+def test_a_higher_commanded_attitude_lifts_c172s_off_slower():
+    """theta_R reaches the generic pilot (takeoff/theta-rotate-deg) and does what it stands for: lift = weight at
+    a higher attitude (a larger alpha, C_L) comes at a lower speed (Eq. (14)), so the lift-off CAS falls."""
+    from harness.sim.session import Session
+    rec = c172s_record()["constants"]
+    speeds = []
+    for theta in (rec["theta_rotate_deg"] - 1.0, rec["theta_rotate_deg"] + 1.0):
+        constants = Calibration(rec["ct_factor"], rec["v_rotate_cas_mps"], rec["v_rotate_mass_kg"],
+                                rec["rotate_rate_degps"], theta_rotate_deg=theta)
+        with Session("c172s", calibration=constants) as s:
+            assert s.pilot_parameters["takeoff/theta-rotate-deg"] == theta
+            r = s.run({"oat_c": 15.0, "mass_kg": 2550 * units.LB_KG})
+            df = r.timehistory
+            speeds.append(float(np.interp(r.events["liftoff"]["t_s"], df["t_s"], df["vcas_mps"])))
+    assert speeds[1] < speeds[0] - 0.5 * units.KT_MPS
+
+
+@pytest.mark.jsbsim
+def test_c172s_climb_attitude_is_its_own_steady_climb_at_the_50ft_speed():
+    """[pilot] theta_climb_deg of c172s's profile, derived by harness calibrate, measured again here with the
+    record's constants: the model's mean attitude in the steady climb at the 172S header's 56 KIAS (the
+    calibration's 60.6 KCAS), within the settling tolerance of its derivation."""
+    profile = get_profile("c172s")
+    technique, _ = cal.resolved("c172s", REPO / "aircraft")
+    mass = 2550 * units.LB_KG
+    theta = climb_attitude_deg("c172s", REPO / "aircraft", mass, technique.screen_at(mass), 0.0, profile.calibration)
+    assert theta == pytest.approx(profile.script_parameters["takeoff/theta-climb-deg"],
+                                  abs=CLIMB_ATTITUDE_SETTLED_DEG + 0.01)
+
+
+@pytest.mark.jsbsim
+def test_a_calibrated_generic_pilots_second_run_flies_as_its_first():
+    """A reset puts a script's <property> values back (takeoff/rotate-rate-degps to 0, the 1.5 s ramp); the
+    session sets the calibration's q_R again before each run, so the same case flown first and flown again
+    by one session gives the same distances (they differed by 3.5 m of ground roll before, c172s at 10 C)."""
+    from harness.sim.session import Session
+    with Session("c172s") as s:
+        first, again = (s.run({"oat_c": 10.0, "mass_kg": 2550 * units.LB_KG}) for _ in range(2))
+        assert s.fdm["takeoff/rotate-rate-degps"] == pytest.approx(c172s_record()["constants"]["rotate_rate_degps"])
+    for event in ("liftoff", "screen_50ft"):
+        assert again.events[event]["s_m"] == pytest.approx(first.events[event]["s_m"], abs=1e-6)

@@ -332,7 +332,9 @@ def read_record_constants(record: Path, where: str) -> Calibration:
         c = doc["constants"]
         return Calibration(ct_factor=float(c["ct_factor"]), v_rotate_cas_mps=float(c["v_rotate_cas_mps"]),
                            v_rotate_mass_kg=float(c["v_rotate_mass_kg"]),
-                           rotate_rate_degps=float(c["rotate_rate_degps"]), record=Path(record))
+                           rotate_rate_degps=float(c["rotate_rate_degps"]),
+                           theta_rotate_deg=None if c.get("theta_rotate_deg") is None else float(c["theta_rotate_deg"]),
+                           record=Path(record))
     except OSError as exc:
         raise ProfileError(f"{where}: {record} cannot be read ({exc.strerror})") from None
     except (ValueError, KeyError, TypeError) as exc:

@@ -14,6 +14,13 @@ on, ``[calibration]`` holds them); a session applies them when it loads the base
 3. ``rotate_rate_degps`` q_R, the pilot's pitch rate in the rotation: the manual gives none. The project's
    pilot (``systems/takeoff_pilot.xml``) takes it as ``ap/pilot/rotate-rate-degps``; the script's generic
    pilot as ``takeoff/rotate-rate-degps`` (0 there: its default ramp to the rotation attitude in 1.5 s).
+   Fitted for the project's pilot. For the generic pilot it stays at its neutral value and the third
+   constant is instead
+3'. ``theta_rotate_deg`` theta_R, the generic pilot's commanded rotation attitude (``takeoff/theta-rotate-deg``):
+   what sets its lift-off speed. Its pitch loop is proportional only, so on the main wheels it holds the
+   attitude some degrees below the command (2.4 deg on the package's c172r, the gear's nose-down moment),
+   and an attitude derived from the lift curve lifts off fast: the row's lift-off speed determines theta_R,
+   which q_R it barely moves (c172m's recipe rerun found q_R anywhere between 6 and 14 deg/s).
 
 This module only shapes the XML (no JSBSim): ``calibrated_propellers`` rewrites an aircraft tree.
 """
@@ -26,6 +33,8 @@ from pathlib import Path
 
 #: the pitch-rate property of each pilot kind (``[aircraft] pilot``)
 RATE_PROPERTY = {"own": "ap/pilot/rotate-rate-degps", "generic": "takeoff/rotate-rate-degps"}
+#: the generic pilot's rotation attitude (scripts/takeoff.xml), theta_R where a calibration fits it
+THETA_PROPERTY = "takeoff/theta-rotate-deg"
 #: the name a calibrated copy of a propeller file takes in the sandbox
 CALIBRATED_SUFFIX = "_calibrated"
 
@@ -40,6 +49,7 @@ class Calibration:
     v_rotate_cas_mps : v_R, the rotation speed at ``v_rotate_mass_kg`` [m/s CAS]
     v_rotate_mass_kg : the mass v_R was fitted at [kg]
     rotate_rate_degps : q_R, the pilot's commanded pitch rate in the rotation [deg/s]
+    theta_rotate_deg : theta_R, the generic pilot's commanded rotation attitude [deg], or None (the profile's)
     record : the calibration record (JSON) the constants come from, or None (a fit's trial)
     """
 
@@ -47,12 +57,16 @@ class Calibration:
     v_rotate_cas_mps: float
     v_rotate_mass_kg: float
     rotate_rate_degps: float
+    theta_rotate_deg: float | None = None
     record: Path | None = None
 
     def __post_init__(self) -> None:
         for name, low, high in (("ct_factor", 0.2, 2.0), ("v_rotate_cas_mps", 1.0, 200.0),
-                                ("v_rotate_mass_kg", 1.0, 1e6), ("rotate_rate_degps", 0.1, 60.0)):
+                                ("v_rotate_mass_kg", 1.0, 1e6), ("rotate_rate_degps", 0.1, 60.0),
+                                ("theta_rotate_deg", 0.5, 25.0)):
             value = getattr(self, name)
+            if value is None and name == "theta_rotate_deg":
+                continue
             if not low <= value <= high:
                 raise ValueError(f"calibration {name}: {value!r} lies outside [{low:g}, {high:g}]")
 

@@ -145,7 +145,7 @@ def measure_climb(session: ClimbSession, pressure_altitude_m: float, oat_c: floa
         ``roc_mps`` the rate of climb [m/s]; ``h_mean_m`` the mean height above the runway of the
         samples fitted [m]; ``tas_mps``, ``thrust_n``, ``rho_kgm3`` their means; ``excess_power_mps``
         (T - D) v / W from the model's polar (document-form models) at those means, else None;
-        ``status`` of the run.
+        ``theta_deg`` the mean pitch attitude of the steady climb [deg]; ``status`` of the run.
     """
     keys: dict[str, float] = {"pressure_altitude_m": pressure_altitude_m, "oat_c": oat_c}
     if mass_kg is not None:
@@ -180,7 +180,8 @@ def measure_climb(session: ClimbSession, pressure_altitude_m: float, oat_c: floa
     if model.cd0 is not None:
         ps = float(specific_excess_power_mps(thrust, _polar_drag(model, mass, tas, rho), tas, mass))
     return {"roc_mps": roc, "h_mean_m": float(h[sel].mean()), "tas_mps": tas, "thrust_n": thrust, "rho_kgm3": rho,
-            "excess_power_mps": ps, "status": result.status}
+            "excess_power_mps": ps, "theta_deg": float(df["theta_deg"].to_numpy()[sel].mean()),
+            "status": result.status}
 
 
 #: how long after lift-off a climb measure may take (a climb to 700 ft at 300 ft/min, and more)

@@ -101,7 +101,8 @@ PILOT_KEYS: dict[str, KeySpec] = {
 #: [calibration]: the constants ``harness calibrate`` fitted (harness.sim.calibration), kept in its record
 CALIBRATION_KEYS: dict[str, KeySpec] = {
     "record": ("str", None, "the calibration record beside the profile (JSON written by harness calibrate): the "
-                            "thrust factor, rotation speed and pitch rate applied on top of [aircraft] base"),
+                            "thrust factor, rotation speed and pitch rate (or rotation attitude) applied on top of "
+                            "[aircraft] base"),
 }
 #: [technique] keys that may list one number per weight (the manual's speeds by weight)
 BY_WEIGHT = ("liftoff", "at_50ft", "at_mass")

@@ -27,7 +27,7 @@ from harness.sim import hostprops, units
 from harness.sim.aircraft import JSBSIM_ROOT, PACKAGE_ROOT, get_profile, runway_ic_path, script_path
 from harness.sim.airframe import keel_only
 from harness.sim.apply_case import apply_case, check_applied, set_atmosphere
-from harness.sim.calibration import RATE_PROPERTY, Calibration
+from harness.sim.calibration import RATE_PROPERTY, THETA_PROPERTY, Calibration
 from harness.sim.conditions import CLIMB_LIMIT_S, V_ROTATE_DOCUMENT_MPS, RunConditions, resolve_conditions
 from harness.sim.gear import THETA_TAIL_UP_DEG, tail_dragger
 from harness.sim.hostprops import HostProperty
@@ -311,7 +311,22 @@ class Session:
         for name, value in self.pilot_parameters.items():
             fdm[name] = value
         if self.calibration is not None:
+            # with the pilot's parameters, which every run sets again: a reset puts the script's own
+            # <property> values back (takeoff/rotate-rate-degps to 0), and a second run must fly as the first
+            self.pilot_parameters[RATE_PROPERTY[self.profile.pilot]] = self.calibration.rotate_rate_degps
             fdm[RATE_PROPERTY[self.profile.pilot]] = self.calibration.rotate_rate_degps
+            self.measured[RATE_PROPERTY[self.profile.pilot]] = (
+                self.calibration.rotate_rate_degps,
+                "calibrated: q_R of " + (str(self.calibration.record) if self.calibration.record else "a fit's trial"))
+            if self.calibration.theta_rotate_deg is not None:
+                if self.profile.pilot != "generic":
+                    raise ValueError(f"{self.profile.name}: calibration theta_rotate_deg: only the generic pilot "
+                                     f"flies a commanded rotation attitude (this one's is {self.profile.pilot!r})")
+                fdm[THETA_PROPERTY] = self.calibration.theta_rotate_deg
+                self.pilot_parameters[THETA_PROPERTY] = self.calibration.theta_rotate_deg
+                self.measured[THETA_PROPERTY] = (self.calibration.theta_rotate_deg, "calibrated: theta_R of "
+                                                 + (str(self.calibration.record) if self.calibration.record
+                                                    else "a fit's trial"))
         pm = fdm.get_property_manager()
         for name, value in self.profile.model_settings.items():
             if not pm.hasNode(name):

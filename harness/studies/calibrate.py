@@ -59,15 +59,19 @@ from harness.sim.technique import Technique
 TOLERANCE_GROUND, TOLERANCE_TOTAL, TOLERANCE_LIFTOFF_KT = 0.03, 0.05, 1.0
 #: the neutral pitch rate [deg/s]: the generic pilot's ramp of 8 deg in 1.5 s, rounded
 NEUTRAL_RATE_DEGPS = 5.0
-#: the first simplex's steps from the start: k_T, v_R as a fraction of the lift-off speed, q_R [deg/s]
+#: the first simplex's steps from the start: k_T, v_R as a fraction of the lift-off speed, and the third
+#: constant: q_R [deg/s] (the project's pilot) or theta_R [deg] (the generic pilot), by pilot kind
 STEPS = (0.05, 0.05, 4.0)
-#: bounds: k_T; v_R as fractions of the manual's lift-off speed; q_R [deg/s]
+STEPS_BY_PILOT = {"own": STEPS, "generic": (0.05, 0.05, 1.5)}
+#: bounds: k_T; v_R as fractions of the manual's lift-off speed; q_R [deg/s] or theta_R [deg]
 BOUNDS = ((0.5, 1.5), (0.7, 1.05), (1.0, 30.0))
+BOUNDS_BY_PILOT = {"own": BOUNDS, "generic": (BOUNDS[0], BOUNDS[1], (2.0, 20.0))}
 MAX_EVALUATIONS = 150
 #: Nelder-Mead's stop: the simplex within this of its best point, in the constants and in the worst error
 XATOL, FATOL = 1e-3, 1e-3
 RECORD_NAME = "calibration.json"
 NAMES = ("k_T", "v_R [kt CAS]", "q_R [deg/s]")
+NAMES_BY_PILOT = {"own": NAMES, "generic": ("k_T", "v_R [kt CAS]", "theta_R [deg]")}
 
 
 class FitFailed(RuntimeError):
@@ -213,15 +217,24 @@ class Fit:
     aircraft_root: Path
     liftoff_at_row_mps: float
     history: list[tuple[np.ndarray, float]] = field(default_factory=list)
+    #: the pilot kind ([aircraft] pilot): which third constant is fitted (``harness.sim.calibration``)
+    pilot: str = "own"
+
+    @property
+    def names(self) -> tuple[str, str, str]:
+        return NAMES_BY_PILOT[self.pilot]
 
     def constants(self, x: np.ndarray) -> Calibration:
         low, high = np.array(self.bounds()).T
-        k_t, v_r_kt, rate = np.clip(x, low, high)
-        return Calibration(float(k_t), float(v_r_kt) * units.KT_MPS, self.row.mass_kg, float(rate))
+        k_t, v_r_kt, third = (float(v) for v in np.clip(x, low, high))
+        if self.pilot == "generic":         # theta_R fitted, q_R at its neutral value
+            return Calibration(k_t, v_r_kt * units.KT_MPS, self.row.mass_kg, NEUTRAL_RATE_DEGPS, theta_rotate_deg=third)
+        return Calibration(k_t, v_r_kt * units.KT_MPS, self.row.mass_kg, third)
 
     def bounds(self) -> tuple[tuple[float, float], ...]:
         v_kt = self.liftoff_at_row_mps / units.KT_MPS
-        return BOUNDS[0], (BOUNDS[1][0] * v_kt, BOUNDS[1][1] * v_kt), BOUNDS[2]
+        b = BOUNDS_BY_PILOT[self.pilot]
+        return b[0], (b[1][0] * v_kt, b[1][1] * v_kt), b[2]
 
     def fly(self, cal: Calibration) -> np.ndarray:
         """Each cell of the row with ``cal``: (ground roll m, total over 50 ft m, lift-off CAS kt) per cell."""
@@ -278,19 +291,29 @@ def check_above_stall(name: str, aircraft_root: Path, row: Row, technique: Techn
 
 
 def fit(name: str, aircraft_root: Path, row: Row, start: tuple[float, float, float] | None = None,
-        max_evaluations: int = MAX_EVALUATIONS, progress: Callable[[str], None] | None = None) -> tuple[Fit, Any]:
-    """The minimax fit of the three constants on ``row`` (``FitFailed`` if it fails); ``(fit, scipy result)``."""
-    technique, _ = resolved(name, aircraft_root)
-    f = Fit(name, row, aircraft_root, technique.liftoff_at(row.mass_kg))
-    x0 = np.array(start if start is not None
-                  else (1.0, f.liftoff_at_row_mps / units.KT_MPS, NEUTRAL_RATE_DEGPS), dtype=float)
-    steps = np.array([STEPS[0], STEPS[1] * f.liftoff_at_row_mps / units.KT_MPS, STEPS[2]])
+        max_evaluations: int = MAX_EVALUATIONS, progress: Callable[[str], None] | None = None,
+        theta_start_deg: float | None = None) -> tuple[Fit, Any]:
+    """The minimax fit of the three constants on ``row`` (``FitFailed`` if it fails); ``(fit, scipy result)``.
+
+    The neutral start: k_T 1, v_R the manual's lift-off speed, and q_R 5 deg/s (the project's pilot) or
+    theta_R ``theta_start_deg`` (the generic pilot: the attitude of the model's lift curve at the lift-off
+    speed, ``commands.calibrate.rotation_attitude_deg``).
+    """
+    technique, profile = resolved(name, aircraft_root)
+    pilot = "generic" if profile.pilot == "generic" else "own"
+    f = Fit(name, row, aircraft_root, technique.liftoff_at(row.mass_kg), pilot=pilot)
+    if pilot == "generic" and start is None and theta_start_deg is None:
+        raise ValueError(f"{name}: the generic pilot's fit starts from a rotation attitude (theta_start_deg)")
+    third = NEUTRAL_RATE_DEGPS if pilot == "own" else theta_start_deg
+    x0 = np.array(start if start is not None else (1.0, f.liftoff_at_row_mps / units.KT_MPS, third), dtype=float)
+    first = STEPS_BY_PILOT[pilot]
+    steps = np.array([first[0], first[1] * f.liftoff_at_row_mps / units.KT_MPS, first[2]])
     simplex = np.array([x0, x0 + [steps[0], 0, 0], x0 - [0, steps[1], 0], x0 + [0, 0, steps[2]]])
 
     def objective(x: np.ndarray) -> float:
         value = f.worst(x)
         if progress:
-            progress(f"  {len(f.history):3d}: " + ", ".join(f"{n} {v:.4g}" for n, v in zip(NAMES, x))
+            progress(f"  {len(f.history):3d}: " + ", ".join(f"{n} {v:.4g}" for n, v in zip(f.names, x))
                      + f" -> worst {value:.3f}")
         return value
 
@@ -299,7 +322,7 @@ def fit(name: str, aircraft_root: Path, row: Row, start: tuple[float, float, flo
     if not result.success:
         raise FitFailed(f"the fit did not converge within {max_evaluations} evaluations (best worst error "
                         f"{result.fun:.3f} of its tolerance at " + ", ".join(
-                            f"{n} {v:.4g}" for n, v in zip(NAMES, result.x)) + ")")
+                            f"{n} {v:.4g}" for n, v in zip(f.names, result.x)) + ")")
     # a converged fit whose best point misses a tolerance is a result (what the base can do with three
     # constants), written and said: the record's fit.within_tolerances
     return f, result
@@ -340,12 +363,19 @@ def record(f: Fit, result: Any, flown: np.ndarray, base: str, base_file: Path, f
                  "from": "the jsbsim package" if from_package else "the project", "jsbsim_version": jsbsim.__version__},
         "constants": {"ct_factor": cal.ct_factor, "v_rotate_cas_mps": cal.v_rotate_cas_mps,
                       "v_rotate_kcas": cal.v_rotate_cas_mps / units.KT_MPS, "v_rotate_mass_kg": cal.v_rotate_mass_kg,
-                      "rotate_rate_degps": cal.rotate_rate_degps},
+                      "rotate_rate_degps": cal.rotate_rate_degps, "theta_rotate_deg": cal.theta_rotate_deg},
+        "fitted": ["ct_factor", "v_rotate_cas_mps",
+                   "theta_rotate_deg" if f.pilot == "generic" else "rotate_rate_degps"],
         "what_they_are": {
             "ct_factor": "k_T: the propellers' installed over isolated thrust, their <ct_factor>",
             "v_rotate_cas_mps": "v_R at v_rotate_mass_kg: where the pilot starts raising the nose; at another mass "
                                 "it keeps its fraction of the manual's lift-off speed",
-            "rotate_rate_degps": "q_R: the pilot's commanded pitch rate in the rotation"},
+            "rotate_rate_degps": "q_R: the pilot's commanded pitch rate in the rotation"
+                                 + (" (not fitted: its neutral value; theta_R is the generic pilot's third constant)"
+                                    if f.pilot == "generic" else ""),
+            "theta_rotate_deg": ("theta_R: the generic pilot's commanded rotation attitude, which sets its lift-off "
+                                 "speed (its pitch loop holds the attitude below the command on the main wheels)")
+                                if f.pilot == "generic" else "not a constant of the project's pilot"},
         "row": {"file": str(chart.path), "sha256": _sha256(chart.path),
                 "sources": sorted(set(chart.cells["source"])), "liftoff_speed": f.row.how_liftoff,
                 "cells": json.loads(chart.cells.drop(columns=["source"]).to_json(orient="records"))},
@@ -353,7 +383,7 @@ def record(f: Fit, result: Any, flown: np.ndarray, base: str, base_file: Path, f
                 "tolerances": {"ground_roll": TOLERANCE_GROUND, "total_50ft": TOLERANCE_TOTAL,
                                "liftoff_kt": TOLERANCE_LIFTOFF_KT if f.row.liftoff_cas_mps is not None else None},
                 "start": [float(v) for v in f.history[0][0]], "bounds": [list(b) for b in f.bounds()],
-                "first_steps": list(STEPS), "xatol": XATOL, "fatol": FATOL,
+                "first_steps": list(STEPS_BY_PILOT[f.pilot]), "xatol": XATOL, "fatol": FATOL,
                 "evaluations": len(f.history), "worst": float(result.fun), "converged": bool(result.success),
                 "within_tolerances": bool(result.fun <= 1.0)},
         "model_stall_kcas": v_stall_mps / units.KT_MPS,
@@ -378,6 +408,8 @@ def readme_text(rec: Mapping[str, Any]) -> str:
              f"| v_R | {c['v_rotate_kcas']:.2f} kt CAS at {c['v_rotate_mass_kg'] / units.LB_KG:.0f} lb | "
              f"{rec['what_they_are']['v_rotate_cas_mps']} |",
              f"| q_R | {c['rotate_rate_degps']:.2f} deg/s | {rec['what_they_are']['rotate_rate_degps']} |",
+             *([f"| theta_R | {c['theta_rotate_deg']:.2f} deg | {rec['what_they_are']['theta_rotate_deg']} |"]
+               if c.get("theta_rotate_deg") is not None else []),
              "",
              f"Fitted on `{rec['row']['file']}` alone ({'; '.join(rec['row']['sources'])}); lift-off speed: "
              f"{rec['row']['liftoff_speed']}. {fitted['method']}, {fitted['evaluations']} evaluations; the worst "
@@ -385,7 +417,7 @@ def readme_text(rec: Mapping[str, Any]) -> str:
              + ("" if fitted["within_tolerances"] else ": the fit misses a tolerance with these three constants")
              + f". The model's stall speed at the row's weight and take-off flaps, measured on it: "
              f"{rec['model_stall_kcas']:.1f} kt CAS."
-             + "".join(f" Derived, not fitted: [pilot] {k} {v}." for k, v in rec.get("derived", {}).items()),
+             + "".join(f" Derived, not fitted: {v}." for v in rec.get("derived", {}).values()),
              "",
              "| OAT [C] | ground roll [m] (chart) | error | total over 50 ft [m] (chart) | error | lift-off [kt CAS] |",
              "|---|---|---|---|---|---|"]
