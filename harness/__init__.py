@@ -1,1 +1,28 @@
-"""Drives JSBSim take-offs and reconciles them with the hand methods in ``analytic``."""
+"""Take-off performance validation: JSBSim take-offs reconciled with the hand methods of the reference document.
+
+The public API (``harness.api``, re-exported here): ``hand``, ``fly``, ``compare``, ``whatif``, ``limit``,
+``validate``, ``write_report`` and what they return (``Run``, ``Comparison``, ``WhatIf``, ``Limit``,
+``Validation``). The hand methods themselves are ``analytic`` (pure numpy/scipy, no JSBSim). Everything else
+under ``harness`` is internal and may change between releases.
+
+>>> import harness
+>>> run = harness.fly("c172m", mass_kg=1043, oat_c=30, pressure_altitude_m=1500)   # doctest: +SKIP
+>>> harness.compare(run).methods("jsbsim")[["s_m", "ds_vs_crossing_pct"]]           # doctest: +SKIP
+"""
+from harness.api import (
+    Comparison,
+    Limit,
+    Run,
+    Validation,
+    WhatIf,
+    compare,
+    fly,
+    hand,
+    limit,
+    validate,
+    whatif,
+    write_report,
+)
+
+__all__ = ["Comparison", "Limit", "Run", "Validation", "WhatIf", "compare", "fly", "hand", "limit", "validate",
+           "whatif", "write_report"]

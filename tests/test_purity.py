@@ -46,9 +46,10 @@ def test_the_rule_catches_a_violation(tmp_path):
 # the architecture, and an import that runs back up fails here. sim: the JSBSim boundary; io: files
 # in and out; runner: flying many cases; reconcile: one run against the hand methods and a manual;
 # studies: what-ifs, samples, the runway limit (each reconciles its cases); regression: the nightly
-# suite (its cases are a what-if's); report: the sections; commands: the CLI's subcommands
+# suite (its cases are a what-if's); report: the sections; api: the public functions (harness/api.py, one
+# module: import harness); commands: the CLI's subcommands, thin layers over the api
 HARNESS = Path(__file__).resolve().parents[1] / "harness"
-FLOORS = ["sim", "io", "runner", "reconcile", "studies", "regression", "report", "commands"]
+FLOORS = ["sim", "io", "runner", "reconcile", "studies", "regression", "report", "api", "commands"]
 
 
 def _harness_imports(path):
@@ -71,7 +72,10 @@ def _floor_violations(path, layer):
 
 @pytest.mark.parametrize("layer", FLOORS)
 def test_harness_layers_import_only_downwards(layer):
-    bad = [v for path in sorted((HARNESS / layer).glob("*.py")) for v in _floor_violations(path, layer)]
+    one_module = HARNESS / f"{layer}.py"
+    paths = [one_module] if one_module.is_file() else sorted((HARNESS / layer).glob("*.py"))
+    assert paths, layer
+    bad = [v for path in paths for v in _floor_violations(path, layer)]
     assert bad == []
 
 
@@ -98,7 +102,9 @@ def test_benchmarks_import(path):
 
 def test_every_harness_folder_is_a_floor():
     folders = {p.name for p in HARNESS.iterdir() if p.is_dir() and (p / "__init__.py").is_file()}
-    assert folders - {"jsbsim_root"} == set(FLOORS)
+    single = {f for f in FLOORS if (HARNESS / f"{f}.py").is_file()}      # a floor of one module: api
+    assert single == {"api"}
+    assert folders - {"jsbsim_root"} == set(FLOORS) - single
 
 
 def _module_graph(package_root):

@@ -121,18 +121,18 @@ def test_the_aircraft_hash_reads_the_aircraft_its_includes_and_nothing_else(tmp_
 @pytest.mark.parametrize("args, use_cache", [([], True), (["--no-cache"], False)])
 def test_harness_report_keeps_its_flights_unless_told_not_to(args, use_cache, monkeypatch, tmp_path, capsys):
     from harness.cli import main
-    from harness.commands import report
+    from harness.report import build, render
     asked = {}
 
     class Built:
         provenance = {"cases": 0, "run time [s]": 0.0, "flights": "0 flown"}
         failed, explanation, regression = [], [], ""
 
-    def build(**options):
+    def build_stub(**options):
         asked.update(options)
         return Built()
-    monkeypatch.setattr(report, "build_report", build)
-    monkeypatch.setattr(report, "write_report", lambda rep, out: None)
+    monkeypatch.setattr(build, "build_report", build_stub)
+    monkeypatch.setattr(render, "write_report", lambda rep, out: None)
     assert main(["report", "--out", str(tmp_path), *args]) == 0
     assert asked["use_cache"] is use_cache
     assert "flights: 0 flown" in capsys.readouterr().out

@@ -168,7 +168,7 @@ def test_a_grid_that_cannot_all_fly_writes_every_case(tmp_path):
 def test_sensitivities_beside_the_rules_of_thumb(tmp_path):
     # fitted over the grid: the distance grows with density altitude and mass, falls with headwind;
     # the matched ODE (b) follows JSBSim's distance to v_R within a tenth of each sensitivity
-    from harness.commands.whatif import sensitivities
+    from harness.report.whatif import sensitivities
     from harness.studies.whatif import run_grid
     frame = run_grid("c172m", {"density_altitude_m": [0.0, 1200.0, 2400.0], "mass_kg": [950.0, 1043.0],
                                "headwind_mps": [0.0, 2.57]}, {}, processes=2)

@@ -1,4 +1,4 @@
 """Defaults every command shares (imported by the parser and the commands alike)."""
+from harness.sim.aircraft import DEFAULT_AIRCRAFT
 
-#: the one default aircraft of every command
-DEFAULT_AIRCRAFT = "c172m"
+__all__ = ["DEFAULT_AIRCRAFT"]

@@ -3,36 +3,13 @@ from __future__ import annotations
 
 import argparse
 from collections.abc import Mapping
-from typing import Any
 
 import numpy as np
 
-from analytic import LABELS, METHODS, GroundRoll, build_case, run_all
-from analytic.atmosphere import density_altitude_m
+from analytic import LABELS, METHODS, GroundRoll
 from analytic.inputs import Inputs
 from harness.io import output
-
-
-def hand_results(keys: Mapping[str, Any], regulatory_wind: bool = False
-                 ) -> tuple[Inputs, dict[str, GroundRoll], dict[str, float]]:
-    """Resolve the keys and run every method: (Inputs, {method: GroundRoll}, derived quantities)."""
-    inputs = build_case(regulatory_wind=regulatory_wind, **keys)
-    case = inputs.case
-    results = run_all(case, euler_dt_s=inputs.euler_dt_s)
-    mean = case.forces(case.v_mean_air_mps - case.headwind_mps)
-    derived = {
-        "rho_kgm3": float(case.rho_kgm3),
-        "density_altitude_m": float(density_altitude_m(case.rho_kgm3)),
-        "v_lof_tas_mps": float(case.v_lof_tas_mps),
-        "v_ground_lof_mps": float(case.v_ground_lof_mps),
-        "v_av_mps": float(case.v_mean_air_mps),
-        "thrust_at_v_av_n": float(mean.thrust_n),
-        "excess_thrust_at_v_av_n": float(mean.excess_n),
-        "cl": float(case.lift_coefficient),
-        "cd_ground_effect": float(case.drag_coefficient),
-        "phi": float(case.phi),
-    }
-    return inputs, results, derived
+from harness.reconcile.hand import hand_results
 
 
 def to_json(inputs: Inputs, results: Mapping[str, GroundRoll], derived: Mapping[str, float]) -> str:

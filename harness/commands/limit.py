@@ -4,10 +4,11 @@ from __future__ import annotations
 import argparse
 
 from analytic import LABELS
+from harness.api import limit
 from harness.commands.defaults import DEFAULT_AIRCRAFT
 from harness.io import output
 from harness.io.caseio import gather
-from harness.studies.limit import NoAnswer, solve
+from harness.studies.limit import NoAnswer
 
 EXIT_NO_ANSWER = 1
 
@@ -15,8 +16,9 @@ EXIT_NO_ANSWER = 1
 def main(args: argparse.Namespace) -> int:
     fixed = gather(args.case, args.set)
     try:
-        answer = solve(args.aircraft or DEFAULT_AIRCRAFT, args.solve, args.available_m, args.distance, args.factor,
-                       fixed, case_timeout_s=args.case_timeout_s, aircraft_root=args.aircraft_root)
+        answer = limit(args.solve, args.available_m, args.aircraft or DEFAULT_AIRCRAFT, distance=args.distance,
+                       factor=args.factor, case_timeout_s=args.case_timeout_s, aircraft_root=args.aircraft_root,
+                       **fixed).answer
     except NoAnswer as exc:
         print(f"harness limit: {exc}", flush=True)
         return EXIT_NO_ANSWER

@@ -10,21 +10,15 @@ import argparse
 import sys
 from pathlib import Path
 
-from harness.report.aircraft_classes import CLASS_AIRCRAFT
-from harness.report.build import build_report
-from harness.report.render import write_report
-from harness.sim.aircraft import get_profile
+from harness.api import write_report
 
 
 def main(args: argparse.Namespace) -> int:
-    aircraft = tuple(a.strip() for a in args.aircraft.split(",") if a.strip()) if args.aircraft else CLASS_AIRCRAFT
+    aircraft = tuple(a.strip() for a in args.aircraft.split(",") if a.strip()) if args.aircraft else None
     if args.aircraft is not None and not aircraft:
         raise ValueError("--aircraft: give one or more aircraft names, comma-separated")
-    for a in aircraft:
-        get_profile(a, args.aircraft_root)     # an unknown name or a bad profile: exit 2 before anything flies
-    rep = build_report(processes=args.processes, case_timeout_s=args.case_timeout_s, aircraft_root=args.aircraft_root,
-                       class_aircraft=aircraft, use_cache=not args.no_cache)
-    write_report(rep, args.out)
+    rep = write_report(args.out, aircraft=aircraft, processes=args.processes, case_timeout_s=args.case_timeout_s,
+                 aircraft_root=args.aircraft_root, use_cache=not args.no_cache)
     print(f"report: {Path(args.out) / 'report.html'} ({rep.provenance['cases']} cases, "
           f"{len(rep.failed)} failed, {rep.provenance['run time [s]']} s; flights: {rep.provenance['flights']})")
     for label, err in rep.failed:

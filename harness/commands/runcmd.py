@@ -11,11 +11,10 @@ import numpy as np
 import pandas as pd
 
 from analytic import LABELS
+from harness.api import Run, compare, fly
 from harness.commands.defaults import DEFAULT_AIRCRAFT
 from harness.io import output
 from harness.io.caseio import gather
-from harness.reconcile.compare import compare_many, gap_budget, matched_ode_m
-from harness.runner.batch import run_batch
 
 if TYPE_CHECKING:
     from harness.sim.timehistory import RunResult
@@ -24,17 +23,11 @@ EXIT_NO_LIFT_OFF = 1
 
 
 def _fly(args: argparse.Namespace) -> RunResult:
-    """One take-off, flown in a worker process: a crash of JSBSim comes back as one line."""
-    keys = gather(args.case, args.set)
+    """One take-off, flown in a worker process (``harness.fly``): a crash of JSBSim comes back as one line."""
     aircraft = args.aircraft if (args.aircraft or args.script) else DEFAULT_AIRCRAFT
-    [outcome] = run_batch(aircraft, [keys], regulatory_wind=args.regulatory_wind, processes=1,
-                          rate_hz=args.rate_hz, root=args.root, aircraft_root=args.aircraft_root,
-                          case_timeout_s=args.case_timeout_s, script=args.script)
-    if outcome.ok:
-        return outcome.result
-    if outcome.kind == "input":
-        raise ValueError(outcome.error)
-    raise RuntimeError(outcome.error)
+    return fly(aircraft, **gather(args.case, args.set), regulatory_wind=args.regulatory_wind,
+               rate_hz=args.rate_hz, aircraft_root=args.aircraft_root, case_timeout_s=args.case_timeout_s,
+               script=args.script, root=args.root).result
 
 
 def _verdict(args: argparse.Namespace, result: RunResult) -> int:
@@ -90,16 +83,8 @@ def compare_main(args: argparse.Namespace) -> int:
     if result.events["v_lof_crossing"] is None or result.checks.get("broken"):
         print(result.summary())
         return _verdict(args, result)
-    [got] = compare_many([result])
-    assert got.table is not None        # it reached v_LOF: every row is there, a reason where it has no answer
-    table = got.table
-    budget: dict[str, float] | None = None
-    budget_why = got.reasons.get("jsbsim", "")
-    if got.matched is not None:
-        try:
-            budget = gap_budget(result, got.matched, s_model_m=matched_ode_m(table))
-        except (ValueError, RuntimeError) as exc:
-            budget_why = str(exc)
+    got = compare(Run(result))
+    table, budget, budget_why = got.table, got.gap_budget, got.gap_budget_why
     if args.out:
         output.write_run(result, args.out)
         output.write_csv(Path(args.out) / "compare.csv", table)

@@ -17,16 +17,12 @@ from __future__ import annotations
 import argparse
 import sys
 from pathlib import Path
-from typing import Any
 
-import pandas as pd
-
+from harness.api import Validation, validate
 from harness.commands.defaults import DEFAULT_AIRCRAFT
-from harness.io import figures, output
-from harness.reconcile import climb_check, validate
-from harness.runner.flightcache import FlightCache
-from harness.runner.flightplan import FlightPlan
-from harness.sim.aircraft import get_profile
+from harness.io import output
+from harness.reconcile import climb_check
+from harness.reconcile import validate as validate_cells
 
 EXIT_SOME_FAILED = 1
 FILES = ("validate.csv", "validate.json", "validate.png")
@@ -41,37 +37,19 @@ def _out_dir(text: str) -> Path:
     return out
 
 
-def _fly(aircraft: str, cells: pd.DataFrame, args: argparse.Namespace) -> tuple[list[Any], str]:
-    """Every cell through a flight plan with the flight cache (the report's): a cell flown before with the
-    same files, case and code is read, not flown. Returns the results and a line saying what was flown."""
-    cache = None if args.no_cache else FlightCache()
-    plan = FlightPlan(validate.flights(aircraft, cells, args.aircraft_root), args.processes, args.case_timeout_s,
-                      flight_cache=cache)
-    with plan:
-        results = validate.fly(aircraft, cells, args.processes, args.case_timeout_s, args.aircraft_root)
-    flown = sum(plan.flown.values())
-    read = f", {cache.read} read from the cache ({cache.folder})" if cache is not None else " (no cache)"
-    return results, f"flights: {flown} flown{read}"
-
-
 def main(args: argparse.Namespace) -> int:
     aircraft = args.aircraft or DEFAULT_AIRCRAFT
     out = _out_dir(args.out)
-    if not args.chart and not args.climb:
-        raise ValueError("give a take-off chart (--chart FILE.csv) or a climb table (--climb FILE.csv), or both")
-    get_profile(aircraft, args.aircraft_root)         # an unknown aircraft or a bad profile: exit 2 at once
-    # every file read and every speed checked before anything flies: bad input writes nothing
-    cells = validate.read_charts(args.chart) if args.chart else None          # malformed: ChartError, exit 2
-    climbs = climb_check.read_tables(args.climb) if args.climb else None
-    if climbs is not None:
-        climb_check.payloads(aircraft, climbs, args.aircraft_root)             # flaps the profile cannot set
+    # every file read and every speed checked before anything flies (harness.validate): bad input writes nothing
+    got = validate(aircraft, charts=args.chart, climbs=args.climb, processes=args.processes,
+                   case_timeout_s=args.case_timeout_s, aircraft_root=args.aircraft_root, use_cache=not args.no_cache)
     failed: list[str] = []
     written: list[Path] = []
-    if cells is not None:
-        failed += _take_off(aircraft, cells, args, out)
+    if got.cells is not None:
+        failed += _take_off(got, args, out)
         written += [out / f for f in FILES]
-    if climbs is not None:
-        failed += _climb(aircraft, climbs, args, out)
+    if got.climbs is not None:
+        failed += _climb(got, args, out)
         written += [out / f for f in CLIMB_FILES]
     print(f"written: {', '.join(str(w) for w in written)}")
     for line in failed:
@@ -79,38 +57,34 @@ def main(args: argparse.Namespace) -> int:
     return EXIT_SOME_FAILED if failed else 0
 
 
-def _take_off(aircraft: str, cells: pd.DataFrame, args: argparse.Namespace, out: Path) -> list[str]:
-    technique = validate.profile_technique(aircraft, args.aircraft_root)
-    stall_check = validate.check_speeds(aircraft, cells, technique, args.aircraft_root)   # below stall: exit 2
-    results, flights_line = _fly(aircraft, cells, args)
-    rows = validate.cell_rows(cells, results, technique)
-    stats = validate.summary(rows)
-    charts = list(dict.fromkeys(str(c) for c in args.chart))
-    png = figures.chart_error_maps(rows, f"{aircraft} against {', '.join(Path(c).name for c in charts)} [%]")
-    record = {"aircraft": aircraft, "charts": charts, "stall_check": stall_check, "summary": stats,
-              "figure": {"file": "validate.png", "panels": validate.panels(rows)},
-              "cells": rows[list(validate.CSV_COLUMNS)].to_dict(orient="records")}
+def _take_off(got: Validation, args: argparse.Namespace, out: Path) -> list[str]:
+    assert got.cells is not None and got.summary is not None and got.figure is not None
+    rows, stats = got.cells, got.summary
+    record = {"aircraft": got.aircraft, "charts": list(dict.fromkeys(str(c) for c in args.chart)),
+              "stall_check": got.stall_check, "summary": stats,
+              "figure": {"file": "validate.png", "panels": got.panels},
+              "cells": rows[list(validate_cells.CSV_COLUMNS)].to_dict(orient="records")}
     # everything computed: now the files, each atomically
-    output.write_csv(out / "validate.csv", rows[list(validate.CSV_COLUMNS)])
+    output.write_csv(out / "validate.csv", rows[list(validate_cells.CSV_COLUMNS)])
     output.write_json(out / "validate.json", record)
-    output.atomic_write_bytes(out / "validate.png", png)
-    print(validate.page_text(rows), end="")
-    print(validate.summary_line(aircraft, stats))
-    print(flights_line)
+    output.atomic_write_bytes(out / "validate.png", got.figure)
+    print(validate_cells.page_text(rows), end="")
+    print(validate_cells.summary_line(got.aircraft, stats))
+    print(got.flights)
     return [f"{f['weight_lb']:g} lb, {f['pressure_altitude_ft']:g} ft, {f['oat_c']:g} C ({f['chart']}): {f['reason']}"
             for f in stats["failed"]]
 
 
-def _climb(aircraft: str, climbs: pd.DataFrame, args: argparse.Namespace, out: Path) -> list[str]:
-    rows = climb_check.fly(aircraft, climbs, args.processes, args.case_timeout_s, args.aircraft_root)
-    stats = climb_check.summary(rows)
-    record = {"aircraft": aircraft, "tables": list(dict.fromkeys(str(c) for c in args.climb)), "summary": stats,
+def _climb(got: Validation, args: argparse.Namespace, out: Path) -> list[str]:
+    assert got.climbs is not None and got.climb_summary is not None
+    rows, stats = got.climbs, got.climb_summary
+    record = {"aircraft": got.aircraft, "tables": list(dict.fromkeys(str(c) for c in args.climb)), "summary": stats,
               "rows": rows.to_dict(orient="records")}
     output.write_csv(out / "validate_climb.csv", rows)
     output.write_json(out / "validate_climb.json", record)
     print(climb_check.page_text(rows), end="")
     worst = "no row flew" if stats["worst_pct"] is None else \
         f"rate of climb worst {stats['worst_pct']:+.1f} %, mean |error| {stats['mean_abs_pct']:.1f} %"
-    print(f"{aircraft} against its climb table: {stats['flown']} of {stats['rows']} rows flown; {worst}")
+    print(f"{got.aircraft} against its climb table: {stats['flown']} of {stats['rows']} rows flown; {worst}")
     return [f"climb at {f['weight_lb']:g} lb, {f['pressure_altitude_ft']:g} ft, {f['oat_c']:g} C ({f['table']}): "
             f"{f['note']}" for f in stats["failed"]]

@@ -3,283 +3,27 @@
 Writes ``DIR/whatif.csv`` (one row per case x method), ``DIR/whatif.md`` and a self-contained
 ``DIR/whatif.html``: flight-manual tables (rows pressure altitude, columns OAT) of JSBSim's
 ground roll and total over 50 ft when both are on the grid, each hand method's error against
-JSBSim over the grid, and the cases that failed with their reasons. Every case is written,
-the failed ones too; the files land atomically once everything is computed.
+JSBSim over the grid, and the cases that failed with their reasons (``harness.whatif`` computes them,
+``harness.report.whatif`` shapes them). Every case is written, the failed ones too; the files land
+atomically once everything is computed.
 """
 from __future__ import annotations
 
 import argparse
-import base64
-import html
-from collections.abc import Iterable, Mapping, Sequence
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
 
-import numpy as np
-import pandas as pd
-
-from analytic import LABELS
-from harness.commands.defaults import DEFAULT_AIRCRAFT
-from harness.io import cache, figures, output
+from harness.api import whatif
+from harness.io import cache, output
 from harness.io.caseio import gather
-from harness.io.render import CSS, html_table, markdown_table
-from harness.report import answer
-from harness.sim import units
-from harness.studies import spread
+from harness.report.whatif import answer_section, render
+from harness.sim.aircraft import DEFAULT_AIRCRAFT
 from harness.studies.grid import parse_grid
-from harness.studies.whatif import run_grid
-
-if TYPE_CHECKING:
-    from harness.studies.grid import GridCase
-    from harness.studies.sampling import Dist
 
 EXIT_SOME_FAILED = 1
-UNITS = {"si": ("m", 1.0), "us": ("ft", 1.0 / units.FT_M)}
-
-
-def manual_tables(frame: pd.DataFrame, unit: str = "si") -> dict[str, pd.DataFrame]:
-    """Rows pressure altitude, columns OAT: JSBSim's lift-off and 50 ft distances, if both are axes.
-
-    Other axes (mass, wind, surface) give one table per combination. Empty where the grid has no
-    pressure altitude and OAT axes.
-    """
-    name, factor = UNITS[unit]
-    if not {"pressure_altitude_m", "oat_c"} <= set(frame.attrs.get("axes", ())):
-        return {}
-    others = [k for k in frame.attrs["axes"] if k not in ("pressure_altitude_m", "oat_c")]
-    tables = {}
-    for method, what in (("jsbsim_liftoff", "ground roll (lift-off)"), ("jsbsim_screen_50ft", "total over 50 ft")):
-        rows = frame[frame.method == method]
-        groups = rows.groupby(others, sort=False, observed=True) if others else [((), rows)]
-        for label, group in groups:
-            label = label if isinstance(label, tuple) else (label,)
-            pa_label = "pressure altitude [ft]" if unit == "us" else "pressure altitude [m]"
-            pivot = group.assign(**{pa_label: group.pressure_altitude_m * (1.0 / units.FT_M if unit == "us" else 1.0)})
-            pivot = pivot.pivot_table(index=pa_label, columns="oat_c", values="s_m", aggfunc="first", sort=False)
-            pivot = (pivot * factor).reset_index()
-            pivot.columns = [pa_label] + [f"{c:g} C [{name}]" for c in pivot.columns[1:]]
-            title = f"JSBSim {what} [{name}]" + "".join(f", {k} = {v}" for k, v in zip(others, label))
-            tables[title] = pivot
-    return tables
-
-
-def method_errors(frame: pd.DataFrame) -> pd.DataFrame:
-    """Each hand method's error against JSBSim's v_LOF crossing over the grid: distance and time [%]."""
-    axes = list(frame.attrs.get("axes", ()))
-    # the columns it reads, not every column of every row: a copy of the rows is a copy per case
-    ok = frame.loc[frame.status == "ok", list(dict.fromkeys(axes + ["method", "thrust_model", "s_m", "t_s"]))]
-    cross = ok[ok.method == "jsbsim_v_lof_crossing"].set_index(axes)[["s_m", "t_s"]]
-    hand = ok[ok.method.isin(LABELS)].copy()
-    if hand.empty or cross.empty:
-        return pd.DataFrame()
-    at = cross.reindex(hand.set_index(axes).index)
-    out = {}
-    for quantity, what in (("s_m", "distance"), ("t_s", "time")):
-        hand[what] = 100.0 * (hand[quantity].to_numpy() / at[quantity].to_numpy() - 1.0)
-        g = hand.groupby(["method", "thrust_model"], sort=False, observed=True)[what]
-        out[f"{what} min [%]"] = g.min()
-        out[f"{what} max [%]"] = g.max()
-        out[f"{what} mean |error| [%]"] = g.apply(lambda x: x.abs().mean())
-    out = pd.DataFrame(out).reset_index()
-    out["method"] = out["method"].map(LABELS)
-    return out
-
-
-def answer_section(frame: pd.DataFrame, case_columns: Iterable[str]) -> tuple[pd.DataFrame, list[str], str] | None:
-    """The table the what-if page opens with (``harness.report.answer``), over the what-if's own cases."""
-    columns = [c for c in case_columns if c in frame.columns]
-    if not columns or not (frame["method"] == answer.CROSSING).any():
-        return None
-    jsbsim = answer.errors(frame.loc[frame["status"] == "ok", answer.columns_read(columns)], columns)
-    table = answer.table(jsbsim)
-    n_cases = int((frame["method"] == answer.CROSSING).sum())
-    note = (f"Over the {n_cases} cases of this what-if: each hand method's distance and time to v_LOF against "
-            "JSBSim's v_LOF crossing, (b) with each run's own thrust, aerodynamics and friction, (a) with the "
-            "document's m-file propeller. The flight-manual comparison is the report's (harness report).")
-    return answer.shown(table), answer.sentences(table, n_cases), note
-
-
-#: per what unit each axis's sensitivity is given [SI per unit]
-SENSITIVITY_UNITS = {"density_altitude_m": (1000.0 * units.FT_M, "per 1000 ft of density altitude"),
-                     "pressure_altitude_m": (1000.0 * units.FT_M, "per 1000 ft of pressure altitude"),
-                     "mass_kg": (100.0, "per 100 kg"), "headwind_mps": (units.KT_MPS, "per kt of headwind"),
-                     "slope_deg": (1.0, "per degree of uphill slope"), "oat_c": (10.0, "per 10 C")}
-
-
-def _rule_of_thumb(axis: str, frame: pd.DataFrame) -> str:
-    """The document's section 8 trends (s ~ m^2, s ~ 1/rho^2) and Eq. (12) for wind, at the grid's middle."""
-    from analytic import atmosphere
-    ok = frame[(frame.method == "jsbsim_liftoff") & (frame.status == "ok")]
-    if ok.empty:
-        return ""
-    if axis == "mass_kg":
-        m = float(ok.mass_kg.median())
-        return f"{100.0 * ((m + 100.0) / m) ** 2 - 100.0:+.1f} % (s ~ m^2, section 8)"
-    if axis in ("density_altitude_m", "pressure_altitude_m"):
-        da = float(ok.density_altitude_m.median())
-        ratio = atmosphere.isa_density_kgm3(da) / atmosphere.isa_density_kgm3(da + 1000.0 * units.FT_M)
-        return f"{100.0 * float(ratio) ** 2 - 100.0:+.1f} % (s ~ 1/rho^2, section 8)"
-    if axis == "headwind_mps":
-        return "Eq. (12): (1 - v_W/v_LOF)^2; the 172M manual: -10 % per 9 kt, +10 % per 2 kt of tailwind"
-    return ""
-
-
-def sensitivities(frame: pd.DataFrame) -> pd.DataFrame:
-    """How much JSBSim's lift-off distance and the methods' s_G change per unit of each numeric axis.
-
-    The hand methods end at the run's v_R (a fixed calibrated speed), so they compare with JSBSim's
-    distance to v_R; JSBSim's lift-off comes later on a heavier aeroplane (it needs more lift).
-
-    The slope of ln s against the axis, fitted along that axis with the other axes held (the mean
-    over their combinations), as a relative change per unit (``SENSITIVITY_UNITS``).
-    """
-    axes = [a for a in frame.attrs.get("axes", ()) if a in SENSITIVITY_UNITS]
-    ok = frame[frame.status == "ok"]
-    rows = []
-    for axis in axes:
-        unit, text = SENSITIVITY_UNITS[axis]
-        others = [a for a in frame.attrs["axes"] if a != axis]
-        line = {"axis": text}
-        for method, tm, name in (("jsbsim_liftoff", "jsbsim", "JSBSim lift-off [%]"),
-                                 ("jsbsim_v_lof_crossing", "jsbsim", "JSBSim to v_R [%]"),
-                                 ("ode", "jsbsim", "ODE (b) [%]"), ("eq23", "jsbsim", "Eq. (23) (b) [%]"),
-                                 ("eq23", "document", "Eq. (23) (a) [%]")):
-            rows_m = ok[(ok.method == method) & (ok.thrust_model == tm)]
-            slopes = []
-            for _, g in (rows_m.groupby(others, sort=False, observed=True) if others else [((), rows_m)]):
-                if g[axis].nunique() >= 2:
-                    slopes.append(np.polyfit(g[axis].astype(float), np.log(g["s_m"].astype(float)), 1)[0])
-            line[name] = 100.0 * (np.exp(np.mean(slopes) * unit) - 1.0) if slopes else np.nan
-        line["rule of thumb"] = _rule_of_thumb(axis, frame)
-        rows.append(line)
-    return pd.DataFrame(rows)
-
-
-def whatif_figures(frame: pd.DataFrame) -> dict[str, bytes]:
-    """The distance against density altitude (small multiples), the flight-manual style chart, and each
-    method's error map over the grid: PNG bytes by caption."""
-    axes = list(frame.attrs.get("axes", ()))
-    if (frame["status"] == "ok").sum() == 0:
-        return {}
-    out = {"distance against density altitude: a panel per series, a line per combination of the other axes":
-           figures.whatif_distance_lines(frame, axes, LABELS)}
-    chart = figures.whatif_manual_chart(frame, axes)
-    if chart is not None:
-        out["flight-manual style: JSBSim's ground roll and total over 50 ft against OAT, a line per pressure "
-            "altitude, a panel per mass"] = chart
-    out["each method's error against JSBSim's distance to v_R over the grid"] = figures.whatif_error_map(
-        frame, axes, LABELS)
-    return out
-
-
-def render(frame: pd.DataFrame, tables: Mapping[str, pd.DataFrame], errors: pd.DataFrame,
-           failed: Sequence[tuple[str, str]], aircraft: str, unit: str, pngs: Mapping[str, bytes] | None = None,
-           notes: Sequence[str] = (), dists: Mapping[str, Dist] | None = None, args: argparse.Namespace | None = None,
-           opening: tuple[pd.DataFrame, list[str], str] | None = None) -> tuple[str, str]:
-    over = ", ".join(frame.attrs["axes"]) or "no grid axis"
-    if dists:
-        over += (f"; {args.samples} {args.sampler} samples (seed {args.seed}) of "
-                 + ", ".join(f"{k} ~ {d.kind}{d.params}" for k, d in dists.items()))
-    md = [f"# What-if grid: {aircraft}", "", f"{frame.attrs['n_cases']} cases over {over}; {len(failed)} failed.", ""]
-    page = [f"<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'><title>What-if grid: {html.escape(aircraft)}"
-            f"</title><style>{CSS}</style></head><body><h1>What-if grid: {html.escape(aircraft)}</h1>",
-            f"<p>{html.escape(md[2])}</p>"]
-    if opening is not None:
-        table, said, note = opening
-        md += [f"## {answer.TITLE}", "", markdown_table(table), ""] + [f"- {p}" for p in said] + ["", note, ""]
-        page += [f"<h2>{html.escape(answer.TITLE)}</h2>" + html_table(table),
-                 "<ul>" + "".join(f"<li>{html.escape(p)}</li>" for p in said) + "</ul>", f"<p>{html.escape(note)}</p>"]
-    for note in notes:
-        md += [f"- {note}"]
-        page.append(f"<p class='note'>{html.escape(note)}</p>")
-    if notes:
-        md.append("")
-    sections = dict(tables)
-    sens = sensitivities(frame) if not dists else pd.DataFrame()
-    if not sens.empty:
-        sections["Sensitivities of the distance, fitted over the grid, beside the rules of thumb"] = sens
-    if not errors.empty:
-        sections["Each hand method against JSBSim's distance to the v_LOF crossing, over the grid"] = errors
-    for title, df in sections.items():
-        md += [f"## {title}", "", markdown_table(df), ""]
-        page.append(f"<h2>{html.escape(title)}</h2>" + html_table(df))
-    for i, (caption, png) in enumerate((pngs or {}).items()):
-        md += [f"- figure `whatif_{i}.png`: {caption}", ""]
-        data = base64.b64encode(png).decode("ascii")
-        page.append(f"<figure><img alt='figure {i}' src='data:image/png;base64,{data}'>"
-                    f"<figcaption>{html.escape(caption)}</figcaption></figure>")
-    if failed:
-        md += ["## Failed cases", ""] + [f"- {label}: {why}" for label, why in failed] + [""]
-        page.append("<h2>Failed cases</h2><ul>" + "".join(
-            f"<li class='failed'>{html.escape(label)}: {html.escape(why)}</li>" for label, why in failed) + "</ul>")
-    page.append("</body></html>")
-    return "\n".join(md), "\n".join(page)
-
-
-def sampled_sections(frame: pd.DataFrame, dists: Mapping[str, Dist], grid_axes: Sequence[str], sampler: str,
-                     n_base: int, seed: int) -> tuple[dict[str, pd.DataFrame], list[str], dict[str, bytes]]:
-    """The spread of a sampled what-if: {title: DataFrame}, warnings, figures (issue 11).
-
-    With grid axes, every statistic is per grid cell.
-    """
-    sections, warnings = {}, []
-    cells = frame.groupby(grid_axes, sort=False, observed=True) if grid_axes else [((), frame)]
-    numeric = [k for k in dists if k != "surface"] + (["surface"] if "surface" in dists else [])
-    for label, cell in cells:
-        label = label if isinstance(label, tuple) else (label,)
-        where = "".join(f", {k} = {v}" for k, v in zip(grid_axes, label))
-        sections[f"Distances over the samples{where} [m]: mean, sd, percentiles with "
-                 f"{100 * spread.CONFIDENCE:g} % bootstrap intervals"] = spread.percentile_table(cell, seed)
-        sections[f"How often each hand method is conservative{where}: longer than JSBSim"] = (
-            spread.conservative_share(cell))
-        sections[f"Rank correlation of each sampled key with JSBSim's lift-off distance{where}"] = (
-            spread.rank_correlations(cell, numeric))
-        if sampler == "saltelli":
-            sobol = spread.sobol_indices(cell, list(dists), n_base)
-            if sobol is not None:
-                sections[f"Sobol indices of JSBSim's lift-off distance{where} (SALib, Saltelli design)"] = sobol
-            else:
-                warnings.append(f"no Sobol indices{where}: a sample failed, and the Saltelli design needs all")
-        p95, half, change, ok, needed = spread.convergence(cell)
-        text = (f"P95 of JSBSim's lift-off{where}: {p95:.1f} m from all {cell['sample'].nunique()} samples, "
-                f"{half:.1f} m from the first half ({100 * change:.2f} %)")
-        warnings.append(text + (f": converged (under 0.5 %); it needed about {needed} samples." if ok and needed
-                                else ": NOT converged (0.5 % needed); take more samples."))
-    pngs = {}
-    if (frame["status"] == "ok").any():
-        pairs = [p for p in spread.quantities(frame)
-                 if p[0].startswith("jsbsim") or p[0] in ("ode", "eq23", "eq5")]
-        pngs = {"histograms of the distances over the samples: JSBSim and the hand methods":
-                figures.sample_histograms(frame, pairs, LABELS),
-                "empirical CDFs of the same distances": figures.sample_ecdfs(frame, pairs, LABELS)}
-    return sections, warnings, pngs
-
-
-def _sampled_cases(args: argparse.Namespace, fixed: Mapping[str, Any],
-                   axes: Mapping[str, Sequence[Any]]) -> tuple[dict[str, Dist], list[GridCase]]:
-    from harness.studies.grid import grid_cases
-    from harness.studies.sampling import check_ranges, draw, parse_samples, sample_cases
-    from harness.studies.whatif import aircraft_limits
-    dists = parse_samples(args.sample)
-    if args.samples is None:
-        raise ValueError("--samples: give the number of samples N with --sample")
-    clash = sorted(set(dists) & (set(axes) | set(fixed)))
-    if clash:
-        raise ValueError(f"--sample {clash[0]}: also given by --grid, --set or the case file")
-    if "density_altitude_m" in axes and {"oat_c", "pressure_altitude_m"} & set(dists):
-        raise ValueError("--sample: a density-altitude grid fixes the pressure altitude and OAT of each cell; "
-                         "sample neither with it")
-    everything = set(dists) | set(axes) | set(fixed)
-    if {"mu", "surface"} <= everything:
-        raise ValueError("--sample mu: mu and surface both given (sampled, on the grid or set); give one")
-    samples = draw(dists, args.samples, seed=args.seed, sampler=args.sampler)
-    check_ranges(samples, aircraft_limits(args.aircraft, args.aircraft_root, args.script))
-    return dists, sample_cases(dists, samples, grid_cases(axes, fixed) if axes else [({}, dict(fixed))])
 
 
 def main(args: argparse.Namespace) -> int:
     from harness.sim import userscript
-    from harness.studies.whatif import run_cases
     if args.script:
         script_aircraft = userscript.read(args.script).aircraft
         if args.aircraft not in (None, script_aircraft):
@@ -289,32 +33,20 @@ def main(args: argparse.Namespace) -> int:
     fixed = gather(args.case, args.set)
     if not args.grid and not args.sample:
         raise ValueError("--grid or --sample: give at least one axis or one sampled key")
+    if args.sample and args.samples is None:
+        raise ValueError("--samples: give the number of samples N with --sample")
     axes = parse_grid(args.grid) if args.grid else {}
+    sample = dict(item.partition("=")[::2] for item in args.sample) if args.sample else None
     out = Path(args.out)
-    options = dict(regulatory_wind=args.regulatory_wind, processes=args.processes,
-                   case_timeout_s=args.case_timeout_s, aircraft_root=args.aircraft_root,
-                   keep_timehistories=out / "runs" if args.keep_timehistories else None,
-                   use_cache=not args.no_cache, executor=args.executor, scheduler=args.scheduler, script=args.script)
-    dists = None
-    if args.sample:
-        dists, cases = _sampled_cases(args, fixed, axes)
-        frame = run_cases(args.aircraft, cases, **options)
-        frame.attrs.update(axes=list(axes))
-        label_keys = list(axes) + ["sample"] + list(dists)
-    else:
-        frame = run_grid(args.aircraft, axes, fixed, **options)
-        label_keys = list(axes)
-    # a case failed when it did not fly, or flew but is no valid take-off: one row of each says why
-    failed_rows = frame[(frame.method == "failed") | ((frame.method == "jsbsim_liftoff") & (frame.status != "ok"))]
-    failed = [(", ".join(f"{k} = {r[k]}" for k in label_keys), r["status"]) for _, r in failed_rows.iterrows()]
-    notes = []
-    if dists is None:
-        tables = manual_tables(frame, args.units)
-        errors = method_errors(frame)
-        pngs = whatif_figures(frame)
-    else:
-        tables, notes, pngs = sampled_sections(frame, dists, list(axes), args.sampler, args.samples, args.seed)
-        errors = pd.DataFrame()
+    got = whatif({k: [str(v) for v in values] for k, values in axes.items()} if axes else None, args.aircraft,
+                 sample=sample, samples=args.samples, sampler=args.sampler, seed=args.seed, units=args.units,
+                 regulatory_wind=args.regulatory_wind, processes=args.processes,
+                 case_timeout_s=args.case_timeout_s, aircraft_root=args.aircraft_root,
+                 keep_timehistories=out / "runs" if args.keep_timehistories else None,
+                 use_cache=not args.no_cache, executor=args.executor, scheduler=args.scheduler, script=args.script,
+                 **fixed)
+    frame, tables, errors, pngs, failed, notes = got.frame, got.tables, got.errors, got.figures, got.failed, got.notes
+    dists, label_keys = got.dists, got.label_keys
     opening = answer_section(frame, label_keys)
     md, page = render(frame, tables, errors, failed, args.aircraft, args.units, pngs, notes, dists, args, opening)
     for i, png in enumerate(pngs.values()):

@@ -26,6 +26,8 @@ from harness.sim.profiles import PROFILE_NAME, ProfileError, read_profile
 from harness.sim.technique import TECHNIQUES, StallRatios, Technique, document_stall_ratios, kias_to_kcas
 
 REPO_ROOT = JSBSIM_ROOT       # in a checkout the two are one (the repo root is the JSBSim root)
+#: the one default aircraft of every command and of the public API: the calibrated 172M
+DEFAULT_AIRCRAFT = "c172m"
 
 
 def _package_root() -> Path:

@@ -1,0 +1,523 @@
+"""The harness from Python: the functions the commands are built on, with the names a user imports.
+
+``import harness`` gives them (``harness.__all__``). Each takes the case keys of ``harness keys`` as keyword
+arguments, SI with the unit in the name (``mass_kg=1043``, ``pressure_altitude_m=1500``, ``oat_c=30``,
+``surface="grass"``), and returns a dataclass or a DataFrame whose columns carry their units the same way.
+
+=====================  ==================================================================================
+``hand(**case)``       every hand method of the reference document on one case (no JSBSim)
+``fly(aircraft, ...)``  one JSBSim take-off: a ``Run`` (events, run checks, time history, ``plot()``)
+``compare(run)``       that take-off against every hand method, (a) the document's aeroplane and (b) the
+                       run's own: a ``Comparison``
+``whatif(grid, ...)``  a grid (or a sample) of take-offs against the hand methods: a ``WhatIf``
+``limit(...)``         the largest mass (or altitude, OAT, tailwind) a runway allows: a ``Limit``
+``validate(...)``      an aircraft over a flight manual's take-off charts and climb tables: a ``Validation``
+``write_report(out)``  the reconciliation report of the default case matrix, written to ``out`` (named
+                       so because ``harness.report`` is the package of its sections)
+=====================  ==================================================================================
+
+Errors: a bad input raises ``ValueError`` naming the key and the reason (the commands' exit 2); JSBSim
+failing a run raises ``RuntimeError`` (exit 1). A take-off that flew but did not lift off is no error: its
+``Run.status`` says why.
+"""
+from __future__ import annotations
+
+from collections.abc import Iterable, Mapping, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+import pandas as pd
+
+from harness.runner.executor import CASE_TIMEOUT_S
+from harness.sim.aircraft import DEFAULT_AIRCRAFT
+
+if TYPE_CHECKING:
+    from matplotlib.figure import Figure
+
+    from harness.report.core import Report
+    from harness.sim.timehistory import RunResult
+
+__all__ = ["Comparison", "Limit", "Run", "Validation", "WhatIf", "compare", "fly", "hand", "limit", "validate",
+           "whatif", "write_report"]
+
+
+# -- one case by the hand methods -----------------------------------------------------------------------------
+def hand(*, regulatory_wind: bool = False, **case: Any) -> pd.DataFrame:
+    """Every hand method of the reference document on one case: a DataFrame, one row per method.
+
+    Parameters
+    ----------
+    regulatory_wind : count 50 % of a headwind and 150 % of a tailwind (JAR-OPS 1.530(c)(6)) first
+    **case : the case keys of ``harness keys`` (``mass_kg``, ``pressure_altitude_m``, ``oat_c``, ``mu`` or
+        ``surface``, ``headwind_mps``, ...); the m-file's C172 where a key is not given
+
+    Returns
+    -------
+    DataFrame
+        ``method`` (``analytic.METHODS``: Eq. (5) closed form, Eq. (15) estimate, Eq. (23) log formula,
+        Table 3 Euler, the adaptive ODE like the m-file's ode23 and the DOP853 reference), ``label``, ``s_m``
+        the ground roll to v_LOF [m] and ``t_s`` its time [s]. A case that cannot reach v_LOF raises ValueError.
+    """
+    from analytic import LABELS
+    from harness.reconcile.hand import hand_results
+    _, results, _ = hand_results(case, regulatory_wind)
+    rows = [{"method": m, "label": LABELS[m], "s_m": float(r.s_m), "t_s": float(r.t_s)} for m, r in results.items()]
+    return pd.DataFrame(rows)
+
+
+# -- one JSBSim take-off --------------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class Run:
+    """One JSBSim take-off (``fly``).
+
+    Attributes
+    ----------
+    result : the harness's record of the run (``harness.sim.timehistory.RunResult``): what was flown
+        (``conditions``, SI), the model's parameters (``model``), the rate and steps
+    """
+
+    result: RunResult = field(repr=False)
+
+    @property
+    def aircraft(self) -> str:
+        return self.result.aircraft
+
+    @property
+    def status(self) -> str:
+        """"ok", "no lift-off: <why>" or "not a take-off: <why>" (a run check broken)."""
+        return self.result.status
+
+    @property
+    def events(self) -> dict[str, dict[str, float] | None]:
+        """Event name -> ``{"t_s", "s_m"}`` from brake release (None where not reached): ``brake_release``,
+        ``v_lof_crossing`` (the airspeed crossing v_LOF, the document's end of the ground roll), ``rotation``,
+        ``nose_off``, ``liftoff`` (the wheels leave the runway for good), ``screen_50ft``."""
+        return dict(self.result.events)
+
+    @property
+    def checks(self) -> dict[str, Any]:
+        """The run checks (``harness.sim.timehistory.run_checks``): the measures and what broke."""
+        return dict(self.result.checks)
+
+    @property
+    def timehistory(self) -> pd.DataFrame:
+        """The time history, SI, one row per recorded step: ``t_s``, ``vcas_mps``, ``vtas_mps``, ``vg_mps``,
+        ``s_m``, ``h_agl_m``, ``thrust_n``, ``drag_n``, ``lift_n``, ``gear_fx_n``, ``alpha_deg``,
+        ``theta_deg``, ``rpm``, ``power_w``, ``rho_kgm3``, ``wow`` and the rest of ``harness.sim.recorder``."""
+        return self.result.timehistory
+
+    def _event(self, name: str, key: str) -> float:
+        e = self.result.events.get(name)
+        return float(e[key]) if e else float("nan")
+
+    @property
+    def ground_roll_m(self) -> float:
+        """Brake release to lift-off [m]; NaN without a lift-off."""
+        return self._event("liftoff", "s_m")
+
+    @property
+    def liftoff_s(self) -> float:
+        """Time from brake release to lift-off [s]; NaN without a lift-off."""
+        return self._event("liftoff", "t_s")
+
+    @property
+    def total_50ft_m(self) -> float:
+        """Brake release to 50 ft above the runway [m] (CS/FAR 23's screen height); NaN where not reached."""
+        return self._event("screen_50ft", "s_m")
+
+    def summary(self) -> str:
+        """The run in a few lines, as ``harness run`` prints it."""
+        return self.result.summary()
+
+    def plot(self) -> Figure:
+        """Airspeed and height against the distance from brake release, the events marked: a matplotlib Figure."""
+        import matplotlib.pyplot as plt
+        df = self.timehistory
+        fig, (top, bottom) = plt.subplots(2, 1, sharex=True, figsize=(7.0, 5.0))
+        top.plot(df["s_m"], df["vcas_mps"], label="CAS")
+        top.plot(df["s_m"], df["vg_mps"], label="ground speed", linestyle="--")
+        top.set_ylabel("speed [m/s]")
+        bottom.plot(df["s_m"], df["h_agl_m"] - df["h_agl_m"].iloc[0])
+        bottom.set_ylabel("height of the CG above its start [m]")
+        bottom.set_xlabel("distance from brake release [m]")
+        for name, e in self.result.events.items():
+            if e and name != "brake_release":
+                for ax in (top, bottom):
+                    ax.axvline(e["s_m"], color="0.6", linewidth=0.8)
+                top.annotate(name, (e["s_m"], top.get_ylim()[1]), rotation=90, va="top", ha="right", fontsize=8)
+        top.legend(loc="lower right")
+        top.set_title(f"{self.aircraft}: {self.status}")
+        fig.tight_layout()
+        return fig
+
+    def __str__(self) -> str:
+        return self.summary()
+
+
+def fly(aircraft: str | None = DEFAULT_AIRCRAFT, *, case_file: str | Path | None = None, regulatory_wind: bool = False,
+        rate_hz: float = 120.0, aircraft_root: str | Path | None = None, script: str | Path | None = None,
+        case_timeout_s: float = CASE_TIMEOUT_S, root: str | Path | None = None, **case: Any) -> Run:
+    """One JSBSim take-off of ``aircraft``, flown in a worker process (a JSBSim crash comes back as an error).
+
+    Parameters
+    ----------
+    aircraft : a project aircraft (``c172_roll``, ``c172m``, ``c172s``), a jsbsim package aircraft, or one in
+        ``aircraft_root``; None with ``script``: the script's own
+    case_file : a case file (TOML, the keys of ``harness keys``); ``case`` overrides it key by key
+    regulatory_wind : count 50 % of a headwind and 150 % of a tailwind (JAR-OPS 1.530(c)(6))
+    rate_hz : JSBSim's integration rate [Hz]
+    aircraft_root : a folder of your own aircraft (DIR/NAME/NAME.xml, its takeoff.toml), searched first
+    script : your own JSBSim take-off script, flown as written under the harness's recorder and checks
+    case_timeout_s : wall-clock limit of the run [s]
+    root : another JSBSim root than the project's (its aircraft/, engine/, systems/, scripts/)
+    **case : the case keys (``mass_kg``, ``pressure_altitude_m``, ``oat_c``, ``surface``, ``headwind_mps``, ...)
+
+    Returns
+    -------
+    Run
+    """
+    from harness.io.caseio import read_case_file
+    from harness.runner.batch import run_batch
+    keys = dict(read_case_file(case_file)) if case_file else {}
+    keys.update(case)
+    [outcome] = run_batch(aircraft, [keys],
+                          regulatory_wind=regulatory_wind, processes=1, rate_hz=rate_hz, root=root,
+                          aircraft_root=aircraft_root, case_timeout_s=case_timeout_s, script=script)
+    if outcome.ok and outcome.result is not None:
+        return Run(outcome.result)
+    raise (ValueError if outcome.kind == "input" else RuntimeError)(outcome.error)
+
+
+# -- the run against the hand methods -------------------------------------------------------------------------
+@dataclass(frozen=True)
+class Comparison:
+    """A JSBSim take-off against every hand method (``compare``).
+
+    Attributes
+    ----------
+    table : one row per method x thrust model: ``method``, ``thrust_model`` ("document": (a), the m-file's
+        aeroplane and propeller under the run's conditions; "jsbsim": (b), matched to the run's own
+        propeller, aerodynamics and friction), ``status`` ("ok", "no_liftoff", "not_applicable"), ``s_m`` [m],
+        ``t_s`` [s], ``note`` (why, where not "ok"), ``ds_vs_crossing_pct``, ``dt_vs_crossing_pct`` (against
+        JSBSim's v_LOF crossing), ``ds_vs_liftoff_pct``, ``dt_vs_liftoff_pct`` (against its lift-off) [%]
+    reasons : thrust model -> why its case could not be built ({} where both were)
+    notes : how (b) was read from the run where it is not plain
+    gap_budget : the gap between the matched ODE (b) and JSBSim at the v_LOF crossing split into its causes
+        [m] (``harness.reconcile.compare.gap_budget``), or None with ``gap_budget_why``
+    """
+
+    run: Run = field(repr=False)
+    table: pd.DataFrame
+    reasons: dict[str, str]
+    notes: tuple[str, ...]
+    gap_budget: dict[str, float] | None
+    gap_budget_why: str = ""
+
+    def methods(self, thrust_model: str = "jsbsim") -> pd.DataFrame:
+        """The rows of one thrust model ("document" or "jsbsim"), indexed by method."""
+        return self.table[self.table["thrust_model"] == thrust_model].set_index("method")
+
+
+def compare(run: Run) -> Comparison:
+    """``run`` against every hand method of the document, (a) and (b).
+
+    Each method (Eq. (5), Eq. (15), Eq. (23), Table 3's Euler, the ODEs) is solved twice: (a) for the m-file's
+    aeroplane and propeller under the run's conditions, (b) matched to the run (its propeller's thrust
+    against speed, its aerodynamics and friction as JSBSim flew them); each distance [m] and time [s] is set
+    against JSBSim's v_LOF crossing and its lift-off [%].
+
+    Parameters
+    ----------
+    run : a ``Run`` of ``fly``
+
+    Returns
+    -------
+    Comparison
+
+    Raises
+    ------
+    ValueError : where the run never crossed v_LOF or broke a run check: there is nothing to compare
+    """
+    from harness.reconcile.compare import compare_many, gap_budget, matched_ode_m
+    result = run.result
+    if result.events.get("v_lof_crossing") is None or result.checks.get("broken"):
+        raise ValueError(f"{result.aircraft}: nothing to compare: {result.status}")
+    [got] = compare_many([result])
+    if got.table is None:
+        raise ValueError(got.error or "no hand-method case could be built for this run")
+    budget: dict[str, float] | None = None
+    why = got.reasons.get("jsbsim", "")
+    if got.matched is not None:
+        try:
+            budget = gap_budget(result, got.matched, s_model_m=matched_ode_m(got.table))
+        except (ValueError, RuntimeError) as exc:
+            why = str(exc)
+    return Comparison(run, got.table, dict(got.reasons), tuple(got.notes), budget, why)
+
+
+# -- many take-offs ---------------------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class WhatIf:
+    """A grid (or a sample) of take-offs against the hand methods (``whatif``).
+
+    Attributes
+    ----------
+    frame : one row per case x method: the case's keys, ``method`` (``jsbsim_liftoff``, ``jsbsim_crossing``,
+        ``jsbsim_50ft`` and each hand method), ``thrust_model``, ``status``, ``s_m`` [m], ``t_s`` [s], ...
+    tables : the flight manual's tables (a grid) or the spread's (a sample): title -> DataFrame
+    errors : each hand method's error against JSBSim over the cases (a grid; empty for a sample)
+    figures : title -> PNG bytes
+    failed : (case, why) of each case that did not fly or is no valid take-off
+    notes : the sample's convergence and warnings
+    """
+
+    frame: pd.DataFrame
+    tables: dict[str, pd.DataFrame]
+    errors: pd.DataFrame
+    figures: dict[str, bytes]
+    failed: list[tuple[str, str]]
+    notes: list[str]
+    dists: dict[str, Any] | None = None
+    label_keys: list[str] = field(default_factory=list)
+
+
+def _grid_items(grid: Mapping[str, Any]) -> list[str]:
+    """``{"oat_c": [0, 20, 40], "surface": "concrete,grass"}`` as the command's ``KEY=SPEC`` items."""
+    items = []
+    for key, values in grid.items():
+        spec = values if isinstance(values, str) else ",".join(str(v) for v in values)
+        items.append(f"{key}={spec}")
+    return items
+
+
+def whatif(grid: Mapping[str, Any] | None = None, aircraft: str = DEFAULT_AIRCRAFT, *,
+           sample: Mapping[str, str] | None = None, samples: int | None = None, sampler: str = "lhs",
+           seed: int = 0, units: str = "si", regulatory_wind: bool = False, processes: int | None = None,
+           case_timeout_s: float = CASE_TIMEOUT_S, aircraft_root: str | Path | None = None,
+           script: str | Path | None = None, use_cache: bool = True, keep_timehistories: str | Path | None = None,
+           executor: str = "local", scheduler: str | None = None, **case: Any) -> WhatIf:
+    """Fly a grid or a sample of take-offs and reconcile each with the hand methods.
+
+    Parameters
+    ----------
+    grid : axis -> values, a list (``[0, 1000, 2000]``, ``["concrete", "grass"]``) or the command's text
+        (``"0:2000:500"``); the axes of ``harness whatif --grid`` (``density_altitude_m`` among them)
+    aircraft : as for ``fly``
+    sample : key -> distribution (``{"oat_c": "uniform:0:40"}``, ``harness whatif --sample``), with ``samples``
+    samples, sampler, seed : how many, "lhs", "sobol", "saltelli" or "random", and the seed
+    units : "si" (m) or "us" (ft) in the flight manual's tables
+    use_cache : read a case flown before with the same files, case and code from the cache
+    **case : the keys fixed for every case
+
+    Returns
+    -------
+    WhatIf
+    """
+    from harness.report import whatif as sections
+    from harness.studies.grid import grid_cases, parse_grid
+    from harness.studies.sampling import check_ranges, draw, parse_samples, sample_cases
+    from harness.studies.whatif import aircraft_limits, run_cases
+    if not grid and not sample:
+        raise ValueError("--grid or --sample: give at least one axis or one sampled key")
+    axes = parse_grid(_grid_items(grid)) if grid else {}
+    options: dict[str, Any] = dict(regulatory_wind=regulatory_wind, processes=processes,
+                                   case_timeout_s=case_timeout_s, aircraft_root=aircraft_root,
+                                   keep_timehistories=keep_timehistories, use_cache=use_cache, executor=executor,
+                                   scheduler=scheduler, script=script)
+    dists = None
+    if sample:
+        dists = parse_samples([f"{k}={v}" for k, v in sample.items()])
+        if samples is None:
+            raise ValueError("--samples: give the number of samples N with --sample")
+        clash = sorted(set(dists) & (set(axes) | set(case)))
+        if clash:
+            raise ValueError(f"--sample {clash[0]}: also given by --grid, --set or the case file")
+        if "density_altitude_m" in axes and {"oat_c", "pressure_altitude_m"} & set(dists):
+            raise ValueError("--sample: a density-altitude grid fixes the pressure altitude and OAT of each cell; "
+                             "sample neither with it")
+        if {"mu", "surface"} <= set(dists) | set(axes) | set(case):
+            raise ValueError("--sample mu: mu and surface both given (sampled, on the grid or set); give one")
+        drawn = draw(dists, samples, seed=seed, sampler=sampler)
+        check_ranges(drawn, aircraft_limits(aircraft, aircraft_root, script))
+        cases = sample_cases(dists, drawn, grid_cases(axes, case) if axes else [({}, dict(case))])
+        frame = run_cases(aircraft, cases, **options)
+        frame.attrs.update(axes=list(axes))
+        label_keys = list(axes) + ["sample"] + list(dists)
+    else:
+        frame = run_cases(aircraft, grid_cases(axes, case), **options)
+        frame.attrs.update(axes=list(axes))
+        label_keys = list(axes)
+    failed_rows = frame[(frame.method == "failed") | ((frame.method == "jsbsim_liftoff") & (frame.status != "ok"))]
+    failed = [(", ".join(f"{k} = {r[k]}" for k in label_keys), r["status"]) for _, r in failed_rows.iterrows()]
+    if dists is None:
+        return WhatIf(frame, sections.manual_tables(frame, units), sections.method_errors(frame),
+                      sections.whatif_figures(frame),
+                      failed, [], None, label_keys)
+    tables, notes, pngs = sections.sampled_sections(frame, dists, list(axes), sampler, samples or 0, seed)
+    return WhatIf(frame, tables, pd.DataFrame(), pngs, failed, notes, dict(dists), label_keys)
+
+
+@dataclass(frozen=True)
+class Limit:
+    """The largest value of one key that fits a runway (``limit``): JSBSim's and each hand method's.
+
+    Attributes
+    ----------
+    solve : the key solved for (``mass_kg``, ``pressure_altitude_m``, ``oat_c``, ``headwind_mps``)
+    value : JSBSim's answer, in that key's unit
+    s_m : JSBSim's distance at it [m]
+    methods : method -> {"document": answer or None, "jsbsim": answer or None} ((a) and (b))
+    runs : each JSBSim run of the search (the key's value, its distance, its status)
+    answer : everything, as ``harness limit --json`` prints it
+    """
+
+    solve: str
+    value: float
+    s_m: float
+    methods: dict[str, Any]
+    runs: list[dict[str, Any]]
+    answer: dict[str, Any] = field(repr=False)
+
+
+def limit(solve: str, available_m: float, aircraft: str = DEFAULT_AIRCRAFT, *, distance: str = "liftoff",
+          factor: float = 1.0, case_timeout_s: float = CASE_TIMEOUT_S, aircraft_root: str | Path | None = None,
+          **case: Any) -> Limit:
+    """The largest ``solve`` (mass, pressure altitude, OAT; the strongest tailwind) within ``available_m``.
+
+    Parameters
+    ----------
+    solve : "mass_kg", "pressure_altitude_m", "oat_c" or "headwind_mps"
+    available_m : the runway available [m]
+    distance : "liftoff" (the ground roll) or "50ft" (the distance to the screen height)
+    factor : a factor >= 1 on the distance (a margin)
+    **case : the keys fixed
+
+    Raises
+    ------
+    harness.studies.limit.NoAnswer : nothing in the key's range fits, or everything does
+    """
+    from harness.studies.limit import solve as solve_limit
+    answer = solve_limit(aircraft, solve, available_m, distance, factor, case, case_timeout_s=case_timeout_s,
+                         aircraft_root=aircraft_root)
+    return Limit(answer["solve"], float(answer["value"]), float(answer["s_m"]), answer["methods"], answer["runs"],
+                 answer)
+
+
+# -- against the flight manual -----------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class Validation:
+    """An aircraft against its flight manual's take-off charts and climb tables (``validate``).
+
+    Attributes
+    ----------
+    cells : one row per chart cell (``harness.reconcile.validate.CSV_COLUMNS``): the chart's and JSBSim's
+        ground roll and total over 50 ft [m], their errors [%], the times, the lift-off CAS, the energy check's
+        excess powers [ft/min]; None without a chart
+    summary : worst and mean absolute error per quantity and weight, the cells failed; None without a chart
+    stall_check : how the charts' lift-off speeds compared with the model's stall speed
+    figure : the manual-page heatmaps (PNG bytes), or None
+    climbs : one row per climb-table row (``harness.reconcile.climb_check.CSV_COLUMNS``), or None
+    climb_summary : worst and mean absolute error of the rate of climb [%], or None
+    flights : what was flown and what was read from the cache, in one line
+    """
+
+    aircraft: str
+    cells: pd.DataFrame | None = None
+    summary: dict[str, Any] | None = None
+    stall_check: Any = None
+    figure: bytes | None = field(default=None, repr=False)
+    panels: list[dict[str, Any]] = field(default_factory=list)
+    climbs: pd.DataFrame | None = None
+    climb_summary: dict[str, Any] | None = None
+    flights: str = ""
+
+
+def validate(aircraft: str = DEFAULT_AIRCRAFT, *, charts: Sequence[str | Path] = (),
+             climbs: Sequence[str | Path] = (), processes: int | None = None,
+             case_timeout_s: float = CASE_TIMEOUT_S, aircraft_root: str | Path | None = None,
+             use_cache: bool = True) -> Validation:
+    """Fly ``aircraft`` over every cell of ``charts`` and every row of ``climbs`` (``harness validate``).
+
+    Every file is read and every speed checked before anything flies (a ValueError names the file, the
+    column or row and the reason). A chart is a CSV in ``harness.io.manual_chart``'s format; a climb table
+    the same with ``climb_speed_kias`` and ``rate_of_climb_fpm``.
+
+    Parameters
+    ----------
+    aircraft : as for ``fly``
+    charts : take-off charts: pressure altitude [ft or m], OAT [C], weight [lb or kg], ground roll and
+        total over 50 ft [ft or m], optionally the technique's speeds [KIAS or KCAS] and flaps [deg], a source
+    climbs : climb tables: the same position columns, the climb speed [KIAS or KCAS] and the rate of climb
+        [ft/min or m/s]
+    processes : worker processes (default: all cores)
+    use_cache : read a cell flown before with the same files, case and code from the cache
+
+    Returns
+    -------
+    Validation
+    """
+    from harness.io import figures
+    from harness.reconcile import climb_check
+    from harness.reconcile import validate as val
+    from harness.runner.flightcache import FlightCache
+    from harness.runner.flightplan import FlightPlan
+    from harness.sim.aircraft import get_profile
+    if not charts and not climbs:
+        raise ValueError("give a take-off chart (--chart FILE.csv) or a climb table (--climb FILE.csv), or both")
+    get_profile(aircraft, aircraft_root)
+    cells = val.read_charts(charts) if charts else None
+    table = climb_check.read_tables(climbs) if climbs else None
+    if table is not None:
+        climb_check.payloads(aircraft, table, aircraft_root)        # flaps the profile cannot set: before flying
+    out: dict[str, Any] = {"aircraft": aircraft}
+    if cells is not None:
+        technique = val.profile_technique(aircraft, aircraft_root)
+        out["stall_check"] = val.check_speeds(aircraft, cells, technique, aircraft_root)
+        cache = FlightCache() if use_cache else None
+        plan = FlightPlan(val.flights(aircraft, cells, aircraft_root), processes, case_timeout_s, flight_cache=cache)
+        with plan:
+            results = val.fly(aircraft, cells, processes, case_timeout_s, aircraft_root)
+        flown = sum(plan.flown.values())
+        read = f", {cache.read} read from the cache ({cache.folder})" if cache is not None else " (no cache)"
+        rows = val.cell_rows(cells, results, technique)
+        names = ", ".join(Path(c).name for c in dict.fromkeys(str(c) for c in charts))
+        out.update(cells=rows, summary=val.summary(rows), panels=val.panels(rows),
+                   figure=figures.chart_error_maps(rows, f"{aircraft} against {names} [%]"),
+                   flights=f"flights: {flown} flown{read}")
+    if table is not None:
+        rows = climb_check.fly(aircraft, table, processes, case_timeout_s, aircraft_root)
+        out.update(climbs=rows, climb_summary=climb_check.summary(rows))
+    return Validation(**out)
+
+
+# -- the report ------------------------------------------------------------------------------------------------
+def write_report(out: str | Path, *, aircraft: Iterable[str] | None = None, processes: int | None = None,
+           case_timeout_s: float = CASE_TIMEOUT_S, aircraft_root: str | Path | None = None,
+           use_cache: bool = True) -> Report:
+    """Build the reconciliation report of the default case matrix and write it to ``out`` (``make report``).
+
+    Writes ``out/report.html``, ``report.md`` and ``cases.csv``; returns the ``Report`` (its ``results``, the
+    flights of the matrix; ``answer``, the table the page opens with; ``failed``; ``explanation``).
+
+    Parameters
+    ----------
+    out : the folder written
+    aircraft : the stock aircraft of the class section (default: the report's own list)
+    processes : worker processes (default: all cores)
+    case_timeout_s : wall-clock limit of one case [s]
+    use_cache : read a flight flown before with the same files, case and code from the cache
+    """
+    from harness.report.aircraft_classes import CLASS_AIRCRAFT
+    from harness.report.build import build_report
+    from harness.report.render import write_report
+    from harness.sim.aircraft import get_profile
+    names = tuple(aircraft) if aircraft is not None else CLASS_AIRCRAFT
+    if aircraft is not None and not names:
+        raise ValueError("aircraft: give one or more aircraft names")
+    for a in names:
+        get_profile(a, aircraft_root)
+    rep = build_report(processes=processes, case_timeout_s=case_timeout_s, aircraft_root=aircraft_root,
+                       class_aircraft=names, use_cache=use_cache)
+    write_report(rep, out)
+    return rep

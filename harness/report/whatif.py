@@ -1,0 +1,247 @@
+"""A what-if's tables, figures and page: the flight manual's tables, the hand methods' errors, the spread.
+
+What ``harness whatif`` and ``harness.whatif`` show of a grid or a sample of take-offs
+(``harness.studies.whatif``'s frame): flight-manual tables (rows pressure altitude, columns OAT) of
+JSBSim's ground roll and total over 50 ft when both are on the grid, each hand method's error against
+JSBSim over the grid, the sensitivities and rules of thumb, a sample's spread, and the page itself.
+"""
+from __future__ import annotations
+
+import argparse
+import base64
+import html
+from collections.abc import Iterable, Mapping, Sequence
+from typing import TYPE_CHECKING
+
+import numpy as np
+import pandas as pd
+
+from analytic import LABELS
+from harness.io import figures
+from harness.io.render import CSS, html_table, markdown_table
+from harness.report import answer
+from harness.sim import units
+from harness.studies import spread
+
+if TYPE_CHECKING:
+    from harness.studies.sampling import Dist
+
+UNITS = {"si": ("m", 1.0), "us": ("ft", 1.0 / units.FT_M)}
+
+
+def manual_tables(frame: pd.DataFrame, unit: str = "si") -> dict[str, pd.DataFrame]:
+    """Rows pressure altitude, columns OAT: JSBSim's lift-off and 50 ft distances, if both are axes.
+
+    Other axes (mass, wind, surface) give one table per combination. Empty where the grid has no
+    pressure altitude and OAT axes.
+    """
+    name, factor = UNITS[unit]
+    if not {"pressure_altitude_m", "oat_c"} <= set(frame.attrs.get("axes", ())):
+        return {}
+    others = [k for k in frame.attrs["axes"] if k not in ("pressure_altitude_m", "oat_c")]
+    tables = {}
+    for method, what in (("jsbsim_liftoff", "ground roll (lift-off)"), ("jsbsim_screen_50ft", "total over 50 ft")):
+        rows = frame[frame.method == method]
+        groups = rows.groupby(others, sort=False, observed=True) if others else [((), rows)]
+        for label, group in groups:
+            label = label if isinstance(label, tuple) else (label,)
+            pa_label = "pressure altitude [ft]" if unit == "us" else "pressure altitude [m]"
+            pivot = group.assign(**{pa_label: group.pressure_altitude_m * (1.0 / units.FT_M if unit == "us" else 1.0)})
+            pivot = pivot.pivot_table(index=pa_label, columns="oat_c", values="s_m", aggfunc="first", sort=False)
+            pivot = (pivot * factor).reset_index()
+            pivot.columns = [pa_label] + [f"{c:g} C [{name}]" for c in pivot.columns[1:]]
+            title = f"JSBSim {what} [{name}]" + "".join(f", {k} = {v}" for k, v in zip(others, label))
+            tables[title] = pivot
+    return tables
+
+
+def method_errors(frame: pd.DataFrame) -> pd.DataFrame:
+    """Each hand method's error against JSBSim's v_LOF crossing over the grid: distance and time [%]."""
+    axes = list(frame.attrs.get("axes", ()))
+    # the columns it reads, not every column of every row: a copy of the rows is a copy per case
+    ok = frame.loc[frame.status == "ok", list(dict.fromkeys(axes + ["method", "thrust_model", "s_m", "t_s"]))]
+    cross = ok[ok.method == "jsbsim_v_lof_crossing"].set_index(axes)[["s_m", "t_s"]]
+    hand = ok[ok.method.isin(LABELS)].copy()
+    if hand.empty or cross.empty:
+        return pd.DataFrame()
+    at = cross.reindex(hand.set_index(axes).index)
+    out = {}
+    for quantity, what in (("s_m", "distance"), ("t_s", "time")):
+        hand[what] = 100.0 * (hand[quantity].to_numpy() / at[quantity].to_numpy() - 1.0)
+        g = hand.groupby(["method", "thrust_model"], sort=False, observed=True)[what]
+        out[f"{what} min [%]"] = g.min()
+        out[f"{what} max [%]"] = g.max()
+        out[f"{what} mean |error| [%]"] = g.apply(lambda x: x.abs().mean())
+    out = pd.DataFrame(out).reset_index()
+    out["method"] = out["method"].map(LABELS)
+    return out
+
+
+def answer_section(frame: pd.DataFrame, case_columns: Iterable[str]) -> tuple[pd.DataFrame, list[str], str] | None:
+    """The table the what-if page opens with (``harness.report.answer``), over the what-if's own cases."""
+    columns = [c for c in case_columns if c in frame.columns]
+    if not columns or not (frame["method"] == answer.CROSSING).any():
+        return None
+    jsbsim = answer.errors(frame.loc[frame["status"] == "ok", answer.columns_read(columns)], columns)
+    table = answer.table(jsbsim)
+    n_cases = int((frame["method"] == answer.CROSSING).sum())
+    note = (f"Over the {n_cases} cases of this what-if: each hand method's distance and time to v_LOF against "
+            "JSBSim's v_LOF crossing, (b) with each run's own thrust, aerodynamics and friction, (a) with the "
+            "document's m-file propeller. The flight-manual comparison is the report's (harness report).")
+    return answer.shown(table), answer.sentences(table, n_cases), note
+
+
+#: per what unit each axis's sensitivity is given [SI per unit]
+SENSITIVITY_UNITS = {"density_altitude_m": (1000.0 * units.FT_M, "per 1000 ft of density altitude"),
+                     "pressure_altitude_m": (1000.0 * units.FT_M, "per 1000 ft of pressure altitude"),
+                     "mass_kg": (100.0, "per 100 kg"), "headwind_mps": (units.KT_MPS, "per kt of headwind"),
+                     "slope_deg": (1.0, "per degree of uphill slope"), "oat_c": (10.0, "per 10 C")}
+
+
+def _rule_of_thumb(axis: str, frame: pd.DataFrame) -> str:
+    """The document's section 8 trends (s ~ m^2, s ~ 1/rho^2) and Eq. (12) for wind, at the grid's middle."""
+    from analytic import atmosphere
+    ok = frame[(frame.method == "jsbsim_liftoff") & (frame.status == "ok")]
+    if ok.empty:
+        return ""
+    if axis == "mass_kg":
+        m = float(ok.mass_kg.median())
+        return f"{100.0 * ((m + 100.0) / m) ** 2 - 100.0:+.1f} % (s ~ m^2, section 8)"
+    if axis in ("density_altitude_m", "pressure_altitude_m"):
+        da = float(ok.density_altitude_m.median())
+        ratio = atmosphere.isa_density_kgm3(da) / atmosphere.isa_density_kgm3(da + 1000.0 * units.FT_M)
+        return f"{100.0 * float(ratio) ** 2 - 100.0:+.1f} % (s ~ 1/rho^2, section 8)"
+    if axis == "headwind_mps":
+        return "Eq. (12): (1 - v_W/v_LOF)^2; the 172M manual: -10 % per 9 kt, +10 % per 2 kt of tailwind"
+    return ""
+
+
+def sensitivities(frame: pd.DataFrame) -> pd.DataFrame:
+    """How much JSBSim's lift-off distance and the methods' s_G change per unit of each numeric axis.
+
+    The hand methods end at the run's v_R (a fixed calibrated speed), so they compare with JSBSim's
+    distance to v_R; JSBSim's lift-off comes later on a heavier aeroplane (it needs more lift).
+
+    The slope of ln s against the axis, fitted along that axis with the other axes held (the mean
+    over their combinations), as a relative change per unit (``SENSITIVITY_UNITS``).
+    """
+    axes = [a for a in frame.attrs.get("axes", ()) if a in SENSITIVITY_UNITS]
+    ok = frame[frame.status == "ok"]
+    rows = []
+    for axis in axes:
+        unit, text = SENSITIVITY_UNITS[axis]
+        others = [a for a in frame.attrs["axes"] if a != axis]
+        line = {"axis": text}
+        for method, tm, name in (("jsbsim_liftoff", "jsbsim", "JSBSim lift-off [%]"),
+                                 ("jsbsim_v_lof_crossing", "jsbsim", "JSBSim to v_R [%]"),
+                                 ("ode", "jsbsim", "ODE (b) [%]"), ("eq23", "jsbsim", "Eq. (23) (b) [%]"),
+                                 ("eq23", "document", "Eq. (23) (a) [%]")):
+            rows_m = ok[(ok.method == method) & (ok.thrust_model == tm)]
+            slopes = []
+            for _, g in (rows_m.groupby(others, sort=False, observed=True) if others else [((), rows_m)]):
+                if g[axis].nunique() >= 2:
+                    slopes.append(np.polyfit(g[axis].astype(float), np.log(g["s_m"].astype(float)), 1)[0])
+            line[name] = 100.0 * (np.exp(np.mean(slopes) * unit) - 1.0) if slopes else np.nan
+        line["rule of thumb"] = _rule_of_thumb(axis, frame)
+        rows.append(line)
+    return pd.DataFrame(rows)
+
+
+def whatif_figures(frame: pd.DataFrame) -> dict[str, bytes]:
+    """The distance against density altitude (small multiples), the flight-manual style chart, and each
+    method's error map over the grid: PNG bytes by caption."""
+    axes = list(frame.attrs.get("axes", ()))
+    if (frame["status"] == "ok").sum() == 0:
+        return {}
+    out = {"distance against density altitude: a panel per series, a line per combination of the other axes":
+           figures.whatif_distance_lines(frame, axes, LABELS)}
+    chart = figures.whatif_manual_chart(frame, axes)
+    if chart is not None:
+        out["flight-manual style: JSBSim's ground roll and total over 50 ft against OAT, a line per pressure "
+            "altitude, a panel per mass"] = chart
+    out["each method's error against JSBSim's distance to v_R over the grid"] = figures.whatif_error_map(
+        frame, axes, LABELS)
+    return out
+
+
+def render(frame: pd.DataFrame, tables: Mapping[str, pd.DataFrame], errors: pd.DataFrame,
+           failed: Sequence[tuple[str, str]], aircraft: str, unit: str, pngs: Mapping[str, bytes] | None = None,
+           notes: Sequence[str] = (), dists: Mapping[str, Dist] | None = None, args: argparse.Namespace | None = None,
+           opening: tuple[pd.DataFrame, list[str], str] | None = None) -> tuple[str, str]:
+    over = ", ".join(frame.attrs["axes"]) or "no grid axis"
+    if dists:
+        over += (f"; {args.samples} {args.sampler} samples (seed {args.seed}) of "
+                 + ", ".join(f"{k} ~ {d.kind}{d.params}" for k, d in dists.items()))
+    md = [f"# What-if grid: {aircraft}", "", f"{frame.attrs['n_cases']} cases over {over}; {len(failed)} failed.", ""]
+    page = [f"<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'><title>What-if grid: {html.escape(aircraft)}"
+            f"</title><style>{CSS}</style></head><body><h1>What-if grid: {html.escape(aircraft)}</h1>",
+            f"<p>{html.escape(md[2])}</p>"]
+    if opening is not None:
+        table, said, note = opening
+        md += [f"## {answer.TITLE}", "", markdown_table(table), ""] + [f"- {p}" for p in said] + ["", note, ""]
+        page += [f"<h2>{html.escape(answer.TITLE)}</h2>" + html_table(table),
+                 "<ul>" + "".join(f"<li>{html.escape(p)}</li>" for p in said) + "</ul>", f"<p>{html.escape(note)}</p>"]
+    for note in notes:
+        md += [f"- {note}"]
+        page.append(f"<p class='note'>{html.escape(note)}</p>")
+    if notes:
+        md.append("")
+    sections = dict(tables)
+    sens = sensitivities(frame) if not dists else pd.DataFrame()
+    if not sens.empty:
+        sections["Sensitivities of the distance, fitted over the grid, beside the rules of thumb"] = sens
+    if not errors.empty:
+        sections["Each hand method against JSBSim's distance to the v_LOF crossing, over the grid"] = errors
+    for title, df in sections.items():
+        md += [f"## {title}", "", markdown_table(df), ""]
+        page.append(f"<h2>{html.escape(title)}</h2>" + html_table(df))
+    for i, (caption, png) in enumerate((pngs or {}).items()):
+        md += [f"- figure `whatif_{i}.png`: {caption}", ""]
+        data = base64.b64encode(png).decode("ascii")
+        page.append(f"<figure><img alt='figure {i}' src='data:image/png;base64,{data}'>"
+                    f"<figcaption>{html.escape(caption)}</figcaption></figure>")
+    if failed:
+        md += ["## Failed cases", ""] + [f"- {label}: {why}" for label, why in failed] + [""]
+        page.append("<h2>Failed cases</h2><ul>" + "".join(
+            f"<li class='failed'>{html.escape(label)}: {html.escape(why)}</li>" for label, why in failed) + "</ul>")
+    page.append("</body></html>")
+    return "\n".join(md), "\n".join(page)
+
+
+def sampled_sections(frame: pd.DataFrame, dists: Mapping[str, Dist], grid_axes: Sequence[str], sampler: str,
+                     n_base: int, seed: int) -> tuple[dict[str, pd.DataFrame], list[str], dict[str, bytes]]:
+    """The spread of a sampled what-if: {title: DataFrame}, warnings, figures (issue 11).
+
+    With grid axes, every statistic is per grid cell.
+    """
+    sections, warnings = {}, []
+    cells = frame.groupby(grid_axes, sort=False, observed=True) if grid_axes else [((), frame)]
+    numeric = [k for k in dists if k != "surface"] + (["surface"] if "surface" in dists else [])
+    for label, cell in cells:
+        label = label if isinstance(label, tuple) else (label,)
+        where = "".join(f", {k} = {v}" for k, v in zip(grid_axes, label))
+        sections[f"Distances over the samples{where} [m]: mean, sd, percentiles with "
+                 f"{100 * spread.CONFIDENCE:g} % bootstrap intervals"] = spread.percentile_table(cell, seed)
+        sections[f"How often each hand method is conservative{where}: longer than JSBSim"] = (
+            spread.conservative_share(cell))
+        sections[f"Rank correlation of each sampled key with JSBSim's lift-off distance{where}"] = (
+            spread.rank_correlations(cell, numeric))
+        if sampler == "saltelli":
+            sobol = spread.sobol_indices(cell, list(dists), n_base)
+            if sobol is not None:
+                sections[f"Sobol indices of JSBSim's lift-off distance{where} (SALib, Saltelli design)"] = sobol
+            else:
+                warnings.append(f"no Sobol indices{where}: a sample failed, and the Saltelli design needs all")
+        p95, half, change, ok, needed = spread.convergence(cell)
+        text = (f"P95 of JSBSim's lift-off{where}: {p95:.1f} m from all {cell['sample'].nunique()} samples, "
+                f"{half:.1f} m from the first half ({100 * change:.2f} %)")
+        warnings.append(text + (f": converged (under 0.5 %); it needed about {needed} samples." if ok and needed
+                                else ": NOT converged (0.5 % needed); take more samples."))
+    pngs = {}
+    if (frame["status"] == "ok").any():
+        pairs = [p for p in spread.quantities(frame)
+                 if p[0].startswith("jsbsim") or p[0] in ("ode", "eq23", "eq5")]
+        pngs = {"histograms of the distances over the samples: JSBSim and the hand methods":
+                figures.sample_histograms(frame, pairs, LABELS),
+                "empirical CDFs of the same distances": figures.sample_ecdfs(frame, pairs, LABELS)}
+    return sections, warnings, pngs
