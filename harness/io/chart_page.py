@@ -12,25 +12,27 @@ quantity's error [%]; pressure altitudes and weights are shown in the chart's un
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
-from typing import TYPE_CHECKING
+from typing import Any
 
-import matplotlib
+import numpy as np
+import pandas as pd
+from matplotlib.figure import Figure
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-import pandas as pd  # noqa: E402
-
-from harness.sim import units  # noqa: E402
-
-if TYPE_CHECKING:
-    from matplotlib.figure import Figure
+from harness.sim import units
 
 #: error column -> what it is, as a panel names it
 QUANTITIES: dict[str, str] = {"ground_roll_error_pct": "ground roll", "total_error_pct": "total over 50 ft"}
 #: the colour scale's half range never below this [%]: a model within a few tenths is not painted as far off
 MIN_SCALE_PCT = 5.0
 
+
+
+def subplots(nrows: int = 1, ncols: int = 1, *, figsize: tuple[float, float] | None = None,
+             layout: str | None = None, **subplot_kw: Any) -> tuple[Figure, Any]:
+    """A figure and its axes without pyplot: no global backend, nothing kept open, so a notebook that calls
+    the harness keeps its own (inline) backend. ``matplotlib.pyplot.subplots``'s arguments."""
+    fig = Figure(figsize=figsize, layout=layout)
+    return fig, fig.subplots(nrows, ncols, **subplot_kw)
 
 def chart_pages(cells: pd.DataFrame,
                 quantities: Sequence[str] = tuple(QUANTITIES)) -> dict[tuple[float, str], pd.DataFrame]:
@@ -69,7 +71,7 @@ def chart_error_map_figure(cells: pd.DataFrame, title: str,
     """
     pages = chart_pages(cells, tuple(quantities))
     weights = sorted({w for w, _ in pages})
-    fig, axes = plt.subplots(len(weights), len(quantities), squeeze=False,
+    fig, axes = subplots(len(weights), len(quantities), squeeze=False,
                              figsize=(4.6 * len(quantities), 0.9 + 0.45 * max(len(g) for g in pages.values())
                                       * len(weights) + 0.6 * len(weights)))
     for i, weight in enumerate(weights):

@@ -1,4 +1,4 @@
-"""The report's figures (matplotlib, Agg), each returned as PNG bytes.
+"""The report's figures (matplotlib, without pyplot), each returned as PNG bytes.
 
 Every figure takes the numbers the analytic and harness APIs returned; none computes a
 result of its own beyond what it plots.
@@ -16,15 +16,12 @@ import matplotlib.lines
 import matplotlib.patches
 import matplotlib.text
 import matplotlib.ticker
+import numpy as np
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-
-from analytic import euler, ode_reference  # noqa: E402
-from analytic.methods import ode_time_history  # noqa: E402
-from harness.io.chart_page import chart_error_map_figure  # noqa: E402
-from harness.sim import units  # noqa: E402
+from analytic import euler, ode_reference
+from analytic.methods import ode_time_history
+from harness.io.chart_page import chart_error_map_figure, subplots
+from harness.sim import units
 
 if TYPE_CHECKING:
     import pandas as pd
@@ -83,7 +80,6 @@ def _png(fig: Figure) -> bytes:
     # no Software tag: the report must not carry any URL, not even inside an image
     fig.savefig(buf, format="png", dpi=DPI, bbox_inches="tight", metadata={"Software": None})
     smallest = _smallest_text_pt(fig)          # after the drawing: the tick labels exist now
-    plt.close(fig)
     return _with_text_chunk(buf.getvalue(), TEXT_KEY, f"{smallest:.2f}")
 
 
@@ -98,7 +94,7 @@ def time_histories(result: RunResult, matched: Takeoff, document: Takeoff, euler
     df = result.timehistory
     end = result.events["screen_50ft"]["t_s"] if result.events["screen_50ft"] else df["t_s"].max()
     roll = df[(df["t_s"] >= 0) & (df["t_s"] <= end)]
-    fig, (ax_v, ax_s) = plt.subplots(2, 1, figsize=(8, 7), sharex=True)
+    fig, (ax_v, ax_s) = subplots(2, 1, figsize=(8, 7), sharex=True)
     ax_v.plot(roll["t_s"], roll["vg_mps"], color="black", lw=2, label=f"JSBSim {result.aircraft}")
     ax_s.plot(roll["t_s"], roll["s_m"], color="black", lw=2, label=f"JSBSim {result.aircraft}")
     for case, tag, style in ((matched, "(b) JSBSim thrust", "-"), (document, "(a) m-file thrust", "--")):
@@ -127,7 +123,7 @@ def time_histories(result: RunResult, matched: Takeoff, document: Takeoff, euler
 
 def forces_against_speed(result: RunResult, document: Takeoff, matched: Takeoff) -> bytes:
     """T, D, F_f and the excess thrust over ground speed; the constant excess Eq. (5) assumes."""
-    fig, axes = plt.subplots(1, 2, figsize=(MAX_WIDTH_IN, 4.5), sharey=True)
+    fig, axes = subplots(1, 2, figsize=(MAX_WIDTH_IN, 4.5), sharey=True)
     for ax, case, title in ((axes[0], document, "(a) document: m-file thrust"),
                             (axes[1], matched, f"(b) matched to JSBSim {result.aircraft}")):
         v = np.linspace(0.0, float(case.v_ground_lof_mps), 200)
@@ -153,7 +149,7 @@ def forces_against_speed(result: RunResult, document: Takeoff, matched: Takeoff)
 
 def thrust_curves(runs: Iterable[RunResult], document: Takeoff) -> bytes:
     """Thrust over airspeed: the m-file model against the JSBSim propellers."""
-    fig, ax = plt.subplots(figsize=(7, 4.5))
+    fig, ax = subplots(figsize=(7, 4.5))
     v_air = np.linspace(0.0, float(document.v_lof_tas_mps), 200)
     ax.plot(v_air, document.thrust(v_air - document.headwind_mps, document.headwind_mps, document.rho_kgm3),
             color="black", lw=2, label="m-file model (document), T = eta P / (v_G + v_Jet/2)")
@@ -177,7 +173,7 @@ def ground_roll_bars(labels: Sequence[str], values_m: Sequence[float], colors: S
 
 def ground_roll_bars_figure(labels: Sequence[str], values_m: Sequence[float], colors: Sequence[str], poh_m: float,
                             title: str) -> Figure:
-    fig, ax = plt.subplots(figsize=(9, 4.5))
+    fig, ax = subplots(figsize=(9, 4.5))
     x = np.arange(len(labels))
     ax.bar(x, values_m, color=colors)
     top = max(np.nanmax(values_m), poh_m)
@@ -204,7 +200,7 @@ def euler_convergence(case: Takeoff, steps_s: Sequence[float]) -> tuple[bytes, N
 def euler_convergence_figure(case: Takeoff, steps_s: Sequence[float]) -> tuple[Figure, NDArray[np.float64]]:
     ref = float(ode_reference(case).s_m)
     errors = np.array([abs(float(euler(case, dt_s=dt).s_m) - ref) for dt in steps_s])
-    fig, ax = plt.subplots(figsize=(6, 4.5))
+    fig, ax = subplots(figsize=(6, 4.5))
     ax.loglog(steps_s, errors, "o-", label="Euler (Table 3), interpolated end")
     ax.loglog(steps_s, errors[0] * np.asarray(steps_s) / steps_s[0], "k--", lw=0.8, label="first order: error ~ dt")
     # one plain label per step flown; matplotlib's minor log labels (2x10^-2, 3x10^-2, ...) ran into each other
@@ -229,7 +225,7 @@ def distance_vs_density_altitude(frame: pd.DataFrame, title: str, methods: Seque
     """
     labels = labels or {}
     offsets = sorted(frame["isa_offset_k"].unique())
-    fig, axes = plt.subplots(1, len(offsets), figsize=(min(5.4 * len(offsets), MAX_WIDTH_IN), 4.5), sharey=True,
+    fig, axes = subplots(1, len(offsets), figsize=(min(5.4 * len(offsets), MAX_WIDTH_IN), 4.5), sharey=True,
                              squeeze=False)
     ok = frame[frame["status"] == "ok"]
     for ax, off in zip(axes[0], offsets):
@@ -359,7 +355,7 @@ def whatif_distance_lines_figure(frame: pd.DataFrame, axes: Sequence[str], label
     others = [a for a in axes if a != along]
     colour_axis, rest = (others[0], others[1:]) if others else (None, [])
     names = {m: labels.get(m, m) for m, _, _ in WHATIF_SERIES}
-    fig, panels = plt.subplots(2, 3, figsize=(MAX_WIDTH_IN, 7.4), sharex=True, sharey=True, layout="constrained")
+    fig, panels = subplots(2, 3, figsize=(MAX_WIDTH_IN, 7.4), sharex=True, sharey=True, layout="constrained")
     colours, shown, every, held = {}, [None], [None], {}
     for ax, (method, tm, title) in zip(panels.flat, WHATIF_SERIES):
         rows = ok[(ok["method"] == method) & (ok["thrust_model"] == tm)]
@@ -414,7 +410,7 @@ def whatif_manual_chart_figure(frame: pd.DataFrame, axes: Sequence[str]) -> Figu
     altitudes = _spread_values(ok["pressure_altitude_m"].unique())
     every_altitude = sorted(ok["pressure_altitude_m"].unique())
     colours = _line_colours(altitudes)
-    fig, panels = plt.subplots(2, len(masses), figsize=(min(MAX_WIDTH_IN, 4.0 + 3.2 * len(masses)), 7.4),
+    fig, panels = subplots(2, len(masses), figsize=(min(MAX_WIDTH_IN, 4.0 + 3.2 * len(masses)), 7.4),
                                sharex=True, sharey="row", squeeze=False, layout="constrained")
     for col, mass in enumerate(masses):
         part = ok if mass is None else ok[ok["mass_kg"] == mass]
@@ -466,7 +462,7 @@ def whatif_error_map(frame: pd.DataFrame, axes: Sequence[str], labels: Mapping[s
     x_axis, y_axis = axes[0], axes[1] if len(axes) > 1 else None
     keys = [x_axis] + ([y_axis] if y_axis else [])
     cross = ok[ok["method"] == "jsbsim_v_lof_crossing"].groupby(keys, observed=True)["s_m"].mean()
-    fig, panels = plt.subplots(2, 2, figsize=(MAX_WIDTH_IN, 7.6), squeeze=False)
+    fig, panels = subplots(2, 2, figsize=(MAX_WIDTH_IN, 7.6), squeeze=False)
     for ax, (m, tm) in zip(panels.flat, methods):
         s = ok[(ok["method"] == m) & (ok["thrust_model"] == tm)].groupby(keys, observed=True)["s_m"].mean()
         err = 100.0 * (s / cross.reindex(s.index) - 1.0)
@@ -499,7 +495,7 @@ MAX_RUN_TICKS = 12
 def nightly_trends(series: pd.DataFrame, title: str) -> bytes:
     """Each headline figure over the nightly history: one panel per figure, a line per case."""
     names = list(dict.fromkeys(series["figure"]))
-    fig, axes = plt.subplots(len(names), 1, figsize=(9, 2.4 * len(names)), squeeze=False, sharex=True)
+    fig, axes = subplots(len(names), 1, figsize=(9, 2.4 * len(names)), squeeze=False, sharex=True)
     for ax, name in zip(axes[:, 0], names):
         for case, part in series[series.figure == name].groupby("case_id", sort=False):
             ax.plot(part["run_id"], part["value"], "o-", ms=3, label=case)
@@ -535,7 +531,7 @@ def sample_histograms(frame: pd.DataFrame, pairs: Sequence[tuple[str, str]], lab
     series = list(_sample_series(frame, pairs, labels))
     cols = 2
     rows = (len(series) + 1) // cols
-    fig, axes = plt.subplots(rows, cols, figsize=(10, 2.6 * rows), squeeze=False)
+    fig, axes = subplots(rows, cols, figsize=(10, 2.6 * rows), squeeze=False)
     for ax, (name, s) in zip(axes.flat, series):
         ax.hist(s, bins=min(50, max(10, len(s) // 20)), color="C0", alpha=0.8)
         ax.axvline(np.percentile(s, 95), color="black", ls="--", lw=0.8, label="P95")
@@ -550,7 +546,7 @@ def sample_histograms(frame: pd.DataFrame, pairs: Sequence[tuple[str, str]], lab
 
 def sample_ecdfs(frame: pd.DataFrame, pairs: Sequence[tuple[str, str]], labels: Mapping[str, str]) -> bytes:
     """The empirical CDFs of the same distances on one axes."""
-    fig, ax = plt.subplots(figsize=(9, 5))
+    fig, ax = subplots(figsize=(9, 5))
     for name, s in _sample_series(frame, pairs, labels):
         x = np.sort(s)
         ax.step(x, np.arange(1, len(x) + 1) / len(x), where="post", label=name,
@@ -583,7 +579,7 @@ def class_bands(table: pd.DataFrame, labels: Mapping[str, str] | None = None) ->
     aircraft = list(dict.fromkeys(table["aircraft"]))
     cols = min(3, len(methods))
     rows = -(-len(methods) // cols)
-    fig, axes = plt.subplots(rows, cols, figsize=(MAX_WIDTH_IN, rows * (0.42 * len(aircraft) + 1.9)), sharey=True,
+    fig, axes = subplots(rows, cols, figsize=(MAX_WIDTH_IN, rows * (0.42 * len(aircraft) + 1.9)), sharey=True,
                              squeeze=False)
     y = np.arange(len(aircraft))
     for ax, method in zip(axes.flat, methods):
