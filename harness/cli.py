@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import platform
 import sys
 from collections.abc import Sequence
 
@@ -49,8 +50,23 @@ def _aircraft_options(p: argparse.ArgumentParser, what: str = "fly") -> None:
                         "searched first: your own aircraft, or your own copy of the project's")
 
 
+def version_line() -> str:
+    """``harness --version``: the harness's version (pyproject.toml's, ``harness._version``) and the jsbsim
+    and Python it runs on, as a bug report needs them."""
+    from importlib import metadata
+
+    from harness import __version__
+    try:
+        jsbsim = metadata.version("jsbsim")
+    except metadata.PackageNotFoundError:
+        jsbsim = "not installed"
+    return f"harness {__version__} (jsbsim {jsbsim}, Python {platform.python_version()})"
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="harness", description=__doc__.splitlines()[0])
+    parser.add_argument("--version", action="version", version=version_line(),
+                        help="print the version of the harness, and of the jsbsim and Python it runs on, and exit")
     sub = parser.add_subparsers(dest="command", required=True)
     hand = sub.add_parser("hand", help="every hand method of the document on one case")
     _case_options(hand)

@@ -46,6 +46,10 @@ def test_wheel_runs_outside_the_checkout(tmp_path, sheet_flights):
     where = _run(str(python), "-c", "import harness.sim.paths as p; print(p.JSBSIM_ROOT, p.CHECKOUT)", cwd=away)
     assert where.stdout.split() == [str(purelib / "harness" / "jsbsim_root"), "None"], where   # the wheel's data
     harness = str(venv / "bin" / "harness")
+    # outside the checkout the version comes from the wheel's metadata alone (harness/_version.py)
+    from harness import __version__
+    got = _run(harness, "--version", cwd=away)
+    assert got.returncode == 0 and got.stdout.startswith(f"harness {__version__} (jsbsim "), got
     got = _run(harness, "run", "--aircraft", "c172m", "--out", "out", cwd=away)
     assert got.returncode == 0, got.stderr
     assert (away / "out" / "run.json").is_file()

@@ -22,7 +22,9 @@ def test_readme_names_every_option_of_every_command():
     from harness.cli import build_parser
     parser = build_parser()
     sub = next(a for a in parser._actions if isinstance(a, argparse._SubParsersAction))
-    missing = []
+    # the options of `harness` itself (--version), then each subcommand's
+    missing = [o for action in parser._actions for o in action.option_strings
+               if o.startswith("--") and o != "--help" and f"harness {o}" not in README]
     for name, p in sub.choices.items():
         if f"harness {name}" not in README:
             missing.append(f"harness {name}")
