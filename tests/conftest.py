@@ -20,7 +20,8 @@ def _private_cache(tmp_path_factory):
 
 #: test files that read the same flights: one xdist group, so that one worker flies them once for both
 #: (``make test`` runs ``--dist loadgroup``; every other file is a group of its own, as ``--dist loadfile``)
-SHARED_FLIGHTS = {"test_c172m_sheets.py": "sheets", "test_install.py": "sheets", "test_validate.py": "sheets"}
+SHARED_FLIGHTS = {"test_c172m_sheets.py": "sheets", "test_install.py": "sheets", "test_validate.py": "sheets",
+                  "test_nightly.py": "nightly", "test_workflow.py": "nightly"}
 
 
 def pytest_collection_modifyitems(items):
@@ -43,3 +44,20 @@ def sheet_flights(tmp_path_factory):
     with FlightPlan(sheets.flights(aircraft=aircraft), processes=2, flight_cache=FlightCache(folder / "flights")):
         section = sheets.build(aircraft=aircraft)
     return section, folder
+
+
+@pytest.fixture(scope="session")
+def ci_nightly(tmp_path_factory):
+    """The committed suite on the committed baseline, flown once, as the CI recipes run it: the one
+    ``harness nightly`` line of ``.github/workflows/nightly.yml`` (``tests/ci_recipes.py``; the GitLab
+    block of ``docs/ci.md`` must give the same line), run in an empty folder that stands for the job's
+    checkout, so that its relative paths (history, JUnit file, page) land there. ``tests/test_nightly.py``
+    checks what it finds, ``tests/test_workflow.py`` that the recipes' paths are the files it wrote.
+
+    Returns (the workspace, the arguments as run, the ``CompletedProcess``).
+    """
+    import ci_recipes
+    import clirun
+    workspace = tmp_path_factory.mktemp("ci-workspace")
+    args = ci_recipes.nightly_commands(workspace)["github"]
+    return workspace, args, clirun.run(args, cwd=workspace, timeout=900)

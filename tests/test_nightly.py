@@ -14,6 +14,7 @@ import sys
 import time
 import xml.etree.ElementTree as ET
 
+import ci_recipes
 import clirun
 import numpy as np
 import pandas as pd
@@ -315,13 +316,15 @@ def test_history_prints_and_plots_a_figure(small, tmp_path):
 # --- the committed suite on the committed baseline ---------------------------------------------
 
 @pytest.mark.jsbsim
-def test_the_committed_suite_passes_on_the_committed_baseline(tmp_path):
-    got = clirun.run(["nightly", "--history", str(tmp_path / "h.sqlite"), "--out", str(tmp_path / "out"),
-                                "--junit", str(tmp_path / "j.xml")], timeout=900)
+def test_the_committed_suite_passes_on_the_committed_baseline(ci_nightly):
+    # flown as the CI recipes run it (tests/conftest.py): no --suite, no --baseline, so the committed ones
+    workspace, args, got = ci_nightly
+    assert ci_recipes.option(args, "--suite") is None and ci_recipes.option(args, "--baseline") is None
     assert got.returncode == 0, got.stderr[-3000:]
-    tests, failures, _ = junit_failures(tmp_path / "j.xml")
+    junit = ci_recipes.resolve(ci_recipes.option(args, "--junit"), workspace)
+    tests, failures, _ = junit_failures(junit)
     assert failures == 0 and tests > 1000
-    root = ET.parse(tmp_path / "j.xml").getroot()
+    root = ET.parse(junit).getroot()
     # no known failure is left in the suite (issue 7 closed its 50 ft band)
     assert int(root.find("testsuite").get("skipped")) == 0
 
