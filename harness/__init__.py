@@ -9,6 +9,7 @@ under ``harness`` is internal and may change between releases.
 >>> run = harness.fly("c172m", mass_kg=1043, oat_c=30, pressure_altitude_m=1500)   # doctest: +SKIP
 >>> harness.compare(run).methods("jsbsim")[["s_m", "ds_vs_crossing_pct"]]           # doctest: +SKIP
 """
+from harness._version import __version__ as __version__
 from harness.api import (
     Comparison,
     Limit,
