@@ -16,6 +16,7 @@ from typing import Any
 
 import numpy as np
 import pandas as pd
+from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
 from harness.sim import units
@@ -32,6 +33,7 @@ def subplots(nrows: int = 1, ncols: int = 1, *, figsize: tuple[float, float] | N
     """A figure and its axes without pyplot: no global backend, nothing kept open, so a notebook that calls
     the harness keeps its own (inline) backend. ``matplotlib.pyplot.subplots``'s arguments."""
     fig = Figure(figsize=figsize, layout=layout)
+    FigureCanvasAgg(fig)            # the canvas that measures text and writes PNG, this figure's own
     return fig, fig.subplots(nrows, ncols, **subplot_kw)
 
 def chart_pages(cells: pd.DataFrame,
