@@ -12,6 +12,7 @@ arguments, SI with the unit in the name (``mass_kg=1043``, ``pressure_altitude_m
 ``whatif(grid, ...)``  a grid (or a sample) of take-offs against the hand methods: a ``WhatIf``
 ``limit(...)``         the largest mass (or altitude, OAT, tailwind) a runway allows: a ``Limit``
 ``validate(...)``      an aircraft over a flight manual's take-off charts and climb tables: a ``Validation``
+``calibrate(...)``     a base aircraft calibrated on one row of its manual's chart: a ``Calibrated`` folder
 ``write_report(out)``  the reconciliation report of the default case matrix, written to ``out`` (named
                        so because ``harness.report`` is the package of its sections)
 =====================  ==================================================================================
@@ -22,7 +23,7 @@ failing a run raises ``RuntimeError`` (exit 1). A take-off that flew but did not
 """
 from __future__ import annotations
 
-from collections.abc import Iterable, Mapping, Sequence
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
@@ -38,8 +39,8 @@ if TYPE_CHECKING:
     from harness.report.core import Report
     from harness.sim.timehistory import RunResult
 
-__all__ = ["Comparison", "Limit", "Run", "Validation", "WhatIf", "compare", "fly", "hand", "limit", "validate",
-           "whatif", "write_report"]
+__all__ = ["Calibrated", "Comparison", "Limit", "Run", "Validation", "WhatIf", "calibrate", "compare", "fly", "hand",
+           "limit", "validate", "whatif", "write_report"]
 
 
 # -- one case by the hand methods -----------------------------------------------------------------------------
@@ -489,6 +490,71 @@ def validate(aircraft: str = DEFAULT_AIRCRAFT, *, charts: Sequence[str | Path] =
         rows = climb_check.fly(aircraft, table, processes, case_timeout_s, aircraft_root)
         out.update(climbs=rows, climb_summary=climb_check.summary(rows))
     return Validation(**out)
+
+
+@dataclass(frozen=True)
+class Calibrated:
+    """A project aircraft folder written by ``calibrate``.
+
+    Attributes
+    ----------
+    folder : the folder written (``takeoff.toml``, ``calibration.json``, ``README.md``)
+    record : the calibration record: ``constants`` (k_T [-], v_R [m/s CAS and kt CAS] at its mass [kg], q_R
+        [deg/s], theta_R [deg] for the generic pilot), ``fitted``, ``residuals`` (the row's errors [%], the
+        lift-off speed [kt CAS]), ``fit`` (tolerances, evaluations, the worst error in units of its tolerance,
+        ``within_tolerances``), ``row`` and ``base`` (files, hashes, sources), ``derived``
+    """
+
+    folder: Path
+    record: dict[str, Any] = field(repr=False)
+
+    @property
+    def within_tolerances(self) -> bool:
+        """The fit met the row's tolerances (ground roll 3 %, total 5 %, lift-off speed 1 kt)."""
+        return bool(self.record["fit"]["within_tolerances"])
+
+
+def calibrate(base: str, chart: str | Path, name: str, *, out: str | Path | None = None,
+              speeds: str | Path | None = None, airspeed_calibration: str | None = None,
+              flaps_cmd_norm: float | None = None, mtow_lb: float | None = None,
+              temperature_correction: str | None = None, start: tuple[float, float, float] | None = None,
+              max_evaluations: int | None = None, aircraft_root: str | Path | None = None, replace: bool = False,
+              say: Callable[[str], None] | None = None, progress: Callable[[str], None] | None = None) -> Calibrated:
+    """Calibrate ``base`` on one row of its manual's take-off chart and write the aircraft folder ``name``.
+
+    Three constants are fitted on the row alone (``harness.sim.calibration``): k_T, the propellers' thrust
+    factor; v_R, the rotation speed; and q_R, the pilot's pitch rate (the project's pilot) or theta_R, the
+    commanded rotation attitude (the generic pilot, whose climb-out attitude is measured on the model).
+
+    Parameters
+    ----------
+    base : the JSBSim aircraft calibrated (a jsbsim package model or one of the project's; never copied)
+    chart : one row of the manual's take-off chart (``harness.io.manual_chart``'s CSV: one weight [lb or kg],
+        one pressure altitude [ft or m], its temperatures [C], a source per row)
+    name : the new aircraft's folder name
+    out : where the folder is written (default the project's ``aircraft/``)
+    speeds : the technique by weight, CSV ``weight_lb, liftoff_kias, speed_50ft_kias, source``
+    airspeed_calibration : the manual whose KIAS-to-KCAS table (``reference/airspeed_calibration.csv``) applies
+    flaps_cmd_norm : the model's flap command for the chart's flaps [0..1]
+    mtow_lb : the maximum take-off weight [lb]
+    temperature_correction : "lycoming", to add Lycoming's power correction for temperature
+    start : the fit's start (k_T, v_R [kt CAS], q_R [deg/s] or theta_R [deg])
+    max_evaluations : the fit's limit of row flights
+    replace : write over an existing folder
+    say, progress : callables that hear each line of what the command prints, and each evaluation
+
+    Raises
+    ------
+    ValueError : bad input, nothing written
+    harness.studies.calibrate.FitFailed : the fit did not converge, nothing written
+    """
+    from harness.studies.recipe import calibrate as recipe
+    record, folder = recipe(base, chart, name, out=out, speeds_path=speeds,
+                            airspeed_calibration=airspeed_calibration, flaps_cmd_norm=flaps_cmd_norm, mtow_lb=mtow_lb,
+                            temperature_correction=temperature_correction, start=start,
+                            max_evaluations=max_evaluations, aircraft_root=aircraft_root, replace=replace,
+                            say=say or (lambda line: None), progress=progress)
+    return Calibrated(folder, record)
 
 
 # -- the report ------------------------------------------------------------------------------------------------

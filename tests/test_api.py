@@ -124,3 +124,12 @@ def test_run_plot_draws_speed_and_height_with_the_events(builtin):
     assert top.get_xlabel() == "" and bottom.get_xlabel().startswith("distance from brake release [m]")
     marked = [line.get_xdata()[0] for line in top.lines if line.get_linestyle() == "-" and len(line.get_xdata()) == 2]
     assert any(x == pytest.approx(run.ground_roll_m) for x in marked)
+
+
+def test_calibrate_refuses_a_chart_without_its_ground_roll_and_writes_nothing(tmp_path):
+    """harness.calibrate checks its input before anything flies (harness.io.manual_chart: a missing column)."""
+    chart = tmp_path / "row.csv"
+    chart.write_text("pressure_altitude_ft,oat_c,weight_lb,total_50ft_ft,source\n0,15,2300,1525,test row\n")
+    with pytest.raises(ValueError, match="missing column: ground_roll"):
+        harness.calibrate("c172m", chart, "new", out=tmp_path / "out")
+    assert not (tmp_path / "out").exists()

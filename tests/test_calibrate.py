@@ -17,13 +17,13 @@ import pandas as pd
 import pytest
 
 from harness.cli import main
-from harness.commands.calibrate import CLIMB_ATTITUDE_SETTLED_DEG, climb_attitude_deg
 from harness.io.manual_chart import read_chart
 from harness.sim import units
 from harness.sim.aircraft import get_profile
 from harness.sim.calibration import Calibration, calibrated_propellers
 from harness.sim.profiles import ProfileError
 from harness.studies import calibrate as cal
+from harness.studies.recipe import CLIMB_ATTITUDE_SETTLED_DEG, climb_attitude_deg
 
 REPO = Path(__file__).resolve().parents[1]
 C172S_ROW = REPO / "reference" / "poh_c172s_takeoff_sea_level.csv"

@@ -297,7 +297,7 @@ def fit(name: str, aircraft_root: Path, row: Row, start: tuple[float, float, flo
 
     The neutral start: k_T 1, v_R the manual's lift-off speed, and q_R 5 deg/s (the project's pilot) or
     theta_R ``theta_start_deg`` (the generic pilot: the attitude of the model's lift curve at the lift-off
-    speed, ``commands.calibrate.rotation_attitude_deg``).
+    speed, ``harness.studies.recipe.rotation_attitude_deg``).
     """
     technique, profile = resolved(name, aircraft_root)
     pilot = "generic" if profile.pilot == "generic" else "own"

@@ -1,0 +1,181 @@
+"""The whole calibration recipe of ``harness calibrate`` and ``harness.calibrate``: derive, fit, settle, write.
+
+From a base aircraft and one row of its manual's take-off chart to a project aircraft folder
+(``harness.studies.calibrate`` fits the three constants and writes the folder): the trial folder, the row's
+stall check, the generic pilot's derived rotation start and climb-out attitude, the fit (again at the
+measured climb attitude until it settles), the record, and the folder written all or nothing.
+"""
+from __future__ import annotations
+
+import shlex
+import shutil
+import tempfile
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+import pandas as pd
+
+from analytic.atmosphere import G0_MPS2, RHO_SL_KGM3, isa_temperature_c
+from harness.sim import units
+from harness.sim.calibration import Calibration
+from harness.studies import calibrate as cal
+
+SPEED_COLUMNS = ("weight_lb", "liftoff_kias", "speed_50ft_kias", "source")
+#: the climb attitude is measured again at the fitted constants, and the fit run again from them, while it
+#: moves by more than this [deg]
+CLIMB_ATTITUDE_SETTLED_DEG = 0.2
+
+
+def read_speeds(path: str | Path) -> pd.DataFrame:
+    """A manual's technique by weight (``reference/poh_*_speeds_by_weight.csv``); ValueError naming the column."""
+    try:
+        df = pd.read_csv(path)
+    except (OSError, pd.errors.ParserError, pd.errors.EmptyDataError) as exc:
+        raise ValueError(f"--speeds: {path} cannot be read ({exc})") from None
+    missing = [c for c in SPEED_COLUMNS if c not in df]
+    if missing:
+        raise ValueError(f"--speeds: {path}: missing column {missing[0]} (expected {', '.join(SPEED_COLUMNS)})")
+    for c in SPEED_COLUMNS[:3]:
+        values = pd.to_numeric(df[c], errors="coerce")
+        if values.isna().any() or (values <= 0).any():
+            raise ValueError(f"--speeds: {path}: {c}: every value must be a number > 0")
+    return df
+
+
+
+
+def rotation_attitude_deg(name: str, root: Path, mass_kg: float, v_liftoff_cas_mps: float) -> float:
+    """The attitude at which the model's lift carries ``mass_kg`` at the manual's lift-off speed [deg].
+
+    The generic pilot rotates to a commanded attitude, which sets its lift-off speed more than v_R or q_R can.
+    Derived here from the model's own lift curve (measured in the air at the take-off flaps) and the manual's
+    lift-off speed, C_L = 2 m g / (rho_0 S v^2), Eq. (14): the fit's start for theta_R, which the fit then
+    moves (on the main wheels the pilot holds the attitude below its command).
+    """
+    from harness.sim.probe import alpha_for_cl
+    from harness.sim.session import Session
+    with Session(name, aircraft_root=root) as session:
+        alpha, cl, _ = session.lift_curve()
+        wing_area_m2 = session.model.wing_area_m2
+    cl_liftoff = 2.0 * mass_kg * G0_MPS2 / (RHO_SL_KGM3 * wing_area_m2 * v_liftoff_cas_mps ** 2)
+    return alpha_for_cl(alpha, cl, cl_liftoff)
+
+
+def climb_attitude_deg(name: str, root: Path, mass_kg: float, v_screen_cas_mps: float, pressure_altitude_m: float,
+                       calibration: Calibration) -> float:
+    """The model's attitude in the steady climb at the manual's speed at 50 ft, take-off flaps [deg].
+
+    The generic pilot climbs out at a fixed attitude (8 deg by default) and trims the speed by a slow
+    speed hold: at a climb attitude the model cannot hold at the 50 ft speed, it reaches the screen some
+    knots fast and spends the energy of those knots on the way (c172r: 64 KCAS at 50 ft for the manual's
+    60.6). The pilot of a manual's short-field take-off flies the attitude of that speed: measured here as
+    the mean attitude of the model's own steady climb at it (``harness.sim.climb.measure_climb``, 100 to
+    650 ft), at the row's weight and pressure altitude, standard temperature, with ``calibration``. Not fitted.
+    """
+    from harness.sim.climb import measure_climb
+    from harness.sim.session import Session
+    with Session(name, aircraft_root=root, calibration=calibration) as session:
+        m = measure_climb(session, pressure_altitude_m, float(isa_temperature_c(pressure_altitude_m)),
+                          v_screen_cas_mps, mass_kg=mass_kg)
+    return float(m["theta_deg"])
+
+
+def calibrate(base: str, chart_path: str | Path, name: str, *, out: str | Path | None = None,
+              speeds_path: str | Path | None = None, airspeed_calibration: str | None = None,
+              flaps_cmd_norm: float | None = None, mtow_lb: float | None = None,
+              temperature_correction: str | None = None, start: tuple[float, float, float] | None = None,
+              max_evaluations: int | None = None, aircraft_root: str | Path | None = None, replace: bool = False,
+              say: Callable[[str], None] = lambda line: None,
+              progress: Callable[[str], None] | None = None) -> tuple[dict[str, Any], Path]:
+    """Calibrate ``base`` on the chart row in ``chart_path`` and write the folder ``out/name``.
+
+    Returns ``(record, folder)``. Raises ValueError for bad input (nothing written) and ``cal.FitFailed`` for
+    a fit that does not converge within ``max_evaluations`` (nothing written). ``say`` hears what the
+    command prints as it goes (the row, the derived attitudes); ``progress`` every evaluation of the fit.
+    """
+    from harness.io.manual_chart import read_chart
+    from harness.sim.aircraft import get_profile
+    from harness.sim.paths import JSBSIM_ROOT
+    chart = read_chart(chart_path)
+    speeds = read_speeds(speeds_path) if speeds_path else None
+    base_profile = get_profile(base, aircraft_root)
+    if base_profile.base is not None:
+        raise ValueError(f"--base: {base} is itself calibrated on {base_profile.base}: calibrate on the model it "
+                         "flies")
+    folder = Path(out) if out else JSBSIM_ROOT / "aircraft"
+    target = folder / name
+    if target.exists() and not replace:
+        raise ValueError(f"--name: {target} exists (give --replace to write the calibration over it)")
+    profile = cal.folder_profile(base, chart, speeds, airspeed_calibration, aircraft_root, flaps_cmd_norm,
+                                 mtow_lb, temperature_correction)
+    command = (f"harness calibrate --base {base} --chart {shlex.quote(str(chart_path))} --name {name}"
+               + (f" --speeds {shlex.quote(str(speeds_path))}" if speeds_path else "")
+               + (f" --airspeed-calibration {airspeed_calibration}" if airspeed_calibration else "")
+               + (f" --flaps-cmd-norm {flaps_cmd_norm:g}" if flaps_cmd_norm is not None else "")
+               + (f" --mtow-lb {mtow_lb:g}" if mtow_lb is not None else "")
+               + (f" --temperature-correction {temperature_correction}" if temperature_correction else ""))
+    trials = Path(tempfile.mkdtemp(prefix="harness-calibrate-"))
+    try:
+        cal.trial_folder(trials, name, profile)
+        technique, resolved = cal.resolved(name, trials)
+        row = cal.chart_row(chart, technique)
+        v_stall = cal.check_above_stall(name, trials, row, technique)
+        derived: dict[str, str] = {}
+        say(f"harness calibrate: {name} on {base}: {len(row.oat_c)} cells of {chart.path} "
+            f"({row.mass_kg / units.LB_KG:.0f} lb, {row.pressure_altitude_m / units.FT_M:.0f} ft); lift-off "
+            f"speed {row.how_liftoff}; stall speed {v_stall / units.KT_MPS:.1f} kt CAS (measured)")
+        theta_start = None
+        generic = resolved.pilot == "generic"
+        if generic:
+            v_lof = row.liftoff_cas_mps or technique.liftoff_at(row.mass_kg)
+            theta_start = round(rotation_attitude_deg(name, trials, row.mass_kg, v_lof), 2)
+            derived["theta_rotate_deg"] = (f"the fit's start for theta_R, {theta_start:g} deg: the attitude at "
+                                           f"which the model's lift curve (in the air, take-off flaps) carries "
+                                           f"{row.mass_kg / units.LB_KG:.0f} lb at {v_lof / units.KT_MPS:.1f} kt "
+                                           "CAS, the manual's lift-off speed")
+            say(f"  {derived['theta_rotate_deg']}")
+        max_evaluations = max_evaluations or cal.MAX_EVALUATIONS
+        constants = Calibration(1.0, technique.liftoff_at(row.mass_kg), row.mass_kg, cal.NEUTRAL_RATE_DEGPS,
+                                theta_rotate_deg=theta_start)
+        theta_climb = None
+        passes: list[dict[str, float | None]] = []
+        for _ in range(3):         # the climb attitude at the constants, the fit at that attitude, until settled
+            if generic and "theta_climb_deg" not in profile.get("pilot", {}):
+                measured = round(climb_attitude_deg(name, trials, row.mass_kg,
+                                                    technique.screen_at(row.mass_kg), row.pressure_altitude_m,
+                                                    constants), 2)
+                if theta_climb is not None and abs(measured - theta_climb) <= CLIMB_ATTITUDE_SETTLED_DEG:
+                    break
+                theta_climb = measured
+                say(f"  [pilot] theta_climb_deg {theta_climb:g} deg: the model's steady climb at the manual's "
+                    f"{technique.screen_at(row.mass_kg) / units.KT_MPS:.1f} kt CAS at 50 ft ({constants})")
+                trial_profile = {**profile, "pilot": {**profile.get("pilot", {}), "theta_climb_deg": theta_climb}}
+                shutil.rmtree(trials / name)
+                cal.trial_folder(trials, name, trial_profile)
+            fit, result = cal.fit(name, trials, row, start, max_evaluations, progress=progress,
+                                  theta_start_deg=theta_start)
+            constants = fit.constants(result.x)
+            passes.append({"theta_climb_deg": theta_climb, "evaluations": len(fit.history),
+                           "worst": float(result.fun)})
+            if theta_climb is None:
+                break
+            start = tuple(float(v) for v in result.x)
+        if theta_climb is not None:
+            profile.setdefault("pilot", {})["theta_climb_deg"] = theta_climb
+            derived["theta_climb_deg"] = (
+                f"[pilot] theta_climb_deg {theta_climb:g} deg, the model's mean attitude in its steady climb at "
+                f"the manual's {technique.screen_at(row.mass_kg) / units.KT_MPS:.1f} kt CAS at 50 ft, take-off "
+                "flaps, "
+                f"{row.mass_kg / units.LB_KG:.0f} lb, standard temperature, 100-650 ft, with the fitted constants "
+                "(measured again after each fit until it moved less than "
+                f"{CLIMB_ATTITUDE_SETTLED_DEG:g} deg)")
+        flown = fit.fly(fit.constants(result.x))
+        rec = cal.record(fit, result, flown, base_profile.base or base, base_profile.model_file,
+                         base_profile.from_package, command, v_stall)
+        rec["derived"] = derived
+        rec["fit"]["passes"] = passes
+        cal.write_folder(target, profile, rec, replace=replace)
+    finally:
+        shutil.rmtree(trials, ignore_errors=True)
+    return rec, target
