@@ -125,23 +125,30 @@ def test_matched_ode_within_1_percent_of_jsbsim(sea_level_row):
         assert budget["ode_matched_m"] == pytest.approx(budget["jsbsim_m"], rel=0.01), oat
 
 
+#: half the first simplex steps of c172m's own fit when its constants were written (k_T, v_R [kt], q_R [deg/s]):
+#: the distances move in steps of dt (1/120 s), so a finer probe measures the step noise, not the fit
+HALF_STEPS = (0.0025, 0.25, 1.0)
+
+
 def test_no_step_from_the_committed_constants_improves_the_fit():
-    # aircraft/c172m/calibrate.py minimises the worst error of the row in units of its tolerance.
-    # The constants in the model files are its answer, not numbers typed in by hand: a step of
-    # half the fit's first simplex along any constant (inside the bounds) does not do better
+    # aircraft/c172m/calibrate.py is harness calibrate's recipe on c172m (harness.studies.calibrate.Fit): it
+    # minimises the worst error of the row in units of its tolerance. The constants in the model files are
+    # its answer, not numbers typed in by hand: half a step along any constant does not do better
     import sys
     from pathlib import Path
     sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "aircraft" / "c172m"))
     import calibrate
     committed = calibrate.current()
-    here = calibrate.worst(committed)
+    fit = calibrate.row_fit()
+    here = fit.worst(committed)
     assert here <= 1.0                                   # every target met (the cell tests say which)
-    for i, step in enumerate(calibrate.STEPS / 2.0):
+    low, high = np.array(fit.bounds()).T
+    for i, step in enumerate(HALF_STEPS):
         for sign in (-1.0, 1.0):
             x = committed.copy()
             x[i] += sign * step
-            if calibrate.LOWER[i] <= x[i] <= calibrate.UPPER[i]:
-                assert calibrate.worst(x) >= here - 0.02, (calibrate.NAMES[i], x, here)
+            if low[i] <= x[i] <= high[i]:
+                assert fit.worst(x) >= here - 0.02, (calibrate.NAMES[i], x, here)
 
 
 def test_a_tailwind_does_not_push_it_along_the_runway_on_its_brakes():
