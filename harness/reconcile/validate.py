@@ -170,6 +170,16 @@ def speed_note(cell: Any, technique: Technique | None) -> str:
     return "; ".join(parts) + " (the aircraft flies its profile's technique)" if parts else ""
 
 
+def model_stall(aircraft: str, aircraft_root: str | Path | None = None) -> tuple[float, float, float]:
+    """``(C_L,max, the flaps it was measured at [deg], the wing area [m^2])`` of the model, for Eq. (14)'s stall
+    speed: C_L,max measured in the air at its profile's take-off flaps, elevator neutral
+    (``harness.sim.probe.measure_cl_max``); ValueError where it cannot be measured."""
+    from harness.sim.session import Session
+    with Session(aircraft, aircraft_root=aircraft_root) as session:
+        cl_max, _, flaps_deg = session.measure_cl_max()
+        return float(cl_max), float(flaps_deg), float(session.model.wing_area_m2)
+
+
 def check_speeds(aircraft: str, cells: pd.DataFrame, technique: Technique | None,
                  aircraft_root: str | Path | None = None) -> str:
     """Refuse a cell whose lift-off speed lies below the model's stall speed at its weight (ValueError, one line).
@@ -182,13 +192,10 @@ def check_speeds(aircraft: str, cells: pd.DataFrame, technique: Technique | None
     given = cells[np.isfinite(cells["liftoff_mps"].to_numpy(dtype=float))]
     if given.empty:
         return ""
-    from harness.sim.session import Session
-    with Session(aircraft, aircraft_root=aircraft_root) as session:
-        try:
-            cl_max, _, flaps_deg = session.measure_cl_max()
-        except ValueError as exc:
-            return f"the lift-off speeds were not checked against the stall speed: {exc}"
-        wing_area_m2 = session.model.wing_area_m2
+    try:
+        cl_max, flaps_deg, wing_area_m2 = model_stall(aircraft, aircraft_root)
+    except ValueError as exc:
+        return f"the lift-off speeds were not checked against the stall speed: {exc}"
     for cell in given.itertuples():
         flaps = _chart_flaps(cell, technique)
         kcas, _ = chart_kcas(cell.liftoff_mps / units.KT_MPS, cell.speeds_unit, technique, flaps)

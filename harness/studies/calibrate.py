@@ -47,7 +47,7 @@ from scipy.optimize import minimize
 from analytic.aero import stall_speed_mps
 from analytic.atmosphere import G0_MPS2, RHO_SL_KGM3
 from harness.io.manual_chart import ManualChart
-from harness.reconcile.validate import chart_kcas
+from harness.reconcile.validate import chart_kcas, model_stall
 from harness.sim import units
 from harness.sim.aircraft import find_aircraft, get_profile, profile_file
 from harness.sim.calibration import Calibration
@@ -277,9 +277,7 @@ def check_above_stall(name: str, aircraft_root: Path, row: Row, technique: Techn
     Eq. (14) of the document with the C_L,max measured on the model (``harness.sim.probe.measure_cl_max``) at
     sea-level density (a calibrated airspeed).
     """
-    with Session(name, aircraft_root=aircraft_root) as session:
-        cl_max, _, flaps = session.measure_cl_max()
-        wing_area_m2 = session.model.wing_area_m2
+    cl_max, flaps, wing_area_m2 = model_stall(name, aircraft_root)       # harness validate's measure
     v_s = float(stall_speed_mps(row.mass_kg, wing_area_m2, RHO_SL_KGM3, cl_max, G0_MPS2))
     for what, v in (("lift-off speed", row.liftoff_cas_mps), ("technique's lift-off speed",
                                                               technique.liftoff_at(row.mass_kg))):
