@@ -68,7 +68,8 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                    help="the fit's start (default neutral: 1, the manual's lift-off speed, and q_R 5 deg/s for "
                         "the project's pilot or, for the generic pilot, theta_R from the model's lift curve)")
     p.add_argument("--max-evaluations", type=int, default=None, metavar="N",
-                   help="the fit's limit of row flights (default harness.studies.calibrate.MAX_EVALUATIONS)")
+                   help="the limit of row flights of each Nelder-Mead run of the fit (the first and each restart) "
+                        "(default harness.studies.calibrate.MAX_EVALUATIONS)")
     p.add_argument("--aircraft-root", default=None, metavar="DIR", help="a folder of your own aircraft, searched first")
     p.add_argument("--replace", action="store_true", help="write over an existing folder NAME/")
     p.add_argument("--verbose", action="store_true", help="print every evaluation of the fit")

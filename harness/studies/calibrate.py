@@ -66,7 +66,9 @@ STEPS_BY_PILOT = {"own": STEPS, "generic": (0.05, 0.05, 1.5)}
 #: bounds: k_T; v_R as fractions of the manual's lift-off speed; q_R [deg/s] or theta_R [deg]
 BOUNDS = ((0.5, 1.5), (0.7, 1.05), (1.0, 30.0))
 BOUNDS_BY_PILOT = {"own": BOUNDS, "generic": (BOUNDS[0], BOUNDS[1], (2.0, 20.0))}
-MAX_EVALUATIONS = 150
+MAX_EVALUATIONS = 300
+#: Nelder-Mead restarted from its best point at most this many times (``fit``)
+MAX_RESTARTS = 3
 #: Nelder-Mead's stop: the simplex within this of its best point, in the constants and in the worst error
 XATOL, FATOL = 1e-3, 1e-3
 RECORD_NAME = "calibration.json"
@@ -306,7 +308,6 @@ def fit(name: str, aircraft_root: Path, row: Row, start: tuple[float, float, flo
     x0 = np.array(start if start is not None else (1.0, f.liftoff_at_row_mps / units.KT_MPS, third), dtype=float)
     first = STEPS_BY_PILOT[pilot]
     steps = np.array([first[0], first[1] * f.liftoff_at_row_mps / units.KT_MPS, first[2]])
-    simplex = np.array([x0, x0 + [steps[0], 0, 0], x0 - [0, steps[1], 0], x0 + [0, 0, steps[2]]])
 
     def objective(x: np.ndarray) -> float:
         value = f.worst(x)
@@ -315,18 +316,46 @@ def fit(name: str, aircraft_root: Path, row: Row, start: tuple[float, float, flo
                      + f" -> worst {value:.3f}")
         return value
 
-    result = minimize(objective, x0, method="Nelder-Mead", bounds=f.bounds(),
-                      options={"initial_simplex": simplex, "xatol": XATOL, "fatol": FATOL, "maxfev": max_evaluations})
-    if not result.success:
-        raise FitFailed(f"the fit did not converge within {max_evaluations} evaluations (best worst error "
-                        f"{result.fun:.3f} of its tolerance at " + ", ".join(
-                            f"{n} {v:.4g}" for n, v in zip(f.names, result.x)) + ")")
+    # Nelder-Mead shrinks its simplex onto a kink of a minimax objective and stops short of the minimum:
+    # from neutral constants c172m's row stopped at 0.940 of its tolerance where c172m's own constants give
+    # 0.689. Restarted with a fresh simplex of the first steps from its best point, it goes on (0.684), so it
+    # is restarted until a restart improves the worst error by less than FATOL (at most MAX_RESTARTS times)
+    best, restarts = None, 0
+    while True:
+        simplex = np.array([x0, x0 + [steps[0], 0, 0], x0 - [0, steps[1], 0], x0 + [0, 0, steps[2]]])
+        result = minimize(objective, x0, method="Nelder-Mead", bounds=f.bounds(),
+                          options={"initial_simplex": simplex, "xatol": XATOL, "fatol": FATOL,
+                                   "maxfev": max_evaluations})
+        if not result.success:
+            raise FitFailed(f"the fit did not converge within {max_evaluations} evaluations (best worst error "
+                            f"{result.fun:.3f} of its tolerance at " + ", ".join(
+                                f"{n} {v:.4g}" for n, v in zip(f.names, result.x)) + ")")
+        improved = best is None or best.fun - result.fun > FATOL
+        if best is None or result.fun < best.fun:
+            best = result
+        if not improved or restarts == MAX_RESTARTS:
+            break
+        restarts += 1
+        x0 = np.asarray(result.x, dtype=float)
+    best["restarts"] = restarts
     # a converged fit whose best point misses a tolerance is a result (what the base can do with three
     # constants), written and said: the record's fit.within_tolerances
-    return f, result
+    return f, best
 
 
 # -- the record ------------------------------------------------------------------------------------------------
+def _portable(path: Path, from_package: bool) -> str:
+    """The base model's file as the record names it on any machine: within the jsbsim package's data, or within
+    the project's JSBSim root; the path as it is where it lies in neither (a user's own folder)."""
+    from harness.sim.paths import JSBSIM_ROOT
+    root = Path(jsbsim.get_default_root_dir()) if from_package else JSBSIM_ROOT
+    try:
+        inside = Path(path).resolve().relative_to(root.resolve()).as_posix()
+    except ValueError:
+        return str(path)
+    return f"jsbsim package: {inside}" if from_package else inside
+
+
 def _sha256(path: Path) -> str:
     return hashlib.sha256(Path(path).read_bytes()).hexdigest()
 
@@ -357,7 +386,7 @@ def record(f: Fit, result: Any, flown: np.ndarray, base: str, base_file: Path, f
         "aircraft": f.name,
         "created": date.today().isoformat(),
         "command": command,
-        "base": {"name": base, "file": str(base_file), "sha256": _sha256(base_file),
+        "base": {"name": base, "file": _portable(base_file, from_package), "sha256": _sha256(base_file),
                  "from": "the jsbsim package" if from_package else "the project", "jsbsim_version": jsbsim.__version__},
         "constants": {"ct_factor": cal.ct_factor, "v_rotate_cas_mps": cal.v_rotate_cas_mps,
                       "v_rotate_kcas": cal.v_rotate_cas_mps / units.KT_MPS, "v_rotate_mass_kg": cal.v_rotate_mass_kg,
@@ -377,12 +406,14 @@ def record(f: Fit, result: Any, flown: np.ndarray, base: str, base_file: Path, f
         "row": {"file": str(chart.path), "sha256": _sha256(chart.path),
                 "sources": sorted(set(chart.cells["source"])), "liftoff_speed": f.row.how_liftoff,
                 "cells": json.loads(chart.cells.drop(columns=["source"]).to_json(orient="records"))},
-        "fit": {"method": "minimax (Chebyshev) of the row's errors in units of their tolerances, Nelder-Mead",
+        "fit": {"method": "minimax (Chebyshev) of the row's errors in units of their tolerances, Nelder-Mead "
+                          "restarted from its best point until a restart gains less than fatol",
                 "tolerances": {"ground_roll": TOLERANCE_GROUND, "total_50ft": TOLERANCE_TOTAL,
                                "liftoff_kt": TOLERANCE_LIFTOFF_KT if f.row.liftoff_cas_mps is not None else None},
                 "start": [float(v) for v in f.history[0][0]], "bounds": [list(b) for b in f.bounds()],
                 "first_steps": list(STEPS_BY_PILOT[f.pilot]), "xatol": XATOL, "fatol": FATOL,
-                "evaluations": len(f.history), "worst": float(result.fun), "converged": bool(result.success),
+                "evaluations": len(f.history), "restarts": int(result.get("restarts", 0)),
+                "worst": float(result.fun), "converged": bool(result.success),
                 "within_tolerances": bool(result.fun <= 1.0)},
         "model_stall_kcas": v_stall_mps / units.KT_MPS,
         "residuals": json.loads(residuals_table(f, flown).to_json(orient="records")),
