@@ -37,19 +37,21 @@ browser: $(STAMP)
 report: $(STAMP)
 	$(BIN)/harness report --out results
 
+# the benchmarks, each printing its ratios; BENCH_FLAGS=--record appends their headline figures to
+# bench/history.csv, the history the docs' benchmarks page renders
 bench: $(STAMP)
-	$(BIN)/python bench/bench_hand_methods.py
-	$(BIN)/python bench/bench_harness_run.py
-	$(BIN)/python bench/bench_whatif.py
-	$(BIN)/python bench/bench_whatif_memory.py
-	$(BIN)/python bench/bench_sampling.py --dask
-	$(BIN)/python bench/bench_report.py
-	$(BIN)/python bench/bench_suite.py
+	$(BIN)/python bench/bench_hand_methods.py $(BENCH_FLAGS)
+	$(BIN)/python bench/bench_harness_run.py $(BENCH_FLAGS)
+	$(BIN)/python bench/bench_whatif.py $(BENCH_FLAGS)
+	$(BIN)/python bench/bench_whatif_memory.py $(BENCH_FLAGS)
+	$(BIN)/python bench/bench_sampling.py --dask $(BENCH_FLAGS)
+	$(BIN)/python bench/bench_report.py $(BENCH_FLAGS)
+	$(BIN)/python bench/bench_suite.py $(BENCH_FLAGS)
 
 # every jsbsim package aircraft and take-off script through harness compare (issue 28): the table
-# results/package_sweep.csv and the README's block of it, about five minutes on two cores
+# results/package_sweep.csv, which the docs render when the site is built; about five minutes on two cores
 package-sweep: $(STAMP)
-	$(BIN)/python bench/package_sweep.py --readme
+	$(BIN)/python bench/package_sweep.py
 
 # the aircraft harness calibrate writes (issue 29), from neutral constants, a few minutes each: c172s on
 # the package's c172r and the 172S sea-level row; c172m's recipe rerun on c172m's base and the 172M

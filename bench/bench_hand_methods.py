@@ -4,17 +4,23 @@ Eq. (5), Eq. (23) and Euler run over 100 000 broadcast cases in one call; the sc
 integrate case by case. Then the ODEs of a what-if grid (``analytic.sweep``): 2000 cases, each
 with its own 400-knot thrust table as a JSBSim run gives it, integrated all at once, against
 the scalar ODEs on the first 40 of them (goal: at most 0.2 ms per case with the same answers
-to 1e-6, issue 8). Ratios are taken within this one run.
+to 1e-6, issue 8). Ratios are taken within this one run. ``--record``: the grid ODEs' figures into the
+benchmarks' history (``bench/history.py``).
 """
+import sys
 import time
 from dataclasses import replace
+from pathlib import Path
 
 import numpy as np
 
-import analytic
-from analytic.inputs import build_case
-from analytic.sweep import ode23_many, ode_reference_many, stack_cases
-from analytic.thrust import TabulatedThrust
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from history import record  # noqa: E402
+
+import analytic  # noqa: E402
+from analytic.inputs import build_case  # noqa: E402
+from analytic.sweep import ode23_many, ode_reference_many, stack_cases  # noqa: E402
+from analytic.thrust import TabulatedThrust  # noqa: E402
 
 N_VECTOR = 100_000
 N_ODE = 200
@@ -34,7 +40,7 @@ def _timed(fn, case):
     return time.perf_counter() - start
 
 
-def main():
+def main(argv=()):
     rng = np.random.default_rng(1)
     sweep = build_case(mass_kg=rng.uniform(850, 1100, N_VECTOR), headwind_mps=rng.uniform(-3, 6, N_VECTOR),
                        oat_c=rng.uniform(-10, 35, N_VECTOR)).case
@@ -50,7 +56,10 @@ def main():
     print(f"{'method':<38}{'time per case':>16}{'x eq23':>10}")
     for name, t in rows:
         print(f"{name:<38}{t * 1e6:>13.3f} us{t / base:>10.0f}")
-    grid_odes(rng)
+    figures = [(f"{name}, per case", f"{t * 1e6:.3f}", "us", "") for name, t in rows]
+    figures += grid_odes(rng)
+    if "--record" in argv:
+        record("bench_hand_methods", figures)
 
 
 def _tabulated(case):
@@ -66,6 +75,7 @@ def grid_odes(rng):
     sweep = stack_cases(cases)
     print(f"\nwhat-if grid: {N_GRID} cases with {KNOTS}-knot thrust tables")
     print(f"{'method':<38}{'all at once':>14}{'one by one':>14}{'ratio':>8}{'max rel diff':>14}")
+    figures = []
     for name, many, one in (("ode23 (RK23)", ode23_many, analytic.ode),
                             ("ode reference", ode_reference_many, analytic.ode_reference)):
         start = time.perf_counter()
@@ -77,8 +87,12 @@ def grid_odes(rng):
         diff = max(np.max(np.abs(got.s_m[:N_SCALAR] / [w.s_m for w in want] - 1.0)),
                    np.max(np.abs(got.t_s[:N_SCALAR] / [w.t_s for w in want] - 1.0)))
         print(f"{name:<38}{t_many * 1e3:>11.3f} ms{t_one * 1e3:>11.3f} ms{t_one / t_many:>8.0f}{diff:>14.1e}")
+        figures += [(f"grid {name}, {N_GRID} cases with {KNOTS}-knot tables, per case", f"{t_many * 1e3:.3f}", "ms",
+                     "<= 0.2 ms (issue 8)"),
+                    (f"grid {name} against the scalar one, largest relative difference", f"{diff:.1e}", "", "1e-6")]
     print("goal: at most 0.2 ms per case all at once, the same answers to 1e-6")
+    return figures
 
 
 if __name__ == "__main__":
-    main()
+    main(sys.argv[1:])

@@ -11,16 +11,22 @@ and the last case's return to the parent, so that it holds everything a batch pa
 but not the one model load. The speed of this shared machine drifts by 20 % within a minute,
 so each repeat sets the mean of 8 batch cases against the mean of 8 bare loops flown just
 before, and the median ratio of the repeats is printed. Printed, not asserted: this machine
-is shared and noisy; best of several repeats, interleaved.
+is shared and noisy; best of several repeats, interleaved. ``--record``: both ratios into the benchmarks'
+history (``bench/history.py``).
 """
+import sys
 import time
+from pathlib import Path
 
 import jsbsim
 
-from harness.runner.batch import executor_for
-from harness.sim.aircraft import JSBSIM_ROOT, script_path
-from harness.sim.quiet import quiet_stdout
-from harness.sim.session import Session
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from history import record  # noqa: E402
+
+from harness.runner.batch import executor_for  # noqa: E402
+from harness.sim.aircraft import JSBSIM_ROOT, script_path  # noqa: E402
+from harness.sim.quiet import quiet_stdout  # noqa: E402
+from harness.sim.session import Session  # noqa: E402
 
 REPEATS = 7
 BATCH = 9          # cases per batch repeat: 8 intervals between returns
@@ -45,7 +51,7 @@ def harness_run(session):
     return time.perf_counter() - start, result.n_steps
 
 
-def main():
+def main(argv=()):
     session = Session("c172_roll")
     _, n_steps = harness_run(session)
     bare, through = [], []
@@ -66,6 +72,11 @@ def main():
     print(f"batch case, 1 worker      {sorted(cases)[len(cases) // 2] * 1e3:8.1f} ms  (median of {BATCH_REPEATS})")
     print(f"ratio batch case / bare   {ratios[len(ratios) // 2]:8.3f}   (target <= 1.3; "
           f"repeats {ratios[0]:.3f}..{ratios[-1]:.3f})")
+    if "--record" in argv:
+        record("bench_harness_run", [
+            ("Session.run over a bare step loop of the same steps", f"{h / b:.3f}", "", "<= 1.25 (issue 3)"),
+            (f"batch case through the executor over a bare loop, median of {BATCH_REPEATS} "
+             f"(repeats {ratios[0]:.2f}-{ratios[-1]:.2f})", f"{ratios[len(ratios) // 2]:.3f}", "", "<= 1.3 (issue 8)")])
 
 
 def batch_case_s():
@@ -76,4 +87,4 @@ def batch_case_s():
 
 
 if __name__ == "__main__":
-    main()
+    main(sys.argv[1:])

@@ -42,7 +42,7 @@ sys.path.insert(0, str(Path(__file__).parent))
 import numpy as np  # noqa: E402
 from bare_runs import bare_cpu_s, recording  # noqa: E402
 from bench_harness_run import bare_loop  # noqa: E402
-from readme_block import write_block  # noqa: E402
+from history import record  # noqa: E402
 
 from harness.cli import main as harness  # noqa: E402
 from harness.commands import report as report_command  # noqa: E402
@@ -150,20 +150,18 @@ def measure(n_steps, say):
 
 def main(argv=()):
     """``--repeat N``: N measurements, each in a fresh process as a user's ``harness report`` runs, and their
-    medians (this machine's speed drifts by a third within a minute); ``--readme``: write the lines it
-    prints into the README's block (``bench/readme_block.py``)."""
+    medians (this machine's speed drifts by a third within a minute); ``--record``: append the medians to
+    the benchmarks' history (``bench/history.py``)."""
     argv = list(argv)
     if "--child" in argv:
         got = measure(Session("c172_roll").run({}).n_steps, print)
         print(json.dumps(got))
         return 0
-    readme = "--readme" in argv
+    keep = "--record" in argv
     repeat = int(argv[argv.index("--repeat") + 1]) if "--repeat" in argv else 3
-    lines = []
 
     def say(line):
         print(line, flush=True)
-        lines.append(line)
 
     got = []
     for k in range(repeat):
@@ -180,8 +178,15 @@ def main(argv=()):
     say(f"-- medians of {repeat}: the first report {median['first']:.0f} bare take-offs (issue 26: <= 150), the "
         f"second {median['second']:.1f} (<= 30), the first over its floor {median['floor']:.2f} (<= 1.25); the "
         f"parent's and the workers' CPU over the cores alone is {median['cpu_bound']:.2f} floors")
-    if readme and all(g["ok"] for g in got):
-        write_block("bench_report", "\n".join(lines))
+    if keep and all(g["ok"] for g in got):
+        record("bench_report", [
+            (f"first report on a fresh cache, in bare take-offs (median of {repeat})", f"{median['first']:.0f}", "",
+             "<= 150 (issue 26)"),
+            (f"second report on the same cache, in bare take-offs (median of {repeat})", f"{median['second']:.1f}",
+             "", "<= 30 (issue 26)"),
+            (f"first report over its floor (median of {repeat})", f"{median['floor']:.2f}", "", "<= 1.25 (issue 26)"),
+            (f"the parent's and the workers' CPU over the {PROCESSES} cores, in floors (median of {repeat})",
+             f"{median['cpu_bound']:.2f}", "", "")])
     return 0
 
 

@@ -19,7 +19,8 @@ pilot's rotation speed sampled), without the cache, on 2 local worker processes,
 - the parent's peak resident memory (goal under 1 GB, the what-if issue's bound).
 
 ``--dask`` adds the largest size on a 2-worker local Dask cluster (issue 11: at least 0.9 of
-local). Printed, not asserted: this machine is shared and noisy.
+local). Printed, not asserted: this machine is shared and noisy. ``--record``: the throughputs, the cost ratio,
+Dask over local and the peak into the benchmarks' history (``bench/history.py``).
 """
 import argparse
 import contextlib
@@ -36,6 +37,7 @@ import pandas as pd
 sys.path.insert(0, str(Path(__file__).parent))
 
 from bare_runs import bare_cpu_s, recording  # noqa: E402
+from history import record  # noqa: E402
 
 from harness.cli import main as harness  # noqa: E402
 from harness.sim.quiet import quiet_stdout  # noqa: E402
@@ -90,9 +92,11 @@ def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--sizes", default="500,10000", help="comma-separated sample sizes")
     parser.add_argument("--dask", action="store_true", help="also the largest size on a local Dask cluster")
+    parser.add_argument("--record", action="store_true", help="append the figures to bench/history.csv")
     args = parser.parse_args(argv)
     sizes = [int(x) for x in args.sizes.split(",")]
     per_case = {}
+    figures = []
     before = bare_step_s()
     for n in sizes:
         wall, code, steps, records = timed(n, "local")
@@ -111,16 +115,26 @@ def main(argv=None):
               f"{own * 1e6:.1f} us")
         print(f"   throughput / bare: {steps * step_s / PROCESSES / wall:6.3f} at the default take-off's step, "
               f"{steps * own_s / PROCESSES / wall:6.3f} at the run's own cases' (goal >= 0.8)")
+        own_ratio, default_ratio = steps * own_s / PROCESSES / wall, steps * step_s / PROCESSES / wall
+        figures += [(f"{n} cases on {PROCESSES} processes", f"{n / wall:.1f}", "cases/s", ""),
+                    (f"throughput over bare at {n} cases: the run's own cases on both cores / one core's default "
+                     "take-off doubled", f"{own_ratio:.2f} / {default_ratio:.2f}", "", ">= 0.8 (issue 18)")]
         before = after
     if len(sizes) > 1:
         print(f"cost per case at {sizes[-1]} / at {sizes[0]}   "
               f"{per_case[sizes[-1]] / per_case[sizes[0]]:8.3f}   (goal ~1)")
+        figures.append((f"cost per case at {sizes[-1]} over at {sizes[0]}",
+                        f"{per_case[sizes[-1]] / per_case[sizes[0]]:.2f}", "", "~1 (issue 18)"))
     if args.dask:
         wall, code, *_ = timed(sizes[-1], "dask")
         print(f"Dask, 2-worker local cluster     {sizes[-1] / wall:8.1f} cases/s (exit {code}); "
               f"Dask / local {per_case[sizes[-1]] * sizes[-1] / wall:6.3f} (goal >= 0.9)")
+        figures.append((f"Dask (2-worker local cluster) over local, {sizes[-1]} cases",
+                        f"{per_case[sizes[-1]] * sizes[-1] / wall:.2f}", "", ">= 0.9 (issue 11)"))
     peak_mb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
     print(f"parent peak RSS                  {peak_mb:8.1f} MB (goal < 1 GB)")
+    if args.record:
+        record("bench_sampling", figures + [(f"parent peak, {sizes[-1]} cases", f"{peak_mb:.0f}", "MB", "< 1 GB")])
     return 0
 
 

@@ -6,7 +6,7 @@ c172_roll (its default take-off, a bare JSBSim step loop) before and after it, s
 also printed in bare take-offs measured in the same run: this machine's speed drifts by a third
 within minutes. Prints the 15 slowest tests as pytest gives them. Printed, not asserted.
 
-    python bench/bench_suite.py [--keep] [--readme]
+    python bench/bench_suite.py [--keep] [--record]
 """
 import argparse
 import re
@@ -19,7 +19,7 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from bench_harness_run import bare_loop  # noqa: E402
-from readme_block import write_block  # noqa: E402
+from history import record  # noqa: E402
 
 from harness.sim.session import Session  # noqa: E402
 
@@ -34,7 +34,8 @@ def bare_takeoff_s(n_steps):
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--keep", action="store_true", help="keep the clone and its make.log")
-    parser.add_argument("--readme", action="store_true", help="write what it printed into the README's block")
+    parser.add_argument("--record", action="store_true",
+                        help="append the wall time to the benchmarks' history (bench/history.csv)")
     args = parser.parse_args(argv)
     n_steps = Session("c172_roll").run({}).n_steps
     before = bare_takeoff_s(n_steps)
@@ -67,8 +68,11 @@ def main(argv=None):
     if slowest:
         lines += ["the 15 slowest tests:", slowest.group(1).rstrip()]
     print("\n".join(lines))
-    if args.readme and made.returncode == 0:
-        write_block("bench_suite", "\n".join(lines))
+    if args.record and made.returncode == 0:
+        counts = f" ({summary[-1].rsplit(' in ', 1)[0]})" if summary else ""
+        record("bench_suite", [
+            (f"make test on a fresh clone{counts}", f"{wall:.1f}", "s", f"within {GOAL_S:.0f} s (issue 26)"),
+            ("make test on a fresh clone, in bare take-offs", f"{wall / bare:.0f}", "", "")])
     if args.keep:
         print(f"kept: {folder}")
     return made.returncode

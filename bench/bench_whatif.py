@@ -9,7 +9,8 @@ with every hand method in the worker) on 1 and on 2 worker processes, the parall
 (t1 / (2 t2), goal >= 0.85 on 2 cores, issue 8), a cached re-run against its first run
 (goal < 0.1), and the parent's peak resident memory with the
 bytes per case the results cost there, extrapolated to 10 000 cases (goal < 1 GB). Printed, not
-asserted: this machine is shared and noisy.
+asserted: this machine is shared and noisy. ``--record``: the ratios into the benchmarks' history
+(``bench/history.py``).
 """
 import contextlib
 import io
@@ -17,9 +18,13 @@ import resource
 import sys
 import tempfile
 import time
+from pathlib import Path
 
-from harness.cli import main as harness
-from harness.studies.whatif import run_grid
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from history import record  # noqa: E402
+
+from harness.cli import main as harness  # noqa: E402
+from harness.studies.whatif import run_grid  # noqa: E402
 
 N_MASSES = 60   # x 2 surfaces = 120 cases
 
@@ -52,7 +57,7 @@ def command(processes):
     return wall
 
 
-def main():
+def main(argv=()):
     c1, c2 = command(1), command(2)
     print(f"harness whatif, 200-case grid  1 process {c1:6.1f} s, 2 processes {c2:6.1f} s")
     print(f"end-to-end efficiency c1/(2 c2) {c1 / (2 * c2):8.2f}   (goal >= 0.85, issue 18); "
@@ -78,8 +83,16 @@ def main():
     print(f"parent peak RSS                {peak_kb / 1024:8.1f} MB (before the grids {before_kb / 1024:.1f} MB)")
     print(f"results in the parent          {per_case:8.0f} bytes per case -> "
           f"{per_case * 10_000 / 2**20:.0f} MB for 10 000 cases (goal: peak < 1 GB)")
+    if "--record" in argv:
+        record("bench_whatif", [
+            ("harness whatif, 200-case c172m grid, no cache, 1 / 2 processes", f"{c1:.1f} / {c2:.1f}", "s", ""),
+            ("the same, end-to-end efficiency c1 / (2 c2)", f"{c1 / (2 * c2):.2f}", "", ">= 0.85 (issue 18)"),
+            (f"run_grid alone, {n} cases, per case on 1 / 2 workers", f"{1e3 * t1 / n:.0f} / {1e3 * t2 / n:.0f}", "ms",
+             ""),
+            ("run_grid alone, parallel efficiency t1 / (2 t2)", f"{t1 / (2 * t2):.2f}", "", ">= 0.85 (issue 8)"),
+            ("cached re-run over the first", f"{t_hit / t_fill:.3f}", "", "< 0.1")])
     return 0
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(main(sys.argv[1:]))

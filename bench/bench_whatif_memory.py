@@ -16,7 +16,7 @@ import tempfile
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from readme_block import write_block  # noqa: E402
+from history import record  # noqa: E402
 
 OATS_C = "-5:40:5"            # 10
 SURFACES = "concrete,grass"   # 2
@@ -58,17 +58,17 @@ def main(argv=None):
     parser.add_argument("--small", type=int, default=2000, help="cases of the smaller what-if (a multiple of 100)")
     parser.add_argument("--large", type=int, default=10000, help="cases of the larger what-if (a multiple of 100)")
     parser.add_argument("--kinds", default="grid,sampled", help="grid, sampled or both")
-    parser.add_argument("--readme", action="store_true", help="write what it printed into the README's block")
+    parser.add_argument("--record", action="store_true",
+                        help="append the bytes per case to the benchmarks' history (bench/history.csv)")
     parser.add_argument("--child", nargs=2, metavar=("KIND", "N"), help=argparse.SUPPRESS)
     args = parser.parse_args(argv)
     if args.child:
         measure(args.child[0], int(args.child[1]))
         return 0
-    lines = []
+    figures = []
 
     def say(line):
         print(line, flush=True)
-        lines.append(line)
 
     for kind in args.kinds.split(","):
         got = {}
@@ -87,8 +87,14 @@ def main(argv=None):
         per_case = 1024 * (large["parent_kb"] - small["parent_kb"]) / (args.large - args.small)
         say(f"{kind:8s} parent: {per_case / 1024:.2f} kB more per case from {args.small} to {args.large} cases "
             "(issue 26: at most 5 kB)")
-    if args.readme:
-        write_block("bench_whatif_memory", "\n".join(lines))
+        what = "grid" if kind == "grid" else "Latin hypercube sample"
+        figures += [(f"parent memory per case, {what}, {args.small} to {args.large} cases", f"{per_case / 1024:.2f}",
+                     "kB", "<= 5 kB (issue 26)"),
+                    (f"parent peak, {what} of {args.large} cases", f"{large['parent_kb'] / 1024:.1f}", "MB", ""),
+                    (f"wall time per case, {what} of {args.large} cases", f"{1e3 * large['wall_s'] / args.large:.1f}",
+                     "ms", "")]
+    if args.record:
+        record("bench_whatif_memory", figures)
     return 0
 
 
