@@ -48,8 +48,10 @@ def hand(*, regulatory_wind: bool = False, **case: Any) -> pd.DataFrame:
 
     Parameters
     ----------
-    regulatory_wind : count 50 % of a headwind and 150 % of a tailwind (JAR-OPS 1.530(c)(6)) first
-    **case : the case keys of ``harness keys`` (``mass_kg``, ``pressure_altitude_m``, ``oat_c``, ``mu`` or
+    regulatory_wind
+        count 50 % of a headwind and 150 % of a tailwind (JAR-OPS 1.530(c)(6)) first
+    **case
+        the case keys of ``harness keys`` (``mass_kg``, ``pressure_altitude_m``, ``oat_c``, ``mu`` or
         ``surface``, ``headwind_mps``, ...); the m-file's C172 where a key is not given
 
     Returns
@@ -73,7 +75,8 @@ class Run:
 
     Attributes
     ----------
-    result : the harness's record of the run (``harness.sim.timehistory.RunResult``): what was flown
+    result
+        the harness's record of the run (``harness.sim.timehistory.RunResult``): what was flown
         (``conditions``, SI), the model's parameters (``model``), the rate and steps
     """
 
@@ -162,16 +165,25 @@ def fly(aircraft: str | None = DEFAULT_AIRCRAFT, *, case_file: str | Path | None
 
     Parameters
     ----------
-    aircraft : a project aircraft (``c172_roll``, ``c172m``, ``c172s``), a jsbsim package aircraft, or one in
+    aircraft
+        a project aircraft (``c172_roll``, ``c172m``, ``c172s``), a jsbsim package aircraft, or one in
         ``aircraft_root``; None with ``script``: the script's own
-    case_file : a case file (TOML, the keys of ``harness keys``); ``case`` overrides it key by key
-    regulatory_wind : count 50 % of a headwind and 150 % of a tailwind (JAR-OPS 1.530(c)(6))
-    rate_hz : JSBSim's integration rate [Hz]
-    aircraft_root : a folder of your own aircraft (DIR/NAME/NAME.xml, its takeoff.toml), searched first
-    script : your own JSBSim take-off script, flown as written under the harness's recorder and checks
-    case_timeout_s : wall-clock limit of the run [s]
-    root : another JSBSim root than the project's (its aircraft/, engine/, systems/, scripts/)
-    **case : the case keys (``mass_kg``, ``pressure_altitude_m``, ``oat_c``, ``surface``, ``headwind_mps``, ...)
+    case_file
+        a case file (TOML, the keys of ``harness keys``); ``case`` overrides it key by key
+    regulatory_wind
+        count 50 % of a headwind and 150 % of a tailwind (JAR-OPS 1.530(c)(6))
+    rate_hz
+        JSBSim's integration rate [Hz]
+    aircraft_root
+        a folder of your own aircraft (DIR/NAME/NAME.xml, its takeoff.toml), searched first
+    script
+        your own JSBSim take-off script, flown as written under the harness's recorder and checks
+    case_timeout_s
+        wall-clock limit of the run [s]
+    root
+        another JSBSim root than the project's (its aircraft/, engine/, systems/, scripts/)
+    **case
+        the case keys (``mass_kg``, ``pressure_altitude_m``, ``oat_c``, ``surface``, ``headwind_mps``, ...)
 
     Returns
     -------
@@ -196,14 +208,18 @@ class Comparison:
 
     Attributes
     ----------
-    table : one row per method x thrust model: ``method``, ``thrust_model`` ("document": (a), the m-file's
+    table
+        one row per method x thrust model: ``method``, ``thrust_model`` ("document": (a), the m-file's
         aeroplane and propeller under the run's conditions; "jsbsim": (b), matched to the run's own
         propeller, aerodynamics and friction), ``status`` ("ok", "no_liftoff", "not_applicable"), ``s_m`` [m],
         ``t_s`` [s], ``note`` (why, where not "ok"), ``ds_vs_crossing_pct``, ``dt_vs_crossing_pct`` (against
         JSBSim's v_LOF crossing), ``ds_vs_liftoff_pct``, ``dt_vs_liftoff_pct`` (against its lift-off) [%]
-    reasons : thrust model -> why its case could not be built ({} where both were)
-    notes : how (b) was read from the run where it is not plain
-    gap_budget : the gap between the matched ODE (b) and JSBSim at the v_LOF crossing split into its causes
+    reasons
+        thrust model -> why its case could not be built ({} where both were)
+    notes
+        how (b) was read from the run where it is not plain
+    gap_budget
+        the gap between the matched ODE (b) and JSBSim at the v_LOF crossing split into its causes
         [m] (``harness.reconcile.compare.gap_budget``), or None with ``gap_budget_why``
     """
 
@@ -229,7 +245,8 @@ def compare(run: Run) -> Comparison:
 
     Parameters
     ----------
-    run : a ``Run`` of ``fly``
+    run
+        a ``Run`` of ``fly``
 
     Returns
     -------
@@ -237,7 +254,8 @@ def compare(run: Run) -> Comparison:
 
     Raises
     ------
-    ValueError : where the run never crossed v_LOF or broke a run check: there is nothing to compare
+    ValueError
+        where the run never crossed v_LOF or broke a run check: there is nothing to compare
     """
     from harness.reconcile.compare import compare_many, gap_budget, matched_ode_m
     result = run.result
@@ -263,13 +281,20 @@ class WhatIf:
 
     Attributes
     ----------
-    frame : one row per case x method: the case's keys, ``method`` (``jsbsim_liftoff``, ``jsbsim_crossing``,
-        ``jsbsim_50ft`` and each hand method), ``thrust_model``, ``status``, ``s_m`` [m], ``t_s`` [s], ...
-    tables : the flight manual's tables (a grid) or the spread's (a sample): title -> DataFrame
-    errors : each hand method's error against JSBSim over the cases (a grid; empty for a sample)
-    figures : title -> PNG bytes
-    failed : (case, why) of each case that did not fly or is no valid take-off
-    notes : the sample's convergence and warnings
+    frame
+        one row per case x method: the case's keys, ``method`` (JSBSim's events ``jsbsim_v_lof_crossing``,
+        ``jsbsim_rotation``, ``jsbsim_nose_off``, ``jsbsim_liftoff``, ``jsbsim_screen_50ft``, and each hand
+        method), ``thrust_model``, ``status``, ``s_m`` [m], ``t_s`` [s], ...
+    tables
+        the flight manual's tables (a grid) or the spread's (a sample): title -> DataFrame
+    errors
+        each hand method's error against JSBSim over the cases (a grid; empty for a sample)
+    figures
+        title -> PNG bytes
+    failed
+        (case, why) of each case that did not fly or is no valid take-off
+    notes
+        the sample's convergence and warnings
     """
 
     frame: pd.DataFrame
@@ -301,14 +326,25 @@ def whatif(grid: Mapping[str, Any] | None = None, aircraft: str = DEFAULT_AIRCRA
 
     Parameters
     ----------
-    grid : axis -> values, a list (``[0, 1000, 2000]``, ``["concrete", "grass"]``) or the command's text
+    grid
+        axis -> values, a list (``[0, 1000, 2000]``, ``["concrete", "grass"]``) or the command's text
         (``"0:2000:500"``); the axes of ``harness whatif --grid`` (``density_altitude_m`` among them)
-    aircraft : as for ``fly``
-    sample : key -> distribution (``{"oat_c": "uniform:0:40"}``, ``harness whatif --sample``), with ``samples``
-    samples, sampler, seed : how many, "lhs", "sobol", "saltelli" or "random", and the seed
-    units : "si" (m) or "us" (ft) in the flight manual's tables
-    use_cache : read a case flown before with the same files, case and code from the cache
-    **case : the keys fixed for every case
+    aircraft
+        as for ``fly``
+    sample
+        key -> distribution (``{"oat_c": "uniform(0,40)"}``, as ``harness whatif --sample``), with ``samples``
+    samples
+        how many samples (with ``sample``; on a grid, each cell flies them all)
+    sampler
+        "lhs" (a Latin hypercube), "random" or "saltelli" (Saltelli's design, for Sobol indices)
+    seed
+        the seed the samples are drawn from: the same seed and number give the same samples
+    units
+        "si" (m) or "us" (ft) in the flight manual's tables
+    use_cache
+        read a case flown before with the same files, case and code from the cache
+    **case
+        the keys fixed for every case
 
     Returns
     -------
@@ -364,12 +400,18 @@ class Limit:
 
     Attributes
     ----------
-    solve : the key solved for (``mass_kg``, ``pressure_altitude_m``, ``oat_c``, ``headwind_mps``)
-    value : JSBSim's answer, in that key's unit
-    s_m : JSBSim's distance at it [m]
-    methods : method -> {"document": answer or None, "jsbsim": answer or None} ((a) and (b))
-    runs : each JSBSim run of the search (the key's value, its distance, its status)
-    answer : everything, as ``harness limit --json`` prints it
+    solve
+        the key solved for (``mass_kg``, ``pressure_altitude_m``, ``oat_c``, ``headwind_mps``)
+    value
+        JSBSim's answer, in that key's unit
+    s_m
+        JSBSim's distance at it [m]
+    methods
+        method -> {"document": answer or None, "jsbsim": answer or None} ((a) and (b))
+    runs
+        each JSBSim run of the search (the key's value, its distance, its status)
+    answer
+        everything, as ``harness limit --json`` prints it
     """
 
     solve: str
@@ -387,15 +429,21 @@ def limit(solve: str, available_m: float, aircraft: str = DEFAULT_AIRCRAFT, *, d
 
     Parameters
     ----------
-    solve : "mass_kg", "pressure_altitude_m", "oat_c" or "headwind_mps"
-    available_m : the runway available [m]
-    distance : "liftoff" (the ground roll) or "50ft" (the distance to the screen height)
-    factor : a factor >= 1 on the distance (a margin)
-    **case : the keys fixed
+    solve
+        "mass_kg", "pressure_altitude_m", "oat_c" or "headwind_mps"
+    available_m
+        the runway available [m]
+    distance
+        "liftoff" (the ground roll) or "50ft" (the distance to the screen height)
+    factor
+        a factor >= 1 on the distance (a margin)
+    **case
+        the keys fixed
 
     Raises
     ------
-    harness.studies.limit.NoAnswer : nothing in the key's range fits, or everything does
+    harness.studies.limit.NoAnswer
+        nothing in the key's range fits, or everything does
     """
     from harness.studies.limit import solve as solve_limit
     answer = solve_limit(aircraft, solve, available_m, distance, factor, case, case_timeout_s=case_timeout_s,
@@ -411,15 +459,22 @@ class Validation:
 
     Attributes
     ----------
-    cells : one row per chart cell (``harness.reconcile.validate.CSV_COLUMNS``): the chart's and JSBSim's
+    cells
+        one row per chart cell (``harness.reconcile.validate.CSV_COLUMNS``): the chart's and JSBSim's
         ground roll and total over 50 ft [m], their errors [%], the times, the lift-off CAS, the energy check's
         excess powers [ft/min]; None without a chart
-    summary : worst and mean absolute error per quantity and weight, the cells failed; None without a chart
-    stall_check : how the charts' lift-off speeds compared with the model's stall speed
-    figure : the manual-page heatmaps (PNG bytes), or None
-    climbs : one row per climb-table row (``harness.reconcile.climb_check.CSV_COLUMNS``), or None
-    climb_summary : worst and mean absolute error of the rate of climb [%], or None
-    flights : what was flown and what was read from the cache, in one line
+    summary
+        worst and mean absolute error per quantity and weight, the cells failed; None without a chart
+    stall_check
+        how the charts' lift-off speeds compared with the model's stall speed
+    figure
+        the manual-page heatmaps (PNG bytes), or None
+    climbs
+        one row per climb-table row (``harness.reconcile.climb_check.CSV_COLUMNS``), or None
+    climb_summary
+        worst and mean absolute error of the rate of climb [%], or None
+    flights
+        what was flown and what was read from the cache, in one line
     """
 
     aircraft: str
@@ -445,13 +500,18 @@ def validate(aircraft: str = DEFAULT_AIRCRAFT, *, charts: Sequence[str | Path] =
 
     Parameters
     ----------
-    aircraft : as for ``fly``
-    charts : take-off charts: pressure altitude [ft or m], OAT [C], weight [lb or kg], ground roll and
+    aircraft
+        as for ``fly``
+    charts
+        take-off charts: pressure altitude [ft or m], OAT [C], weight [lb or kg], ground roll and
         total over 50 ft [ft or m], optionally the technique's speeds [KIAS or KCAS] and flaps [deg], a source
-    climbs : climb tables: the same position columns, the climb speed [KIAS or KCAS] and the rate of climb
+    climbs
+        climb tables: the same position columns, the climb speed [KIAS or KCAS] and the rate of climb
         [ft/min or m/s]
-    processes : worker processes (default: all cores)
-    use_cache : read a cell flown before with the same files, case and code from the cache
+    processes
+        worker processes (default: all cores)
+    use_cache
+        read a cell flown before with the same files, case and code from the cache
 
     Returns
     -------
@@ -502,11 +562,16 @@ def write_report(out: str | Path, *, aircraft: Iterable[str] | None = None, proc
 
     Parameters
     ----------
-    out : the folder written
-    aircraft : the stock aircraft of the class section (default: the report's own list)
-    processes : worker processes (default: all cores)
-    case_timeout_s : wall-clock limit of one case [s]
-    use_cache : read a flight flown before with the same files, case and code from the cache
+    out
+        the folder written
+    aircraft
+        the stock aircraft of the class section (default: the report's own list)
+    processes
+        worker processes (default: all cores)
+    case_timeout_s
+        wall-clock limit of one case [s]
+    use_cache
+        read a flight flown before with the same files, case and code from the cache
     """
     from harness.report.aircraft_classes import CLASS_AIRCRAFT
     from harness.report.build import build_report
