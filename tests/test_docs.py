@@ -1,0 +1,84 @@
+"""The documentation site builds strictly (issue 30 item 3): MkDocs with ``--strict``, so that a broken
+link or anchor, a page missing from the nav, a docstring mkdocstrings cannot render, or a generated block
+whose file is gone fails the suite; and the generated blocks are what their sources say.
+
+Sources: ``mkdocs.yml`` (its ``validation`` turns a missing anchor and a page outside the nav into
+warnings, which ``--strict`` fails on); ``docs/hooks.py``, which puts in every table the pages quote from
+the code or from a generated file; ``bench/history.py``, which writes the benchmarks' history.
+"""
+import csv
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import docs_site
+import pytest
+
+ROOT = docs_site.ROOT
+MKDOCS = Path(sys.executable).parent / "mkdocs"
+
+
+@pytest.fixture(scope="module")
+def site(tmp_path_factory):
+    out = tmp_path_factory.mktemp("site")
+    got = subprocess.run([str(MKDOCS), "build", "--strict", "--site-dir", str(out)], cwd=ROOT,
+                         capture_output=True, text=True, timeout=300, env={**os.environ, "NO_MKDOCS_2_WARNING": "1"})
+    return out, got
+
+
+@pytest.mark.slow
+def test_the_site_builds_strictly_with_no_warning(site):
+    out, got = site
+    assert got.returncode == 0, got.stderr[-4000:]
+    warnings = [line for line in got.stderr.splitlines() if "WARNING" in line or "ERROR" in line]
+    assert warnings == [], "\n".join(warnings)
+    assert (out / "index.html").is_file() and (out / "commands" / "keys" / "index.html").is_file()
+
+
+@pytest.mark.slow
+def test_the_built_pages_hold_the_generated_tables_and_the_api(site):
+    out, got = site
+    assert got.returncode == 0, got.stderr[-4000:]
+    keys = (out / "commands" / "keys" / "index.html").read_text()
+    assert "<code>mass_kg</code>" in keys and "<code>euler_dt_s</code>" in keys
+    assert "<code>mtow_kg/mtow_lb</code>" in (out / "commands" / "profile" / "index.html").read_text()
+    api = (out / "api" / "index.html").read_text()
+    for name in ("hand", "fly", "Run", "compare", "Comparison", "whatif", "WhatIf", "limit", "Limit", "validate",
+                 "Validation", "write_report"):
+        assert f'id="harness.api.{name}"' in api, name
+    # the notebook is served beside its page, which links it
+    assert (out / "examples" / "takeoff.ipynb").read_bytes() == (ROOT / "examples" / "takeoff.ipynb").read_bytes()
+    assert "<!-- generated:" not in (out / "aircraft" / "index.html").read_text()
+
+
+def test_every_marker_names_a_generated_block_and_an_unknown_one_is_an_error():
+    hooks = docs_site.hooks()
+    for path in sorted(docs_site.DOCS.rglob("*.md")):
+        for name, _ in hooks.MARKER.findall(path.read_text()):
+            assert name in hooks.GENERATED, f"{path}: {name}"
+    with pytest.raises(ValueError, match="unknown generated block 'nope'"):
+        hooks.expand("text\n<!-- generated: nope -->\n", "a test")
+    assert hooks.expand("no marker here") == "no marker here"
+
+
+def test_the_bench_history_is_what_record_writes_and_every_bench_has_its_table(tmp_path):
+    sys.path.insert(0, str(ROOT / "bench"))
+    try:
+        import history
+    finally:
+        sys.path.remove(str(ROOT / "bench"))
+    target = tmp_path / "history.csv"
+    history.record("bench_x", [("a ratio", "1.23", "", "<= 1.25 (issue 3)")], history=target)
+    history.record("bench_x", [("a time", "4.5", "s", "")], history=target)
+    with target.open(newline="") as f:
+        rows = list(csv.DictReader(f))
+    assert [r["measure"] for r in rows] == ["a ratio", "a time"] and rows[0]["source"].endswith("--record")
+    with history.HISTORY.open(newline="") as f:
+        committed = list(csv.DictReader(f))
+    assert list(committed[0]) == history.COLUMNS
+    benches = sorted(p.stem for p in (ROOT / "bench").glob("bench_*.py"))
+    assert sorted({r["bench"] for r in committed}) == benches           # a history for each bench, of no other
+    page = docs_site.source("benchmarks.md")
+    assert [b for b in benches if f"<!-- generated: bench-history {b} -->" not in page] == []
+    assert all(r["value"] for r in committed) and all(len(r["date"]) == 10 for r in committed)
