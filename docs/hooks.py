@@ -150,7 +150,7 @@ def stock_profiles() -> str:
                     "none: its loaded mass")
         given = [f"`{k} = {v}`" for k, v in technique.items() if k not in ("source", "flaps_cmd_norm")]
         rows.append([f"`{path.stem}`", aircraft.get("pilot", "-"), aircraft.get("wing", "-"), mtow,
-                     ", ".join(given) or "none: the document's multiples of its own stall speed",
+                     ", ".join(given) or "none: the default, the document's multiples of its own stall speed",
                      technique.get("source", "-")])
     return _table(["aircraft", "pilot", "wing", "MTOW", "[technique] as written", "its source"], rows)
 
@@ -160,6 +160,14 @@ def c172s_readme() -> str:
     return _demoted((ROOT / "aircraft" / "c172s" / "README.md").read_text(), 2)
 
 
+def _recorded_by(source: str) -> str:
+    if source.endswith("--record"):
+        return "`--record`"
+    if source.endswith("--readme"):
+        return "its README block"
+    return source
+
+
 def bench_history(bench: str) -> str:
     """One benchmark's rows of ``bench/history.csv``: its headline figures as measured, dated, newest first."""
     with BENCH_HISTORY.open(newline="") as f:
@@ -167,9 +175,9 @@ def bench_history(bench: str) -> str:
     if not rows:
         raise ValueError(f"{BENCH_HISTORY}: no rows of {bench}")
     rows.sort(key=lambda r: r["date"], reverse=True)      # stable: a day's rows keep their order
-    return _table(["date", "commit", "measure", "value", "goal", "recorded by"],
-                  [[r["date"], r["commit"], r["measure"], f"{r['value']} {r['unit']}".strip(), r["goal"] or "-",
-                    r["source"]] for r in rows])
+    return _table(["measured", "measure", "value", "goal", "recorded by"],
+                  [[f"{r['date']}, {r['commit']}", r["measure"], f"{r['value']} {r['unit']}".strip(),
+                    r["goal"] or "-", _recorded_by(r["source"])] for r in rows])
 
 
 def notebook() -> str:
