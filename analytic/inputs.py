@@ -168,7 +168,7 @@ def _default_text(name: str) -> str:
 
 
 def keys_markdown() -> str:
-    """The README's table of case keys (a test checks the README holds exactly this)."""
+    """The table of case keys: what ``harness keys`` prints and the docs' keys page shows (``docs/hooks.py``)."""
     rows = ["| key | unit | default | meaning |", "|---|---|---|---|"]
     rows += [f"| `{k}` | {s.unit} | {_default_text(k)} | {s.help} |" for k, s in KEYS.items()]
     return "\n".join(rows)

@@ -27,7 +27,7 @@ def _processes(text: str) -> int:
 
 
 def _case_options(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--case", metavar="FILE.toml", help="case file with the keys of the README")
+    p.add_argument("--case", metavar="FILE.toml", help="case file with the keys of harness keys")
     p.add_argument("--set", metavar="KEY=VALUE", action="append", default=[],
                    help="override one case key (repeatable)")
 

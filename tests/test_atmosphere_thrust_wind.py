@@ -107,7 +107,7 @@ def test_eq12_against_the_ratios_bild_7_prints():
     # Bild 7 prints Eq. (12)'s ratios as 0.82 and 0.65 for 10 and 20 kt counted at 50 % (2.57 and 5.14 m/s)
     # with v_LOF = 28.6 m/s (section 11); reference/document_figures.csv holds them. Eq. (12) gives 0.828 and
     # 0.673: 10 kt agrees to the print's two digits, 20 kt does not (0.023 off, more than its rounding);
-    # the document's 0.65 is not reproduced by its own equation at its own v_LOF (README, deviations)
+    # the document's 0.65 is not reproduced by its own equation at its own v_LOF (docs/hand-methods.md, the deviations)
     from harness.io.reference import document_table
     printed = document_table("wind_ratio", "eq12")
     assert abs(float(eq12_wind_ratio(2.57, 28.6)) - printed[("concrete", 10.0)]) < 0.01

@@ -50,7 +50,7 @@ def test_total_over_50ft_on_the_sea_level_row_within_5_percent(sea_level_row, i)
 
 
 def test_air_distance_is_longer_than_the_charts(sea_level_row):
-    # the tension the fit leaves (README): at the best fit the model's air distance, lift-off to
+    # the tension the fit leaves (aircraft/c172m/README.md): at the best fit the model's air distance, lift-off to
     # 50 ft, is longer than the chart's (total - ground roll) on every cell: measured 5.3-6.3 %
     # since the lifting-line ground effect and its refit (issue 16; 8-11 % before); held within 15 %
     air = np.array([sea_level_row[oat].events["screen_50ft"]["s_m"] - sea_level_row[oat].events["liftoff"]["s_m"]

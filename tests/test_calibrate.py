@@ -12,6 +12,7 @@ import xml.etree.ElementTree as ET
 from pathlib import Path
 from types import SimpleNamespace
 
+import docs_site
 import numpy as np
 import pandas as pd
 import pytest
@@ -290,12 +291,15 @@ def test_c172m_recipe_rerun_reproduces_c172m_constants():
     assert np.isfinite(c["rotate_rate_degps"])
 
 
-def test_readme_says_what_the_c172s_record_says():
-    """The README's accuracy row for c172s says "missed" exactly when the record's fit missed a tolerance."""
-    readme = (REPO / "README.md").read_text()
-    row = next(line for line in readme.splitlines() if line.startswith("| c172s (c172r calibrated"))
+def test_the_accuracy_table_says_what_the_c172s_record_says():
+    """The docs' accuracy row for c172s says "missed" exactly when the record's fit missed a tolerance; the
+    folder's README is the text generated from the record, and the docs show it as it is."""
+    accuracy = docs_site.page("accuracy.md")
+    row = next(line for line in accuracy.splitlines() if line.startswith("| c172s (c172r calibrated"))
     assert ("missed" in row) == (not c172s_record()["fit"]["within_tolerances"])
     assert (C172S / "README.md").read_text() == cal.readme_text(c172s_record())
+    _, body = cal.readme_text(c172s_record()).split("\n", 1)            # under the page's heading, as it is
+    assert body.strip() in docs_site.page("adding-an-aircraft.md")
 
 
 # -- the generic pilot's third constant: theta_R, and its climb attitude ------------------------------------------

@@ -1,18 +1,18 @@
 """The jsbsim package sweep (issue 28 items 3 and 4): what it flies, how it judges, its committed table.
 
-The table (``results/package_sweep.csv``) and the README's block of it are measured by
-``make package-sweep``; these tests hold them to the package's files and to the renderer, judge the
-verdict logic on made-up runs, and fly one aircraft of each class through the same runner.
+The table (``results/package_sweep.csv``) is measured by ``make package-sweep`` and rendered on the docs'
+aircraft page when the site is built (``docs/hooks.py``); these tests hold it to the package's files and
+the page to the renderer, judge the verdict logic on made-up runs, and fly one aircraft of each class
+through the same runner.
 """
 import json
 import math
-from pathlib import Path
 
+import docs_site
 import pytest
 
 from harness.regression import package_sweep as ps
 
-README = Path(__file__).resolve().parents[1] / "README.md"
 IDENTITY = ["kind", "name", "aircraft", "class", "engines"]
 
 
@@ -36,15 +36,13 @@ def test_no_committed_run_ended_in_a_traceback():
     assert (good["exit_code"] == 0).all() and (good["ds_b_pct"].abs() <= ps.TOLERANCE_PCT).all()
 
 
-def test_the_readme_block_is_the_rendering_of_the_committed_table():
-    text = README.read_text()
-    start, end = "<!-- bench:package_sweep -->\n", "\n<!-- /bench:package_sweep -->"
-    block = text[text.index(start) + len(start):text.index(end)]
-    stamp, blank, *body = block.split("\n")
-    assert stamp.startswith("measured ") and "at commit " in stamp and "`make package-sweep`" in stamp
-    assert blank == ""
+def test_the_docs_table_is_the_rendering_of_the_committed_table():
+    # the aircraft page asks for it by its marker; the site renders results/package_sweep.csv, stamped
+    assert "<!-- generated: package-sweep -->" in docs_site.source("aircraft.md")
+    page = docs_site.page("aircraft.md")
+    assert "From `results/package_sweep.csv`, written by `make package-sweep`" in page
     _, no_aircraft, no_scripts = ps.flights()
-    assert "\n".join(body) == ps.render(ps.read_table(), no_aircraft, no_scripts)
+    assert ps.render(ps.read_table(), no_aircraft, no_scripts) in page
 
 
 # ------------------------------------------------------------------------ classes from small made-up files

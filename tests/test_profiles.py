@@ -10,6 +10,7 @@ import xml.etree.ElementTree as ET
 from pathlib import Path
 
 import clirun
+import docs_site
 import pytest
 
 from harness.sim.aircraft import PACKAGE_ROOT, find_aircraft, get_profile, known_aircraft
@@ -30,8 +31,10 @@ def test_every_profile_of_the_project_reads(path):
     assert data["aircraft"]["pilot"] in ("own", "generic")
 
 
-def test_the_readme_lists_the_profile_keys():
-    assert keys_markdown() in (REPO / "README.md").read_text()
+def test_the_docs_list_the_profile_keys_from_the_code():
+    # the profile page asks for the table by its marker; the site puts in the code's own (docs/hooks.py)
+    assert "<!-- generated: profile-keys -->" in docs_site.source("commands/profile.md")
+    assert keys_markdown() in docs_site.page("commands/profile.md")
 
 
 def test_the_c172_profiles_keep_their_numbers():

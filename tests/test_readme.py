@@ -1,13 +1,19 @@
-"""The README stays true: its key table is the code's, and it shows the two set-up commands."""
-from pathlib import Path
+"""The README and the docs stay true: the key table is the code's, the README is a front page that shows
+the two set-up commands first, and every option of every command is documented."""
+import argparse
+
+import docs_site
 
 from analytic.inputs import keys_markdown
 
-README = (Path(__file__).resolve().parents[1] / "README.md").read_text()
+README = docs_site.README.read_text()
 
 
-def test_readme_key_table_is_the_codes():
-    assert keys_markdown() in README
+def test_the_key_table_is_the_codes_generated_not_pasted():
+    # the keys page asks for the table by its marker and the site puts in the code's own (docs/hooks.py)
+    assert "<!-- generated: case-keys -->" in docs_site.source("commands/keys.md")
+    assert keys_markdown() in docs_site.page("commands/keys.md")
+    assert keys_markdown() not in README
 
 
 def test_readme_shows_the_two_commands_first():
@@ -15,22 +21,42 @@ def test_readme_shows_the_two_commands_first():
     assert "make report" in first_block and "make test" in first_block
 
 
-def test_readme_names_every_option_of_every_command():
-    # the CLI's own parser is the source: each subcommand and each of its options appears in the README
-    import argparse
+def test_the_readme_is_a_front_page():
+    # issue 30 item 3: what the harness answers, the two commands, the answer, the commands in one table and
+    # links, in at most about 250 lines; the rest is in docs/
+    assert len(README.splitlines()) <= 250
+    assert "<!-- bench:" not in README and "<!-- generated:" not in README     # no pasted or generated run output
+    assert "docs/commands/report.md#the-answer" in README
 
+
+def test_every_command_and_every_option_is_documented():
+    # the CLI's own parser is the source: each subcommand is in the README's table of commands, and each of
+    # its options on its own page of docs/commands/ (or in the README); `harness --version` in either
     from harness.cli import build_parser
     parser = build_parser()
     sub = next(a for a in parser._actions if isinstance(a, argparse._SubParsersAction))
-    # the options of `harness` itself (--version), then each subcommand's
+    pages = "\n".join(docs_site.command_page(name) for name in sub.choices)
     missing = [o for action in parser._actions for o in action.option_strings
-               if o.startswith("--") and o != "--help" and f"harness {o}" not in README]
+               if o.startswith("--") and o != "--help" and f"harness {o}" not in README + pages]
     for name, p in sub.choices.items():
-        if f"harness {name}" not in README:
-            missing.append(f"harness {name}")
+        if f"[`harness {name}`](docs/commands/{name}.md)" not in README:
+            missing.append(f"harness {name} (the README's table)")
+        own = docs_site.command_page(name) + README
+        if f"harness {name}" not in own:
+            missing.append(f"harness {name} (docs/commands/{name}.md)")
         for action in p._actions:
             if action.help == argparse.SUPPRESS:
                 continue
             missing += [f"{name} {o}" for o in action.option_strings if o.startswith("--") and o != "--help"
-                        and o not in README]
+                        and o not in own]
     assert missing == []
+
+
+def test_every_command_page_is_in_the_commands_table():
+    from harness.cli import build_parser
+    parser = build_parser()
+    sub = next(a for a in parser._actions if isinstance(a, argparse._SubParsersAction))
+    index = docs_site.source("commands/index.md")
+    assert [name for name in sub.choices if f"[`harness {name}`]({name}.md)" not in index] == []
+    pages = sorted(p.stem for p in (docs_site.DOCS / "commands").glob("*.md") if p.stem != "index")
+    assert pages == sorted(sub.choices)

@@ -165,7 +165,7 @@ def test_the_same_seed_gives_the_same_results_on_1_2_4_workers_and_dask(tmp_path
     assert ref["sample"].nunique() == 8
     for name, f in frames.items():
         assert list(f["mass_kg"]) == list(ref["mass_kg"]) and list(f["mu"]) == list(ref["mu"])   # bit for bit
-        # a reset FDM carries 1e-8 of the previous case (README): the workers' order shows at 1e-7
+        # a reset FDM carries 1e-8 of the previous case (docs/accuracy.md): the workers' order shows at 1e-7
         np.testing.assert_allclose(f["s_m"], ref["s_m"], rtol=1e-6, err_msg=name)
     md = (tmp_path / "p1" / "whatif.md").read_text()
     assert "bootstrap intervals" in md and "NOT converged" in md         # 8 samples are too few, and it says so

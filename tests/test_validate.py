@@ -9,9 +9,9 @@ read from its cache: validate flies none of them again.
 import csv
 import json
 import re
-from pathlib import Path
 from types import SimpleNamespace
 
+import docs_site
 import matplotlib.image as mpimg
 import pytest
 from clirun import run
@@ -267,10 +267,10 @@ def test_each_climb_is_the_rate_a_direct_climb_measures(c172s_climb):
 
 @pytest.mark.jsbsim
 def test_the_readme_quotes_c172s_climb_as_measured(c172s_climb):
-    """README's accuracy row for c172s's climb: the range it quotes is the range flown here, to the point."""
+    """The docs' accuracy row for c172s's climb: the range it quotes is the range flown here, to the point."""
     _, rows, _ = c172s_climb
-    text = (Path(__file__).parent.parent / "README.md").read_text()
+    text = docs_site.page("accuracy.md")
     quoted = re.search(r"c172s climbs ([+-]\d+) to ([+-]\d+) % against the 172S climb table", text)
-    assert quoted, "README: the c172s climb row is missing"
+    assert quoted, "docs/accuracy.md: the c172s climb row is missing"
     errors = [float(r["roc_error_pct"]) for r in rows]
     assert (int(quoted[1]), int(quoted[2])) == (round(min(errors)), round(max(errors)))

@@ -91,7 +91,7 @@ def test_a_2x2_grid_equals_four_runs(tmp_path):
             assert single.returncode == 0, single.stderr
             events = json.loads((out / "events.json").read_text())
             row = frame[(frame.mass_kg == mass) & (frame.surface == surface) & (frame.method == "jsbsim_liftoff")]
-            # a reset FDM against a fresh load: 1e-7 relative (README, JSBSim's reset)
+            # a reset FDM against a fresh load: 1e-7 relative (docs/accuracy.md, JSBSim's reset)
             assert float(row.s_m.iloc[0]) == pytest.approx(events["liftoff"]["s_m"], rel=1e-6)
     assert set(frame.method) >= {"jsbsim_v_lof_crossing", "jsbsim_liftoff", "jsbsim_screen_50ft", "eq5", "eq23",
                                  "euler", "ode23", "ode", "eq15"}

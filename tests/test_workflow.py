@@ -6,8 +6,8 @@ the harness does not have; GitHub's workflow syntax (``on.schedule[].cron``, fiv
 ``if: always()`` runs after a failed step, and a failed step without ``continue-on-error`` fails the
 job; ``actions/cache`` entries are written once, under a new key per run, restored by a key prefix)
 and GitLab's (``artifacts:reports:junit``, ``artifacts:when``, ``cache:when``,
-``$CI_PIPELINE_SOURCE == "schedule"``); ``harness nightly``'s own outputs (README: ``DIR/nightly.md``,
-``DIR/nightly.html``, ``DIR/figures.csv``, one run per nightly in the history). Each recipe's
+``$CI_PIPELINE_SOURCE == "schedule"``); ``harness nightly``'s own outputs (docs/commands/nightly.md:
+``DIR/nightly.md``, ``DIR/nightly.html``, ``DIR/figures.csv``, one run per nightly in the history). Each recipe's
 ``harness nightly`` line is run here, on the committed suite and baseline (``ci_nightly`` in
 ``tests/conftest.py``, the flights ``tests/test_nightly.py`` checks too: flown once for both).
 """

@@ -254,7 +254,7 @@ def build(processes: int | None = None, case_timeout_s: float = CASE_TIMEOUT_S, 
     return SheetSection(cells.drop(columns="_result"), energy, climbs, failed + climb_failed, air_table(mine), pages)
 
 
-#: the air-budget table's columns that the report and the README quote
+#: the air-budget table's columns that the report quotes
 AIR_VS_CHART = "c172m_air_vs_chart_pct"
 GROUND_EFFECT_SHARE = "ground_effect_share_pct"
 EQ10_SHARE = "eq10_share_pct"

@@ -8,7 +8,7 @@ speeds are compared with the profile's, never flown instead of them, and a lift-
 stall speed is refused (``check_speeds``). ``cell_rows`` puts JSBSim's lift-off and 50 ft distances beside
 the chart's ground roll and total; ``harness.io.chart_page`` shapes the errors as the manual's page.
 
-Validation measures; it does not judge: there is no tolerance here (the tests and the README judge).
+Validation measures; it does not judge: there is no tolerance here (the tests and docs/accuracy.md judge).
 """
 from __future__ import annotations
 

@@ -30,7 +30,7 @@ each with a wall-clock limit, and reads back what the command says: its exit cod
 stderr (the one-line reason), and ``compare.json`` (the (b) reference ODE, method ``ode`` with thrust
 model ``jsbsim``: its ds against JSBSim's v_LOF crossing) and ``events.json`` (lift-off distance and
 time). ``verdict`` turns that into one line. The table goes to ``results/package_sweep.csv``; ``render``
-gives the README's block of it (``bench/package_sweep.py --readme``, ``make package-sweep``).
+gives the docs' table of it (``docs/hooks.py`` renders the committed CSV on the aircraft page).
 """
 from __future__ import annotations
 
@@ -438,7 +438,7 @@ def _grouped(skipped: Iterable[Skipped]) -> str:
 
 
 def render(frame: pd.DataFrame, no_aircraft: Iterable[Skipped], no_scripts: Iterable[Skipped]) -> str:
-    """The README's block: the table of ``frame`` (``read_table``) and what was not flown, from the files."""
+    """The docs' table: the table of ``frame`` (``read_table``) and what was not flown, from the files."""
     lines = []
     for kind, head in (("aircraft", "| aircraft | class | engines | exit | verdict | lift-off s [m] | t [s] |"),
                        ("script", "| script | aircraft | class | exit | verdict | lift-off s [m] | t [s] |")):

@@ -106,7 +106,7 @@ ENERGY_HEADERS = {"pressure_altitude_ft": "pressure altitude [ft]", "oat_c": "OA
                   "table_total_ge_m": "total the climb table gives in ground effect [m]",
                   TABLE_TOTAL_GE_ERROR: "c172m vs the climb table's total in ground effect [%]",
                   "c172m_vs_manual_total_pct": "c172m vs manual total [%]"}
-#: ``sheets.air_table``'s columns as printed (the README quotes some)
+#: ``sheets.air_table``'s columns as printed
 AIR_HEADERS = {"pressure_altitude_ft": "pressure altitude [ft]", "oat_c": "OAT [C]",
                "chart_air_m": "chart's air distance [m]", "c172m_air_m": "c172m air distance [m]",
                AIR_VS_CHART: "c172m air vs chart [%]", "energy_gain_m": "energy height gained [m]",

@@ -18,7 +18,7 @@ if TYPE_CHECKING:
 def render_markdown(rep: Report) -> str:
     lines = ["# Take-off ground roll: hand methods against JSBSim", "",
              "Reconciliation of the reference document's hand methods with JSBSim take-offs of a Cessna 172 "
-             "(see README.md for how to read it).", ""]
+             "(docs/commands/report.md says how to read it).", ""]
     if rep.answer is not None:
         lines += [f"## {TITLE}", "", markdown_table(shown(rep.answer)), ""] + [f"- {p}" for p in rep.answer_sentences]
         lines += ["", rep.notes.get(TITLE, ""), ""]

@@ -273,7 +273,7 @@ def _written(key: str, spec: KeySpec) -> str:
 
 
 def keys_markdown() -> str:
-    """The profile keys as a markdown table (the README's, checked by a test)."""
+    """The profile keys as a markdown table: the docs' profile page shows it (``docs/hooks.py``)."""
     lines = ["| section | key | meaning |", "|---|---|---|"]
     for section, spec in SECTIONS.items():
         for key, s in spec.items():
