@@ -8,6 +8,7 @@ the code or from a generated file; ``bench/history.py``, which writes the benchm
 """
 import csv
 import os
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -82,3 +83,11 @@ def test_the_bench_history_is_what_record_writes_and_every_bench_has_its_table(t
     page = docs_site.source("benchmarks.md")
     assert [b for b in benches if f"<!-- generated: bench-history {b} -->" not in page] == []
     assert all(r["value"] for r in committed) and all(len(r["date"]) == 10 for r in committed)
+
+
+def test_the_api_reference_documents_every_public_name():
+    # docs/api.md names each member of harness.__all__ (``::: harness.api.NAME``), and nothing internal
+    import harness
+    page = docs_site.source("api.md")
+    documented = set(re.findall(r"^::: harness\.api\.(\w+)$", page, flags=re.M))
+    assert documented == set(harness.__all__)
