@@ -1,8 +1,10 @@
 """The README and the docs stay true: the key table is the code's, the README is a front page that shows
 the two set-up commands first, and every option of every command is documented."""
 import argparse
+import re
 
 import docs_site
+from markdown.extensions.toc import slugify
 
 from analytic.inputs import keys_markdown
 
@@ -60,3 +62,21 @@ def test_every_command_page_is_in_the_commands_table():
     assert [name for name in sub.choices if f"[`harness {name}`]({name}.md)" not in index] == []
     pages = sorted(p.stem for p in (docs_site.DOCS / "commands").glob("*.md") if p.stem != "index")
     assert pages == sorted(sub.choices)
+
+
+def test_every_link_of_the_readme_leads_somewhere():
+    # the README is not part of the site, so its links are checked here: each relative link names a file of
+    # the checkout, and an anchor into a page names one of its headings as MkDocs' toc spells it
+    broken = []
+    for target in re.findall(r"\]\(([^)\s]+)\)", README):
+        if re.match(r"[a-z]+://", target):
+            continue
+        path, _, anchor = target.partition("#")
+        file = docs_site.ROOT / path
+        if not file.is_file():
+            broken.append(target)
+        elif anchor:
+            headings = re.findall(r"^#+ (.+)$", file.read_text(), flags=re.M)
+            if anchor not in {slugify(h.strip(), "-") for h in headings}:
+                broken.append(target)
+    assert broken == []
