@@ -9,7 +9,7 @@ site_description: >-
 docs_dir: docs
 strict: true
 
-# Material rather than MkDocs' own theme: the site is some thirty pages of wide tables (the case keys,
+# Material rather than MkDocs' own theme: the site is two dozen pages with wide tables (the case keys,
 # the package sweep, the accuracy the tests establish) that Material scrolls within the text column
 # instead of widening the page, with its navigation in sections, an in-page table of contents on
 # every page and search over all of it; mkdocstrings' Python templates are written for it. Its
