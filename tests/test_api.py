@@ -133,3 +133,14 @@ def test_calibrate_refuses_a_chart_without_its_ground_roll_and_writes_nothing(tm
     with pytest.raises(ValueError, match="missing column: ground_roll"):
         harness.calibrate("c172m", chart, "new", out=tmp_path / "out")
     assert not (tmp_path / "out").exists()
+
+
+def test_a_part_of_harness_imports_without_the_api():
+    """Every worker process imports ``harness`` first: the package loads its API on first use (PEP 562), so
+    ``import harness.sim.units`` brings neither ``harness.api`` nor pandas (it cost 1.4 s a process, eagerly)."""
+    import subprocess
+    import sys
+    code = "import sys, harness.sim.units; print('harness.api' in sys.modules, 'pandas' in sys.modules)"
+    got = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert got.stdout.split() == ["False", "False"]
+    assert harness.fly.__module__ == "harness.api"          # and loads it when asked
