@@ -318,7 +318,7 @@ def _grid_items(grid: Mapping[str, Any]) -> list[str]:
 
 
 def whatif(grid: Mapping[str, Any] | None = None, aircraft: str = DEFAULT_AIRCRAFT, *,
-           sample: Mapping[str, str] | None = None, samples: int | None = None, sampler: str = "lhs",
+           sample: Mapping[str, str] | Sequence[str] | None = None, samples: int | None = None, sampler: str = "lhs",
            seed: int = 0, units: str = "si", regulatory_wind: bool = False, processes: int | None = None,
            case_timeout_s: float = CASE_TIMEOUT_S, aircraft_root: str | Path | None = None,
            script: str | Path | None = None, use_cache: bool = True, keep_timehistories: str | Path | None = None,
@@ -333,7 +333,8 @@ def whatif(grid: Mapping[str, Any] | None = None, aircraft: str = DEFAULT_AIRCRA
     aircraft
         as for ``fly``
     sample
-        key -> distribution (``{"oat_c": "uniform(0,40)"}``, as ``harness whatif --sample``), with ``samples``
+        key -> distribution (``{"oat_c": "uniform(0,40)"}``), or the command's ``KEY=DIST`` items as ``harness
+        whatif --sample`` takes them, with ``samples``
     samples
         how many samples (with ``sample``; on a grid, each cell flies them all)
     sampler
@@ -364,7 +365,8 @@ def whatif(grid: Mapping[str, Any] | None = None, aircraft: str = DEFAULT_AIRCRA
                                    scheduler=scheduler, script=script)
     dists = None
     if sample:
-        dists = parse_samples([f"{k}={v}" for k, v in sample.items()])
+        items = [f"{k}={v}" for k, v in sample.items()] if isinstance(sample, Mapping) else list(sample)
+        dists = parse_samples(items)
         if samples is None:
             raise ValueError("--samples: give the number of samples N with --sample")
         clash = sorted(set(dists) & (set(axes) | set(case)))
@@ -378,13 +380,12 @@ def whatif(grid: Mapping[str, Any] | None = None, aircraft: str = DEFAULT_AIRCRA
         drawn = draw(dists, samples, seed=seed, sampler=sampler)
         check_ranges(drawn, aircraft_limits(aircraft, aircraft_root, script))
         cases = sample_cases(dists, drawn, grid_cases(axes, case) if axes else [({}, dict(case))])
-        frame = run_cases(aircraft, cases, **options)
-        frame.attrs.update(axes=list(axes))
         label_keys = list(axes) + ["sample"] + list(dists)
     else:
-        frame = run_cases(aircraft, grid_cases(axes, case), **options)
-        frame.attrs.update(axes=list(axes))
+        cases = grid_cases(axes, case)
         label_keys = list(axes)
+    frame = run_cases(aircraft, cases, **options)
+    frame.attrs.update(axes=list(axes))
     failed_rows = frame[(frame.method == "failed") | ((frame.method == "jsbsim_liftoff") & (frame.status != "ok"))]
     failed = [(", ".join(f"{k} = {r[k]}" for k in label_keys), r["status"]) for _, r in failed_rows.iterrows()]
     if dists is None:
@@ -529,11 +530,11 @@ def validate(aircraft: str = DEFAULT_AIRCRAFT, *, charts: Sequence[str | Path] =
     get_profile(aircraft, aircraft_root)
     cells = val.read_charts(charts) if charts else None
     table = climb_check.read_tables(climbs) if climbs else None
-    if table is not None:
-        climb_check.payloads(aircraft, table, aircraft_root)        # flaps the profile cannot set: before flying
+    technique = val.profile_technique(aircraft, aircraft_root)
+    if table is not None:      # flaps the profile cannot set: refused before anything flies
+        climb_flights, climb_notes = climb_check.payloads(aircraft, table, technique, aircraft_root)
     out: dict[str, Any] = {"aircraft": aircraft}
     if cells is not None:
-        technique = val.profile_technique(aircraft, aircraft_root)
         out["stall_check"] = val.check_speeds(aircraft, cells, technique, aircraft_root)
         cache = FlightCache() if use_cache else None
         plan = FlightPlan(val.flights(aircraft, cells, aircraft_root), processes, case_timeout_s, flight_cache=cache)
@@ -547,7 +548,8 @@ def validate(aircraft: str = DEFAULT_AIRCRAFT, *, charts: Sequence[str | Path] =
                    figure=figures.chart_error_maps(rows, f"{aircraft} against {names} [%]"),
                    flights=f"flights: {flown} flown{read}")
     if table is not None:
-        rows = climb_check.fly(aircraft, table, processes, case_timeout_s, aircraft_root)
+        rows = climb_check.fly(aircraft, table, climb_flights, climb_notes, processes, case_timeout_s,
+                               aircraft_root)
         out.update(climbs=rows, climb_summary=climb_check.summary(rows))
     return Validation(**out)
 

@@ -31,16 +31,11 @@ def main(args: argparse.Namespace) -> int:
         args.aircraft = script_aircraft
     args.aircraft = args.aircraft or DEFAULT_AIRCRAFT
     fixed = gather(args.case, args.set)
-    if not args.grid and not args.sample:
-        raise ValueError("--grid or --sample: give at least one axis or one sampled key")
-    if args.sample and args.samples is None:
-        raise ValueError("--samples: give the number of samples N with --sample")
     axes = parse_grid(args.grid) if args.grid else {}
-    sample = dict(item.partition("=")[::2] for item in args.sample) if args.sample else None
     out = Path(args.out)
     got = whatif({k: [str(v) for v in values] for k, values in axes.items()} if axes else None, args.aircraft,
-                 sample=sample, samples=args.samples, sampler=args.sampler, seed=args.seed, units=args.units,
-                 regulatory_wind=args.regulatory_wind, processes=args.processes,
+                 sample=args.sample or None, samples=args.samples, sampler=args.sampler, seed=args.seed,
+                 units=args.units, regulatory_wind=args.regulatory_wind, processes=args.processes,
                  case_timeout_s=args.case_timeout_s, aircraft_root=args.aircraft_root,
                  keep_timehistories=out / "runs" if args.keep_timehistories else None,
                  use_cache=not args.no_cache, executor=args.executor, scheduler=args.scheduler, script=args.script,

@@ -80,13 +80,15 @@ def _climb(session: Session, payload: tuple[float, float, float, float, float]) 
     return measure_climb(session, pressure_altitude_m, oat_c, v_cas_mps, mass_kg=mass_kg, flap_cmd_norm=flap_cmd_norm)
 
 
-def payloads(aircraft: str, rows: pd.DataFrame, aircraft_root: str | Path | None = None
-             ) -> tuple[list[tuple[float, float, float, float, float]], list[str]]:
+Payload = tuple[float, float, float, float, float]
+
+
+def payloads(aircraft: str, rows: pd.DataFrame, technique: Technique | None,
+             aircraft_root: str | Path | None = None) -> tuple[list[Payload], list[str]]:
     """What each row flies (altitude [m], OAT [C], speed [m/s CAS], mass [kg], flap command) and its
-    speed's note; ``ChartError`` for flaps the profile cannot set."""
-    from harness.reconcile.validate import profile_technique
+    speed's note, with the profile's ``technique`` (``validate.profile_technique``); ``ChartError`` for flaps
+    the profile cannot set."""
     from harness.sim.aircraft import get_profile
-    technique = profile_technique(aircraft, aircraft_root)
     take_off_cmd = get_profile(aircraft, aircraft_root).flap_cmd_norm
     out, notes = [], []
     for r in rows.itertuples():
@@ -97,14 +99,15 @@ def payloads(aircraft: str, rows: pd.DataFrame, aircraft_root: str | Path | None
     return out, notes
 
 
-def fly(aircraft: str, rows: pd.DataFrame, processes: int | None = None, case_timeout_s: float = CASE_TIMEOUT_S,
+def fly(aircraft: str, rows: pd.DataFrame, flown: Sequence[Payload],
+        notes: Sequence[str], processes: int | None = None, case_timeout_s: float = CASE_TIMEOUT_S,
         aircraft_root: str | Path | None = None) -> pd.DataFrame:
-    """Every row of ``rows`` (``read_tables``) flown; ``CSV_COLUMNS`` per row, a failed one with its reason."""
-    flown, notes = payloads(aircraft, rows, aircraft_root)
+    """Every row of ``rows`` (``read_tables``) flown as ``payloads`` gave it; ``CSV_COLUMNS`` per row, a failed
+    one with its reason."""
     executor = executor_for(aircraft, len(flown), _climb, processes, aircraft_root=aircraft_root,
                             case_timeout_s=case_timeout_s)
     try:
-        outcomes = executor.map(flown)
+        outcomes = executor.map(list(flown))
     finally:
         executor.close()
     return table_rows(rows, flown, outcomes, notes)

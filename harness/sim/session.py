@@ -313,20 +313,18 @@ class Session:
         if self.calibration is not None:
             # with the pilot's parameters, which every run sets again: a reset puts the script's own
             # <property> values back (takeoff/rotate-rate-degps to 0), and a second run must fly as the first
+            of = str(self.calibration.record) if self.calibration.record else "a fit's trial"
             self.pilot_parameters[RATE_PROPERTY[self.profile.pilot]] = self.calibration.rotate_rate_degps
             fdm[RATE_PROPERTY[self.profile.pilot]] = self.calibration.rotate_rate_degps
-            self.measured[RATE_PROPERTY[self.profile.pilot]] = (
-                self.calibration.rotate_rate_degps,
-                "calibrated: q_R of " + (str(self.calibration.record) if self.calibration.record else "a fit's trial"))
+            self.measured[RATE_PROPERTY[self.profile.pilot]] = (self.calibration.rotate_rate_degps,
+                                                                f"calibrated: q_R of {of}")
             if self.calibration.theta_rotate_deg is not None:
                 if self.profile.pilot != "generic":
                     raise ValueError(f"{self.profile.name}: calibration theta_rotate_deg: only the generic pilot "
                                      f"flies a commanded rotation attitude (this one's is {self.profile.pilot!r})")
                 fdm[THETA_PROPERTY] = self.calibration.theta_rotate_deg
                 self.pilot_parameters[THETA_PROPERTY] = self.calibration.theta_rotate_deg
-                self.measured[THETA_PROPERTY] = (self.calibration.theta_rotate_deg, "calibrated: theta_R of "
-                                                 + (str(self.calibration.record) if self.calibration.record
-                                                    else "a fit's trial"))
+                self.measured[THETA_PROPERTY] = (self.calibration.theta_rotate_deg, f"calibrated: theta_R of {of}")
         pm = fdm.get_property_manager()
         for name, value in self.profile.model_settings.items():
             if not pm.hasNode(name):
