@@ -53,13 +53,15 @@ bench: $(STAMP)
 package-sweep: $(STAMP)
 	$(BIN)/python bench/package_sweep.py
 
-# the aircraft harness calibrate writes (issue 29), from neutral constants, a few minutes each: c172s on
-# the package's c172r and the 172S sea-level row; c172m's recipe rerun on c172m's base and the 172M
-# sea-level row into results/ (tests/test_calibrate.py compares it with c172m's constants)
+# the aircraft harness calibrate writes, from neutral constants, a few minutes each: c172s on the
+# package's c172r, the 172S sea-level row and the 172S climb table; c172m's recipe rerun on c172m's base
+# and the 172M sea-level row into results/ (tests/test_calibrate.py compares it with c172m's constants);
+# c172s's climb against the 172S table into results/validate_c172s/, which the docs render
 calibrate: $(STAMP)
 	$(BIN)/harness calibrate --base c172r --chart reference/poh_c172s_takeoff_sea_level.csv --name c172s \
 	  --speeds reference/poh_c172s_speeds_by_weight.csv --airspeed-calibration 172S --mtow-lb 2550 \
-	  --temperature-correction lycoming --replace
+	  --temperature-correction lycoming --climb reference/poh_c172s_climb.csv --replace
+	$(BIN)/harness validate --aircraft c172s --climb reference/poh_c172s_climb.csv --out results/validate_c172s
 	$(BIN)/harness calibrate --base c172m --chart reference/poh_c172m_takeoff_sea_level.csv --name c172m_recipe \
 	  --airspeed-calibration 172M \
 	  --out results/calibrate_c172m --replace

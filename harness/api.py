@@ -583,12 +583,15 @@ def calibrate(base: str, chart: str | Path, name: str, *, out: str | Path | None
               flaps_cmd_norm: float | None = None, mtow_lb: float | None = None,
               temperature_correction: str | None = None, start: tuple[float, float, float] | None = None,
               max_evaluations: int | None = None, aircraft_root: str | Path | None = None, replace: bool = False,
-              say: Callable[[str], None] | None = None, progress: Callable[[str], None] | None = None) -> Calibrated:
+              climb: Iterable[str | Path] = (), say: Callable[[str], None] | None = None,
+              progress: Callable[[str], None] | None = None) -> Calibrated:
     """Calibrate ``base`` on one row of its manual's take-off chart and write the aircraft folder ``name``.
 
     Three constants are fitted on the row alone (``harness.sim.calibration``): k_T, the propellers' thrust
     factor; v_R, the rotation speed; and q_R, the pilot's pitch rate (the project's pilot) or theta_R, the
-    commanded rotation attitude (the generic pilot, whose climb-out attitude is measured on the model).
+    commanded rotation attitude (the generic pilot, whose climb-out attitude is measured on the model). Given the
+    manual's climb table, a fourth is fitted on it alone: y, the power leaning gains over full rich
+    (``harness.studies.climb_fit``).
 
     Parameters
     ----------
@@ -619,6 +622,9 @@ def calibrate(base: str, chart: str | Path, name: str, *, out: str | Path | None
         a folder of your own aircraft, searched first
     replace
         write over an existing folder
+    climb
+        the manual's climb tables (``harness validate --climb``'s CSV): the leaned gain y is fitted on the rows
+        flown leaned; the take-off row must be at or below the leaning altitude (3000 ft)
     say, progress
         callables that hear each line of what the command prints, and each evaluation of the fit
 
@@ -639,7 +645,7 @@ def calibrate(base: str, chart: str | Path, name: str, *, out: str | Path | None
                             airspeed_calibration=airspeed_calibration, flaps_cmd_norm=flaps_cmd_norm, mtow_lb=mtow_lb,
                             temperature_correction=temperature_correction, start=start,
                             max_evaluations=max_evaluations, aircraft_root=aircraft_root, replace=replace,
-                            say=say or (lambda line: None), progress=progress)
+                            climb=tuple(climb), say=say or (lambda line: None), progress=progress)
     return Calibrated(folder, record)
 
 

@@ -24,6 +24,7 @@ from harness.sim.aircraft import get_profile
 from harness.sim.calibration import Calibration, calibrated_propellers
 from harness.sim.profiles import ProfileError
 from harness.studies import calibrate as cal
+from harness.studies.climb_fit import BOUNDS as BOUNDS_Y
 from harness.studies.recipe import CLIMB_ATTITUDE_SETTLED_DEG, climb_attitude_deg
 
 REPO = Path(__file__).resolve().parents[1]
@@ -131,7 +132,7 @@ def test_a_jet_has_no_propeller_to_calibrate(tmp_path):
 
 
 @pytest.mark.parametrize("field, value", [("ct_factor", 0.0), ("v_rotate_cas_mps", -1.0), ("rotate_rate_degps", 0.0),
-                                          ("theta_rotate_deg", 40.0)])
+                                          ("theta_rotate_deg", 40.0), ("leaned_gain", 0.5)])
 def test_calibration_constants_outside_their_range_are_refused(field, value):
     args = {"ct_factor": 1.0, "v_rotate_cas_mps": 25.0, "v_rotate_mass_kg": 1000.0, "rotate_rate_degps": 5.0}
     with pytest.raises(ValueError, match=f"calibration {field}"):
@@ -365,3 +366,67 @@ def test_a_calibrated_generic_pilots_second_run_flies_as_its_first():
         assert s.fdm["takeoff/rotate-rate-degps"] == pytest.approx(c172s_record()["constants"]["rotate_rate_degps"])
     for event in ("liftoff", "screen_50ft"):
         assert again.events[event]["s_m"] == pytest.approx(first.events[event]["s_m"], abs=1e-6)
+
+
+# -- the climb table as a second source: the leaned gain y (harness.studies.climb_fit) ---------------------------
+C172S_CLIMB = REPO / "reference" / "poh_c172s_climb.csv"
+
+
+def test_a_malformed_climb_table_exits_2_before_anything_flies(tmp_path, capsys):
+    pd.read_csv(C172S_CLIMB).drop(columns=["rate_of_climb_fpm"]).to_csv(tmp_path / "climb.csv", index=False)
+    code, _, err = _calibrate(["--base", "c172r", "--chart", str(C172S_ROW), "--name", "x", "--climb",
+                               str(tmp_path / "climb.csv"), "--out", str(tmp_path / "out")], capsys)
+    assert code == 2 and len(err.strip().splitlines()) == 1 and "rate_of_climb" in err
+    assert not (tmp_path / "out").exists()
+
+
+def test_a_take_off_row_flown_leaned_cannot_take_a_climb_table(tmp_path, capsys):
+    """y acts on a leaned engine: a take-off row above the manual's 3000 ft (here the 172S sea-level row moved to
+    4000 ft) would move with it, and the two fits would no longer be independent."""
+    pd.read_csv(C172S_ROW).assign(pressure_altitude_ft=4000).to_csv(tmp_path / "high.csv", index=False)
+    code, _, err = _calibrate(["--base", "c172r", "--chart", str(tmp_path / "high.csv"), "--name", "x", "--climb",
+                               str(C172S_CLIMB), "--out", str(tmp_path / "out")], capsys)
+    assert code == 2 and "--climb" in err and "flown leaned" in err and not (tmp_path / "out").exists()
+
+
+@pytest.mark.jsbsim
+def test_the_leaned_gain_fitted_on_one_leaned_row_flies_its_rate_and_leaves_full_rich_alone(tmp_path):
+    """Two rows of the 172S climb table (reference/poh_c172s_climb.csv): 2000 ft at -20 C, flown full rich, and
+    8000 ft at 0 C, 405 ft/min, flown leaned. With one leaned row the minimax is that row's error, so the fit
+    flies 405 ft/min (within 0.5 %: Brent stops within 5e-4 of y, where the rate moves about 0.2 % per 1e-3);
+    the full-rich row is the same climb at the fitted y as without one (y acts on a leaned engine only)."""
+    from dataclasses import replace
+
+    from harness.reconcile.climb_check import payloads, read_tables
+    from harness.sim.leaning import LEAN_ABOVE_M
+    from harness.studies.climb_fit import fit_leaned_gain, fly_rows
+    table = pd.read_csv(C172S_CLIMB)
+    two = table[((table.pressure_altitude_ft == 2000) & (table.oat_c == -20))
+                | ((table.pressure_altitude_ft == 8000) & (table.oat_c == 0))]
+    two.to_csv(tmp_path / "two.csv", index=False)
+    profile = get_profile("c172s")
+    base = replace(profile.calibration, leaned_gain=0.0)
+    y, climb = fit_leaned_gain("c172s", REPO / "aircraft", base, [tmp_path / "two.csv"], profile.technique,
+                               LEAN_ABOVE_M)
+    rows = {r["pressure_altitude_ft"]: r for r in climb["rows"]}
+    assert (rows[2000.0]["fitted"], rows[8000.0]["fitted"]) == (False, True)
+    assert rows[8000.0]["table_roc_fpm"] == pytest.approx(405.0, rel=0.002)   # the table's, at the height flown
+    assert abs(rows[8000.0]["roc_error_pct"]) < 0.5 and climb["worst_fitted_pct"] < 0.5
+    full_rich = read_tables([tmp_path / "two.csv"]).iloc[:1]
+    flown, _ = payloads("c172s", full_rich, profile.technique)
+    without = fly_rows("c172s", REPO / "aircraft", base, full_rich, flown)
+    assert rows[2000.0]["jsbsim_roc_fpm"] == pytest.approx(float(without["jsbsim_roc_fpm"].iloc[0]), rel=1e-12)
+    assert climb["leaned_gain"] == y and BOUNDS_Y[0] < y < BOUNDS_Y[1]
+
+
+def test_c172s_record_fits_y_on_the_leaned_rows_of_its_climb_table_alone():
+    """c172s's record (``make calibrate``): y fitted on the rows of reference/poh_c172s_climb.csv whose climb starts
+    above 3000 ft (every row from 4000 ft: their climbs start 600 ft below), the others reported, not fitted;
+    the take-off constants come from the sea-level row, which y does not move (it is flown full rich)."""
+    rec = c172s_record()
+    climb = rec["climb"]
+    assert climb["tables"][0]["sha256"] == cal._sha256(C172S_CLIMB)
+    assert rec["constants"]["leaned_gain"] == climb["leaned_gain"] and "leaned_gain" in rec["fitted"]
+    assert [r["fitted"] for r in climb["rows"]] == [r["pressure_altitude_ft"] >= 4000.0 for r in climb["rows"]]
+    assert len(climb["rows"]) == len(pd.read_csv(C172S_CLIMB))
+    assert max(r["pressure_altitude_m"] for r in rec["row"]["cells"]) == 0.0

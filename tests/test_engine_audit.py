@@ -40,18 +40,38 @@ def _torque_ratios(session, altitudes_ft):
     return np.array(torques) / torques[0]
 
 
-def test_c172s_full_throttle_torque_follows_gagg_ferrar_from_sea_level_to_8000_ft(c172s):
+@pytest.fixture(scope="module")
+def without_gain(c172s):
+    """c172s without the leaned gain its climb table fitted: the engine as the audit corrected it."""
+    with Session("c172s", calibration=replace(c172s.calibration, leaned_gain=0.0)) as session:
+        yield session
+
+
+def test_c172s_full_throttle_torque_follows_gagg_ferrar_from_sea_level_to_8000_ft(without_gain):
     # the corrected engine, at the manual's mixture technique (full rich at 2000 ft, leaned at 6000 and 8000 ft)
     altitudes = [0.0, 2000.0, 6000.0, 8000.0]
     sigma = np.array([_density(h, float(isa_temperature_c(h * units.FT_M))) for h in altitudes]) / 1.225
-    assert _torque_ratios(c172s, altitudes) == pytest.approx(1.132 * sigma - 0.132, abs=0.005)
+    assert _torque_ratios(without_gain, altitudes) == pytest.approx(1.132 * sigma - 0.132, abs=0.005)
+
+
+def test_the_leaned_gain_acts_on_a_leaned_engine_only(c172s, without_gain):
+    """y on the indicated power of a leaned engine (``harness.sim.calibration``, constant 4): at 2000 ft, full rich,
+    the run-up is the same to the last digit; at 6000 ft, leaned, the brake power rises by more than y (the
+    friction and pumping losses do not grow with it) and by less than twice y."""
+    y = c172s.calibration.leaned_gain
+    assert y > 0.0
+    low = [engine_audit.runup(s, 2000.0 * units.FT_M) for s in (c172s, without_gain)]
+    assert low[0]["power_w"] == pytest.approx(low[1]["power_w"], rel=1e-12) and not low[0]["leaned"]
+    high = [engine_audit.runup(s, 6000.0 * units.FT_M) for s in (c172s, without_gain)]
+    assert high[0]["leaned"] and high[1]["leaned"]
+    assert 1.0 + y < high[0]["power_w"] / high[1]["power_w"] < 1.0 + 2.0 * y
 
 
 def test_the_base_engine_flown_again_departs_from_the_law_as_its_record_says(c172s):
     lapse = RECORD["engine"]["power_lapse"]
     assert lapse["corrected"] and lapse["base_worst_departure"] > engine_audit.LAPSE_TOLERANCE
     # the record's base table is at best-power mixture (leaned for maximum rpm at every altitude)
-    with Session("c172s", calibration=replace(c172s.calibration, power_lapse=())) as bare:
+    with Session("c172s", calibration=replace(c172s.calibration, power_lapse=(), leaned_gain=0.0)) as bare:
         bare.lean_above_m = -np.inf
         ratio = _torque_ratios(bare, [0.0, 3000.0])[1]
     at = lapse["base"]["pressure_altitude_ft"].index(3000.0)

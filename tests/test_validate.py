@@ -17,7 +17,7 @@ import matplotlib.image as mpimg
 import pytest
 from clirun import run
 
-from harness.reconcile.climb_check import FPM, _table_rate_at, read_tables
+from harness.reconcile.climb_check import FPM, read_tables, table_rate_at
 from harness.reconcile.validate import chart_air_excess_power_mps
 from harness.sim.air_segment import air_budget
 from harness.sim.climb import measure_climb_from_air
@@ -232,13 +232,13 @@ def test_the_tables_rate_is_taken_at_the_height_flown(tmp_path):
     605 at 1000 ft, standard temperature, give 625 at 500 ft; a table of one altitude (the 172S table's sea-level
     row at 0 C, reference/poh_c172s_climb.csv: 785 ft/min) gives its own row."""
     rows = read_tables(["reference/poh_c172m_climb.csv"])
-    rate, note = _table_rate_at(rows, next(rows.itertuples()), 500.0)
+    rate, note = table_rate_at(rows, next(rows.itertuples()), 500.0)
     assert (rate * FPM, note) == (pytest.approx(625.0, abs=1e-6), "")
     lines = Path(C172S_CLIMB).read_text().splitlines()
     single = tmp_path / "one.csv"
     single.write_text("\n".join([lines[0], lines[2]]) + "\n")      # sea level, 0 C
     one = read_tables([single])
-    rate, note = _table_rate_at(one, next(one.itertuples()), 400.0)
+    rate, note = table_rate_at(one, next(one.itertuples()), 400.0)
     assert rate * FPM == pytest.approx(785.0, abs=1e-6) and "measured 400 ft above it" in note
 
 
@@ -293,3 +293,18 @@ def test_the_readme_quotes_c172s_climb_as_measured(c172s_climb):
     assert quoted, "docs/accuracy.md: the c172s climb row is missing"
     errors = [float(r["roc_error_pct"]) for r in rows]
     assert (int(quoted[1]), int(quoted[2])) == (round(min(errors)), round(max(errors)))
+    # the rows the calibration fitted y on, as its record says
+    record = json.loads((Path(__file__).resolve().parents[1] / "aircraft" / "c172s" / "calibration.json").read_text())
+    fitted = [r["fitted"] for r in record["climb"]["rows"]]
+    counts = re.search(r"y, fitted on the (\d+) rows flown leaned, the (\d+) full-rich rows not fitted", text)
+    assert counts and (int(counts[1]), int(counts[2])) == (sum(fitted), len(fitted) - sum(fitted))
+
+
+@pytest.mark.jsbsim
+def test_c172s_climbs_within_8_percent_of_every_row_of_the_172s_table(c172s_climb):
+    """The goal for a calibrated aircraft against its manual's climb table (reference/poh_c172s_climb.csv): every
+    row flown, each within 8 %; the rows at sea level and 2000 ft, flown full rich, are not fitted (y acts on a
+    leaned engine only) and hold the same bound."""
+    _, rows, _ = c172s_climb
+    assert len(rows) == 27 and all(r["status"] == "ok" for r in rows)
+    assert max(abs(float(r["roc_error_pct"])) for r in rows) <= 8.0

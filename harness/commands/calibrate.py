@@ -20,7 +20,7 @@ def main(args: argparse.Namespace) -> int:
                         airspeed_calibration=args.airspeed_calibration, flaps_cmd_norm=args.flaps_cmd_norm,
                         mtow_lb=args.mtow_lb, temperature_correction=args.temperature_correction, start=start,
                         max_evaluations=args.max_evaluations, aircraft_root=args.aircraft_root,
-                        replace=args.replace, say=lambda line: print(line, flush=True),
+                        replace=args.replace, climb=args.climb or (), say=lambda line: print(line, flush=True),
                         progress=(lambda line: print(line, flush=True)) if args.verbose else None)
     except FitFailed as exc:
         print(f"harness calibrate: failed: {exc}; nothing written", file=sys.stderr)
@@ -29,7 +29,8 @@ def main(args: argparse.Namespace) -> int:
     c = rec["constants"]
     third = (f"theta_R {c['theta_rotate_deg']:.2f} deg (q_R {c['rotate_rate_degps']:g} deg/s, not fitted)"
              if c.get("theta_rotate_deg") is not None else f"q_R {c['rotate_rate_degps']:.2f} deg/s")
-    print(f"  k_T {c['ct_factor']:.4f}, v_R {c['v_rotate_kcas']:.2f} kt CAS, {third}; "
+    gain = f", y {c['leaned_gain']:+.4f} (the climb table)" if c.get("leaned_gain") is not None else ""
+    print(f"  k_T {c['ct_factor']:.4f}, v_R {c['v_rotate_kcas']:.2f} kt CAS, {third}{gain}; "
           f"worst error {rec['fit']['worst']:.3f} of its tolerance ({rec['fit']['evaluations']} evaluations)")
     for r in rec["residuals"]:
         print(f"  {r['oat_c']:4.0f} C: ground roll {r['ground_roll_error_pct']:+5.1f} %, over 50 ft "
@@ -64,6 +65,9 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--temperature-correction", choices=("lycoming",), default=None,
                    help="add Lycoming's correction of the engine's power for temperature to the base (the profile "
                         "key [aircraft] temperature_correction; c172m's engine carries it)")
+    p.add_argument("--climb", action="append", default=None, metavar="FILE.csv",
+                   help="the manual's climb table (as harness validate --climb reads it), repeatable: y, the power "
+                        "leaning for maximum rpm gains over full rich, is fitted on its rows flown leaned")
     p.add_argument("--start", default=None, metavar="K_T,V_R_KCAS,THIRD",
                    help="the fit's start (default neutral: 1, the manual's lift-off speed, and q_R 5 deg/s for "
                         "the project's pilot or, for the generic pilot, theta_R from the model's lift curve)")

@@ -119,7 +119,7 @@ def fly(aircraft: str, rows: pd.DataFrame, flown: Sequence[Payload],
     return table_rows(rows, flown, outcomes, notes)
 
 
-def _table_rate_at(rows: pd.DataFrame, row: Any, at_ft: float) -> tuple[float, str]:
+def table_rate_at(rows: pd.DataFrame, row: Any, at_ft: float) -> tuple[float, str]:
     """The table's rate of climb [m/s] at ``at_ft``: interpolated along the table's altitudes at the row's
     weight, flaps and ISA offset where it has more than one, else the row's own (said)."""
     offset = float(row.oat_c - isa_temperature_c(row.pressure_altitude_m))
@@ -148,7 +148,7 @@ def table_rows(rows: pd.DataFrame, flown: Sequence[tuple[float, ...]], outcomes:
             continue
         m = outcome.value
         at_ft = r.pressure_altitude_ft + m["h_mean_m"] / units.FT_M
-        table_rate, at_note = _table_rate_at(rows, r, at_ft)
+        table_rate, at_note = table_rate_at(rows, r, at_ft)
         out.append({**base, "measured_at_ft": at_ft, "table_roc_fpm": table_rate * FPM,
                     "jsbsim_roc_fpm": m["roc_mps"] * FPM, "roc_error_pct": 100.0 * (m["roc_mps"] / table_rate - 1.0),
                     "status": "ok", "note": "; ".join(n for n in (note, at_note) if n)})

@@ -351,7 +351,7 @@ def read_record_constants(record: Path, where: str) -> Calibration:
                                                             "mass_kg", "shift_deg"),
                            power_lapse=_record_pairs(doc, ("engine", "power_lapse", "correction"),
                                                      "pressure_altitude_m", "factor"),
-                           record=Path(record))
+                           leaned_gain=float(c.get("leaned_gain") or 0.0), record=Path(record))
     except OSError as exc:
         raise ProfileError(f"{where}: {record} cannot be read ({exc.strerror})") from None
     except (ValueError, KeyError, TypeError) as exc:

@@ -25,7 +25,15 @@ on, ``[calibration]`` holds them); a session applies them when it loads the base
    weight.
 
 Besides the constants, a calibration carries the base engine's power-lapse correction (``power_lapse``,
-``harness.sim.power_lapse``): measured on the base before the fit, not fitted.
+``harness.sim.power_lapse``): measured on the base before the fit, not fitted. Where the manual's climb table is
+given (``harness calibrate --climb``), a fourth constant is fitted on it alone:
+
+4. ``leaned_gain`` y, the power that leaning for maximum rpm gains over full rich: JSBSim's piston engine makes
+   the same power at full rich as at best power up to about 3000 ft (its mixture table is flat there), where a
+   real engine's full-rich mixture, set rich for detonation and cooling margin, costs a few per cent. The
+   manual's technique flies full rich up to 3000 ft and leaned above, so its climb table steps at that altitude,
+   and the take-off row (full rich at sea level) cannot see it. Applied on the indicated power of an engine the
+   technique has leaned (``harness.sim.power_lapse``): 1 + y there, 1 at full rich.
 
 This module only shapes the XML (no JSBSim): ``calibrated_propellers`` rewrites an aircraft tree.
 """
@@ -62,6 +70,8 @@ class Calibration:
         lift-off speed there over its attitude at ``v_rotate_mass_kg``; () for theta_R at every mass
     power_lapse : the base engine's full-throttle power correction k(h_p) to Gagg-Ferrar, pairs of (pressure
         altitude [m], factor [-]) rising in altitude, or () for none (``harness.sim.power_lapse``)
+    leaned_gain : y, the leaned engine's indicated power over the full-rich engine's, minus 1: fitted on the
+        manual's climb table (``harness calibrate --climb``), else 0 [-]
     record : the calibration record (JSON) the constants come from, or None (a fit's trial)
     """
 
@@ -72,12 +82,13 @@ class Calibration:
     theta_rotate_deg: float | None = None
     theta_rotate_shift: tuple[tuple[float, float], ...] = field(default=(), repr=False)
     power_lapse: tuple[tuple[float, float], ...] = field(default=(), repr=False)
+    leaned_gain: float = 0.0
     record: Path | None = None
 
     def __post_init__(self) -> None:
         for name, low, high in (("ct_factor", 0.2, 2.0), ("v_rotate_cas_mps", 1.0, 200.0),
                                 ("v_rotate_mass_kg", 1.0, 1e6), ("rotate_rate_degps", 0.1, 60.0),
-                                ("theta_rotate_deg", 0.5, 25.0)):
+                                ("theta_rotate_deg", 0.5, 25.0), ("leaned_gain", -0.2, 0.3)):
             value = getattr(self, name)
             if value is None and name == "theta_rotate_deg":
                 continue

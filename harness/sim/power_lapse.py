@@ -51,6 +51,12 @@ AUDIT_ALTITUDES_FT = (0.0, 1000.0, 2000.0, 3000.0, 4000.0, 6000.0, 8000.0, 10000
 #: the property the base engine's ISFC (as loaded) is declared in, and the correction's factor
 BASE_BSFC = "propulsion/lapse/bsfc-base-lbs_hphr"
 FACTOR = "propulsion/lapse/power-factor"
+#: a calibration's leaned gain y (``harness.sim.calibration``) and whether the technique has leaned the engine
+#: (1) or flies it full rich (0): the session sets it before each flight
+LEANED_GAIN = "propulsion/lapse/leaned-gain"
+LEANED = "propulsion/lapse/leaned"
+#: the table of a system that corrects no lapse, only the leaned gain [m]
+NO_LAPSE = ((0.0, 1.0), (3657.6, 1.0))
 ENGINE_BSFC = "propulsion/engine/bsfc-lbs_hphr"
 
 
@@ -84,11 +90,14 @@ def check_table(altitudes_m: Sequence[float], factors: Sequence[float]) -> None:
             raise ValueError(f"power lapse correction: factor {f!r} lies outside [0.5, 2]")
 
 
-def system_element(altitudes_m: Sequence[float], factors: Sequence[float], output: str) -> ET.Element:
+def system_element(altitudes_m: Sequence[float], factors: Sequence[float], output: str,
+                   leaned_gain: bool = False) -> ET.Element:
     """The ``<system>`` that writes ISFC_base / k(h_p) into ``output`` each step.
 
     ``output``: the engine's ``propulsion/engine/bsfc-lbs_hphr``, or, where the temperature correction is
     added after it, that system's standard-day BSFC, which it then multiplies by its own factor.
+    ``leaned_gain``: k(h_p) times 1 + y ``LEANED``, y the property ``LEANED_GAIN`` (both declared by the
+    caller), so that a leaned engine makes y more power than at full rich.
     """
     check_table(altitudes_m, factors)
     system = ET.Element("system", name="power_lapse_correction")
@@ -96,7 +105,15 @@ def system_element(altitudes_m: Sequence[float], factors: Sequence[float], outpu
     factor = ET.SubElement(channel, "fcs_function", name=FACTOR)
     ET.SubElement(factor, "description").text = (
         "k(h_p): the base engine's measured lapse corrected to " + LAW_SOURCE)
-    table = ET.SubElement(ET.SubElement(factor, "function"), "table")
+    function = ET.SubElement(factor, "function")
+    if leaned_gain:
+        function = ET.SubElement(function, "product")
+        gain = ET.SubElement(function, "sum")
+        ET.SubElement(gain, "value").text = "1"
+        on = ET.SubElement(gain, "product")
+        ET.SubElement(on, "property").text = LEANED_GAIN
+        ET.SubElement(on, "property").text = LEANED
+    table = ET.SubElement(function, "table")
     ET.SubElement(table, "independentVar", lookup="row").text = "atmosphere/pressure-altitude"
     rows = "\n".join(f"{h / units.FT_M:.1f} {k:.6f}" for h, k in zip(altitudes_m, factors, strict=True))
     ET.SubElement(table, "tableData").text = "\n" + rows + "\n"
@@ -108,7 +125,8 @@ def system_element(altitudes_m: Sequence[float], factors: Sequence[float], outpu
     return system
 
 
-def write_system(path: Path, altitudes_m: Sequence[float], factors: Sequence[float], output: str) -> Path:
+def write_system(path: Path, altitudes_m: Sequence[float], factors: Sequence[float], output: str,
+                 leaned_gain: bool = False) -> Path:
     """``system_element`` written to ``path`` (the session's sandbox), for ``xmlprep.add_system``."""
-    ET.ElementTree(system_element(altitudes_m, factors, output)).write(path)
+    ET.ElementTree(system_element(altitudes_m, factors, output, leaned_gain)).write(path)
     return path

@@ -182,6 +182,9 @@ class Session:
         (the profile's), added to the sandbox copy of the base's file in that order: both act through the
         engine's ISFC, the lapse's output being the temperature correction's standard-day value."""
         lapse = self.calibration.power_lapse if self.calibration is not None else ()
+        gain = self.calibration.leaned_gain if self.calibration is not None else 0.0
+        if gain and not lapse:
+            lapse = power_lapse.NO_LAPSE
         temperature = self.profile.temperature_correction
         if not (lapse or temperature):
             return
@@ -196,9 +199,14 @@ class Session:
         if lapse:
             system = power_lapse.write_system(self.sandbox / "power_lapse.xml", [h for h, _ in lapse],
                                               [k for _, k in lapse],
-                                              TEMPERATURE_BSFC if temperature or own else power_lapse.ENGINE_BSFC)
-            add_system(main, system, {power_lapse.BASE_BSFC: bsfc},
-                       before=TEMPERATURE_SYSTEM.removesuffix(".xml") if own else None)
+                                              TEMPERATURE_BSFC if temperature or own else power_lapse.ENGINE_BSFC,
+                                              leaned_gain=bool(gain))
+            declared = {power_lapse.BASE_BSFC: bsfc}
+            if gain:
+                declared |= {power_lapse.LEANED_GAIN: gain, power_lapse.LEANED: 0.0}
+                self.measured["leaned_gain"] = (gain, "the calibration's: the power leaning for maximum rpm gains "
+                                                      "over full rich, fitted on the manual's climb table")
+            add_system(main, system, declared, before=TEMPERATURE_SYSTEM.removesuffix(".xml") if own else None)
             self.measured["power_lapse"] = (lapse, "the calibration's: the base engine's full-throttle power "
                                                    "corrected to Gagg-Ferrar (harness.sim.power_lapse)")
         if temperature:
@@ -578,6 +586,8 @@ class Session:
     def _record(self, c: RunConditions, fdm_mass_kg: float, engine: dict[str, Any], what: str) -> RunResult:
         """Fly the prepared FDM to the script's end, leaning where ``engine`` says so, into a ``RunResult``."""
         fdm = self.fdm
+        if "leaned_gain" in self.measured:
+            fdm[power_lapse.LEANED] = 1.0 if engine["leaned"] else 0.0
         lean = lean_for_max_rpm(fdm, self.rate_hz, engine, len(self.xml.engines)) if engine["leaned"] else None
         recorder = self._recorder()
         try:

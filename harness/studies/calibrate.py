@@ -435,7 +435,8 @@ def readme_text(rec: Mapping[str, Any]) -> str:
     """The folder's README, generated from its record (no number typed by hand)."""
     c, fitted = rec["constants"], rec["fit"]
     res = pd.DataFrame(rec["residuals"])
-    lines = [f"# {rec['aircraft']}: {rec['base']['name']} calibrated on one row of its manual's take-off chart",
+    lines = [f"# {rec['aircraft']}: {rec['base']['name']} calibrated on one row of its manual's take-off chart"
+             + (" and its climb table" if rec.get("climb") else ""),
              "",
              f"Written by `{rec['command']}` on {rec['created']} (`harness.studies.calibrate`); regenerate it the same "
              "way rather than editing it. The folder holds no JSBSim file: the session loads "
@@ -450,6 +451,8 @@ def readme_text(rec: Mapping[str, Any]) -> str:
              f"| q_R | {c['rotate_rate_degps']:.2f} deg/s | {rec['what_they_are']['rotate_rate_degps']} |",
              *([f"| theta_R | {c['theta_rotate_deg']:.2f} deg | {rec['what_they_are']['theta_rotate_deg']} |"]
                if c.get("theta_rotate_deg") is not None else []),
+             *([f"| y | {c['leaned_gain']:+.4f} | {rec['what_they_are']['leaned_gain']} (fitted on the climb table "
+                "alone, its section below) |"] if c.get("leaned_gain") is not None else []),
              "",
              f"Fitted on `{rec['row']['file']}` alone ({'; '.join(rec['row']['sources'])}); lift-off speed: "
              f"{rec['row']['liftoff_speed']}. {fitted['method']}, {fitted['evaluations']} evaluations; the worst "
@@ -466,10 +469,31 @@ def readme_text(rec: Mapping[str, Any]) -> str:
                      f"{r.ground_roll_error_pct:+.2f} % | {r.total_50ft_m:.1f} ({r.chart_total_50ft_m:.1f}) | "
                      f"{r.total_error_pct:+.2f} % | {r.liftoff_kcas:.1f}"
                      + (f" ({r.chart_liftoff_kcas:.1f})" if "chart_liftoff_kcas" in r else "") + " |")
+    if rec.get("climb"):
+        lines += ["", *climb_lines(rec["climb"])]
     from harness.studies.engine_audit import audit_lines
     lines += ["", *audit_lines(dict(rec)),
               "The chart's other rows and sheets were not used: `harness validate` flies them as evidence."]
     return "\n".join(lines) + "\n"
+
+
+def climb_lines(climb: Mapping[str, Any]) -> list[str]:
+    """The README's climb-table section: y, how it was fitted, and every row as flown with it."""
+    files = ", ".join(f"`{t['file']}`" for t in climb["tables"])
+    lines = ["## The climb table: the leaned gain y", "",
+             f"y {climb['leaned_gain']:+.4f} fitted on the rows of {files} flown leaned (their climb starts above "
+             f"{climb['lean_above_ft']:.0f} ft): {climb['method']}, {climb['evaluations']} evaluations; those rows "
+             f"within {climb['worst_fitted_pct']:.1f} %."
+             + (f" The rows flown full rich are not fitted: {climb['not_fitted']}; within "
+                f"{climb['worst_not_fitted_pct']:.1f} %." if climb.get("worst_not_fitted_pct") is not None else ""),
+             "",
+             "| pressure altitude [ft] | OAT [C] | weight [lb] | table [ft/min] | JSBSim [ft/min] | error | fitted |",
+             "|---|---|---|---|---|---|---|"]
+    for r in climb["rows"]:
+        lines.append(f"| {r['pressure_altitude_ft']:g} | {r['oat_c']:g} | {r['weight_lb']:g} | "
+                     f"{r['table_roc_fpm']:.0f} | {r['jsbsim_roc_fpm']:.0f} | {r['roc_error_pct']:+.1f} % | "
+                     f"{'yes' if r['fitted'] else 'no'} |")
+    return lines
 
 
 def write_folder(target: Path, profile: Mapping[str, Mapping[str, Any]], rec: Mapping[str, Any],

@@ -214,15 +214,19 @@ def audit_lines(rec: dict[str, Any]) -> list[str]:
                                                                mixture["full_rich_over_best"], strict=True))
         h = mixture["pressure_altitude_ft"]
         at = int(np.argmin(np.abs(np.asarray(h) - 3000.0)))
+        climb = rec.get("climb")
+        gain = (f"; y {climb['leaned_gain']:+.4f} on a leaned engine's indicated power, fitted on the climb table "
+                "(above): what leaning gains over full rich, which the base's mixture table gives as nothing below "
+                "3000 ft" if climb else "")
         lines.append(
             f"| mixture | full rich over leaned for maximum rpm: {cells} | the manual's technique: full rich up to "
             "3000 ft, leaned for maximum rpm above, on the brakes before the roll and in a climb "
             "(`harness.sim.leaning`); above about 8500 ft the sweep starts at the richest mixture the engine "
-            f"runs on | the manual's chart note 1; a fixed lever richens a real engine's mixture as "
+            f"runs on{gain} | the manual's chart note 1; a fixed lever richens a real engine's mixture as "
             f"1/sqrt(sigma), {100 * (mixture['richening_real_engine'][at] - 1):.1f} % at {h[at]:.0f} ft, "
             f"JSBSim's as 1/p, {100 * (mixture['richening_jsbsim'][at] - 1):.1f} % (FGPiston::doFuelFlow); "
-            "best power lies 100-150 F rich of peak EGT (Lycoming O-320 operator's manual), so full rich costs "
-            "a real engine little below 3000 ft |")
+            "best power lies 100-150 F rich of peak EGT (Lycoming O-320 operator's manual); full rich lies "
+            "richer still, and what it costs is printed nowhere but in the manual's climb table |")
         lines.append(
             f"| temperature | torque at ISA+{temperature['hot_day_k']:g} K over ISA at sea level "
             f"{temperature['torque_ratio']:.3f} | law {temperature['law']:.3f} on the indicated power: "

@@ -2,15 +2,16 @@
 
 From a base aircraft and one row of its manual's take-off chart to a project aircraft folder
 (``harness.studies.calibrate`` fits the three constants and writes the folder): the trial folder, the row's
-stall check, the generic pilot's derived rotation start and climb-out attitude, the fit (again at the
-measured climb attitude until it settles), the record, and the folder written all or nothing.
+stall check, the generic pilot's derived rotation start and climb-out attitude, the engine audit, the fit
+(again at the measured climb attitude until it settles), where the manual's climb table is given the leaned
+gain fitted on it (``harness.studies.climb_fit``), the record, and the folder written all or nothing.
 """
 from __future__ import annotations
 
 import shlex
 import shutil
 import tempfile
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -19,6 +20,7 @@ import pandas as pd
 from analytic.atmosphere import G0_MPS2, RHO_SL_KGM3, isa_temperature_c
 from harness.sim import units
 from harness.sim.calibration import Calibration
+from harness.sim.leaning import LEAN_ABOVE_M
 from harness.studies import calibrate as cal
 from harness.studies import engine_audit
 
@@ -94,9 +96,12 @@ def calibrate(base: str, chart_path: str | Path, name: str, *, out: str | Path |
               flaps_cmd_norm: float | None = None, mtow_lb: float | None = None,
               temperature_correction: str | None = None, start: tuple[float, float, float] | None = None,
               max_evaluations: int | None = None, aircraft_root: str | Path | None = None, replace: bool = False,
-              say: Callable[[str], None] = lambda line: None,
+              climb: Sequence[str | Path] = (), say: Callable[[str], None] = lambda line: None,
               progress: Callable[[str], None] | None = None) -> tuple[dict[str, Any], Path]:
     """Calibrate ``base`` on the chart row in ``chart_path`` and write the folder ``out/name``.
+
+    ``climb``: the manual's climb tables, on which the leaned gain y is fitted after the take-off row's
+    constants (``harness.studies.climb_fit``); the take-off row must then be flown full rich.
 
     Returns ``(record, folder)``. Raises ValueError for bad input (nothing written) and ``cal.FitFailed`` for
     a fit that does not converge within ``max_evaluations`` (nothing written). ``say`` hears what the
@@ -122,7 +127,16 @@ def calibrate(base: str, chart_path: str | Path, name: str, *, out: str | Path |
                + (f" --airspeed-calibration {airspeed_calibration}" if airspeed_calibration else "")
                + (f" --flaps-cmd-norm {flaps_cmd_norm:g}" if flaps_cmd_norm is not None else "")
                + (f" --mtow-lb {mtow_lb:g}" if mtow_lb is not None else "")
-               + (f" --temperature-correction {temperature_correction}" if temperature_correction else ""))
+               + (f" --temperature-correction {temperature_correction}" if temperature_correction else "")
+               + "".join(f" --climb {shlex.quote(str(t))}" for t in climb))
+    if climb:
+        from harness.reconcile.climb_check import read_tables
+        read_tables(climb)          # a malformed table refused before anything flies
+        row_m = float(chart.cells["pressure_altitude_m"].max())
+        if row_m > LEAN_ABOVE_M:
+            raise ValueError(f"--climb: the take-off row at {row_m / units.FT_M:.0f} ft is flown leaned (above "
+                             f"{LEAN_ABOVE_M / units.FT_M:.0f} ft), where the climb table's constant acts: calibrate "
+                             "on a row at or below it")
     integral: dict[str, str] = {}
     if profile.get("aircraft", {}).get("pilot", "generic") == "generic":
         ti = profile.setdefault("pilot", {}).setdefault("pitch_integral_time_s", PITCH_INTEGRAL_TIME_S)
@@ -202,6 +216,17 @@ def calibrate(base: str, chart_path: str | Path, name: str, *, out: str | Path |
         flown = fit.fly(fit.constants(result.x))
         rec = cal.record(fit, result, flown, base_profile.base or base, base_profile.model_file,
                          base_profile.from_package, command, v_stall)
+        if climb:
+            from harness.studies.climb_fit import fit_leaned_gain
+            say(f"  the climb table{'s' if len(climb) > 1 else ''} {', '.join(map(str, climb))}: the leaned gain y "
+                "on the rows flown leaned")
+            gain, rec["climb"] = fit_leaned_gain(name, trials, fit.constants(result.x), climb, technique,
+                                                 LEAN_ABOVE_M, progress=progress)
+            rec["constants"]["leaned_gain"] = gain
+            rec["fitted"].append("leaned_gain")
+            rec["what_they_are"]["leaned_gain"] = rec["climb"]["what_it_is"]
+            say(f"  y {gain:+.4f}: the leaned rows within {rec['climb']['worst_fitted_pct']:.1f} %, the full-rich "
+                f"rows (not fitted) within {rec['climb']['worst_not_fitted_pct'] or 0.0:.1f} %")
         rec["derived"] = derived
         rec["engine"] = engine
         if theta_shift:
