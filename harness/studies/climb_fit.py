@@ -53,11 +53,13 @@ def leaned_rows(rows: pd.DataFrame, lean_above_m: float) -> np.ndarray:
 
 
 def fly_rows(name: str, aircraft_root: Path, cal: Calibration, rows: pd.DataFrame,
-             flown: Sequence[climb_check.Payload]) -> pd.DataFrame:
+             flown: Sequence[climb_check.Payload], table: pd.DataFrame | None = None) -> pd.DataFrame:
     """Each row climbed with ``cal`` in one session: ``measured_at_ft``, ``table_roc_fpm``, ``jsbsim_roc_fpm`` and
     ``roc_error_pct`` as ``harness validate --climb`` gives them, and ``failed`` (why, or ""). A climb that does
-    not hold its speed (too little power at a trial's constants) has no rate: NaN, its error ``FAILED_PCT``."""
+    not hold its speed (too little power at a trial's constants) has no rate: NaN, its error ``FAILED_PCT``.
+    ``table``: the whole table the rows are of, in which the rate at the height flown is taken (default ``rows``)."""
     from harness.sim.session import Session
+    table = rows if table is None else table
     out = []
     with Session(name, aircraft_root=aircraft_root, calibration=cal) as session:
         for r, (h_m, oat_c, v_mps, mass_kg, flaps) in zip(rows.itertuples(), flown, strict=True):
@@ -69,7 +71,7 @@ def fly_rows(name: str, aircraft_root: Path, cal: Calibration, rows: pd.DataFram
                             "jsbsim_roc_fpm": np.nan, "roc_error_pct": FAILED_PCT, "failed": str(exc)})
                 continue
             at_ft = r.pressure_altitude_ft + m["h_mean_m"] / units.FT_M
-            table_mps, _ = climb_check.table_rate_at(rows, r, at_ft)
+            table_mps, _ = climb_check.table_rate_at(table, r, at_ft)
             out.append({**base, "measured_at_ft": at_ft, "table_roc_fpm": table_mps * climb_check.FPM,
                         "jsbsim_roc_fpm": m["roc_mps"] * climb_check.FPM,
                         "roc_error_pct": 100.0 * (m["roc_mps"] / table_mps - 1.0), "failed": ""})
@@ -90,10 +92,13 @@ def fit_leaned_gain(name: str, aircraft_root: Path, cal: Calibration, tables: Se
                          f"{lean_above_m / units.FT_M:.0f} ft, where the manual leans: the table determines no "
                          "constant")
     history: list[tuple[float, float]] = []
+    # a trial flies the leaned rows alone: y does not act on the others (the final flight below flies them all);
+    # the table's rate at the height flown is interpolated in the whole table
+    fitting = [p for p, on in zip(flown, leaned, strict=True) if on]
 
     def worst(y: float) -> float:
-        got = fly_rows(name, aircraft_root, replace(cal, leaned_gain=float(y)), rows, flown)
-        value = float(np.max(np.abs(got["roc_error_pct"].to_numpy()[leaned])))
+        got = fly_rows(name, aircraft_root, replace(cal, leaned_gain=float(y)), rows[leaned], fitting, rows)
+        value = float(np.max(np.abs(got["roc_error_pct"].to_numpy())))
         history.append((float(y), value))
         if progress:
             progress(f"  climb {len(history):3d}: y {y:+.4f} -> worst leaned row {value:.2f} %")
