@@ -9,12 +9,14 @@ import argparse
 import os
 import platform
 import signal
+import sqlite3
 import sys
 import threading
 from collections.abc import Sequence
+from typing import Any
 
 from harness.commands.defaults import DEFAULT_AIRCRAFT
-from harness.runner.executor import CASE_TIMEOUT_S, INTERRUPTED
+from harness.runner.executor import CASE_TIMEOUT_S, INTERRUPTED, Terminated, interrupt
 
 
 def _processes(text: str) -> int:
@@ -189,29 +191,48 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def _on_sigint(signum: int, frame: object) -> None:
-    INTERRUPTED.set()        # kept: a KeyboardInterrupt raised in a weakref callback is dropped by Python
-    raise KeyboardInterrupt
+    # kept (INTERRUPTED): a KeyboardInterrupt raised in a weakref callback is dropped by Python
+    raise interrupt(signum)
+
+
+#: the signals the command line ends a command on, cleanly, and the handler each replaces where it is Python's
+#: default: Ctrl-C, and SIGTERM (``timeout``, ``kill``, a cancelled CI job), which by default ends Python at
+#: once and leaves the workers behind
+HANDLED = {signal.SIGINT: signal.default_int_handler, signal.SIGTERM: signal.SIG_DFL}
 
 
 def main(argv: Sequence[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
-    # Ctrl-C as Python's default, remembered (harness.runner.executor.INTERRUPTED); not where SIGINT is
-    # ignored or handled by someone else, nor outside the main thread (signal handlers live there)
-    previous = signal.getsignal(signal.SIGINT)
-    ours = previous is signal.default_int_handler and threading.current_thread() is threading.main_thread()
-    if ours:
+    # Ctrl-C and SIGTERM end the command, remembered (harness.runner.executor.INTERRUPTED); not where the
+    # signal is ignored or handled by someone else, nor outside the main thread (signal handlers live there)
+    ours: dict[int, Any] = {}
+    if threading.current_thread() is threading.main_thread():
+        for signum, default in HANDLED.items():
+            previous = signal.getsignal(signum)
+            if previous is default:
+                ours[signum] = previous
+                signal.signal(signum, _on_sigint)
         INTERRUPTED.clear()
-        signal.signal(signal.SIGINT, _on_sigint)
     try:
         return _command(args)
     finally:
-        if ours:
-            signal.signal(signal.SIGINT, previous)
+        for signum, previous in ours.items():
+            signal.signal(signum, previous)
+
+
+def _check_targets(args: argparse.Namespace) -> None:
+    """Where the command writes, checked before anything flies (ValueError naming the option)."""
+    from harness.io import history, output
+    if getattr(args, "out", None):
+        output.check_target(args.out, "--out")
+    if getattr(args, "history", None):
+        history.check(args.history, writes=args.command == "nightly")
 
 
 def _command(args: argparse.Namespace) -> int:
     try:
+        _check_targets(args)
         if args.command == "hand":
             from harness.commands import hand
             return hand.main(args)
@@ -253,6 +274,10 @@ def _command(args: argparse.Namespace) -> int:
         # JSBSim refused the case or failed in the run: no valid take-off, said in one line
         print(f"harness {args.command}: failed: {exc}", file=sys.stderr)
         return 1
+    except Terminated:
+        print(f"harness {args.command}: terminated (SIGTERM); nothing was written that looks complete",
+              file=sys.stderr)
+        return 128 + signal.SIGTERM
     except KeyboardInterrupt:
         # the workers are already gone (the executor kills them); files are written only at the end
         print(f"harness {args.command}: interrupted; nothing was written that looks complete", file=sys.stderr)
@@ -260,6 +285,14 @@ def _command(args: argparse.Namespace) -> int:
     except BrokenPipeError:
         # the reader went away (`harness report | head`): not an error of ours, and no traceback
         os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 1
+    except OSError as exc:
+        # a file that could not be written after the checks (a full disk, a folder removed meanwhile)
+        where = f"{exc.filename}: " if exc.filename else ""
+        print(f"harness {args.command}: failed: {where}{exc.strerror or exc}", file=sys.stderr)
+        return 1
+    except sqlite3.Error as exc:
+        print(f"harness {args.command}: failed: the history database: {exc}", file=sys.stderr)
         return 1
     return 2
 

@@ -102,3 +102,42 @@ def test_processes_below_one_exit_2():
                     ["nightly"]):
         got = clirun.run([*command, "--processes", "0"])
         assert got.returncode == 2 and "--processes: must be at least 1, got 0" in got.stderr, command
+
+
+# -- where a command writes, checked before anything flies -------------------------------------------------------
+@pytest.mark.parametrize("command", [["run"], ["report"], ["whatif", "--grid", "mass_kg=1000"],
+                                     ["validate", "--chart", "reference/poh_c172m_takeoff_2300lb.csv"],
+                                     ["nightly", "--suite", "suites/nightly.toml"]])
+@pytest.mark.parametrize("where", ["a file", "below a file", "read-only"])
+def test_an_out_folder_that_cannot_be_written_is_one_line_exit_2(tmp_path, command, where):
+    import clirun
+
+    from harness.sim.aircraft import REPO_ROOT
+    blocker = tmp_path / "file"
+    blocker.write_text("x")
+    out = {"a file": blocker, "below a file": blocker / "sub", "read-only": "/proc/harness-out"}[where]
+    got = clirun.run([*command, "--out", str(out)], cwd=REPO_ROOT)
+    lines = got.stderr.strip().splitlines()
+    assert got.returncode == 2 and len(lines) == 1 and "--out" in lines[0], got.stderr
+    assert "Traceback" not in got.stderr and blocker.read_text() == "x"
+
+
+@pytest.mark.parametrize("command", ["nightly", "history"])
+def test_a_history_that_is_not_sqlite_is_one_line_exit_2(tmp_path, command):
+    import clirun
+
+    from harness.sim.aircraft import REPO_ROOT
+    bogus = tmp_path / "history.sqlite"
+    bogus.write_text("not a database\n" * 100)
+    got = clirun.run([command, "--history", str(bogus), *(["--out", str(tmp_path / "n")] if command == "nightly"
+                                                            else [])], cwd=REPO_ROOT)
+    lines = got.stderr.strip().splitlines()
+    assert got.returncode == 2 and len(lines) == 1 and "--history" in lines[0] and "not an SQLite" in lines[0]
+    assert bogus.read_text().startswith("not a database") and not (tmp_path / "n").exists()
+
+
+def test_a_case_file_that_is_a_folder_is_one_line_exit_2(tmp_path):
+    import clirun
+    got = clirun.run(["run", "--case", str(tmp_path), "--out", str(tmp_path / "out")])
+    lines = got.stderr.strip().splitlines()
+    assert got.returncode == 2 and len(lines) == 1 and "case file" in lines[0] and "cannot be read" in lines[0]

@@ -22,6 +22,15 @@ def test_a_repeated_grid_is_served_from_the_cache(tmp_path):
     again = run_grid("c172m", AXES, {}, processes=2, use_cache=True, cache_folder=tmp_path)
     assert first.attrs["n_flown"] == 4 and again.attrs["n_flown"] == 0
     pd.testing.assert_frame_equal(_rows(first), _rows(again))
+    # entries damaged on disk (cut short, emptied, not a case) fly again and heal the cache; the others are read
+    entries = sorted(tmp_path.glob("*.json"))
+    entries[0].write_text(entries[0].read_text()[:50])
+    entries[1].write_text("")
+    entries[2].write_text("[]")
+    healed = run_grid("c172m", AXES, {}, processes=2, use_cache=True, cache_folder=tmp_path)
+    assert healed.attrs["n_flown"] == 3 and (healed.method == "failed").sum() == 0
+    pd.testing.assert_frame_equal(_rows(first), _rows(healed))
+    assert run_grid("c172m", AXES, {}, processes=2, use_cache=True, cache_folder=tmp_path).attrs["n_flown"] == 0
     bypass = run_grid("c172m", AXES, {}, processes=2, use_cache=False, cache_folder=tmp_path)
     assert bypass.attrs["n_flown"] == 4
 

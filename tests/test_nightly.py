@@ -434,7 +434,27 @@ def test_update_baseline_refuses_a_run_whose_cases_did_not_fly(small, tmp_path):
     # the first case's worker hangs (the executor's test hook) and is stopped at the case timeout: a case that
     # did not fly, whatever the machine's load (a timeout of 1 ms raced the flight's own 30 ms under load)
     from harness.runner.executor import HANG_HOOK
+    updates_before = len(history.updates(work / "history.sqlite"))
     got = nightly(work, "--update-baseline", "--reason", "broken", "--case-timeout-s", "2",
                   env={**os.environ, HANG_HOOK: "0"})
     assert got.returncode == 1 and "refused" in got.stderr
     assert (work / "baseline" / "cases.csv").read_text() == before
+    # the history says what happened: a refused update with the command's exit code, and no baseline change
+    runs = history.runs(work / "history.sqlite")
+    assert (runs.kind.iloc[-1], int(runs.exit_code.iloc[-1])) == ("baseline-refused", 1)
+    assert len(history.updates(work / "history.sqlite")) == updates_before
+
+
+@pytest.mark.jsbsim
+def test_a_nightly_whose_page_cannot_be_written_is_stored_with_the_exit_code_it_gives(small, tmp_path):
+    import shutil
+    work = tmp_path / "w"
+    shutil.copytree(small, work)
+    page = work / "out" / "nightly.html"
+    page.unlink(missing_ok=True)
+    page.mkdir(parents=True)                                  # the page's name taken by a folder
+    got = nightly(work)
+    lines = got.stderr.strip().splitlines()
+    assert got.returncode == 1 and "nightly.html" in lines[-1] and "Traceback" not in got.stderr
+    runs = history.runs(work / "history.sqlite")
+    assert (runs.kind.iloc[-1], int(runs.exit_code.iloc[-1])) == ("nightly", 1)

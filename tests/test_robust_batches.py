@@ -137,17 +137,49 @@ def test_ctrl_c_leaves_no_child_processes(tmp_path):
     os.killpg(proc.pid, signal.SIGINT)                    # what Ctrl-C in a terminal sends
     _, err = proc.communicate(timeout=60)
     time.sleep(0.5)
+    assert _group(proc.pid) == []
+    assert proc.returncode == 130 and "interrupted" in err.decode() and b"Traceback" not in err
+    assert not (tmp_path / "rep" / "report.html").exists()
+
+
+def _group(pgid):
+    """The processes of process group ``pgid`` still alive (zombies are gone: they hold nothing)."""
     left = []
     for stat in Path("/proc").glob("[0-9]*/stat"):
         try:
-            fields = stat.read_text().rsplit(")", 1)[1].split()
+            state, _, group = stat.read_text().rsplit(")", 1)[1].split()[:3]
         except OSError:
             continue
-        if int(fields[2]) == proc.pid:                    # process group of the report
+        if int(group) == pgid and state != "Z":
             left.append(stat.parent.name)
-    assert left == []
-    assert proc.returncode == 130 and "interrupted" in err.decode() and b"Traceback" not in err
-    assert not (tmp_path / "rep" / "report.html").exists()
+    return left
+
+
+@pytest.mark.parametrize("signum", [signal.SIGTERM, signal.SIGKILL])
+def test_workers_do_not_outlive_a_what_if_killed_by_its_parent(tmp_path, signum):
+    """SIGTERM (timeout, kill, a cancelled CI job) or SIGKILL to the command alone, not its process group: its
+    workers go with it (SIGTERM: the command kills them and exits 143 with one line; SIGKILL: each worker is
+    told by the kernel that its parent died, and leaves), one of them in a case that hangs."""
+    env = dict(os.environ, TAKEOFF_HARNESS_TEST_HANG_CASE="1", TAKEOFF_HARNESS_CACHE=str(tmp_path / "cache"))
+    proc = subprocess.Popen(CLI + ["whatif", "--grid", "mass_kg=900:1040:20", "--processes", "2",
+                                   "--out", str(tmp_path / "w")],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, start_new_session=True, env=env)
+    deadline = time.monotonic() + 30.0
+    while len(_group(proc.pid)) < 3 and time.monotonic() < deadline:     # the command and its two workers
+        time.sleep(0.2)
+    time.sleep(1.0)
+    os.kill(proc.pid, signum)
+    _, err = proc.communicate(timeout=60)
+    deadline = time.monotonic() + 10.0
+    while _group(proc.pid) and time.monotonic() < deadline:
+        time.sleep(0.2)
+    assert _group(proc.pid) == []
+    if signum == signal.SIGTERM:
+        lines = err.decode().strip().splitlines()
+        assert proc.returncode == 143 and len(lines) == 1 and "terminated (SIGTERM)" in lines[0], err
+    else:
+        assert proc.returncode == -signal.SIGKILL
+    assert not (tmp_path / "w" / "whatif.csv").exists()
 
 
 def test_model_load_error_is_a_value_error():

@@ -191,13 +191,22 @@ def render(checks: Sequence[Check], changes: Sequence[str], trend_png: bytes | N
     return "\n".join(md), "\n".join(page)
 
 
-def _trend(history_path: str | Path, groups: Iterable[Group]) -> bytes | None:
+def _trend(history_path: str | Path, groups: Iterable[Group], this_run: Sequence[tuple[str, str, str, float]] = (),
+           time_utc: str = "") -> bytes | None:
+    """The headline figures over the stored nightlies and ``this_run`` (group, case, figure, value), not yet
+    stored: the history is written last, once the run's files are."""
     firsts = {g.name: g.cases[0] for g in groups if g.cases}
     frames = []
     for name, (aircraft, given, _) in firsts.items():
         cid = case_id(aircraft, given)
         for figure in HEADLINE:
             s = history.series(history_path, figure=figure, case=history.glob_literal(cid))
+            now = [v for g, c, f, v in this_run if (g, c, f) == (name, cid, figure)]
+            if now:
+                following = int(s["run_id"].max()) + 1 if len(s) else 1
+                s = pd.concat([s, pd.DataFrame([{"run_id": following, "time_utc": time_utc, "grp": name,
+                                                 "case_id": cid, "figure": figure, "value": now[0]}])],
+                              ignore_index=True).astype({"run_id": int, "value": float})
             frames.append(s[s.grp == name])
     frame = pd.concat(frames, ignore_index=True) if frames else pd.DataFrame()
     return plots.nightly_trends(frame, "headline figures, nightly history") if len(frame) else None
@@ -251,25 +260,38 @@ def main(args: argparse.Namespace) -> int:
             new, was = (float(f"{x:.12g}") for x in (r.value, r.value_old))
             if not (new == was or (new != new and was != was)):
                 updates.append((r.group, r.case, r.figure, r.value_old, r.value))
-    history.record_run(history_path, dict(prov, exit_code=exit_code,
-                                          kind="baseline-update" if args.update_baseline else "nightly",
-                                          reason=args.reason if args.update_baseline else None), results, updates)
-    trend = _trend(history_path, groups)
+    # the history holds what happened: the run is recorded last, with the exit code the command gives and a
+    # baseline update only where the baseline was written (a refused one is kind "baseline-refused")
+    this_run = [(group, case, figure, value) for group, case, figure, value, *_ in results] if base is not None else []
+    trend = _trend(history_path, groups, this_run, prov["time_utc"])
     md, page = render(checks, changes, trend, prov, exit_code, args.reason if args.update_baseline else None)
-    output.write_csv(out / "figures.csv", figures)
-    output.atomic_write_text(out / "nightly.md", md + "\n")
-    output.atomic_write_text(out / "nightly.html", page)
-    if trend:
-        output.atomic_write_bytes(out / "nightly_trend.png", trend)
-    if args.junit:
-        write_junit(args.junit, checks, time.perf_counter() - started)
-    if args.update_baseline and failed:
-        # a baseline is what a good run gives: one with cases that did not fly or broke an invariant is refused
-        print(f"harness nightly: --update-baseline refused: {len(failed)} checks failed (cases that did not fly "
-              f"or invariants broken); the baseline {baseline_dir} is unchanged", file=sys.stderr)
-    elif args.update_baseline:
-        write_baseline(baseline_dir, figures, prov, args.reason, md)
-        print(f"baseline rewritten: {baseline_dir} ({len(updates)} figures changed; reason: {args.reason})")
+    kind = "baseline-refused" if args.update_baseline else "nightly"
+
+    def record(code: int) -> None:
+        history.record_run(history_path, dict(prov, exit_code=code, kind=kind,
+                                              reason=args.reason if args.update_baseline else None), results,
+                           updates if kind == "baseline-update" else [])
+    try:
+        output.write_csv(out / "figures.csv", figures)
+        output.atomic_write_text(out / "nightly.md", md + "\n")
+        output.atomic_write_text(out / "nightly.html", page)
+        if trend:
+            output.atomic_write_bytes(out / "nightly_trend.png", trend)
+        if args.junit:
+            write_junit(args.junit, checks, time.perf_counter() - started)
+        if args.update_baseline and failed:
+            # a baseline is what a good run gives: one with cases that did not fly or broke an invariant is
+            # refused
+            print(f"harness nightly: --update-baseline refused: {len(failed)} checks failed (cases that did not "
+                  f"fly or invariants broken); the baseline {baseline_dir} is unchanged", file=sys.stderr)
+        elif args.update_baseline:
+            write_baseline(baseline_dir, figures, prov, args.reason, md)
+            kind = "baseline-update"
+            print(f"baseline rewritten: {baseline_dir} ({len(updates)} figures changed; reason: {args.reason})")
+    except OSError:
+        record(1)               # the run flew; what it could not write, the command says (exit 1)
+        raise
+    record(exit_code)
     n_moved = sum(1 for c in failed if c.kind == "baseline")
     print(f"nightly: {len(checks)} checks, {n_moved} figures moved, {len(failed) - n_moved} invariants or cases "
           f"failed, {sum(1 for c in checks if c.skipped)} known failures; {out / 'nightly.html'}")

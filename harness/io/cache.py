@@ -66,9 +66,9 @@ def case_key(context: Mapping[str, Any], case: Any) -> str:
     return hashlib.sha256(text.encode()).hexdigest()
 
 
-def holds(key: str, folder: str | Path | None = None) -> bool:
-    """Whether the cache has an entry for ``key`` (``load`` reads it)."""
-    return (Path(folder or cache_dir()) / f"{key}.json").is_file()
+def discard(key: str, folder: str | Path | None = None) -> None:
+    """The entry for ``key`` removed, where there is one (a damaged entry, so that its case flies again)."""
+    (Path(folder or cache_dir()) / f"{key}.json").unlink(missing_ok=True)
 
 
 def load(key: str, folder: str | Path | None = None) -> Any:

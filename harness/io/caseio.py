@@ -40,6 +40,8 @@ def read_case_file(path: str | Path) -> dict[str, Any]:
         data = tomllib.loads(path.read_text(encoding="utf-8"))
     except FileNotFoundError:
         raise ValueError(f"case file {path}: no such file") from None
+    except OSError as exc:          # a folder, a file it may not read
+        raise ValueError(f"case file {path}: cannot be read ({exc.strerror})") from None
     except (tomllib.TOMLDecodeError, UnicodeDecodeError) as exc:
         raise ValueError(f"case file {path}: not valid TOML ({exc})") from None
     unknown = sorted(set(data) - set(KEYS))

@@ -65,6 +65,27 @@ CREATE TABLE IF NOT EXISTS baseline_updates (
 """
 
 
+def check(path: str | Path, writes: bool = True) -> Path:
+    """``--history`` checked before anything flies: an SQLite database where the file exists, else a place one
+    can be made (``writes``); ValueError naming the field and the reason."""
+    path = Path(path)
+    if path.is_file():
+        try:
+            conn = sqlite3.connect(f"file:{path}?mode=ro", uri=True)
+        except sqlite3.Error as exc:
+            raise ValueError(f"--history: {path} cannot be opened ({exc})") from None
+        try:
+            conn.execute("PRAGMA schema_version").fetchone()
+        except sqlite3.DatabaseError as exc:
+            raise ValueError(f"--history: {path} is not an SQLite database ({exc})") from None
+        finally:
+            conn.close()
+    if writes or path.exists():
+        from harness.io.output import check_target
+        check_target(path, "--history", folder=False)
+    return path
+
+
 def _connect(path: str | Path) -> sqlite3.Connection:
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)

@@ -161,3 +161,32 @@ def write_run(result: RunResult, out_dir: str | Path) -> None:
     for name, data in getattr(result, "script_outputs", {}).items():
         # what a user's script asked JSBSim to write (harness.sim.userscript), kept inside --out
         atomic_write_bytes(out / "script-output" / name, data)
+
+
+def check_target(path: str | Path, field: str, folder: bool = True) -> Path:
+    """``path`` as a place the command can write, checked before anything flies; ValueError naming ``field``.
+
+    ``folder``: a folder the command writes into (made where it does not exist), else a file. Nothing is made
+    here: the nearest part of the path that exists must be a folder this user may write into.
+    """
+    path = Path(path)
+    if path.exists():
+        if folder and not path.is_dir():
+            raise ValueError(f"{field}: {path} is a file, not a folder")
+        if not folder and path.is_dir():
+            raise ValueError(f"{field}: {path} is a folder, not a file")
+        writable = path if path.is_dir() else path.parent
+    else:
+        writable = path.parent
+        while not writable.exists() and writable != writable.parent:
+            writable = writable.parent
+        if not writable.is_dir():
+            raise ValueError(f"{field}: {path} cannot be made: {writable} is a file")
+    try:            # a file made and removed: what the user may do there, whatever the mode bits say to root
+        with tempfile.TemporaryFile(dir=writable):
+            pass
+    except OSError as exc:
+        raise ValueError(f"{field}: {path} is not writable ({writable}: {exc.strerror})") from None
+    if not folder and path.exists() and not os.access(path, os.W_OK):
+        raise ValueError(f"{field}: {path} is not writable (permission denied)")
+    return path

@@ -25,6 +25,7 @@ knows which case each worker holds, so a death is charged to the right case.
 """
 from __future__ import annotations
 
+import ctypes
 import multiprocessing as mp
 import os
 import signal
@@ -45,10 +46,27 @@ HANG_HOOK = "TAKEOFF_HARNESS_TEST_HANG_CASE"
 INTERRUPTED = threading.Event()
 
 
+#: the signal the command line's handler saw (SIGINT or SIGTERM), while ``INTERRUPTED`` is set
+INTERRUPTED_BY: list[int] = []
+
+
+class Terminated(KeyboardInterrupt):
+    """SIGTERM (what ``timeout``, ``kill`` and a cancelled CI job send), handled as Ctrl-C is: the workers are
+    killed, nothing half written is left, and the command exits 143 with one line."""
+
+
+def interrupt(signum: int) -> KeyboardInterrupt:
+    """Remember ``signum`` (``INTERRUPTED``) and return the exception that ends the command for it."""
+    INTERRUPTED_BY[:] = [signum]
+    INTERRUPTED.set()
+    return Terminated() if signum == signal.SIGTERM else KeyboardInterrupt()
+
+
 def raise_if_interrupted() -> None:
-    """KeyboardInterrupt in the main thread once Ctrl-C was seen, though Python swallowed the first one."""
+    """KeyboardInterrupt (``Terminated`` for SIGTERM) in the main thread once a signal was seen, though Python
+    swallowed the first one."""
     if INTERRUPTED.is_set() and threading.current_thread() is threading.main_thread():
-        raise KeyboardInterrupt
+        raise Terminated() if INTERRUPTED_BY == [signal.SIGTERM] else KeyboardInterrupt()
 
 
 class Feed(Protocol):
@@ -124,9 +142,31 @@ def _signal_name(exitcode: int | None) -> str:
     return f"exit code {exitcode}"
 
 
+def _leave(signum: int, frame: object) -> None:
+    raise SystemExit(128 + signum)       # through the worker's finally: its sandbox is removed
+
+
+#: prctl's option that sends the calling process a signal when its parent dies (linux/prctl.h)
+PR_SET_PDEATHSIG = 1
+
+
+def _die_with_parent(parent: int) -> None:
+    """SIGTERM to this worker when its parent dies, however it dies (kill -9 too), on Linux; elsewhere a dead
+    parent is seen only when the worker next reads its pipe. Leaves at once where the parent is already gone."""
+    try:
+        libc = ctypes.CDLL(None, use_errno=True)
+        libc.prctl(PR_SET_PDEATHSIG, signal.SIGTERM)
+    except (OSError, AttributeError):
+        pass
+    if os.getppid() != parent:
+        raise SystemExit(1)
+
+
 def _worker(conn: Connection, load: Callable[..., Any], load_args: tuple[Any, ...],
-            case_fn: Callable[[Any, Any], Any]) -> None:
+            case_fn: Callable[[Any, Any], Any], parent: int) -> None:
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.signal(signal.SIGTERM, _leave)
+    _die_with_parent(parent)
     try:
         state = load(*load_args)
     except (ValueError, RuntimeError) as exc:
@@ -162,7 +202,7 @@ class _Worker:
     def __init__(self, ctx: BaseContext, load: Callable[..., Any], load_args: tuple[Any, ...],
                  case_fn: Callable[[Any, Any], Any]) -> None:
         self.conn, child = ctx.Pipe()
-        self.process = ctx.Process(target=_worker, args=(child, load, load_args, case_fn), daemon=True)
+        self.process = ctx.Process(target=_worker, args=(child, load, load_args, case_fn, os.getpid()), daemon=True)
         self.process.start()
         child.close()
         self.task = None          # (index, started)

@@ -361,7 +361,7 @@ def run_cases(aircraft: str, cases: Sequence[GridCase], regulatory_wind: bool = 
                    "model": cache.aircraft_hash(profile.aircraft_dir, profile.profile_file, JSBSIM_ROOT),
                    "code": cache.code_hash(), "versions": cache.versions()}
         keys_of = [cache.case_key(context, {"given": given, "keys": keys}) for given, keys in cases]
-        todo = [i for i in todo if not cache.holds(keys_of[i], cache_folder)]
+        todo = [i for i in todo if not _cached(keys_of[i], cache_folder)]
     rows = _ChunkedRows(cases, {i for i in range(len(cases))} - set(todo), keys_of, cache_folder)
     rows.advance()                 # the chunks the cache holds whole, at once
     if todo:
@@ -378,6 +378,19 @@ def run_cases(aircraft: str, cases: Sequence[GridCase], regulatory_wind: bool = 
     frame.attrs.update(axes=sorted({k for given, _ in cases for k in given}), n_cases=len(cases),
                        n_flown=len(todo))
     return frame
+
+
+def _cached(key: str | None, folder: str | Path | None) -> bool:
+    """Whether the cache holds a case as this code reads it; a damaged entry (cut short, empty, not a case) is
+    discarded, so that the case flies again and the cache heals, instead of failing on every rerun."""
+    if key is None:
+        return False
+    try:
+        FlownCase.from_json(cache.load(key, folder))
+    except (KeyError, TypeError, ValueError, IndexError, AttributeError):
+        cache.discard(key, folder)
+        return False
+    return True
 
 
 class _ChunkedRows:
@@ -414,7 +427,7 @@ class _ChunkedRows:
         kept = cache.load(self.keys_of[i], self.cache_folder)
         try:
             return FlownCase.from_json(kept)
-        except (KeyError, TypeError, ValueError, IndexError):     # absent, or not a case as this code writes it
+        except (KeyError, TypeError, ValueError, IndexError, AttributeError):   # lost or damaged after the check
             return FlownCase.failed("the cache lost this case while the grid flew: run the what-if again")
 
     def _rows(self, chunk: range) -> dict[str, pd.Series]:
