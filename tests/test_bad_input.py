@@ -1,4 +1,6 @@
 """Bad input: a ValueError that names the field and the reason, never a silent NaN."""
+import re
+
 import numpy as np
 import pytest
 
@@ -141,3 +143,62 @@ def test_a_case_file_that_is_a_folder_is_one_line_exit_2(tmp_path):
     got = clirun.run(["run", "--case", str(tmp_path), "--out", str(tmp_path / "out")])
     lines = got.stderr.strip().splitlines()
     assert got.returncode == 2 and len(lines) == 1 and "case file" in lines[0] and "cannot be read" in lines[0]
+
+
+# -- bad input that used to fly and fail: refused before anything flies -----------------------------------------
+@pytest.mark.parametrize("grid, why", [
+    ("oat_c=20,100", "--grid oat_c: 100 lies outside the physical range -60..60"),
+    ("oat_c=0:100:50", "--grid oat_c: 100 lies outside the physical range -60..60"),
+    ("mass_kg=1000,1010,1000", "--grid mass_kg: 1000 is given twice"),
+    ("surface=grass,concrete,grass", "--grid surface: grass is given twice"),
+])
+def test_a_grid_value_that_cannot_be_a_case_is_one_line_exit_2(tmp_path, grid, why):
+    import clirun
+    got = clirun.run(["whatif", "--grid", grid, "--out", str(tmp_path / "w")])
+    lines = got.stderr.strip().splitlines()
+    assert got.returncode == 2 and len(lines) == 1 and why in lines[0], got.stderr
+    assert not (tmp_path / "w").exists()
+
+
+def test_a_list_in_a_case_file_is_one_line_exit_2(tmp_path):
+    import clirun
+    case = tmp_path / "case.toml"
+    case.write_text("mass_kg = [1000.0, 1010.0]\n")
+    got = clirun.run(["run", "--case", str(case), "--out", str(tmp_path / "out")])
+    lines = got.stderr.strip().splitlines()
+    assert got.returncode == 2 and len(lines) == 1 and "mass_kg must be a number" in lines[0], got.stderr
+
+
+CHART_HEADER = "pressure_altitude_ft,oat_c,weight_lb,ground_roll_ft,total_50ft_ft,source\n"
+
+
+@pytest.mark.parametrize("body, why", [
+    ("0,500,2300,865,1525,x\n", "row 2: oat_c: 500 C lies outside the physical range -60..60 C"),
+    # rows 2 and 3 differ; row 4 repeats row 2: the message names rows 4 and 2, not 2 and 3
+    ("0,0,2300,795,1390,x\n0,10,2300,825,1450,x\n0,0,2300,800,1400,x\n", "row 4: the cell of row 2"),
+])
+def test_a_chart_cell_that_cannot_be_flown_is_named_by_its_row(tmp_path, body, why):
+    import clirun
+    chart = tmp_path / "chart.csv"
+    chart.write_text(CHART_HEADER + body)
+    got = clirun.run(["validate", "--aircraft", "c172m", "--chart", str(chart), "--out", str(tmp_path / "v")])
+    lines = got.stderr.strip().splitlines()
+    assert got.returncode == 2 and len(lines) == 1 and why in lines[0], got.stderr
+    assert not (tmp_path / "v").exists()
+
+
+def test_a_semicolon_separated_chart_gets_a_hint(tmp_path):
+    import clirun
+    chart = tmp_path / "chart.csv"
+    chart.write_text(CHART_HEADER.replace(",", ";") + "0;15;2300;865;1525;x\n")
+    got = clirun.run(["validate", "--aircraft", "c172m", "--chart", str(chart), "--out", str(tmp_path / "v")])
+    assert got.returncode == 2 and "separated by ';'" in got.stderr and "comma-separated" in got.stderr
+
+
+@pytest.mark.jsbsim
+@pytest.mark.parametrize("key, value", [("headwind_mps", True), ("headwind_mps", "5"), ("mass_kg", None),
+                                        ("mass_kg", [1000.0])])
+def test_the_api_refuses_a_key_that_is_not_a_number(key, value):
+    import harness
+    with pytest.raises(ValueError, match=f"{key}: must be a number, got {re.escape(repr(value))}"):
+        harness.fly("c172m", **{key: value})

@@ -49,7 +49,8 @@ def read_case_file(path: str | Path) -> dict[str, Any]:
         raise ValueError(f"case file {path}: unknown key(s) {', '.join(unknown)}; known keys: {', '.join(KEYS)}")
     for key, value in data.items():
         wants_name = key in _STRING_KEYS
-        if wants_name != isinstance(value, str) or isinstance(value, bool):
+        number = isinstance(value, (int, float)) and not isinstance(value, bool)
+        if (isinstance(value, str) if wants_name else number) is False:
             kind = "a name (string)" if wants_name else f"a number [{KEYS[key].unit}]"
             raise ValueError(f"case file {path}: {key} must be {kind}, got {value!r}")
     return data

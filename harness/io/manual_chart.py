@@ -37,6 +37,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from analytic.inputs import PHYSICAL_RANGES
 from harness.sim import units
 
 #: quantity -> {unit suffix: factor to SI}
@@ -151,6 +152,9 @@ def read_table(path: str | Path, fmt: TableFormat) -> ManualChart:
     except (pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError) as exc:
         raise ChartError(f"{path}: not a CSV file ({str(exc).splitlines()[0]})") from None
     raw.columns = [str(c).strip() for c in raw.columns]
+    if len(raw.columns) == 1 and ";" in raw.columns[0]:
+        raise ChartError(f"{path}: one column {raw.columns[0][:40]!r}: the file looks separated by ';'; {fmt.what} "
+                         "is comma-separated (CSV)")
     if raw.empty:
         raise ChartError(f"{path}: no rows: {fmt.what} gives one row per cell")
     given: dict[str, str] = {}
@@ -189,6 +193,12 @@ def read_table(path: str | Path, fmt: TableFormat) -> ManualChart:
         factor = QUANTITIES["mass" if column == "mass_kg" else quantity][given[quantity]]
         cells[SI_NAME[quantity]] = number(column) * factor
     cells["oat_c"] = number("oat_c")
+    low, high = PHYSICAL_RANGES["oat_c"]
+    outside = np.nonzero((cells["oat_c"] < low) | (cells["oat_c"] > high))[0]
+    if len(outside):
+        row = int(outside[0])
+        raise ChartError(f"{path}: row {row + 2}: oat_c: {raw['oat_c'].iloc[row].strip()} C lies outside the "
+                         f"physical range {low:g}..{high:g} C")
     if "flaps_deg" in raw.columns:
         cells["flaps_deg"] = number("flaps_deg")
     cells["source"] = raw["source"].str.strip().to_numpy()
@@ -201,5 +211,13 @@ def read_table(path: str | Path, fmt: TableFormat) -> ManualChart:
     unsourced = np.nonzero(frame["source"].to_numpy() == "")[0]
     if len(unsourced):
         raise ChartError(f"{path}: row {int(unsourced[0]) + 2}: source: empty (every number names its source)")
+    keys = [k for k in ("mass_kg", "pressure_altitude_m", "oat_c", "flaps_deg") if k in frame]
+    again = np.nonzero(frame.duplicated(keys, keep="first").to_numpy())[0]
+    if len(again):
+        j = int(again[0])
+        first = int(np.nonzero((frame[keys] == frame.iloc[j][keys]).all(axis=1).to_numpy())[0][0])
+        named = {"mass_kg": "weight", "pressure_altitude_m": "pressure altitude", "oat_c": "OAT", "flaps_deg": "flaps"}
+        raise ChartError(f"{path}: row {j + 2}: the cell of row {first + 2} ({', '.join(named[k] for k in keys)}) is "
+                         "given twice: a chart has one number per cell")
     return ManualChart(path, frame, given)
 

@@ -75,9 +75,10 @@ def read_charts(paths: Iterable[str | Path]) -> pd.DataFrame:
 
 def _refuse_twice(cells: pd.DataFrame) -> None:
     keys = ["weight_lb", "pressure_altitude_ft", "oat_c"]
-    twice = cells.duplicated(keys, keep=False)
-    if twice.any():
-        first, again = cells[twice].iloc[0], cells[twice].iloc[1]
+    again_at = cells.duplicated(keys, keep="first")
+    if again_at.any():
+        again = cells[again_at].iloc[0]
+        first = cells[(cells[keys] == again[keys]).all(axis=1)].iloc[0]
         raise ChartError(f"{again.chart}: row {again.line}: the cell {again.weight_lb:g} lb, "
                          f"{again.pressure_altitude_ft:g} ft, {again.oat_c:g} C is given twice (also "
                          f"{first.chart} row {first.line}): a chart has one number per cell")

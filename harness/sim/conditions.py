@@ -77,6 +77,12 @@ def resolve_conditions(keys: dict[str, Any], model: ModelParameters, regulatory_
     if foreign:
         raise ValueError(f"{', '.join(foreign)}: not a condition of a JSBSim run (the model defines it); "
                          f"a run takes {', '.join(RUN_KEYS)}")
+    for k, v in keys.items():
+        # one flight takes one number per key: not a flag, a text, a missing value or a list of them
+        if k != "surface" and (isinstance(v, bool) or not isinstance(v, (int, float, np.integer, np.floating))):
+            raise ValueError(f"{k}: must be a number, got {v!r}")
+    if "surface" in keys and not isinstance(keys["surface"], str):
+        raise ValueError(f"surface: must be a name (string), got {keys['surface']!r}")
     # the same checks, and messages, as the hand methods' inputs
     check = {"mass_kg": require_positive, "v_lof_mps": require_positive, "mu": require_non_negative}
     values = {k: float(check.get(k, require_finite)(k, keys[k])) for k in keys if k != "surface"}

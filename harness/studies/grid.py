@@ -14,6 +14,7 @@ from typing import Any, TypeVar
 import numpy as np
 
 from analytic import atmosphere
+from analytic.inputs import PHYSICAL_RANGES
 from analytic.surfaces import SURFACES
 from harness.sim.conditions import RUN_KEYS
 
@@ -23,6 +24,11 @@ GridCase = tuple[dict[str, Any], dict[str, Any]]
 _Parsed = TypeVar("_Parsed")
 #: a grid larger than this is refused before anything runs (a typo in a step, most likely)
 MAX_CASES = 100_000
+
+
+#: where a grid value or a sampled one is refused before anything flies (besides the aircraft's own mass limits
+#: and its rotation speed, which bound the mass and the wind, ``harness.studies.sampling``): the input ranges
+INPUT_RANGES = {"mu": (0.0, 1.0), "pressure_altitude_m": (-500.0, 4500.0), **PHYSICAL_RANGES}
 
 
 def parse_spec(key: str, spec: str) -> list[float] | list[str]:
@@ -38,6 +44,9 @@ def parse_spec(key: str, spec: str) -> list[float] | list[str]:
         unknown = [v for v in values if v not in SURFACES]
         if unknown:
             raise ValueError(f"{where}: unknown surface(s) {', '.join(unknown)}; known: {', '.join(SURFACES)}")
+        twice = sorted({v for v in values if values.count(v) > 1})
+        if twice:
+            raise ValueError(f"{where}: {twice[0]} is given twice (a grid has each value once)")
         return values
     if ":" in spec:
         parts = spec.split(":")
@@ -52,13 +61,21 @@ def parse_spec(key: str, spec: str) -> list[float] | list[str]:
         n = int(np.floor((stop - start) / step + 1e-9)) + 1
         if n > MAX_CASES:
             raise ValueError(f"{where}: {n} values; at most {MAX_CASES}")
-        return [float(round(start + i * step, 12)) for i in range(n)]
-    try:
-        values = [float(v) for v in spec.split(",")]
-    except ValueError:
-        raise ValueError(f"{where}: values must be numbers, got {spec!r}") from None
-    if not np.isfinite(values).all():
-        raise ValueError(f"{where}: values must be finite, got {spec!r}")
+        values = [float(round(start + i * step, 12)) for i in range(n)]
+    else:
+        try:
+            values = [float(v) for v in spec.split(",")]
+        except ValueError:
+            raise ValueError(f"{where}: values must be numbers, got {spec!r}") from None
+        if not np.isfinite(values).all():
+            raise ValueError(f"{where}: values must be finite, got {spec!r}")
+    low, high = INPUT_RANGES.get(key, (-np.inf, np.inf))
+    outside = [v for v in values if not low <= v <= high]
+    if outside:
+        raise ValueError(f"{where}: {outside[0]:g} lies outside the physical range {low:g}..{high:g}")
+    twice = sorted({v for v in values if values.count(v) > 1})
+    if twice:
+        raise ValueError(f"{where}: {twice[0]:g} is given twice (a grid has each value once)")
     return values
 
 

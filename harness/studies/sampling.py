@@ -20,15 +20,14 @@ from numpy.typing import ArrayLike, NDArray
 from scipy import stats
 from scipy.stats import qmc
 
-from analytic.inputs import PHYSICAL_RANGES
 from analytic.surfaces import SURFACES
 from harness.sim.conditions import RUN_KEYS
-from harness.studies.grid import GridCase, parse_keyed
+from harness.studies.grid import INPUT_RANGES, GridCase, parse_keyed
 
 SAMPLERS = ("lhs", "random", "saltelli")
 #: where a sampled key is refused before anything runs (besides the aircraft's mass limits and
 #: its rotation speed, which bound the mass and the wind): the input ranges of the project
-STATIC_RANGES = {"mu": (0.0, 1.0), "pressure_altitude_m": (-500.0, 4500.0), **PHYSICAL_RANGES}
+STATIC_RANGES = INPUT_RANGES
 _FORM = re.compile(r"^\s*(normal|uniform|triangular|choice)\s*\((.*)\)\s*$")
 
 
