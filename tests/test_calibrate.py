@@ -430,3 +430,27 @@ def test_c172s_record_fits_y_on_the_leaned_rows_of_its_climb_table_alone():
     assert [r["fitted"] for r in climb["rows"]] == [r["pressure_altitude_ft"] >= 4000.0 for r in climb["rows"]]
     assert len(climb["rows"]) == len(pd.read_csv(C172S_CLIMB))
     assert max(r["pressure_altitude_m"] for r in rec["row"]["cells"]) == 0.0
+
+
+# -- refusals of the command's own options: one line, exit 2, nothing written anywhere -------------------------
+@pytest.mark.parametrize("args, why", [
+    (["--name", "../escaped"], "--name: '../escaped' is not an aircraft name"),
+    (["--name", "a/b"], "--name: 'a/b' is not an aircraft name"),
+    (["--name", ".."], "--name: '..' is not an aircraft name"),
+    (["--name", "x", "--base", "nosuch"], "--base: unknown aircraft 'nosuch'"),
+    (["--name", "x", "--max-evaluations", "0"], "--max-evaluations: must be at least 1, got 0"),
+])
+def test_calibrates_options_are_checked_before_anything_is_made(tmp_path, capsys, args, why):
+    out = tmp_path / "deep" / "out"
+    base = [] if "--base" in args else ["--base", "c172r"]
+    code, _, err = _calibrate([*base, "--chart", str(C172S_ROW), "--out", str(out), *args], capsys)
+    assert code == 2 and len(err.strip().splitlines()) == 1 and why in err, err
+    assert not (tmp_path / "deep").exists() and not (tmp_path / "escaped").exists()
+
+
+def test_a_chart_row_given_twice_is_refused_by_calibrate_as_by_validate(tmp_path, capsys):
+    df = pd.read_csv(C172S_ROW)
+    pd.concat([df, df.iloc[[0]]]).to_csv(tmp_path / "twice.csv", index=False)
+    code, _, err = _calibrate(["--base", "c172r", "--chart", str(tmp_path / "twice.csv"), "--name", "x",
+                               "--out", str(tmp_path / "out")], capsys)
+    assert code == 2 and f"row {len(df) + 2}: the cell of row 2" in err and "given twice" in err

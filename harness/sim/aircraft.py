@@ -10,6 +10,7 @@ a change of take-off mass, where the wheels touch at the start, and the gains of
 script's pitch pilot for aircraft without pilot aids of their own. Everything physical
 (mass, S, b, mu, aerodynamics) is read from the loaded model (``harness.sim.model``).
 """
+import re
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -148,16 +149,29 @@ def known_aircraft(aircraft_root: str | Path | None = None, root: str | Path | N
     return list(seen)
 
 
-def find_aircraft(name: str, aircraft_root: str | Path | None = None, root: str | Path | None = None) -> Path:
-    """The folder of aircraft ``name``: the first of ``aircraft_folders`` that holds ``name/name.xml``."""
-    if not isinstance(name, str) or not name or "/" in name or name.startswith("."):
-        raise ValueError(f"--aircraft: {name!r} is not an aircraft name")
+#: an aircraft's name: a folder's name, not a path (JSBSim loads NAME/NAME.xml)
+NAME_PATTERN = re.compile(r"[A-Za-z0-9][A-Za-z0-9_.+-]*")
+
+
+def check_name(name: object, field: str = "--aircraft") -> str:
+    """``name`` as an aircraft's name, or ValueError naming ``field``: one folder name, no path."""
+    if not isinstance(name, str) or not NAME_PATTERN.fullmatch(name):
+        raise ValueError(f"{field}: {name!r} is not an aircraft name (a folder's name: letters, digits and _ . + -, "
+                         "no path)")
+    return name
+
+
+def find_aircraft(name: str, aircraft_root: str | Path | None = None, root: str | Path | None = None,
+                  field: str = "--aircraft") -> Path:
+    """The folder of aircraft ``name``: the first of ``aircraft_folders`` that holds ``name/name.xml``;
+    ValueError naming ``field`` (the option that gave the name) where there is none."""
+    check_name(name, field)
     for folder in aircraft_folders(aircraft_root, root):
         if (folder / name / f"{name}.xml").is_file() or _calibrated(folder / name):
             return folder / name
     if aircraft_root is not None and (Path(aircraft_root) / name).is_dir():
         raise ValueError(f"--aircraft-root: {Path(aircraft_root) / name} has no {name}.xml")
-    raise ValueError(f"--aircraft: unknown aircraft {name!r}; found: {', '.join(known_aircraft(aircraft_root, root))}")
+    raise ValueError(f"{field}: unknown aircraft {name!r}; found: {', '.join(known_aircraft(aircraft_root, root))}")
 
 
 def profile_file(name: str, aircraft_dir: Path, root: str | Path | None = None) -> Path | None:

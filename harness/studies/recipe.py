@@ -108,8 +108,12 @@ def calibrate(base: str, chart_path: str | Path, name: str, *, out: str | Path |
     command prints as it goes (the row, the derived attitudes); ``progress`` every evaluation of the fit.
     """
     from harness.io.manual_chart import read_chart
-    from harness.sim.aircraft import get_profile
+    from harness.sim.aircraft import check_name, find_aircraft, get_profile
     from harness.sim.paths import JSBSIM_ROOT
+    check_name(name, "--name")
+    find_aircraft(base, aircraft_root, field="--base")
+    if max_evaluations is not None and max_evaluations < 1:
+        raise ValueError(f"--max-evaluations: must be at least 1, got {max_evaluations}")
     chart = read_chart(chart_path)
     speeds = read_speeds(speeds_path) if speeds_path else None
     base_profile = get_profile(base, aircraft_root)
