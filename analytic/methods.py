@@ -37,6 +37,10 @@ if TYPE_CHECKING:
 EULER_DT_S = 0.05
 #: Integration horizon [s]; the excess-thrust check makes hitting it a bug, not a case.
 T_MAX_S = 3600.0
+#: the size guard of the Euler integration: more steps than this to lift-off are refused unless the caller
+#: gives ``max_steps=None`` (``harness hand --large``); Table 3 takes about 300 at its 0.05 s, and 10^6 steps
+#: are the 0.05 s step cut by 3000 (seconds of numpy per case)
+MAX_EULER_STEPS = 1_000_000
 _CHECK_POINTS = 513
 _CHECK_CHUNK = 64
 
@@ -198,9 +202,22 @@ def eq23(case: Takeoff) -> GroundRoll:
     return _sweep(case, s, t)
 
 
-def _euler_loop(case: Takeoff, dt_s: float, record: bool) -> tuple[FloatArray, FloatArray, list[tuple[float, ...]]]:
-    """Table 3 for all cases of a sweep at once; returns (s, t, rows of the first case if record)."""
+def _euler_loop(case: Takeoff, dt_s: float, record: bool,
+                max_steps: int | None = MAX_EULER_STEPS) -> tuple[FloatArray, FloatArray, list[tuple[float, ...]]]:
+    """Table 3 for all cases of a sweep at once; returns (s, t, rows of the first case if record).
+
+    ``max_steps``: refused before the loop where Eq. (5)'s time to lift-off takes more steps of ``dt_s``, and in
+    it once the loop has taken that many (Eq. (5) does not hold where its mean excess thrust is not positive);
+    None: no limit."""
     check_reaches_lift_off(case, "euler")
+    if max_steps is not None:
+        try:
+            t_est = float(np.max(eq5(case).t_s))
+        except ValueError:
+            t_est = 0.0
+        if t_est / dt_s > max_steps:
+            raise ValueError(f"euler_dt_s: {dt_s:g} s takes about {t_est / dt_s:.3g} steps to lift-off (Eq. (5): "
+                             f"{t_est:.1f} s), more than {max_steps:d}; give a larger step (or --large)")
     shape = case.shape
     v1 = np.broadcast_to(case.v_ground_lof_mps, shape)
     t = np.zeros(shape)
@@ -214,6 +231,9 @@ def _euler_loop(case: Takeoff, dt_s: float, record: bool) -> tuple[FloatArray, F
     while np.any(active):
         if n * dt_s > T_MAX_S:
             raise ValueError(f"euler: no lift-off within {T_MAX_S:.0f} s")
+        if max_steps is not None and n > max_steps:
+            raise ValueError(f"euler_dt_s: {dt_s:g} s has taken {max_steps:d} steps without lift-off; give a larger "
+                             "step (or --large)")
         f = case.forces(v)
         accel = np.broadcast_to(f.excess_n / case.mass_kg, shape)       # Eq. (26)
         if record:
@@ -234,17 +254,18 @@ def _euler_loop(case: Takeoff, dt_s: float, record: bool) -> tuple[FloatArray, F
     return s_out, t_out, rows
 
 
-def euler(case: Takeoff, dt_s: float = EULER_DT_S) -> GroundRoll:
+def euler(case: Takeoff, dt_s: float = EULER_DT_S, max_steps: int | None = MAX_EULER_STEPS) -> GroundRoll:
     """Explicit Euler of Table 3, Eqs. (24)-(28), with fixed step ``dt_s`` [s].
 
     v_{n+1} = v_n + dt f_n, s_{n+1} = s_n + dt v_n, f_n from Eq. (26); the run ends
     at the first row with v_G,n >= v_LOF - v_W and s_G, t_LOF are interpolated
-    linearly between that row and the one before. First-order accurate in dt.
+    linearly between that row and the one before. First-order accurate in dt. ``max_steps``: the size guard
+    (``MAX_EULER_STEPS``; None for none).
     """
     dt = float(np.asarray(dt_s))
     if not np.isfinite(dt) or dt <= 0.0:
         raise ValueError(f"euler_dt_s: must be > 0, got {dt_s!r}")
-    s, t, _ = _euler_loop(case, dt, record=False)
+    s, t, _ = _euler_loop(case, dt, record=False, max_steps=max_steps)
     return GroundRoll(s[()], t[()])
 
 
@@ -434,9 +455,11 @@ HAND = tuple(m.id for m in REGISTRY if m.role != "reference")
 REFERENCE = "ode"
 
 
-def run_all(case: Takeoff, euler_dt_s: float = EULER_DT_S) -> dict[str, GroundRoll]:
-    """Every method of ``METHODS`` on one case (or sweep): {name: GroundRoll}."""
+def run_all(case: Takeoff, euler_dt_s: float = EULER_DT_S,
+            euler_max_steps: int | None = MAX_EULER_STEPS) -> dict[str, GroundRoll]:
+    """Every method of ``METHODS`` on one case (or sweep): {name: GroundRoll}; ``euler_max_steps`` Euler's size
+    guard (None: none)."""
     out: dict[str, GroundRoll] = {}
     for name, method in METHODS.items():
-        out[name] = method(case, dt_s=euler_dt_s) if name == "euler" else method(case)
+        out[name] = euler(case, dt_s=euler_dt_s, max_steps=euler_max_steps) if name == "euler" else method(case)
     return out

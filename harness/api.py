@@ -28,6 +28,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
+import numpy as np
 import pandas as pd
 
 from harness.runner.executor import CASE_TIMEOUT_S
@@ -322,7 +323,7 @@ def whatif(grid: Mapping[str, Any] | None = None, aircraft: str = DEFAULT_AIRCRA
            seed: int = 0, units: str = "si", regulatory_wind: bool = False, processes: int | None = None,
            case_timeout_s: float = CASE_TIMEOUT_S, aircraft_root: str | Path | None = None,
            script: str | Path | None = None, use_cache: bool = True, keep_timehistories: str | Path | None = None,
-           executor: str = "local", scheduler: str | None = None, **case: Any) -> WhatIf:
+           executor: str = "local", scheduler: str | None = None, large: bool = False, **case: Any) -> WhatIf:
     """Fly a grid or a sample of take-offs and reconcile each with the hand methods.
 
     Parameters
@@ -345,6 +346,8 @@ def whatif(grid: Mapping[str, Any] | None = None, aircraft: str = DEFAULT_AIRCRA
         "si" (m) or "us" (ft) in the flight manual's tables
     use_cache
         read a case flown before with the same files, case and code from the cache
+    large
+        fly more than ``harness.studies.grid.MAX_CASES`` cases (grid cells times samples); refused otherwise
     **case
         the keys fixed for every case
 
@@ -353,12 +356,12 @@ def whatif(grid: Mapping[str, Any] | None = None, aircraft: str = DEFAULT_AIRCRA
     WhatIf
     """
     from harness.report import whatif as sections
-    from harness.studies.grid import grid_cases, parse_grid
+    from harness.studies.grid import check_size, grid_cases, parse_grid
     from harness.studies.sampling import check_ranges, draw, parse_samples, sample_cases
     from harness.studies.whatif import aircraft_limits, run_cases
     if not grid and not sample:
         raise ValueError("--grid or --sample: give at least one axis or one sampled key")
-    axes = parse_grid(_grid_items(grid)) if grid else {}
+    axes = parse_grid(_grid_items(grid), large) if grid else {}
     options: dict[str, Any] = dict(regulatory_wind=regulatory_wind, processes=processes,
                                    case_timeout_s=case_timeout_s, aircraft_root=aircraft_root,
                                    keep_timehistories=keep_timehistories, use_cache=use_cache, executor=executor,
@@ -377,6 +380,12 @@ def whatif(grid: Mapping[str, Any] | None = None, aircraft: str = DEFAULT_AIRCRA
                              "sample neither with it")
         if {"mu", "surface"} <= set(dists) | set(axes) | set(case):
             raise ValueError("--sample mu: mu and surface both given (sampled, on the grid or set); give one")
+        if isinstance(samples, bool) or not isinstance(samples, int) or samples < 1:
+            raise ValueError(f"--samples: a whole number of at least 1, got {samples!r}")
+        # before anything is drawn: a million samples are hours of flying and a gigabyte of cases
+        drawn_n = samples * (len(dists) + 2 if sampler == "saltelli" else 1)
+        cells = int(np.prod([len(v) for v in axes.values()])) if axes else 1
+        check_size(cells * drawn_n, "--samples" + (" on the grid" if axes else ""), large)
         drawn = draw(dists, samples, seed=seed, sampler=sampler)
         check_ranges(drawn, aircraft_limits(aircraft, aircraft_root, script))
         cases = sample_cases(dists, drawn, grid_cases(axes, case) if axes else [({}, dict(case))])
@@ -493,7 +502,7 @@ class Validation:
 def validate(aircraft: str = DEFAULT_AIRCRAFT, *, charts: Sequence[str | Path] = (),
              climbs: Sequence[str | Path] = (), processes: int | None = None,
              case_timeout_s: float = CASE_TIMEOUT_S, aircraft_root: str | Path | None = None,
-             use_cache: bool = True) -> Validation:
+             use_cache: bool = True, large: bool = False) -> Validation:
     """Fly ``aircraft`` over every cell of ``charts`` and every row of ``climbs`` (``harness validate``).
 
     Every file is read and every speed checked before anything flies (a ValueError names the file, the
@@ -514,6 +523,8 @@ def validate(aircraft: str = DEFAULT_AIRCRAFT, *, charts: Sequence[str | Path] =
         worker processes (default: all cores)
     use_cache
         read a cell flown before with the same files, case and code from the cache
+    large
+        fly more than ``harness.reconcile.validate.MAX_CELLS`` chart cells and climb rows; refused otherwise
 
     Returns
     -------
@@ -530,6 +541,9 @@ def validate(aircraft: str = DEFAULT_AIRCRAFT, *, charts: Sequence[str | Path] =
     get_profile(aircraft, aircraft_root)
     cells = val.read_charts(charts) if charts else None
     table = climb_check.read_tables(climbs) if climbs else None
+    from harness.studies.grid import check_size
+    check_size((0 if cells is None else len(cells)) + (0 if table is None else len(table)), "--chart/--climb",
+               large, val.MAX_CELLS)
     technique = val.profile_technique(aircraft, aircraft_root)
     if table is not None:      # flaps the profile cannot set: refused before anything flies
         climb_flights, climb_notes = climb_check.payloads(aircraft, table, technique, aircraft_root)

@@ -77,6 +77,8 @@ def build_parser() -> argparse.ArgumentParser:
     hand.add_argument("--regulatory-wind", action="store_true",
                       help="count 50 %% of a headwind and 150 %% of a tailwind (JAR-OPS 1.530(c)(6))")
     hand.add_argument("--json", action="store_true", help="print JSON instead of a table")
+    hand.add_argument("--large", action="store_true", help="an Euler step so small that it takes more steps than the "
+                                                           "size guard (analytic.methods.MAX_EULER_STEPS), knowingly")
     for name, text in (("run", "one JSBSim take-off: time history and events"),
                        ("compare", "one JSBSim take-off against every hand method, (a) and (b)")):
         p = sub.add_parser(name, help=text)
@@ -125,6 +127,9 @@ def build_parser() -> argparse.ArgumentParser:
     wi.add_argument("--scheduler", metavar="ADDR", default=None,
                     help="the Dask scheduler (tcp://host:8786); without it, a local Dask cluster")
     wi.add_argument("--no-cache", action="store_true", help="fly every case; neither read nor write the cache")
+    wi.add_argument("--large", action="store_true",
+                    help="fly more cases (grid cells times samples) than the size guard allows "
+                         "(harness.studies.grid.MAX_CASES), knowingly: refused otherwise")
     wi.add_argument("--units", choices=["si", "us"], default="si", help="the flight-manual tables in m (si) or ft (us)")
     wi.add_argument("--keep-timehistories", action="store_true", help="also write DIR/runs/caseNNNNN/ per case")
     wi.add_argument("--case-timeout-s", type=float, default=CASE_TIMEOUT_S,
@@ -140,6 +145,8 @@ def build_parser() -> argparse.ArgumentParser:
                     help="a manual's climb table (rate of climb at the climb speed, the same format with "
                          "climb_speed_kias and rate_of_climb_fpm); repeatable; validate_climb.csv, .json")
     va.add_argument("--processes", type=_processes, default=None, help="worker processes (default: all cores)")
+    va.add_argument("--large", action="store_true", help="fly more chart cells and climb rows than the size guard "
+                                                         "allows (harness.reconcile.validate.MAX_CELLS), knowingly")
     va.add_argument("--case-timeout-s", type=float, default=CASE_TIMEOUT_S,
                     help=f"wall-clock limit of one cell [s] (default {CASE_TIMEOUT_S:g})")
     va.add_argument("--no-cache", action="store_true", help="fly every cell; neither read nor write the cache")

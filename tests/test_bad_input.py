@@ -2,6 +2,7 @@
 import re
 
 import numpy as np
+import pandas as pd
 import pytest
 
 import analytic
@@ -202,3 +203,64 @@ def test_the_api_refuses_a_key_that_is_not_a_number(key, value):
     import harness
     with pytest.raises(ValueError, match=f"{key}: must be a number, got {re.escape(repr(value))}"):
         harness.fly("c172m", **{key: value})
+
+
+# -- the size guard on every way of asking for work, and --large past it ---------------------------------------
+@pytest.mark.parametrize("args, why", [
+    (["--sample", "oat_c=uniform(0,40)", "--samples", "1000000"], "--samples: 1000000 cases, more than 100000"),
+    (["--grid", "mass_kg=900:1000:1", "--sample", "oat_c=uniform(0,40)", "--samples", "1000"],
+     "--samples on the grid: 101000 cases, more than 100000"),
+    (["--sample", "oat_c=uniform(0,40)", "--sample", "mass_kg=uniform(900,1000)", "--samples", "30000",
+      "--sampler", "saltelli"], "--samples: 120000 cases"),          # Saltelli: N (d + 2)
+])
+def test_a_what_if_beyond_the_size_guard_is_refused_before_anything_is_drawn(tmp_path, args, why):
+    import clirun
+
+    from harness.studies.grid import MAX_CASES
+    assert MAX_CASES == 100_000            # the numbers of the messages above
+    got = clirun.run(["whatif", *args, "--out", str(tmp_path / "w")])
+    lines = got.stderr.strip().splitlines()
+    assert got.returncode == 2 and len(lines) == 1 and why in lines[0] and "--large" in lines[0], got.stderr
+    assert not (tmp_path / "w").exists()
+
+
+def test_a_chart_beyond_the_size_guard_is_refused(tmp_path):
+    import clirun
+
+    from harness.reconcile.validate import MAX_CELLS
+    chart = tmp_path / "big.csv"
+    chart.write_text(CHART_HEADER + "".join(f"0,15,{1000 + i},865,1525,x\n" for i in range(MAX_CELLS + 1)))
+    got = clirun.run(["validate", "--aircraft", "c172m", "--chart", str(chart), "--out", str(tmp_path / "v")])
+    lines = got.stderr.strip().splitlines()
+    assert got.returncode == 2 and len(lines) == 1 and f"{MAX_CELLS + 1} cases" in lines[0] and "--large" in lines[0]
+
+
+def test_the_euler_step_guard_and_large_past_it(monkeypatch):
+    """Eq. (5) gives the built-in case about 21 s to lift-off: 0.01 s is some 2000 steps, refused by a guard of
+    100 and flown without one; harness hand's --large lifts the guard."""
+    import clirun
+
+    from harness.reconcile import hand
+    case = analytic.builtin_case()
+    with pytest.raises(ValueError, match="euler_dt_s: 0.01 s takes about 2.0.e\\+03 steps"):
+        analytic.euler(case, dt_s=0.01, max_steps=100)
+    assert float(analytic.euler(case, dt_s=0.01, max_steps=None).s_m) > 0.0
+    monkeypatch.setattr(hand, "MAX_EULER_STEPS", 100)
+    got = clirun.run(["hand", "--set", "euler_dt_s=0.01"])
+    assert got.returncode == 2 and "euler_dt_s: 0.01 s takes about" in got.stderr
+    assert clirun.run(["hand", "--set", "euler_dt_s=0.01", "--large"]).returncode == 0
+
+
+@pytest.mark.jsbsim
+def test_large_flies_a_what_if_past_the_guard(tmp_path, monkeypatch):
+    import clirun
+
+    from harness.studies import grid
+    monkeypatch.setattr(grid, "MAX_CASES", 3)
+    args = ["whatif", "--grid", "mass_kg=1000,1010", "--sample", "oat_c=uniform(0,20)", "--samples", "2",
+            "--processes", "1", "--no-cache", "--out", str(tmp_path / "w")]
+    refused = clirun.run(args)
+    assert refused.returncode == 2 and "4 cases, more than 3" in refused.stderr
+    flown = clirun.run([*args, "--large"])
+    assert flown.returncode == 0, flown.stderr
+    assert len(pd.read_csv(tmp_path / "w" / "whatif.csv").query("method == 'jsbsim_liftoff'")) == 4

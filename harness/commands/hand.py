@@ -48,6 +48,6 @@ def main(args: argparse.Namespace) -> int:
     for name, value in keys.items():
         if np.ndim(value) != 0:
             raise ValueError(f"{name}: harness hand takes one case; use the Python API for sweeps")
-    inputs, results, derived = hand_results(keys, regulatory_wind=args.regulatory_wind)
+    inputs, results, derived = hand_results(keys, regulatory_wind=args.regulatory_wind, large=args.large)
     print(to_json(inputs, results, derived) if args.json else to_table(inputs, results, derived))
     return 0

@@ -41,7 +41,7 @@ def main(args: argparse.Namespace) -> int:
     aircraft = args.aircraft or DEFAULT_AIRCRAFT
     out = _out_dir(args.out)
     # every file read and every speed checked before anything flies (harness.validate): bad input writes nothing
-    got = validate(aircraft, charts=args.chart, climbs=args.climb, processes=args.processes,
+    got = validate(aircraft, charts=args.chart, climbs=args.climb, processes=args.processes, large=args.large,
                    case_timeout_s=args.case_timeout_s, aircraft_root=args.aircraft_root, use_cache=not args.no_cache)
     failed: list[str] = []
     written: list[Path] = []

@@ -31,7 +31,7 @@ def main(args: argparse.Namespace) -> int:
         args.aircraft = script_aircraft
     args.aircraft = args.aircraft or DEFAULT_AIRCRAFT
     fixed = gather(args.case, args.set)
-    axes = parse_grid(args.grid) if args.grid else {}
+    axes = parse_grid(args.grid, args.large) if args.grid else {}
     out = Path(args.out)
     got = whatif({k: [str(v) for v in values] for k, values in axes.items()} if axes else None, args.aircraft,
                  sample=args.sample or None, samples=args.samples, sampler=args.sampler, seed=args.seed,
@@ -39,7 +39,7 @@ def main(args: argparse.Namespace) -> int:
                  case_timeout_s=args.case_timeout_s, aircraft_root=args.aircraft_root,
                  keep_timehistories=out / "runs" if args.keep_timehistories else None,
                  use_cache=not args.no_cache, executor=args.executor, scheduler=args.scheduler, script=args.script,
-                 **fixed)
+                 large=args.large, **fixed)
     frame, tables, errors, pngs, failed, notes = got.frame, got.tables, got.errors, got.figures, got.failed, got.notes
     dists, label_keys = got.dists, got.label_keys
     opening = answer_section(frame, label_keys)

@@ -10,14 +10,16 @@ from typing import Any
 from analytic import GroundRoll, build_case, run_all
 from analytic.atmosphere import density_altitude_m
 from analytic.inputs import Inputs
+from analytic.methods import MAX_EULER_STEPS
 
 
-def hand_results(keys: Mapping[str, Any], regulatory_wind: bool = False
+def hand_results(keys: Mapping[str, Any], regulatory_wind: bool = False, large: bool = False
                  ) -> tuple[Inputs, dict[str, GroundRoll], dict[str, float]]:
-    """Resolve the keys and run every method: (Inputs, {method: GroundRoll}, derived quantities)."""
+    """Resolve the keys and run every method: (Inputs, {method: GroundRoll}, derived quantities). ``large``: no
+    size guard on the Euler integration (``analytic.methods.MAX_EULER_STEPS``)."""
     inputs = build_case(regulatory_wind=regulatory_wind, **keys)
     case = inputs.case
-    results = run_all(case, euler_dt_s=inputs.euler_dt_s)
+    results = run_all(case, euler_dt_s=inputs.euler_dt_s, euler_max_steps=None if large else MAX_EULER_STEPS)
     mean = case.forces(case.v_mean_air_mps - case.headwind_mps)
     derived = {
         "rho_kgm3": float(case.rho_kgm3),

@@ -47,6 +47,11 @@ CSV_COLUMNS = ("weight_lb", "pressure_altitude_ft", "oat_c", "chart_ground_roll_
                "status", "note")
 
 
+#: the size guard of harness validate: more chart cells and climb rows than any flight manual prints (the 172S
+#: take-off sheets hold 130 cells) are refused unless asked for knowingly (--large)
+MAX_CELLS = 5000
+
+
 def read_charts(paths: Iterable[str | Path]) -> pd.DataFrame:
     """The cells of every chart in ``paths`` in SI (``read_chart``'s columns), one frame.
 

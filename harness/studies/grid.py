@@ -94,16 +94,23 @@ def parse_keyed(items: Iterable[str], option: str, form: str,
     return out
 
 
-def parse_grid(items: Iterable[str]) -> dict[str, list[float] | list[str]]:
-    """``["KEY=SPEC", ...]`` -> ``{key: [values]}`` in the order given."""
+def check_size(n_cases: int, what: str, large: bool = False, limit: int | None = None) -> None:
+    """ValueError naming ``what`` where ``n_cases`` exceeds ``limit`` (default ``MAX_CASES``), unless ``large``
+    (``--large``): a request that size is hours of flying, asked for knowingly or not at all."""
+    limit = MAX_CASES if limit is None else limit
+    if n_cases > limit and not large:
+        raise ValueError(f"{what}: {n_cases} cases, more than {limit}; give --large to fly them knowingly")
+
+
+def parse_grid(items: Iterable[str], large: bool = False) -> dict[str, list[float] | list[str]]:
+    """``["KEY=SPEC", ...]`` -> ``{key: [values]}`` in the order given; more than ``MAX_CASES`` cases only
+    ``large``."""
     axes = parse_keyed(items, "--grid", "KEY=SPEC", parse_spec)
     if not axes:
         raise ValueError("--grid: give at least one axis, KEY=SPEC")
     if "density_altitude_m" in axes and "pressure_altitude_m" in axes:
         raise ValueError("--grid density_altitude_m: give it or pressure_altitude_m, not both")
-    size = int(np.prod([len(v) for v in axes.values()]))
-    if size > MAX_CASES:
-        raise ValueError(f"--grid: {size} cases; at most {MAX_CASES}")
+    check_size(int(np.prod([len(v) for v in axes.values()])), "--grid", large)
     return axes
 
 
