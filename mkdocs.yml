@@ -99,6 +99,7 @@ nav:
       - API reference: api.md
       - The example notebook: notebook.md
   - Accuracy the tests establish: accuracy.md
+  - Under faults: faults.md
   - Benchmarks: benchmarks.md
   - Development:
       - Layout: layout.md

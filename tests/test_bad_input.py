@@ -228,6 +228,7 @@ def test_a_chart_beyond_the_size_guard_is_refused(tmp_path):
     import clirun
 
     from harness.reconcile.validate import MAX_CELLS
+    assert MAX_CELLS == 5000               # as docs/commands/validate.md quotes it
     chart = tmp_path / "big.csv"
     chart.write_text(CHART_HEADER + "".join(f"0,15,{1000 + i},865,1525,x\n" for i in range(MAX_CELLS + 1)))
     got = clirun.run(["validate", "--aircraft", "c172m", "--chart", str(chart), "--out", str(tmp_path / "v")])
@@ -240,7 +241,9 @@ def test_the_euler_step_guard_and_large_past_it(monkeypatch):
     100 and flown without one; harness hand's --large lifts the guard."""
     import clirun
 
+    from analytic.methods import MAX_EULER_STEPS
     from harness.reconcile import hand
+    assert MAX_EULER_STEPS == 10 ** 6      # as docs/commands/hand.md quotes it
     case = analytic.builtin_case()
     with pytest.raises(ValueError, match="euler_dt_s: 0.01 s takes about 2.0.e\\+03 steps"):
         analytic.euler(case, dt_s=0.01, max_steps=100)

@@ -91,3 +91,15 @@ def test_the_api_reference_documents_every_public_name():
     page = docs_site.source("api.md")
     documented = set(re.findall(r"^::: harness\.api\.(\w+)$", page, flags=re.M))
     assert documented == set(harness.__all__)
+
+
+def test_every_test_the_faults_page_names_exists():
+    """docs/faults.md holds each promise to a named test: a test renamed or removed fails here, so the page
+    never vouches for a promise nothing checks."""
+    root = Path(__file__).resolve().parents[1]
+    text = (root / "docs" / "faults.md").read_text()
+    named = re.findall(r"`(tests/[\w/]+\.py)::(\w+)`", text)
+    assert len(named) >= 20
+    for path, name in named:
+        source = (root / path).read_text()
+        assert re.search(rf"^def {name}\(", source, re.M), f"docs/faults.md names {path}::{name}: no such test"

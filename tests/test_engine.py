@@ -78,11 +78,11 @@ def test_leaning_finds_the_rpm_maximum(aircraft, pa_ft):
     assert result.engine["leaned"] and result.engine["mixture"] < 1.0
     assert before["mixture"] == pytest.approx(result.engine["mixture"])
     rpm_leaned = result.engine["rpm"]
-    fdm = session.fdm
     c = session.conditions(keys)
     coarse = {}
     for mixture in np.arange(1.0, 0.55, -0.05):
-        session.prepare(c)          # reset, the case, the atmosphere: as a run starts
+        session.prepare(c)          # a fresh load, the case, the atmosphere: as a run starts
+        fdm = session.fdm
         fdm["takeoff/release-at-sec"] = 1e9
         while fdm["simulation/sim-time-sec"] < 2.0:
             fdm.run()
@@ -135,8 +135,8 @@ def governed(tmp_path_factory):
 
 def _best_power_at_2400_rpm(session, pa_m, oat_c):
     """Full throttle on the brakes, 2400 rpm held, the mixture of most power (swept as the harness leans)."""
-    fdm = session.fdm
     session.prepare(session.conditions({"pressure_altitude_m": pa_m, "oat_c": oat_c}))
+    fdm = session.fdm               # prepare loads it afresh
     fdm["takeoff/release-at-sec"] = 1e9
     while fdm["simulation/sim-time-sec"] < 20.0:
         fdm.run()

@@ -256,3 +256,35 @@ def test_workers_beyond_the_cases_are_not_started(tmp_path):
                              processes=4).map([0, 1])
     assert [o.value for o in outcomes] == [0, 1]
     assert len(counter.read_text()) == 2
+
+
+def _children(pid):
+    """The live child processes of ``pid``."""
+    out = []
+    for stat in Path("/proc").glob("[0-9]*/stat"):
+        try:
+            state, parent = stat.read_text().rsplit(")", 1)[1].split()[:2]
+        except OSError:
+            continue
+        if int(parent) == pid and state != "Z":
+            out.append(int(stat.parent.name))
+    return out
+
+
+def test_a_crash_during_calibrate_is_one_line_and_writes_nothing(tmp_path):
+    """calibrate runs its recipe in a worker, as every command flies JSBSim: the worker killed by SIGSEGV (what a
+    JSBSim crash is) mid-fit ends the command with one line naming the signal, exit 1, and no folder."""
+    env = dict(os.environ, TAKEOFF_HARNESS_CACHE=str(tmp_path / "cache"))
+    args = ["calibrate", "--base", "c172m", "--chart", "reference/poh_c172m_takeoff_sea_level.csv", "--name", "crashed",
+            "--airspeed-calibration", "172M", "--out", str(tmp_path / "out")]
+    proc = subprocess.Popen(CLI + args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env, cwd=REPO_ROOT)
+    deadline = time.monotonic() + 30.0
+    while not _children(proc.pid) and time.monotonic() < deadline:
+        time.sleep(0.1)
+    time.sleep(2.0)                                        # the worker is flying the engine audit or the fit
+    for child in _children(proc.pid):
+        os.kill(child, signal.SIGSEGV)
+    _, err = proc.communicate(timeout=60)
+    lines = err.decode().strip().splitlines()
+    assert proc.returncode == 1 and len(lines) == 1 and "signal 11 (SIGSEGV)" in lines[0], err
+    assert "nothing written" in lines[0] and not (tmp_path / "out" / "crashed").exists()

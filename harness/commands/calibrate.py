@@ -1,31 +1,59 @@
 """``harness calibrate``: a project aircraft folder calibrated on one row of a manual's take-off chart.
 
-The recipe is ``harness.studies.recipe.calibrate`` (``harness.calibrate`` from Python); this prints it.
+The recipe is ``harness.studies.recipe.calibrate`` (``harness.calibrate`` from Python); this prints it. The
+command runs the recipe in a worker process, as every other command flies JSBSim: a crash of JSBSim during the
+calibration ends it with one line naming the signal, and nothing written (the folder is written all or nothing,
+at the end).
 """
 from __future__ import annotations
 
 import argparse
 import sys
+from typing import Any
 
-from harness.api import calibrate
-from harness.studies.calibrate import RECORD_NAME, FitFailed
+from harness.runner.executor import LocalExecutor
+from harness.studies.calibrate import RECORD_NAME
+
+#: how long a calibration may take in its worker [s]: a fit of a few hundred row flights takes minutes
+CALIBRATION_TIMEOUT_S = 24 * 3600.0
+
+
+def _nothing() -> None:
+    return None
+
+
+def _calibrate(_state: None, kwargs: dict[str, Any]) -> tuple[dict[str, Any], Any]:
+    """The recipe in the worker, printing as it goes; its record and folder back to the command."""
+    from harness.api import calibrate
+    verbose = kwargs.pop("verbose")
+    got = calibrate(**kwargs, say=lambda line: print(line, flush=True),
+                    progress=(lambda line: print(line, flush=True)) if verbose else None)
+    return got.record, got.folder
 
 
 def main(args: argparse.Namespace) -> int:
     start = tuple(float(v) for v in args.start.split(",")) if args.start else None
     if start is not None and len(start) != 3:
         raise ValueError(f"--start: give three numbers K_T,V_R_KCAS,THIRD, got {args.start!r}")
+    kwargs = dict(base=args.base, chart=args.chart, name=args.name, out=args.out, speeds=args.speeds,
+                  airspeed_calibration=args.airspeed_calibration, flaps_cmd_norm=args.flaps_cmd_norm,
+                  mtow_lb=args.mtow_lb, temperature_correction=args.temperature_correction, start=start,
+                  max_evaluations=args.max_evaluations, aircraft_root=args.aircraft_root, replace=args.replace,
+                  climb=tuple(args.climb or ()), verbose=args.verbose)
+    executor = LocalExecutor(_nothing, (), _calibrate, f"harness calibrate --base {args.base}", 1,
+                             CALIBRATION_TIMEOUT_S)
     try:
-        got = calibrate(args.base, args.chart, args.name, out=args.out, speeds=args.speeds,
-                        airspeed_calibration=args.airspeed_calibration, flaps_cmd_norm=args.flaps_cmd_norm,
-                        mtow_lb=args.mtow_lb, temperature_correction=args.temperature_correction, start=start,
-                        max_evaluations=args.max_evaluations, aircraft_root=args.aircraft_root,
-                        replace=args.replace, climb=args.climb or (), say=lambda line: print(line, flush=True),
-                        progress=(lambda line: print(line, flush=True)) if args.verbose else None)
-    except FitFailed as exc:
-        print(f"harness calibrate: failed: {exc}; nothing written", file=sys.stderr)
+        outcomes = executor.map([kwargs])
+    finally:
+        executor.close()
+    [outcome] = outcomes or []
+    if not outcome.ok:
+        if outcome.kind == "input":
+            raise ValueError(outcome.error)
+        # the fit did not converge (FitFailed), JSBSim refused a flight, or the worker died (a crash)
+        print(f"harness calibrate: failed: {outcome.error}; nothing written", file=sys.stderr)
         return 1
-    rec, target = got.record, got.folder
+    rec, target = outcome.value
     c = rec["constants"]
     third = (f"theta_R {c['theta_rotate_deg']:.2f} deg (q_R {c['rotate_rate_degps']:g} deg/s, not fitted)"
              if c.get("theta_rotate_deg") is not None else f"q_R {c['rotate_rate_degps']:.2f} deg/s")

@@ -173,6 +173,9 @@ class Session:
         self._carried: dict[str, list[str]] = {}
         #: what JSBSim prints on its console goes here, and with each run's result (``RunResult.jsbsim_log``)
         self._log = self.sandbox / "jsbsim.log"
+        self._loaded_once = False
+        #: the pilot's settings, as the first load measured them and every load sets them
+        self.pilot_parameters: dict[str, float] = {}
         with console_to(self._log):
             self.fdm = self.load_fdm()
         self._first = True
@@ -221,10 +224,17 @@ class Session:
 
     # -- loading -----------------------------------------------------------------
     def load_fdm(self) -> jsbsim.FGFDMExec:
-        """A freshly loaded FDM on the session's script, as a run flies it; sets ``model`` and ``stations``."""
+        """A freshly loaded FDM on the session's script, as a run flies it; sets ``model`` and ``stations``.
+
+        What the first load measured (the wheels at rest, the technique, the generic pilot's senses and gains) is
+        set again, not measured again, so that every load puts the FDM in the same state.
+        """
         #: bound to this FDM at its first run (``_recorder``), after the case's run_ic
         self.recorder: Recorder | None = None
+        known = dict(self.host_properties)
         fdm, paths = self._fresh_fdm()
+        if self._loaded_once:
+            self.host_properties = {**known, **self.host_properties}
         if any(p.carries and p.carries not in self._carried for p in self.host_properties.values()):
             # a control the script sets reaches the model through a host property: load the script again
             # with its settings of that control written into the host property too
@@ -237,7 +247,7 @@ class Session:
             self.host_properties = {**first, **self.host_properties}
         self.stations = MassStations.of(fdm, self.profile)
         wheels = [c.unit for c in self.xml.contacts]
-        if not self.profile.initialize and len(wheels) > 3:
+        if not self.profile.initialize and len(wheels) > 3 and "wheels" not in self.measured:
             # more contacts than a tricycle or a tail-wheel gear: skids and wing tips besides the wheels
             loaded = wheels_at_rest(paths, self.profile.name, wheels)
             names = {c.unit: c.name for c in self.xml.contacts}
@@ -258,6 +268,7 @@ class Session:
                              propeller_driven=self.xml.propeller_driven)
         if self.calibration is not None:
             self.model = replace(self.model, v_rotate_cas_mps=self._calibrated_rotation(self.calibration))
+        self._loaded_once = True
         return fdm
 
     def _calibrated_rotation(self, cal: Calibration) -> float:
@@ -297,7 +308,8 @@ class Session:
             with quiet_stdout():
                 ok = fdm.load_script(str(script), 1.0 / self.rate_hz, initfile)
         except Exception as exc:  # jsbsim raises its own error types on parse failures
-            raise ValueError(f"aircraft {self.profile.name}: JSBSim could not load it ({exc})") from None
+            why = " ".join(str(exc).split())     # one line: JSBSim's messages end in a newline, some span two
+            raise ValueError(f"aircraft {self.profile.name}: JSBSim could not load it ({why})") from None
         if not ok:
             raise ValueError(f"aircraft {self.profile.name}: JSBSim could not load the take-off script with it")
         self._loaded(fdm)
@@ -351,6 +363,12 @@ class Session:
             fdm["ic/h-agl-ft"] = height
         if isinstance(self.technique, StallRatios):
             self.technique = self._stall_technique(fdm, paths, self.technique)
+        if self._loaded_once:           # as the first load set them, the calibration's among them
+            for name, value in self.pilot_parameters.items():
+                fdm[name] = value
+            for name, value in self.profile.model_settings.items():
+                fdm[name] = value
+            return
         self.pilot_parameters = dict(self.profile.script_parameters)
         if self.profile.pilot == "generic":
             self.pilot_parameters = self._generic_pilot(fdm, paths, wheels)
@@ -533,17 +551,12 @@ class Session:
     def prepare(self, c: RunConditions, runup_throttle: float = 1.0) -> float:
         """The FDM reset (after the first run) and set to case ``c``, on the brakes at ``runup_throttle``,
         its atmosphere settled (the last ``run_ic``): the mass JSBSim flies [kg]."""
-        fdm = self.fdm
         if not self._first:
-            fdm.reset_to_initial_conditions(0)
-            fdm["simulation/terminate"] = 0   # the script's end sets it; a reset does not clear it
-            # as at load: the host properties at their neutral values (a carried control's is the script's to
-            # set), then the pilot and the profile's [set], which may name one of them
-            hostprops.define(fdm, self.host_properties)
-            for name, value in self.pilot_parameters.items():
-                fdm[name] = value
-            for name, value in self.profile.model_settings.items():
-                fdm[name] = value
+            # a fresh load, not a reset: JSBSim keeps state across reset_to_initial_conditions (its initial
+            # condition's position to the last bits, and more), so a case flown after another differed from
+            # itself flown first by 1e-8; loaded again, each case flies the same bits whatever came before
+            self.fdm = self.load_fdm()
+        fdm = self.fdm
         self._first = False
         apply_case(fdm, c, self.model, self.stations, self.profile.name, self.profile.flap_cmd_norm)
         fdm["takeoff/runup-throttle"] = runup_throttle
