@@ -396,3 +396,13 @@ def test_the_sections_tables_are_keyed_by_machine_names_and_printed_under_their_
         printed = md.split(f"## {title}\n", 1)[1].split("\n## ", 1)[0]
         assert "\n| " + " | ".join(headers[c] for c in table.columns) + " |\n" in printed, title
     assert "| method | document [m] | this project, m-file model (a) [m] |" in md
+
+
+def test_a_report_flown_on_one_worker_is_the_same_bytes_as_on_two(built, tmp_path):
+    """Every flight of the report flown again on one worker, without the cache: cases.csv and report.md (but for
+    the lines that say when and how it was made) to the byte, as the report on two workers that filled the
+    cache (each case is flown on a freshly loaded FDM, whichever worker flies it after whichever case)."""
+    rep, out = built
+    alone = build_report(CASES, processes=1, use_cache=False)
+    write_report(alone, tmp_path)
+    assert _numbers(tmp_path) == _numbers(out)
