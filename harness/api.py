@@ -362,6 +362,15 @@ def whatif(grid: Mapping[str, Any] | None = None, aircraft: str = DEFAULT_AIRCRA
     if not grid and not sample:
         raise ValueError("--grid or --sample: give at least one axis or one sampled key")
     axes = parse_grid(_grid_items(grid), large) if grid else {}
+    bounded = {"mass_kg", "headwind_mps", "v_lof_mps"}
+    limits = None
+    if bounded & (set(axes) | set(case)):
+        # a mass, a wind or a rotation speed the aircraft cannot fly: refused before anything flies, as a
+        # sample's is, rather than flown and failed case by case
+        limits = aircraft_limits(aircraft, aircraft_root, script)
+        check_ranges({k: v for k, v in axes.items() if k in bounded}, limits, "--grid")
+        check_ranges({k: [case[k]] for k in bounded & set(case) if isinstance(case[k], (int, float))}, limits,
+                     "--set")
     options: dict[str, Any] = dict(regulatory_wind=regulatory_wind, processes=processes,
                                    case_timeout_s=case_timeout_s, aircraft_root=aircraft_root,
                                    keep_timehistories=keep_timehistories, use_cache=use_cache, executor=executor,
@@ -387,7 +396,7 @@ def whatif(grid: Mapping[str, Any] | None = None, aircraft: str = DEFAULT_AIRCRA
         cells = int(np.prod([len(v) for v in axes.values()])) if axes else 1
         check_size(cells * drawn_n, "--samples" + (" on the grid" if axes else ""), large)
         drawn = draw(dists, samples, seed=seed, sampler=sampler)
-        check_ranges(drawn, aircraft_limits(aircraft, aircraft_root, script))
+        check_ranges(drawn, limits or aircraft_limits(aircraft, aircraft_root, script))
         cases = sample_cases(dists, drawn, grid_cases(axes, case) if axes else [({}, dict(case))])
         label_keys = list(axes) + ["sample"] + list(dists)
     else:

@@ -267,3 +267,19 @@ def test_large_flies_a_what_if_past_the_guard(tmp_path, monkeypatch):
     flown = clirun.run([*args, "--large"])
     assert flown.returncode == 0, flown.stderr
     assert len(pd.read_csv(tmp_path / "w" / "whatif.csv").query("method == 'jsbsim_liftoff'")) == 4
+
+
+@pytest.mark.jsbsim
+@pytest.mark.parametrize("args, why", [
+    (["--grid", "mass_kg=400,1043"], "--grid mass_kg: 400 lies outside the range this aircraft can fly"),
+    (["--grid", "oat_c=0,10", "--set", "headwind_mps=-100"], "--set headwind_mps: -100 lies outside the range"),
+])
+def test_a_mass_or_wind_the_aircraft_cannot_fly_is_refused_before_flying(tmp_path, args, why):
+    """The aircraft's own bounds (the empty aircraft with a pilot to 1.5 MTOW, a wind within 0.95 of the
+    rotation speed: ``harness.studies.whatif.aircraft_limits``), as a sampled value's are: a grid or fixed
+    value outside them used to fly, fail and exit 1 with nothing on stderr."""
+    import clirun
+    got = clirun.run(["whatif", *args, "--out", str(tmp_path / "w")])
+    lines = got.stderr.strip().splitlines()
+    assert got.returncode == 2 and len(lines) == 1 and why in lines[0], got.stderr
+    assert not (tmp_path / "w").exists()

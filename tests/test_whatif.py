@@ -150,18 +150,21 @@ def test_trends_and_flight_manual_tables(tmp_path):
 
 @pytest.mark.jsbsim
 def test_a_grid_that_cannot_all_fly_writes_every_case(tmp_path):
-    # 400 kg does not fly (below the empty aircraft); mu 0.4 flies but never lifts off
-    got = clirun.run(["whatif", "--grid", "mass_kg=400,1043", "--grid", "mu=0.02,0.4", "--out", str(tmp_path)])
+    # mu 0.4 flies but never lifts off (a mass the aircraft cannot fly is refused before anything flies)
+    got = clirun.run(["whatif", "--grid", "mass_kg=1000,1043", "--grid", "mu=0.02,0.4", "--out", str(tmp_path)])
     assert got.returncode == 1
     f = pd.read_csv(tmp_path / "whatif.csv")
     assert len(f[f.method.isin(["failed", "jsbsim_liftoff"])]) == 4          # every case has its row
-    failed = f[f.method == "failed"]
-    assert list(failed.mass_kg) == [400.0, 400.0] and "below the empty aircraft" in failed.status.iloc[0]
-    stuck = f[(f.mass_kg == 1043.0) & (f.mu == 0.4) & (f.method == "jsbsim_liftoff")]
-    assert stuck.status.iloc[0].startswith("not reached; no lift-off") and np.isnan(stuck.s_m.iloc[0])
-    assert (f[(f.mass_kg == 1043.0) & (f.mu == 0.02) & (f.method == "jsbsim_liftoff")].status == "ok").all()
+    stuck = f[(f.mu == 0.4) & (f.method == "jsbsim_liftoff")]
+    assert len(stuck) == 2 and stuck.status.iloc[0].startswith("not reached; no lift-off")
+    assert np.isnan(stuck.s_m).all()
+    assert (f[(f.mu == 0.02) & (f.method == "jsbsim_liftoff")].status == "ok").all()
     md = (tmp_path / "whatif.md").read_text()
-    assert "## Failed cases" in md and md.count("\n- mass_kg") == 3
+    assert "## Failed cases" in md and md.count("\n- mass_kg") == 2
+    # and said where a shell sees it: one line on stderr, the first case and how many more
+    lines = got.stderr.strip().splitlines()
+    assert len(lines) == 1 and "2 of 4 cases failed; mass_kg = 1000.0, mu = 0.4: not reached" in lines[0], lines
+    assert "1 more" in lines[0]
 
 
 @pytest.mark.jsbsim

@@ -10,6 +10,7 @@ atomically once everything is computed.
 from __future__ import annotations
 
 import argparse
+import sys
 from pathlib import Path
 
 from harness.api import whatif
@@ -53,4 +54,9 @@ def main(args: argparse.Namespace) -> int:
     print(f"{frame.attrs['n_flown']} of {frame.attrs['n_cases']} cases flown, the rest from the cache "
           f"({cache.cache_dir()})" if not args.no_cache else f"{frame.attrs['n_flown']} cases flown (no cache)")
     print(f"written: {out / 'whatif.csv'}, whatif.md, whatif.html")
+    if failed:
+        label, why = failed[0]
+        more = f" (and {len(failed) - 1} more: whatif.md lists them)" if len(failed) > 1 else ""
+        print(f"harness whatif: {len(failed)} of {frame.attrs['n_cases']} cases failed; {label}: {why}{more}",
+              file=sys.stderr)
     return EXIT_SOME_FAILED if failed else 0

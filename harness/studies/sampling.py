@@ -126,11 +126,13 @@ def draw(dists: Mapping[str, Dist], n: int, seed: int = 0, sampler: str = "lhs")
     return {key: dist.ppf(u[:, j]) for j, (key, dist) in enumerate(dists.items())}
 
 
-def check_ranges(samples: Mapping[str, ArrayLike], limits: Mapping[str, tuple[float, float]]) -> None:
+def check_ranges(samples: Mapping[str, ArrayLike], limits: Mapping[str, tuple[float, float]],
+                 option: str = "--sample") -> None:
     """Refuse, naming the key, any sample outside its physical range.
 
     ``limits``: the aircraft's own bounds, {"mass_kg": (lo, hi), "headwind_mps": (lo, hi),
-    "v_lof_mps": (lo, hi)}; the rest are ``STATIC_RANGES``.
+    "v_lof_mps": (lo, hi)}; the rest are ``STATIC_RANGES``. ``option``: what gave the values, for the message
+    (a grid's and a fixed key's are checked the same way).
     """
     ranges = dict(STATIC_RANGES, **limits)
     for key, values in samples.items():
@@ -140,8 +142,11 @@ def check_ranges(samples: Mapping[str, ArrayLike], limits: Mapping[str, tuple[fl
         x = np.asarray(values, dtype=float)
         bad = (x < lo) | (x > hi)
         if np.any(bad):
-            raise ValueError(f"--sample {key}: {int(bad.sum())} of {x.size} samples lie outside the physical "
-                             f"range {lo:g}..{hi:g} (first {x[bad][0]:g}); narrow the distribution")
+            if option == "--sample":
+                raise ValueError(f"--sample {key}: {int(bad.sum())} of {x.size} samples lie outside the physical "
+                                 f"range {lo:g}..{hi:g} (first {x[bad][0]:g}); narrow the distribution")
+            raise ValueError(f"{option} {key}: {x[bad][0]:g} lies outside the range this aircraft can fly, "
+                             f"{lo:g}..{hi:g}")
 
 
 def sample_cases(dists: Mapping[str, Dist], samples: Mapping[str, NDArray[Any]],
