@@ -432,6 +432,10 @@ class Limit:
         each JSBSim run of the search (the key's value, its distance, its status)
     answer
         everything, as ``harness limit --json`` prints it
+    envelope
+        for the mass: the aircraft's MTOW [kg], whether the runway's answer lies within it, the mass the
+        aircraft may take off with (the smaller of the two, ``allowed``) and what limits it ("runway" or
+        "MTOW"); None for another key
     """
 
     solve: str
@@ -440,6 +444,7 @@ class Limit:
     methods: dict[str, Any]
     runs: list[dict[str, Any]]
     answer: dict[str, Any] = field(repr=False)
+    envelope: dict[str, Any] | None = None
 
 
 def limit(solve: str, available_m: float, aircraft: str = DEFAULT_AIRCRAFT, *, distance: str = "liftoff",
@@ -469,7 +474,7 @@ def limit(solve: str, available_m: float, aircraft: str = DEFAULT_AIRCRAFT, *, d
     answer = solve_limit(aircraft, solve, available_m, distance, factor, case, case_timeout_s=case_timeout_s,
                          aircraft_root=aircraft_root)
     return Limit(answer["solve"], float(answer["value"]), float(answer["s_m"]), answer["methods"], answer["runs"],
-                 answer)
+                 answer, answer.get("envelope"))
 
 
 # -- against the flight manual -----------------------------------------------------------------------------------

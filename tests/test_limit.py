@@ -29,7 +29,7 @@ def test_largest_mass_for_a_runway_flies_at_the_answer_and_not_2_percent_more():
     code, out, err = _limit("--available-m", "300", "--solve", "mass_kg", "--json")
     assert code == 0, err
     answer = json.loads(out)
-    assert set(answer) == {"solve", "value", "s_m", "distance", "available_m", "factor", "runs", "methods"}
+    assert set(answer) == {"solve", "value", "s_m", "distance", "available_m", "factor", "runs", "methods", "envelope"}
     assert answer["solve"] == "mass_kg" and answer["available_m"] == 300.0 and answer["factor"] == 1.0
     m = answer["value"]
     assert 300.0 * (1 - 1e-3) <= answer["s_m"] <= 300.0      # to 0.1 % of the distance, on the safe side
@@ -40,6 +40,28 @@ def test_largest_mass_for_a_runway_flies_at_the_answer_and_not_2_percent_more():
     for method, by in answer["methods"].items():
         assert set(by) == {"document", "jsbsim"}
     assert answer["methods"]["eq23"]["document"] is not None and answer["methods"]["ode"]["jsbsim"] is not None
+    # 300 m takes more than c172m's MTOW, 2300 lb (its profile, the 172M manual): the answer says so, and the
+    # mass it may take off with is the MTOW, limited by it, not by the runway
+    mtow_kg = 2300 * 0.45359237
+    assert m > mtow_kg
+    assert answer["envelope"] == {"mtow_kg": pytest.approx(mtow_kg), "within": False,
+                                  "allowed": pytest.approx(mtow_kg), "limited_by": "MTOW"}
+
+
+
+def test_the_command_says_when_the_runway_allows_more_than_the_mtow(monkeypatch):
+    """The text ``harness limit`` prints for an answer above the MTOW (the answer given, not flown again)."""
+    from harness.api import Limit
+    from harness.commands import limit as command
+    mtow_kg = 2300 * 0.45359237
+    answer = {"solve": "mass_kg", "value": 1100.0, "s_m": 299.9, "distance": "liftoff", "available_m": 300.0,
+              "factor": 1.0, "runs": [], "methods": {"note": "no hand methods here"},
+              "envelope": {"mtow_kg": mtow_kg, "within": False, "allowed": mtow_kg, "limited_by": "MTOW"}}
+    monkeypatch.setattr(command, "limit", lambda *a, **k: Limit("mass_kg", 1100.0, 299.9, {}, [], answer,
+                                                                answer["envelope"]))
+    code, text, _ = _limit("--available-m", "300", "--solve", "mass_kg")
+    assert code == 0 and "above the MTOW: the runway allows 1100.00 kg" in text
+    assert f"{mtow_kg:.2f} kg, limited by the MTOW, not the runway" in text
 
 
 def test_a_factor_and_the_distance_to_50_ft():

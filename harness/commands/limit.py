@@ -29,6 +29,11 @@ def main(args: argparse.Namespace) -> int:
     print(f"{args.aircraft or DEFAULT_AIRCRAFT}: the largest {a['solve']} for a {a['distance']} distance x "
           f"{a['factor']:g} within {a['available_m']:g} m: {a['value']:.2f} (JSBSim: {a['s_m']:.1f} m, "
           f"{len(a['runs'])} runs)")
+    env = a.get("envelope")
+    if env and not env["within"]:
+        print(f"above the MTOW: the runway allows {a['value']:.2f} kg, more than the aircraft's maximum take-off "
+              f"mass {env['mtow_kg']:.2f} kg; the mass it may take off with is {env['allowed']:.2f} kg, limited by "
+              "the MTOW, not the runway")
     methods = a["methods"]
     if "note" in methods:
         print(methods["note"])

@@ -55,6 +55,21 @@ def search_range(key: str, result: RunResult) -> tuple[float, float]:
     return -0.95 * result.conditions.v_lof_cas_mps, 0.0
 
 
+def envelope(key: str, value: float, result: RunResult) -> dict[str, Any] | None:
+    """The runway's answer against the aircraft's certified envelope: for the mass, its MTOW (the profile's).
+
+    ``{"mtow_kg", "within", "allowed", "limited_by"}``: ``allowed`` the mass the aircraft may take off with, the
+    smaller of the runway's answer and the MTOW, and what limits it ("runway" or "MTOW"); None for another key
+    or a model without an MTOW.
+    """
+    mtow = result.model.max_mass_kg if key == "mass_kg" else None
+    if not mtow:
+        return None
+    within = value <= mtow
+    return {"mtow_kg": float(mtow), "within": bool(within), "allowed": float(min(value, mtow)),
+            "limited_by": "runway" if within else "MTOW"}
+
+
 def _distance(outcome: CaseOutcome, event: str) -> float:
     if not outcome.ok or outcome.result.status != "ok" or outcome.result.events.get(event) is None:
         return np.inf
@@ -119,6 +134,7 @@ def solve(aircraft: str, key: str, available_m: float, distance: str = "liftoff"
     value, s_fact, outcome = best
     return {"solve": key, "value": value, "s_m": s_fact / factor, "distance": distance,
             "available_m": available_m, "factor": factor, "runs": runs,
+            "envelope": envelope(key, value, outcome.result),
             "methods": hand_answers(outcome.result, key, available_m / factor, lo, hi) if distance == "liftoff"
             else {"note": "the hand methods give a ground roll only: no answer for the distance to 50 ft"}}
 
