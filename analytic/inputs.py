@@ -4,7 +4,7 @@ One table (``KEYS``) names every key with its unit, default and meaning; the CLI
 the README's key table (checked by a test) and ``build_case`` all read it. The
 built-in case is the document's Cessna 172 at MTOW from its m-file ``fsG.m``.
 """
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from types import MappingProxyType
 from typing import Any, NamedTuple
 
@@ -89,12 +89,23 @@ def _number(name: str, value: object) -> FloatArray:
 PHYSICAL_RANGES = {"oat_c": (-60.0, 60.0), "slope_deg": (-10.0, 10.0)}
 
 
-def check_keys(given: Mapping[str, Any]) -> None:
-    """Refuse unknown keys, the one conflict every consumer shares (mu and surface both given),
-    and values outside ``PHYSICAL_RANGES``."""
-    unknown = sorted(set(given) - set(KEYS))
+def unknown_keys_message(unknown: Sequence[str], known: Sequence[str]) -> str:
+    """``unknown key(s): oat (did you mean oat_c?); known keys: ...``, the known ones those the caller takes."""
+    import difflib
+    named = []
+    for key in unknown:
+        close = difflib.get_close_matches(key, known, n=1, cutoff=0.6)
+        named.append(f"{key} (did you mean {close[0]}?)" if close else key)
+    return f"unknown key(s): {', '.join(named)}; known keys: {', '.join(known)}"
+
+
+def check_keys(given: Mapping[str, Any], known: Sequence[str] | None = None) -> None:
+    """Refuse unknown keys (``known``: the keys the caller takes, default ``KEYS``), the one conflict every
+    consumer shares (mu and surface both given), and values outside ``PHYSICAL_RANGES``."""
+    known = tuple(KEYS) if known is None else tuple(known)
+    unknown = sorted(set(given) - set(known))
     if unknown:
-        raise ValueError(f"unknown key(s): {', '.join(unknown)}; known keys: {', '.join(KEYS)}")
+        raise ValueError(unknown_keys_message(unknown, known))
     if "mu" in given and "surface" in given:
         raise ValueError("mu: give either mu or surface, not both")
     for name, (low, high) in PHYSICAL_RANGES.items():

@@ -159,6 +159,12 @@ class Run:
     def __str__(self) -> str:
         return self.summary()
 
+    def __repr__(self) -> str:
+        c = self.result.conditions
+        return (f"Run({self.aircraft!r}, mass_kg={c.mass_kg:.1f}, pressure_altitude_m={c.pressure_altitude_m:g}, "
+                f"oat_c={c.oat_c:g}, status={self.status!r}, ground_roll_m={self.ground_roll_m:.1f}, "
+                f"total_50ft_m={self.total_50ft_m:.1f})")
+
 
 def fly(aircraft: str | None = DEFAULT_AIRCRAFT, *, case_file: str | Path | None = None, regulatory_wind: bool = False,
         rate_hz: float = 120.0, aircraft_root: str | Path | None = None, script: str | Path | None = None,

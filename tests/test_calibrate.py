@@ -299,6 +299,8 @@ def test_the_accuracy_table_says_what_the_c172s_record_says():
     row = next(line for line in accuracy.splitlines() if line.startswith("| c172s (c172r calibrated"))
     assert ("missed" in row) == (not c172s_record()["fit"]["within_tolerances"])
     assert (C172S / "README.md").read_text() == cal.readme_text(c172s_record())
+    # an XML element's name is code there, which the site's HTML would otherwise drop as a tag
+    assert "their `<ct_factor>`" in (C172S / "README.md").read_text()
     _, body = cal.readme_text(c172s_record()).split("\n", 1)            # under the page's heading, as it is,
     body = docs_site.hooks()._demoted(body, 2)                           # its own headings two levels down
     assert body.strip() in docs_site.page("adding-an-aircraft.md")

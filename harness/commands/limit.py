@@ -8,13 +8,14 @@ from harness.api import limit
 from harness.commands.defaults import DEFAULT_AIRCRAFT
 from harness.io import output
 from harness.io.caseio import gather
+from harness.sim.conditions import RUN_KEYS
 from harness.studies.limit import NoAnswer
 
 EXIT_NO_ANSWER = 1
 
 
 def main(args: argparse.Namespace) -> int:
-    fixed = gather(args.case, args.set)
+    fixed = gather(args.case, args.set, RUN_KEYS)
     try:
         answer = limit(args.solve, args.available_m, args.aircraft or DEFAULT_AIRCRAFT, distance=args.distance,
                        factor=args.factor, case_timeout_s=args.case_timeout_s, aircraft_root=args.aircraft_root,

@@ -15,6 +15,7 @@ from harness.api import Run, compare, fly
 from harness.commands.defaults import DEFAULT_AIRCRAFT
 from harness.io import output
 from harness.io.caseio import gather
+from harness.sim.conditions import RUN_KEYS
 
 if TYPE_CHECKING:
     from harness.sim.timehistory import RunResult
@@ -25,7 +26,7 @@ EXIT_NO_LIFT_OFF = 1
 def _fly(args: argparse.Namespace) -> RunResult:
     """One take-off, flown in a worker process (``harness.fly``): a crash of JSBSim comes back as one line."""
     aircraft = args.aircraft if (args.aircraft or args.script) else DEFAULT_AIRCRAFT
-    return fly(aircraft, **gather(args.case, args.set), regulatory_wind=args.regulatory_wind,
+    return fly(aircraft, **gather(args.case, args.set, RUN_KEYS), regulatory_wind=args.regulatory_wind,
                rate_hz=args.rate_hz, aircraft_root=args.aircraft_root, case_timeout_s=args.case_timeout_s,
                script=args.script, root=args.root).result
 

@@ -18,6 +18,7 @@ from harness.io import cache, output
 from harness.io.caseio import gather
 from harness.report.whatif import answer_section, render
 from harness.sim.aircraft import DEFAULT_AIRCRAFT
+from harness.sim.conditions import RUN_KEYS
 from harness.studies.grid import parse_grid
 
 EXIT_SOME_FAILED = 1
@@ -31,7 +32,7 @@ def main(args: argparse.Namespace) -> int:
             raise ValueError(f"--aircraft: the script {args.script} flies {script_aircraft}, not {args.aircraft}")
         args.aircraft = script_aircraft
     args.aircraft = args.aircraft or DEFAULT_AIRCRAFT
-    fixed = gather(args.case, args.set)
+    fixed = gather(args.case, args.set, RUN_KEYS)
     axes = parse_grid(args.grid, args.large) if args.grid else {}
     out = Path(args.out)
     got = whatif({k: [str(v) for v in values] for k, values in axes.items()} if axes else None, args.aircraft,

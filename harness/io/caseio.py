@@ -5,24 +5,31 @@ names the key (or the file) and the reason.
 """
 from __future__ import annotations
 
+import difflib
 import tomllib
-from collections.abc import Iterable
+from collections.abc import Iterable, Sequence
 from pathlib import Path
 from typing import Any
 
 from analytic.inputs import _STRING_KEYS, KEYS
 
 
-def parse_set(items: Iterable[str] | None) -> dict[str, float | str]:
-    """``["mass_kg=900", "surface=grass"]`` -> {"mass_kg": 900.0, "surface": "grass"}."""
+def parse_set(items: Iterable[str] | None, known: Sequence[str] | None = None) -> dict[str, float | str]:
+    """``["mass_kg=900", "surface=grass"]`` -> {"mass_kg": 900.0, "surface": "grass"}; ``known``: the keys the
+    command takes (default every key), which a misspelt key's message lists, the closest named."""
+    known = tuple(KEYS) if known is None else tuple(known)
     out = {}
     for item in items or ():
         key, sep, text = item.partition("=")
         key, text = key.strip(), text.strip()
         if not sep or not key:
             raise ValueError(f"--set {item!r}: expected KEY=VALUE")
-        if key not in KEYS:
-            raise ValueError(f"--set {key}: unknown key; known keys: {', '.join(KEYS)}")
+        if key not in known:
+            if key in KEYS:
+                raise ValueError(f"--set {key}: not a key this command takes; it takes {', '.join(known)}")
+            close = difflib.get_close_matches(key, known, n=1, cutoff=0.6)
+            raise ValueError(f"--set {key}: unknown key" + (f" (did you mean {close[0]}?)" if close else "")
+                             + f"; known keys: {', '.join(known)}")
         if key in _STRING_KEYS:
             out[key] = text
             continue
@@ -56,8 +63,9 @@ def read_case_file(path: str | Path) -> dict[str, Any]:
     return data
 
 
-def gather(case_file: str | Path | None = None, set_items: Iterable[str] | None = None) -> dict[str, Any]:
-    """Keys from a case file, then --set overrides on top."""
+def gather(case_file: str | Path | None = None, set_items: Iterable[str] | None = None,
+           known: Sequence[str] | None = None) -> dict[str, Any]:
+    """Keys from a case file, then --set overrides on top; ``known``: the keys the command takes (``parse_set``)."""
     keys = read_case_file(case_file) if case_file else {}
-    keys.update(parse_set(set_items))
+    keys.update(parse_set(set_items, known))
     return keys

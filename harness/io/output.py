@@ -24,6 +24,19 @@ if TYPE_CHECKING:
     from harness.sim.timehistory import RunResult
 
 
+def _umask() -> int:
+    mask = os.umask(0o022)
+    os.umask(mask)
+    return mask
+
+
+#: the mode a file written here gets: what the user's umask gives a new file, as open() would (the temporary
+#: file behind each write is made 0600, and a report could not be shared without a chmod)
+FILE_MODE = 0o666 & ~_umask()
+#: and a folder (calibrate's staging folder, made 0700)
+DIR_MODE = 0o777 & ~_umask()
+
+
 @contextlib.contextmanager
 def atomic_file(path: str | Path, mode: str = "wb", durable: bool = True) -> Iterator[IO[Any]]:
     """``with atomic_file(path) as f:`` writes go to a temporary file beside ``path``, renamed to it when
@@ -33,6 +46,7 @@ def atomic_file(path: str | Path, mode: str = "wb", durable: bool = True) -> Ite
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    os.fchmod(fd, FILE_MODE)
     try:
         with (os.fdopen(fd, mode) if "b" in mode else os.fdopen(fd, mode, encoding="utf-8", newline="")) as f:
             yield f

@@ -21,10 +21,15 @@ def with_headers(df: pd.DataFrame, headers: Mapping[str, str] | None = None) -> 
     return df.rename(columns=headers) if headers else df
 
 
+def _cell(text: str) -> str:
+    """A table cell's text with its pipes escaped (``mean |error|``), which would end the cell otherwise."""
+    return text.replace("|", "\\|")
+
+
 def markdown_table(df: pd.DataFrame) -> str:
-    head = "| " + " | ".join(str(c) for c in df.columns) + " |"
+    head = "| " + " | ".join(_cell(str(c)) for c in df.columns) + " |"
     rule = "|" + "|".join("---" for _ in df.columns) + "|"
-    body = ["| " + " | ".join(fmt(v).replace("|", "/") for v in row) + " |" for row in df.itertuples(index=False)]
+    body = ["| " + " | ".join(_cell(fmt(v)) for v in row) + " |" for row in df.itertuples(index=False)]
     return "\n".join([head, rule] + body)
 
 

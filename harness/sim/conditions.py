@@ -72,6 +72,10 @@ def resolve_conditions(keys: dict[str, Any], model: ModelParameters, regulatory_
     carries one (a calibration, flown at the model's own mass), keeps its fraction of the manual's lift-off speed,
     and where it carries none it is the manual's lift-off speed (the document's v_LOF ~ v_R).
     """
+    from analytic.inputs import KEYS, unknown_keys_message
+    unknown = sorted(set(keys) - set(KEYS))
+    if unknown:                     # a typo: the keys a run takes, the closest named
+        raise ValueError(unknown_keys_message(unknown, RUN_KEYS))
     check_keys(keys)
     foreign = sorted(set(keys) - set(RUN_KEYS))
     if foreign:

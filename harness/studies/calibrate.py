@@ -30,6 +30,7 @@ from __future__ import annotations
 import hashlib
 import json
 import os
+import re
 import shutil
 import tempfile
 import tomllib
@@ -404,7 +405,7 @@ def record(f: Fit, result: Any, flown: np.ndarray, base: str, base_file: Path, f
         "fitted": ["ct_factor", "v_rotate_cas_mps",
                    "theta_rotate_deg" if f.pilot == "generic" else "rotate_rate_degps"],
         "what_they_are": {
-            "ct_factor": "k_T: the propellers' installed over isolated thrust, their <ct_factor>",
+            "ct_factor": "k_T: the propellers' installed over isolated thrust, their `<ct_factor>`",
             "v_rotate_cas_mps": "v_R at v_rotate_mass_kg: where the pilot starts raising the nose; at another mass "
                                 "it keeps its fraction of the manual's lift-off speed",
             "rotate_rate_degps": "q_R: the pilot's commanded pitch rate in the rotation"
@@ -431,6 +432,11 @@ def record(f: Fit, result: Any, flown: np.ndarray, base: str, base_file: Path, f
     }
 
 
+def _code(text: str) -> str:
+    """An XML element's name in a README's text as code (`<ct_factor>`), which markdown's HTML would drop."""
+    return re.sub(r"(?<!`)<(\w+)>(?!`)", r"`<\1>`", text)
+
+
 def readme_text(rec: Mapping[str, Any]) -> str:
     """The folder's README, generated from its record (no number typed by hand)."""
     c, fitted = rec["constants"], rec["fit"]
@@ -445,7 +451,7 @@ def readme_text(rec: Mapping[str, Any]) -> str:
              f"`{RECORD_NAME}` on top of it (`harness.sim.calibration`).",
              "",
              "| constant | value | what it stands for |", "|---|---|---|",
-             f"| k_T | {c['ct_factor']:.4f} | {rec['what_they_are']['ct_factor']} |",
+             f"| k_T | {c['ct_factor']:.4f} | {_code(rec['what_they_are']['ct_factor'])} |",
              f"| v_R | {c['v_rotate_kcas']:.2f} kt CAS at {c['v_rotate_mass_kg'] / units.LB_KG:.0f} lb | "
              f"{rec['what_they_are']['v_rotate_cas_mps']} |",
              f"| q_R | {c['rotate_rate_degps']:.2f} deg/s | {rec['what_they_are']['rotate_rate_degps']} |",
@@ -504,6 +510,8 @@ def write_folder(target: Path, profile: Mapping[str, Mapping[str, Any]], rec: Ma
         raise ValueError(f"--name: {target} exists (give --replace to write the calibration over it)")
     target.parent.mkdir(parents=True, exist_ok=True)
     staging = Path(tempfile.mkdtemp(prefix=f".{target.name}-", dir=target.parent))
+    from harness.io.output import DIR_MODE
+    staging.chmod(DIR_MODE)
     try:
         header = (f"{rec['aircraft']}: {rec['base']['from']}'s {rec['base']['name']} with a calibration on top "
                   f"(written by harness calibrate; {RECORD_NAME}).\nThe base's profile, the manual's technique by "

@@ -1,0 +1,51 @@
+"""What a user meets first: a misspelt key named with its closest match and only the keys the command takes,
+files that follow the umask, tables that any markdown renderer reads, a Run that prints what it is."""
+import os
+
+import clirun
+import markdown
+import pandas as pd
+import pytest
+
+from harness.io import output
+from harness.io.render import markdown_table
+
+
+@pytest.mark.parametrize("command, known, unknown", [
+    (["run", "--out", "{tmp}/r"], "known keys: mass_kg, mu, surface, headwind_mps", "euler_dt_s"),
+    (["hand"], "known keys: mass_kg, wing_area_m2", None),
+])
+def test_a_misspelt_key_is_named_with_the_closest_and_the_keys_the_command_takes(tmp_path, command, known, unknown):
+    args = [a.format(tmp=tmp_path) for a in command]
+    got = clirun.run([*args, "--set", "oat=30"])
+    lines = got.stderr.strip().splitlines()
+    assert got.returncode == 2 and len(lines) == 1, got.stderr
+    assert "--set oat: unknown key (did you mean oat_c?)" in lines[0] and known in lines[0]
+    if unknown:         # a hand method's key, which a JSBSim run does not take: not listed, and refused as such
+        assert unknown not in lines[0]
+        got = clirun.run([*args, "--set", f"{unknown}=0.1"])
+        assert got.returncode == 2 and f"--set {unknown}: not a key this command takes" in got.stderr
+
+
+def test_written_files_follow_the_umask(tmp_path):
+    mask = os.umask(0o022)
+    os.umask(mask)
+    path = tmp_path / "x.csv"
+    output.atomic_write_text(path, "a\n")
+    assert path.stat().st_mode & 0o777 == 0o666 & ~mask
+
+
+def test_a_table_with_pipes_in_its_header_renders_as_a_table_in_a_markdown_parser():
+    """Python-Markdown's tables extension (what the docs site uses): a header "mean |error| [%]" used to end its
+    cell at the first pipe; escaped, the table has its two columns and its row."""
+    df = pd.DataFrame({"method": ["Eq. (5)"], "mean |error| [%]": [2.5]})
+    page = markdown.markdown(markdown_table(df), extensions=["tables"])
+    assert page.count("<th>") == 2 and page.count("<td>") == 2 and "mean |error| [%]" in page
+
+
+@pytest.mark.jsbsim
+def test_a_run_prints_what_it_is():
+    import harness
+    run = harness.fly("c172m", mass_kg=1000.0)
+    text = repr(run)
+    assert text.startswith("Run('c172m', mass_kg=1000.0, ") and f"ground_roll_m={run.ground_roll_m:.1f}" in text
