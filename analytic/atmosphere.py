@@ -89,3 +89,16 @@ def tas_from_cas_mps(v_cas_mps: ArrayLike, rho_kgm3: ArrayLike) -> FloatOrArray:
     v = require_positive("v_lof_mps", v_cas_mps)
     rho = require_positive("rho_kgm3", rho_kgm3)
     return v * np.sqrt(RHO_SL_KGM3 / rho)
+
+
+def pressure_altitude_from_qnh_m(field_elevation_m: ArrayLike, qnh_pa: ArrayLike) -> FloatOrArray:
+    """The pressure altitude [m] of a field from its elevation [m] and the QNH [Pa].
+
+    QNH is the pressure that the ISA troposphere would have at sea level for an altimeter set to it to read the
+    field's elevation on the ground (ICAO Doc 8168, altimeter setting): the field's static pressure is the ISA
+    law's at the elevation scaled by QNH / p_0, and its pressure altitude the ISA altitude of that pressure,
+    h_p = (T_0 / L) (1 - (p / p_0)^(R L / g)).
+    """
+    qnh = require_in_range("qnh_pa", qnh_pa, 85_000.0, 110_000.0)
+    p_field = np.asarray(pressure_pa(field_elevation_m)) * qnh / P_SL_PA
+    return T_SL_K / LAPSE_RATE_K_PER_M * (1.0 - (p_field / P_SL_PA) ** (1.0 / _EXPONENT))

@@ -67,6 +67,12 @@ def case_keys() -> str:
     return keys_markdown()
 
 
+def case_keys_us() -> str:
+    """``harness.io.case_units``: the keys in a manual's units."""
+    from harness.io.case_units import keys_markdown
+    return keys_markdown()
+
+
 def profile_keys() -> str:
     """The keys of a take-off profile (``harness.sim.profiles.SECTIONS``)."""
     from harness.sim.profiles import keys_markdown
@@ -208,6 +214,7 @@ def notebook() -> str:
 
 GENERATED: dict[str, Callable[..., str]] = {
     "case-keys": case_keys,
+    "case-keys-us": case_keys_us,
     "profile-keys": profile_keys,
     "hand-builtin": hand_builtin,
     "answer-baseline": answer_baseline,

@@ -64,8 +64,9 @@ def hand(*, regulatory_wind: bool = False, **case: Any) -> pd.DataFrame:
         the ground roll to v_LOF [m] and ``t_s`` its time [s]. A case that cannot reach v_LOF raises ValueError.
     """
     from analytic import LABELS
+    from harness.io.case_units import to_si
     from harness.reconcile.hand import hand_results
-    _, results, _ = hand_results(case, regulatory_wind)
+    _, results, _ = hand_results(to_si(case), regulatory_wind)
     rows = [{"method": m, "label": LABELS[m], "s_m": float(r.s_m), "t_s": float(r.t_s)} for m, r in results.items()]
     return pd.DataFrame(rows)
 
@@ -197,10 +198,12 @@ def fly(aircraft: str | None = DEFAULT_AIRCRAFT, *, case_file: str | Path | None
     -------
     Run
     """
+    from harness.io.case_units import to_si
     from harness.io.caseio import read_case_file
     from harness.runner.batch import run_batch
     keys = dict(read_case_file(case_file)) if case_file else {}
     keys.update(case)
+    keys = to_si(keys)
     [outcome] = run_batch(aircraft, [keys],
                           regulatory_wind=regulatory_wind, processes=1, rate_hz=rate_hz, root=root,
                           aircraft_root=aircraft_root, case_timeout_s=case_timeout_s, script=script)
@@ -367,6 +370,8 @@ def whatif(grid: Mapping[str, Any] | None = None, aircraft: str = DEFAULT_AIRCRA
     from harness.studies.whatif import aircraft_limits, run_cases
     if not grid and not sample:
         raise ValueError("--grid or --sample: give at least one axis or one sampled key")
+    from harness.io.case_units import to_si
+    case = to_si(case)
     axes = parse_grid(_grid_items(grid), large) if grid else {}
     bounded = {"mass_kg", "headwind_mps", "v_lof_mps"}
     limits = None
@@ -476,8 +481,9 @@ def limit(solve: str, available_m: float, aircraft: str = DEFAULT_AIRCRAFT, *, d
     harness.studies.limit.NoAnswer
         nothing in the key's range fits, or everything does
     """
+    from harness.io.case_units import to_si
     from harness.studies.limit import solve as solve_limit
-    answer = solve_limit(aircraft, solve, available_m, distance, factor, case, case_timeout_s=case_timeout_s,
+    answer = solve_limit(aircraft, solve, available_m, distance, factor, to_si(case), case_timeout_s=case_timeout_s,
                          aircraft_root=aircraft_root)
     return Limit(answer["solve"], float(answer["value"]), float(answer["s_m"]), answer["methods"], answer["runs"],
                  answer, answer.get("envelope"))

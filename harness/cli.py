@@ -272,7 +272,10 @@ def _command(args: argparse.Namespace) -> int:
             return calibrate.main(args)
         if args.command == "keys":
             from analytic.inputs import keys_markdown
+            from harness.io import case_units
             print(keys_markdown())
+            print("\nIn a manual's units, each taken into its SI key where it is given:\n")
+            print(case_units.keys_markdown())
             return 0
     except ValueError as exc:
         print(f"harness {args.command}: error: {exc}", file=sys.stderr)

@@ -394,7 +394,9 @@ def test_the_sections_tables_are_keyed_by_machine_names_and_printed_under_their_
         assert all(re.fullmatch(r"[a-z0-9_]+", c) for c in table.columns), (title, list(table.columns))
         assert set(table.columns) <= set(headers), title
         printed = md.split(f"## {title}\n", 1)[1].split("\n## ", 1)[0]
-        assert "\n| " + " | ".join(headers[c] for c in table.columns) + " |\n" in printed, title
+        # a header's own pipes escaped, as a markdown table needs them ("mean |error|")
+        cells = (headers[c].replace("|", "\\|") for c in table.columns)
+        assert "\n| " + " | ".join(cells) + " |\n" in printed, title
     assert "| method | document [m] | this project, m-file model (a) [m] |" in md
 
 

@@ -24,7 +24,7 @@ def test_a_misspelt_key_is_named_with_the_closest_and_the_keys_the_command_takes
     if unknown:         # a hand method's key, which a JSBSim run does not take: not listed, and refused as such
         assert unknown not in lines[0]
         got = clirun.run([*args, "--set", f"{unknown}=0.1"])
-        assert got.returncode == 2 and f"--set {unknown}: not a key this command takes" in got.stderr
+        assert got.returncode == 2 and f"--set {unknown}: not a condition of a JSBSim run" in got.stderr
 
 
 def test_written_files_follow_the_umask(tmp_path):

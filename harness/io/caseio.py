@@ -12,6 +12,7 @@ from pathlib import Path
 from typing import Any
 
 from analytic.inputs import _STRING_KEYS, KEYS
+from harness.io import case_units
 
 
 def parse_set(items: Iterable[str] | None, known: Sequence[str] | None = None) -> dict[str, float | str]:
@@ -24,8 +25,18 @@ def parse_set(items: Iterable[str] | None, known: Sequence[str] | None = None) -
         key, text = key.strip(), text.strip()
         if not sep or not key:
             raise ValueError(f"--set {item!r}: expected KEY=VALUE")
+        if key in case_units.KEYS and case_units.si_key(key) in known:
+            try:
+                out[key] = float(text)
+            except ValueError:
+                raise ValueError(f"--set {key}: {text!r} is not a number") from None
+            continue
         if key not in known:
             if key in KEYS:
+                from harness.sim.conditions import RUN_KEYS
+                if tuple(known) == tuple(RUN_KEYS):
+                    raise ValueError(f"--set {key}: not a condition of a JSBSim run (the model defines it); a run "
+                                     f"takes {', '.join(known)}")
                 raise ValueError(f"--set {key}: not a key this command takes; it takes {', '.join(known)}")
             close = difflib.get_close_matches(key, known, n=1, cutoff=0.6)
             raise ValueError(f"--set {key}: unknown key" + (f" (did you mean {close[0]}?)" if close else "")
@@ -51,10 +62,14 @@ def read_case_file(path: str | Path) -> dict[str, Any]:
         raise ValueError(f"case file {path}: cannot be read ({exc.strerror})") from None
     except (tomllib.TOMLDecodeError, UnicodeDecodeError) as exc:
         raise ValueError(f"case file {path}: not valid TOML ({exc})") from None
-    unknown = sorted(set(data) - set(KEYS))
+    unknown = sorted(set(data) - set(KEYS) - set(case_units.KEYS))
     if unknown:
         raise ValueError(f"case file {path}: unknown key(s) {', '.join(unknown)}; known keys: {', '.join(KEYS)}")
     for key, value in data.items():
+        if key in case_units.KEYS:
+            if isinstance(value, bool) or not isinstance(value, (int, float)):
+                raise ValueError(f"case file {path}: {key} must be a number, got {value!r}")
+            continue
         wants_name = key in _STRING_KEYS
         number = isinstance(value, (int, float)) and not isinstance(value, bool)
         if (isinstance(value, str) if wants_name else number) is False:
@@ -67,5 +82,9 @@ def gather(case_file: str | Path | None = None, set_items: Iterable[str] | None 
            known: Sequence[str] | None = None) -> dict[str, Any]:
     """Keys from a case file, then --set overrides on top; ``known``: the keys the command takes (``parse_set``)."""
     keys = read_case_file(case_file) if case_file else {}
-    keys.update(parse_set(set_items, known))
-    return keys
+    given = parse_set(set_items, known)
+    for key in given:             # --set overrides the file's key in whichever unit either gives it
+        for other in [k for k in keys if case_units.si_key(k) == case_units.si_key(key) and k != key]:
+            keys.pop(other)
+    keys.update(given)
+    return case_units.to_si(keys)

@@ -32,10 +32,23 @@ INPUT_RANGES = {"mu": (0.0, 1.0), "pressure_altitude_m": (-500.0, 4500.0), **PHY
 
 
 def parse_spec(key: str, spec: str) -> list[float] | list[str]:
-    """The values of one axis; ValueError naming the axis for a bad spec."""
+    """The values of one axis; ValueError naming the axis for a bad spec. An axis in a manual's unit
+    (``headwind_kt``, ``pressure_altitude_ft``, ...: ``harness.io.case_units.ALIASES``) gives its values in SI."""
+    from harness.io.case_units import ALIASES
     where = f"--grid {key}"
+    if key in ALIASES:
+        si, convert = ALIASES[key]
+        given = parse_spec_si(si, spec, where, lambda v: float(convert(v)))
+        return given
     if key not in GRID_KEYS:
-        raise ValueError(f"{where}: not a grid key; a grid takes {', '.join(GRID_KEYS)}")
+        raise ValueError(f"{where}: not a grid key; a grid takes {', '.join(GRID_KEYS)} (or {', '.join(ALIASES)} "
+                         "in a manual's units)")
+    return parse_spec_si(key, spec, where, None)
+
+
+def parse_spec_si(key: str, spec: str, where: str,
+                  convert: Callable[[float], float] | None) -> list[float] | list[str]:
+    """``parse_spec`` of the SI axis ``key``, its values as given converted by ``convert`` (None: SI already)."""
     spec = spec.strip()
     if not spec:
         raise ValueError(f"{where}: no values (give v1,v2,... or start:stop:step)")
@@ -69,13 +82,18 @@ def parse_spec(key: str, spec: str) -> list[float] | list[str]:
             raise ValueError(f"{where}: values must be numbers, got {spec!r}") from None
         if not np.isfinite(values).all():
             raise ValueError(f"{where}: values must be finite, got {spec!r}")
-    low, high = INPUT_RANGES.get(key, (-np.inf, np.inf))
-    outside = [v for v in values if not low <= v <= high]
-    if outside:
-        raise ValueError(f"{where}: {outside[0]:g} lies outside the physical range {low:g}..{high:g}")
     twice = sorted({v for v in values if values.count(v) > 1})
     if twice:
         raise ValueError(f"{where}: {twice[0]:g} is given twice (a grid has each value once)")
+    given = list(values)
+    if convert is not None:
+        values = [convert(v) for v in values]
+    low, high = INPUT_RANGES.get(key, (-np.inf, np.inf))
+    outside = [i for i, v in enumerate(values) if not low <= v <= high]
+    if outside:
+        shown = "" if convert is None else f" ({key} {values[outside[0]]:g})"
+        raise ValueError(f"{where}: {given[outside[0]]:g}{shown} lies outside the physical range {low:g}..{high:g}"
+                         + ("" if convert is None else f" of {key}"))
     return values
 
 
@@ -105,9 +123,15 @@ def check_size(n_cases: int, what: str, large: bool = False, limit: int | None =
 def parse_grid(items: Iterable[str], large: bool = False) -> dict[str, list[float] | list[str]]:
     """``["KEY=SPEC", ...]`` -> ``{key: [values]}`` in the order given; more than ``MAX_CASES`` cases only
     ``large``."""
-    axes = parse_keyed(items, "--grid", "KEY=SPEC", parse_spec)
-    if not axes:
+    from harness.io.case_units import si_key
+    given = parse_keyed(items, "--grid", "KEY=SPEC", parse_spec)
+    if not given:
         raise ValueError("--grid: give at least one axis, KEY=SPEC")
+    axes: dict[str, list[float] | list[str]] = {}
+    for key, values in given.items():      # an axis in a manual's unit is its SI axis
+        if si_key(key) in axes:
+            raise ValueError(f"--grid {key}: the axis {si_key(key)} is given twice (in two units)")
+        axes[si_key(key)] = values
     if "density_altitude_m" in axes and "pressure_altitude_m" in axes:
         raise ValueError("--grid density_altitude_m: give it or pressure_altitude_m, not both")
     check_size(int(np.prod([len(v) for v in axes.values()])), "--grid", large)
