@@ -88,6 +88,7 @@ nav:
       - harness limit: commands/limit.md
       - harness validate: commands/validate.md
       - harness calibrate: commands/calibrate.md
+      - harness charts: commands/charts.md
       - harness profile: commands/profile.md
       - harness nightly: commands/nightly.md
       - harness history: commands/history.md

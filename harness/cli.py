@@ -194,6 +194,8 @@ def build_parser() -> argparse.ArgumentParser:
                          "best-power mixture, sea level to 12 000 ft, standard day: a few seconds)")
     from harness.commands import calibrate as calibrate_command
     calibrate_command.add_parser(sub)
+    from harness.commands import charts as charts_command
+    charts_command.add_parser(sub)
     return parser
 
 
@@ -270,6 +272,9 @@ def _command(args: argparse.Namespace) -> int:
         if args.command == "calibrate":
             from harness.commands import calibrate
             return calibrate.main(args)
+        if args.command == "charts":
+            from harness.commands import charts
+            return charts.main(args)
         if args.command == "keys":
             from analytic.inputs import keys_markdown
             from harness.io import case_units

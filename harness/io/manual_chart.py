@@ -39,6 +39,7 @@ import pandas as pd
 
 from analytic.inputs import PHYSICAL_RANGES
 from harness.sim import units
+from harness.sim.paths import JSBSIM_ROOT
 
 #: quantity -> {unit suffix: factor to SI}
 QUANTITIES: dict[str, dict[str, float]] = {
@@ -118,6 +119,24 @@ def _units_hint(quantity: str) -> str:
     return " or ".join(names)
 
 
+#: the package's own charts, climb tables and speeds by weight (``harness charts`` lists them)
+BUNDLED = JSBSIM_ROOT / "reference"
+
+
+def bundled(path: str | Path) -> Path:
+    """``path`` where it is a file; else the package's own file of that name, so that a chart the package
+    ships can be named from any directory: ``reference/poh_c172s_climb.csv`` (as in the checkout),
+    ``poh_c172s_climb.csv`` or ``poh_c172s_climb``. ``path`` itself where neither is (the reader says "not
+    found")."""
+    given = Path(path)
+    if given.is_file():
+        return given
+    for candidate in (JSBSIM_ROOT / given, BUNDLED / given.name, BUNDLED / f"{given.name}.csv"):
+        if candidate.is_file():
+            return candidate
+    return given
+
+
 def read_chart(path: str | Path) -> ManualChart:
     """The take-off chart in ``path`` (the module's format), in SI; ``ChartError`` naming what is wrong."""
     chart = read_table(path, TAKEOFF)
@@ -143,8 +162,9 @@ def read_climb_table(path: str | Path) -> ManualChart:
 
 
 def read_table(path: str | Path, fmt: TableFormat) -> ManualChart:
-    """A manual's table in ``path`` in the format ``fmt``, in SI; ``ChartError`` naming what is wrong."""
-    path = Path(path)
+    """A manual's table in ``path`` in the format ``fmt``, in SI; ``ChartError`` naming what is wrong. A name
+    that is no file here may be one of the package's (``bundled``)."""
+    path = bundled(path)
     try:
         raw = pd.read_csv(path, dtype=str, keep_default_na=False, skipinitialspace=True)
     except FileNotFoundError:

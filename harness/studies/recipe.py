@@ -32,8 +32,9 @@ CLIMB_ATTITUDE_SETTLED_DEG = 0.2
 
 def read_speeds(path: str | Path) -> pd.DataFrame:
     """A manual's technique by weight (``reference/poh_*_speeds_by_weight.csv``); ValueError naming the column."""
+    from harness.io.manual_chart import bundled
     try:
-        df = pd.read_csv(path)
+        df = pd.read_csv(bundled(path))
     except (OSError, pd.errors.ParserError, pd.errors.EmptyDataError) as exc:
         raise ValueError(f"--speeds: {path} cannot be read ({exc})") from None
     missing = [c for c in SPEED_COLUMNS if c not in df]
