@@ -17,6 +17,8 @@ strict: true
 # as its successor: moving is a change of dependency, not of this file or the pages.
 theme:
   name: material
+  # the system's fonts: Material loads Google's web fonts otherwise, and the site is read offline too
+  font: false
   features:
     - navigation.sections
     - navigation.indexes

@@ -1,7 +1,7 @@
 """Hand methods for the take-off ground roll, after the reference document.
 
 The reference document is "Berechnung der Rollstrecke beim Start konventioneller
-Flugzeuge" (lecture notes; ``shared/seed/000_cc61821c6725a76d.txt``). Equation
+Flugzeuge" (German lecture notes; ``docs/hand-methods.md`` lists what each equation is). Equation
 numbers in this package are that document's.
 
 Everything here is a pure function of SI inputs (names carry their unit where it

@@ -5,7 +5,7 @@
 
   Why: JSBSim's piston model makes its power from the mass of air the cylinders draw,
   MAP / (R T_ambient), so at constant pressure altitude its power falls with 1/T and,
-  with the friction on top, by 8.5-9 % for +20 K (measured here, shared/JSBSIM-NOTES.md).
+  with the friction on top, by 8.5-9 % for +20 K (measured with this project's c172m).
   Lycoming's power charts correct for a non-standard intake temperature with
       hp = hp_standard x sqrt(T_std / T)          (absolute temperatures; about 1 % per
                                                    10 F, Lycoming operator's manuals)

@@ -1,7 +1,7 @@
 """c172m against the 172M flight manual, and the code-to-code bound on it (issue 7).
 
 Sources: the sea-level row of the take-off chart (``reference/poh_c172m_takeoff_sea_level.csv``,
-from ``shared/POH-C172M-SL.md``) and single figures of the manual
+the 172M POH's Section 5 chart) and single figures of the manual
 (``reference/poh_c172m_figures.csv``, each with its source and how it was read). The three
 calibration constants (aircraft/c172m/README.md) were fitted on that row's ground rolls and
 totals over 50 ft and on the chart's lift-off speed only; the speed at 50 ft, the rate of climb

@@ -1,8 +1,8 @@
 """c172m at every weight and over the whole 2300 lb sheet; the climb table; each aircraft's own manual (issue 16).
 
 Sources: the 172M chart at 2300 lb (``reference/poh_c172m_takeoff_2300lb.csv``, evidence: nothing
-above sea level was fitted), its speeds by weight and climb table (``reference/``, from
-``shared/POH-C172M.md``), the 172P chart header (``reference/poh_c172p_figures.csv``), and two
+above sea level was fitted), its speeds by weight and climb table (``reference/``, each row
+naming the manual and its public transcription), the 172P chart header (``reference/poh_c172p_figures.csv``), and two
 physical laws: a take-off needs more runway the heavier, higher and hotter it is (Eq. (5):
 s ~ m^2 / (rho T_excess)), and a climb gains at most its excess power in energy height.
 """

@@ -53,6 +53,21 @@ def test_the_built_pages_hold_the_generated_tables_and_the_api(site):
     assert "<!-- generated:" not in (out / "aircraft" / "index.html").read_text()
 
 
+@pytest.mark.slow
+def test_the_site_loads_nothing_from_the_network(site):
+    """Offline, as the report is: no page asks a font or script of another host (Material's Google Fonts among
+    them), and the calibration README's `<ct_factor>` survives as code."""
+    out, got = site
+    assert got.returncode == 0, got.stderr[-4000:]
+    pages = list(out.rglob("*.html"))
+    assert len(pages) > 20
+    for page in pages:
+        text = page.read_text()
+        assert "fonts.googleapis" not in text and "fonts.gstatic" not in text, page
+        assert not re.search(r"""<(?:script|link)[^>]+(?:src|href)=["']https?://""", text), page
+    assert "<code>&lt;ct_factor&gt;</code>" in (out / "adding-an-aircraft" / "index.html").read_text()
+
+
 def test_every_marker_names_a_generated_block_and_an_unknown_one_is_an_error():
     hooks = docs_site.hooks()
     for path in sorted(docs_site.DOCS.rglob("*.md")):

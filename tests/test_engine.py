@@ -3,7 +3,7 @@
 Sources: Lycoming's temperature correction of full-throttle power, hp = hp_std sqrt(T_std/T)
 (absolute temperatures; systems/o320_temperature.xml), the ISA temperature at the pressure
 altitude (ICAO Doc 7488), and note 1 of the 172M flight manual's take-off chart
-(shared/POH-C172M-SL.md): full rich at or below 3000 ft, above leaned to give maximum rpm in
+(172M POH (1976) Section 5): full rich at or below 3000 ft, above leaned to give maximum rpm in
 a full-throttle static run-up.
 """
 import shutil

@@ -1,8 +1,8 @@
 """A flight manual's take-off chart as a user gives it (issue 29 items 1, 2 and 4: the CSV that ``harness
 calibrate`` and ``harness validate`` read, and its bad input).
 
-Sources: the 172S chart's sea-level row (``../shared/POH-C172S-SL.md``, committed as
-``reference/poh_c172s_takeoff_sea_level.csv``); the international foot (0.3048 m), avoirdupois pound
+Sources: the 172S chart's sea-level row (``reference/poh_c172s_takeoff_sea_level.csv``, each row naming
+its public transcription); the international foot (0.3048 m), avoirdupois pound
 (0.45359237 kg) and knot (1852 m / 3600 s) by definition.
 """
 import pytest

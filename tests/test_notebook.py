@@ -42,3 +42,13 @@ def test_the_notebook_runs_top_to_bottom():
     assert "JSBSim:" in text and "kg lifts off in" in text            # the runway limit
     images = [o for o in outputs if "image/png" in o.get("data", {})]
     assert len(images) >= 2                                           # the run's plot and the what-if's
+
+
+def test_the_notebook_extra_brings_jupyter_nbconvert():
+    """docs/notebook.md's shell line needs ``jupyter nbconvert``: the notebook extra installs it beside nbclient."""
+    import subprocess
+    import sys
+    from pathlib import Path
+    jupyter = Path(sys.executable).parent / "jupyter"
+    got = subprocess.run([str(jupyter), "nbconvert", "--version"], capture_output=True, text=True, timeout=60)
+    assert got.returncode == 0 and got.stdout.strip()[0].isdigit(), got.stderr

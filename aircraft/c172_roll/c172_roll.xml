@@ -5,7 +5,7 @@
   Purpose: a JSBSim model whose ground-roll forces are, by construction, those of the
   worked example (section 11 and appendix m-file fsG.m) of the lecture note
   "Berechnung der Rollstrecke beim Start konventioneller Flugzeuge" (the project's
-  reference document, shared/seed/000_cc61821c6725a76d.txt beside this repository):
+  reference document, German lecture notes):
       C_L = C_L0 + 2 pi alpha_wing,     C_D = C_D0 + phi(h/b) C_L^2 / (pi e Lambda),
       phi = (16 h/b)^2 / (1 + (16 h/b)^2)          (document Eq. 10)
   with C_L0 = 0.2, C_D0 = 0.10, e = 0.74, Lambda = b^2/S, h = 1.8 m, alpha_wing = 5 deg

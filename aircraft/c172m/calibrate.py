@@ -8,7 +8,7 @@ constants the files hold, where ``make calibrate``'s rerun (``results/calibrate_
 neutral ones; only the last step, writing the constants into the files, is c172m's own.
 
 Data it fits (issue 7): the sea-level row of the 172M flight manual's take-off chart,
-``reference/poh_c172m_takeoff_sea_level.csv`` (from ``shared/POH-C172M-SL.md``): ground roll and total
+``reference/poh_c172m_takeoff_sea_level.csv`` (the 172M POH's Section 5 chart): ground roll and total
 over 50 ft at 0-40 C, 2300 lb, short field, flaps up; and the chart's lift-off speed, 52 KIAS, which the
 manual's airspeed calibration puts at 56.4 KCAS. The manual's climb rate, its speed at 50 ft and the
 static rpm are checks (``tests/test_c172m.py``); the chart's other rows are not used, here or anywhere.

@@ -163,7 +163,7 @@ def lift_curve(paths: ModelPaths, name: str, flap_cmd_norm: float,
     The aircraft is placed in the air (``CL_SWEEP_ALTITUDE_FT``: no ground effect, no gear force)
     at each angle of attack of ``CL_SWEEP_ALPHA_DEG`` in turn, wings level, elevator neutral, and
     C_L = L / (q S) is read from JSBSim's aerodynamic lift (``forces/fwz-aero-lbs``, positive up:
-    ``../shared/JSBSIM-NOTES.md``); thrust is not in it. The flaps are first run to their command.
+    measured on the package's c172p); thrust is not in it. The flaps are first run to their command.
     The largest C_L of the sweep is the stall's (the tables are piecewise linear, so it lies at
     one of their breakpoints; the sweep's 0.25 deg grid meets the usual ones). Elevator neutral,
     not trimmed: the tail's share of lift at the stall is not modelled by that, a small
