@@ -14,6 +14,21 @@ from harness.sim import units
 from harness.sim.session import Session
 
 
+def technique_text(technique: Any) -> str:
+    """A profile's technique as a reader reads it: a manual's name, its speeds by weight, or its stall ratios."""
+    from harness.sim.technique import StallRatios, Technique
+    if technique is None:
+        return "none: the model's own rotation speed"
+    if isinstance(technique, StallRatios):
+        return f"lift-off at {technique.liftoff:g} and 50 ft at {technique.screen:g} x the stall speed"
+    if isinstance(technique, Technique):
+        speeds = ", ".join(f"{m / units.LB_KG:.0f} lb {v / units.KT_MPS:.1f}/{s / units.KT_MPS:.1f} kt CAS"
+                           for m, v, s in zip(technique.mass_kg, technique.liftoff_cas_mps, technique.screen_cas_mps,
+                                              strict=True))
+        return f"the {technique.manual} manual's speeds (lift-off/50 ft), flaps {technique.flaps_deg:g} deg: {speeds}"
+    return str(technique)
+
+
 def rows(session: Session) -> list[tuple[str, Any, str, str]]:
     """``[(key, value, unit, source)]`` of a loaded session's profile and measurements."""
     p, m, src = session.profile, session.model, session.profile.sources
@@ -23,12 +38,13 @@ def rows(session: Session) -> list[tuple[str, Any, str, str]]:
            ("pilot", p.pilot, "", src["pilot"]),
            ("document_aero", p.document_aero, "", src["document_aero"]),
            ("initialize", p.initialize or "scripts/runway.xml", "", src["initialize"]),
-           ("mtow", None if p.mtow_kg is None else round(p.mtow_kg, 2), "kg", src["mtow"]),
+           ("mtow", "not given" if p.mtow_kg is None else round(p.mtow_kg, 2), "" if p.mtow_kg is None else "kg",
+            src["mtow"]),
            ("loaded mass", round(m.mass_kg, 2), "kg", "model files (inertia/mass-slugs)"),
            ("minimum mass (empty + pilot)", round(m.min_mass_kg, 2), "kg", src["empty_mass"] + " + 190 lb pilot"),
            ("mass_pointmasses", list(p.mass_pointmasses), "", src["mass_pointmasses"]),
            ("signed_ballast", p.signed_ballast, "", src["signed_ballast"]),
-           ("technique", p.technique, "", src["manual"]),
+           ("technique", technique_text(p.technique), "", src["manual"]),
            ("flaps_cmd_norm", p.flap_cmd_norm, "", src["flaps_cmd_norm"]),
            ("runup_throttle", p.runup_throttle if p.runup_throttle is not None else "full (idle if the brakes slip)",
             "", src["runup_throttle"]),

@@ -249,7 +249,7 @@ def get_profile(name: str, aircraft_root: str | Path | None = None, root: str | 
         sources[key] = what_default
         return default
 
-    pilot = take(a, "pilot", "generic")
+    pilot = take(a, "pilot", "generic", "default: the take-off script's generic pilot")
     technique: str | Technique | StallRatios | None = take(t, "manual", None)
     if technique is not None and technique not in TECHNIQUES:
         raise ProfileError(f"{path}: [technique] manual: unknown technique {technique!r}; "

@@ -86,7 +86,8 @@ def thrusters(path: Path, jsbsim_root: Path, propulsion: ET.Element | None) -> l
     """Every engine of the ``<propulsion>`` section, its kinds read from its files."""
     if propulsion is None:
         return []
-    folders = (path.parent / "Engines", jsbsim_root / "engine")
+    from harness.sim.model import engine_folders
+    folders = engine_folders(path.parent, jsbsim_root)
     out = []
     for engine in propulsion.findall("engine"):
         thruster = engine.find("thruster")

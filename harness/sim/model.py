@@ -75,6 +75,28 @@ def _xml_name(name: str) -> str:
     return name if name.endswith(".xml") else name + ".xml"
 
 
+def engine_folders(aircraft_folder: Path, jsbsim_root: str | Path) -> tuple[Path, ...]:
+    """Where an aircraft's engine and thruster files are looked for, in order: its own ``Engines/``, the root's
+    ``engine/``, and the jsbsim package's, so that a package model copied into a folder of one's own finds the
+    engines it names (the session then gives JSBSim an engine folder that holds them)."""
+    from harness.sim.aircraft import PACKAGE_ROOT  # (aircraft imports this module)
+    return (Path(aircraft_folder) / "Engines", Path(jsbsim_root) / "engine", PACKAGE_ROOT / "engine")
+
+
+def engine_files(path: str | Path, jsbsim_root: str | Path) -> list[Path]:
+    """The engine and thruster files an aircraft file names, inline or in its ``<propulsion file>``, as found in
+    ``engine_folders`` (ValueError naming one found nowhere)."""
+    path = Path(path)
+    root = _parse(path, "aircraft file")
+    sections = [root] + [parsed for what, _, parsed in included_files(path, jsbsim_root, root) if what == "propulsion"]
+    out = []
+    for section in sections:
+        for element in section.iter():
+            if element.tag in ("engine", "thruster") and (name := element.get("file")):
+                out.append(_find(name, engine_folders(path.parent, jsbsim_root), f"{element.tag} file"))
+    return out
+
+
 def _find(name: str, folders: Sequence[Path], what: str) -> Path:
     """The first of ``folders`` that holds ``name``(.xml), as JSBSim searches them."""
     for folder in folders:
@@ -92,6 +114,7 @@ def included_files(path: str | Path, jsbsim_root: str | Path,
     from its ``Systems/`` and the root's ``systems/``, engines and thrusters from its
     ``Engines/`` and the root's ``engine/``. Each is parsed here, once, so a missing or
     malformed one is named before JSBSim sees it. ``root``: the aircraft file, if parsed already.
+    Engines and thrusters are looked for in ``engine_folders``.
     """
     folder = Path(path).parent
     root = _parse(path, "aircraft file") if root is None else root
@@ -109,7 +132,7 @@ def included_files(path: str | Path, jsbsim_root: str | Path,
         if what == "propulsion":
             for element in parsed.iter():
                 if element.tag in ("engine", "thruster") and (file := element.get("file")):
-                    found = _find(file, (folder / "Engines", Path(jsbsim_root) / "engine"), f"{element.tag} file")
+                    found = _find(file, engine_folders(folder, jsbsim_root), f"{element.tag} file")
                     out.append((element.tag, found, _parse(found, f"{element.tag} file")))
     return out
 
@@ -152,7 +175,7 @@ def _engines(path: Path, jsbsim_root: str | Path, propulsion: ET.Element | None)
             if not name:
                 kinds.append("unknown")
                 continue
-            found = _find(name, (folder / "Engines", Path(jsbsim_root) / "engine"), what)
+            found = _find(name, engine_folders(folder, jsbsim_root), what)
             parsed = _parse(found, what)
             kinds.append(parsed.tag)
             if parsed.tag == "propeller":

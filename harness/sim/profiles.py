@@ -113,7 +113,8 @@ SECTIONS = {"aircraft": AIRCRAFT_KEYS, "technique": TECHNIQUE_KEYS, "pilot": PIL
 #: [set]: JSBSim properties of the model set before every run, "property/name" = number (what a stock
 #: model lacks for a take-off: a yaw damper to switch off, a trim); names are checked when loaded
 FREE_SECTIONS = ("set",)
-REQUIRED = {("aircraft", "pilot")}
+#: the keys a profile must give (none: the pilot defaults to the script's generic one, as the docs say)
+REQUIRED: set[tuple[str, str]] = set()
 
 
 def _split_unit(section: str, key: str, spec: dict[str, KeySpec],

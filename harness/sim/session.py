@@ -155,6 +155,7 @@ class Session:
         self.script = self._script_file()
         if not self.script.is_file():
             raise ValueError(f"script file {self.script}: not found")
+        package_engines = None if self.profile.from_package else PACKAGE_ROOT / "engine"
         self.xml = read_xml(self.profile.model_file, PACKAGE_ROOT if self.profile.from_package else self.root)
         self._sandbox = tempfile.TemporaryDirectory(prefix=f"takeoff-{self.profile.name}-")
         # the aircraft folder found (a user's own aircraft: engines, systems and scripts from the root)
@@ -164,6 +165,9 @@ class Session:
             aircraft_dir = without_output(aircraft_dir, self.profile.name, self.sandbox, self._outputs_to(),
                                           model=self.profile.base, calibration=self.calibration,
                                           engine_dir=engine_dir)
+        #: a user's copy of a package model whose engines only the package has: JSBSim is given one engine folder
+        #: that holds the root's and the package's (the root's first), as the harness found them
+        self._engine_mirror = self._mirror_engines(package_engines) if package_engines is not None else None
         # absolute: JSBSim takes a relative aircraft path from its root, not from the working directory
         self._load_from = (self.root, aircraft_dir.absolute())
         self._engine_corrections(aircraft_dir)
@@ -287,9 +291,27 @@ class Session:
         if self.profile.from_package:
             engine_path = self.profile.aircraft_dir.parents[1] / "engine"
             systems_path = self.profile.aircraft_dir.parents[1] / "systems"
+        if self._engine_mirror is not None:
+            engine_path = self._engine_mirror
         if self.calibration is not None:
             engine_path = calibrated_engine_dir(self.sandbox)
         return (root, aircraft_dir.parent, engine_path, systems_path)
+
+    def _mirror_engines(self, package_engines: Path) -> Path | None:
+        """The sandbox's engine folder for a model whose engines or propellers only the package has (a package
+        model copied into a folder of one's own), None where the root's hold every one."""
+        from harness.sim.model import engine_files
+        if not any(path.parent == package_engines for path in engine_files(self.profile.model_file, self.root)):
+            return None
+        mirror = self.sandbox / "engine-mirror"
+        mirror.mkdir()
+        for folder in (package_engines, self.root / "engine"):     # the root's replace the package's of a name
+            for entry in folder.iterdir() if folder.is_dir() else ():
+                (mirror / entry.name).unlink(missing_ok=True)
+                (mirror / entry.name).symlink_to(entry.absolute())
+        self.measured["engines"] = (str(package_engines), "found: engines or propellers the model names that only "
+                                                          "the jsbsim package has, flown from there")
+        return mirror
 
     def _fresh_fdm(self) -> tuple[jsbsim.FGFDMExec, ModelPaths]:
         """A new FDM with the session's script loaded and the host properties its model reads defined."""
@@ -301,7 +323,7 @@ class Session:
         fdm.set_aircraft_path(str(paths[1]))
         if self.profile.from_package:
             fdm.set_systems_path(str(paths[3]))
-        if self.profile.from_package or self.calibration is not None:
+        if self.profile.from_package or self.calibration is not None or self._engine_mirror is not None:
             fdm.set_engine_path(str(paths[2]))
         script, initfile = self._script_to_load(fdm)
         try:
