@@ -3,9 +3,9 @@ with a takeoff.toml of its MTOW alone, is profiled and flown (its engines found 
 by default), and the profile prints values a reader reads, not Python's reprs."""
 import shutil
 
+import clirun
 import pytest
 
-import clirun
 from harness.sim.aircraft import PACKAGE_ROOT
 
 pytestmark = pytest.mark.jsbsim

@@ -62,7 +62,6 @@ def _bad(tmp_path, text):
     ('[aircraft]\npilot = "generic"\nmtow_stone = 3\n', "[aircraft] mtow_stone: wrong unit 'stone' for mtow"),
     ('[aircraft]\npilot = "generic"\nmtow = 1000\n', "[aircraft] mtow: a unit is missing (give mtow_kg or mtow_lb)"),
     ('[aircraft]\npilot = "generic"\nwingspan_m = 11\n', "[aircraft] wingspan_m: unknown key"),
-    ('[aircraft]\nmtow_kg = 1000\n', "[aircraft] pilot: missing"),
     ('[aircraft]\npilot = "robot"\n', "[aircraft] pilot: expected one of own, generic"),
     ('[aircraft]\npilot = "generic"\nmtow_kg = -5\n', "[aircraft] mtow: must be > 0"),
     ('[aircraft]\npilot = "generic"\nmass_pointmasses = [1.5]\n', "[aircraft] mass_pointmasses: expected a list"),

@@ -16,13 +16,12 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-import jsbsim
 import numpy as np
 
 from harness.sim import units
 from harness.sim.airframe import runway_refusal, wheel_points
 from harness.sim.calibration import Calibration
-from harness.sim.paths import JSBSIM_ROOT
+from harness.sim.paths import JSBSIM_ROOT, package_root
 from harness.sim.profiles import PROFILE_NAME, ProfileError, read_profile
 from harness.sim.technique import TECHNIQUES, StallRatios, Technique, document_stall_ratios, kias_to_kcas
 
@@ -31,17 +30,7 @@ REPO_ROOT = JSBSIM_ROOT       # in a checkout the two are one (the repo root is 
 DEFAULT_AIRCRAFT = "c172m"
 
 
-def _package_root() -> Path:
-    """The jsbsim wheel's own root (its stock aircraft): beside the jsbsim module, where the wheel puts it.
-
-    ``jsbsim.get_default_root_dir()`` only looks in the interpreter's site directories, which
-    misses a jsbsim that is on ``sys.path`` another way.
-    """
-    beside = Path(jsbsim.__file__).resolve().parent
-    return beside if (beside / "aircraft").is_dir() else Path(jsbsim.get_default_root_dir())
-
-
-PACKAGE_ROOT = _package_root()
+PACKAGE_ROOT = package_root()
 
 
 def script_path(root: str | Path | None = None) -> Path:

@@ -13,6 +13,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from harness.sim import units
+from harness.sim.paths import package_root
 
 if TYPE_CHECKING:
     import jsbsim
@@ -79,8 +80,7 @@ def engine_folders(aircraft_folder: Path, jsbsim_root: str | Path) -> tuple[Path
     """Where an aircraft's engine and thruster files are looked for, in order: its own ``Engines/``, the root's
     ``engine/``, and the jsbsim package's, so that a package model copied into a folder of one's own finds the
     engines it names (the session then gives JSBSim an engine folder that holds them)."""
-    from harness.sim.aircraft import PACKAGE_ROOT  # (aircraft imports this module)
-    return (Path(aircraft_folder) / "Engines", Path(jsbsim_root) / "engine", PACKAGE_ROOT / "engine")
+    return (Path(aircraft_folder) / "Engines", Path(jsbsim_root) / "engine", package_root() / "engine")
 
 
 def engine_files(path: str | Path, jsbsim_root: str | Path) -> list[Path]:

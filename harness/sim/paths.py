@@ -1,4 +1,5 @@
 """Where the project's JSBSim root is: the package data of an install, or the checkout."""
+from functools import lru_cache
 from importlib import resources
 from pathlib import Path
 
@@ -20,3 +21,13 @@ def _jsbsim_root() -> Path:
 JSBSIM_ROOT = _jsbsim_root()
 #: a git checkout of the project (where the committed baseline may be rewritten), or None
 CHECKOUT = JSBSIM_ROOT if (JSBSIM_ROOT / ".git").exists() else None
+
+
+@lru_cache(maxsize=1)
+def package_root() -> Path:
+    """The jsbsim wheel's own root (its stock aircraft, engines and systems): beside the jsbsim module, where the
+    wheel puts it. ``jsbsim.get_default_root_dir()`` only looks in the interpreter's site directories, which
+    misses a jsbsim that is on ``sys.path`` another way."""
+    import jsbsim
+    beside = Path(jsbsim.__file__).resolve().parent
+    return beside if (beside / "aircraft").is_dir() else Path(jsbsim.get_default_root_dir())
