@@ -119,7 +119,8 @@ def test_a_failed_case_is_shown_and_the_others_appear(built):
 def test_every_figure_is_a_png_with_content(built):
     rep, out = built
     names = {"time_histories", "forces", "thrust", "ground_roll", "euler_convergence", "density_altitude",
-             "manual_sheet_c172m", "manual_sheet_c172_roll", "manual_sheet_c172p", "manual_sheet_c172s", "class_bands"}
+             "manual_sheet_c172m", "manual_sheet_c172_roll", "manual_sheet_c172p", "manual_sheet_c172s", "class_bands",
+             "answer_bands"}
     assert set(rep.figures) == names
     for name in names:
         path = out / "figures" / f"{name}.png"
@@ -408,3 +409,22 @@ def test_a_report_flown_on_one_worker_is_the_same_bytes_as_on_two(built, tmp_pat
     alone = build_report(CASES, processes=1, use_cache=False)
     write_report(alone, tmp_path)
     assert _numbers(tmp_path) == _numbers(out)
+
+
+def test_the_answer_opens_the_report_as_a_picture_of_its_bands(built):
+    """The answer's bands as a figure right under its title, before the table and any paragraph: a reader sees it
+    before reading it. The picture is drawn from the answer's own bands (the same PNG again from them)."""
+    from analytic import LABELS
+    from harness.io import figures
+    from harness.report import answer
+    rep, out = built
+    page = (out / "report.html").read_text()
+    start = page.index(f"<h2>{html.escape(answer.TITLE)}</h2>")
+    assert page.index("<img", start) < page.index("<table", start) < page.index("<p>", start)
+    assert page.index("<img", start) == page.index("<img")            # the first figure of the page
+    assert page.count(f"alt='{answer.FIGURE}'") == 1                    # not again under Figures
+    png = (out / "figures" / f"{answer.FIGURE}.png").read_bytes()
+    assert png == figures.answer_bands(rep.answer.bands, LABELS, rep.answer.manual_name)
+    md = (out / "report.md").read_text()
+    assert md.index(f"](figures/{answer.FIGURE}.png)") < md.index("| method |")
+

@@ -601,3 +601,37 @@ def class_bands(table: pd.DataFrame, labels: Mapping[str, str] | None = None) ->
     axes[0, 0].legend(fontsize=8, loc="lower left")
     fig.tight_layout()
     return _png(fig)
+
+
+def answer_bands(bands: pd.DataFrame, labels: Mapping[str, str], manual_name: str) -> bytes:
+    """The report's answer as a picture: a row per method, its distance error bands on one axis [%].
+
+    ``bands``: ``harness.report.answer.Answer.bands`` (distance rows are drawn): against JSBSim (b) thick, (a)
+    thin; against the manual, where given, the same two hollow.
+    """
+    dist = bands[bands["quantity"] == "distance"]
+    methods = list(dict.fromkeys(dist["method"]))
+    fig, ax = subplots(figsize=(MAX_WIDTH_IN, 0.55 * len(methods) + 1.6), layout="constrained")
+    y = np.arange(len(methods))
+    styles = (("jsbsim", "jsbsim", -0.24, dict(color="C0", lw=6), "(b) vs JSBSim"),
+              ("jsbsim", "document", -0.08, dict(color="C3", lw=2.5), "(a) vs JSBSim"),
+              ("manual", "jsbsim", 0.08, dict(color="C0", lw=6, alpha=0.35), f"(b) vs {manual_name}"),
+              ("manual", "document", 0.24, dict(color="C3", lw=2.5, alpha=0.35), f"(a) vs {manual_name}"))
+    for basis, thrust, offset, style, label in styles:
+        part = dist[(dist["basis"] == basis) & (dist["thrust_model"] == thrust)].set_index("method")
+        shown = False
+        for k, m in enumerate(methods):
+            if m not in part.index or not np.isfinite(part.loc[m, "err_min_pct"]):
+                continue
+            lo, hi = float(part.loc[m, "err_min_pct"]), float(part.loc[m, "err_max_pct"])
+            ax.plot([lo, hi] if hi > lo else [lo - 0.05, hi + 0.05], [y[k] + offset] * 2, solid_capstyle="butt",
+                    label=None if shown else label, **style)
+            shown = True
+    ax.axvline(0.0, color="black", lw=0.8)
+    ax.set_yticks(y, [labels.get(m, m) for m in methods], fontsize=9)
+    ax.invert_yaxis()
+    ax.set_xlabel("distance to v_LOF, error band [%]", fontsize=9)
+    ax.grid(True, axis="x", alpha=0.3)
+    ax.tick_params(labelsize=9)
+    ax.legend(fontsize=8, loc="lower center", bbox_to_anchor=(0.5, 1.0), ncol=4, frameon=False)
+    return _png(fig)

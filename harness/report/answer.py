@@ -167,6 +167,11 @@ class _Opened(Protocol):
     answer: Answer | None
     answer_sentences: list[str]
     notes: dict[str, str]
+    figures: dict[str, tuple[str, bytes]]
+
+
+#: the answer's bands as a picture, at the top of the report (``figures.answer_bands``)
+FIGURE = "answer_bands"
 
 
 def add(rep: _Opened, sources: Sequence[tuple[pd.DataFrame, Sequence[str]]], manual_row: pd.DataFrame | None = None,
@@ -179,6 +184,11 @@ def add(rep: _Opened, sources: Sequence[tuple[pd.DataFrame, Sequence[str]]], man
     manual = manual_errors_from_row(manual_row) if manual_row is not None and len(manual_row) else None
     rep.answer = table(jsbsim, manual, manual_name)
     rep.answer_sentences = sentences(rep.answer, n_cases)
+    from harness.io import figures
+    rep.figures[FIGURE] = (
+        "The answer at a glance: each method's band of distance error to v_LOF, against JSBSim ((b) thick: the "
+        f"run's own thrust and polar; (a) thin: the document's propeller) and against {manual_name} (pale).",
+        figures.answer_bands(rep.answer.bands, LABELS, manual_name))
     rep.notes[TITLE] = (
         f"Over {n_cases} JSBSim take-offs (the matrix of the document's example and c172m over density altitude). "
         "The band is the smallest and largest error: distance and time to v_LOF against JSBSim's v_LOF crossing "

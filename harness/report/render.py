@@ -8,7 +8,7 @@ from typing import TYPE_CHECKING
 
 from harness.io import output
 from harness.io.render import CSS, html_table, markdown_table, with_headers
-from harness.report.answer import TITLE, shown
+from harness.report.answer import FIGURE, TITLE, shown
 from harness.report.deviations import DEVIATIONS
 
 if TYPE_CHECKING:
@@ -20,7 +20,10 @@ def render_markdown(rep: Report) -> str:
              "Reconciliation of the reference document's hand methods with JSBSim take-offs of a Cessna 172 "
              "(docs/commands/report.md says how to read it).", ""]
     if rep.answer is not None:
-        lines += [f"## {TITLE}", "", markdown_table(shown(rep.answer)), ""] + [f"- {p}" for p in rep.answer_sentences]
+        lines += [f"## {TITLE}", ""]
+        if FIGURE in rep.figures:
+            lines += [f"![{rep.figures[FIGURE][0]}](figures/{FIGURE}.png)", ""]
+        lines += [markdown_table(shown(rep.answer)), ""] + [f"- {p}" for p in rep.answer_sentences]
         lines += ["", rep.notes.get(TITLE, ""), ""]
     lines += ["## Provenance", ""]
     lines += [f"- {k}: {v}" for k, v in rep.provenance.items()]
@@ -44,7 +47,13 @@ def render_html(rep: Report) -> str:
              f"<style>{CSS}</style></head><body>",
              "<h1>Take-off ground roll: hand methods against JSBSim</h1>"]
     if rep.answer is not None:
-        parts += [f"<h2>{e(TITLE)}</h2>" + html_table(shown(rep.answer)),
+        top = ""
+        if FIGURE in rep.figures:
+            caption, png = rep.figures[FIGURE]
+            data = base64.b64encode(png).decode("ascii")
+            top = (f"<figure><img alt='{e(FIGURE)}' src='data:image/png;base64,{data}'>"
+                   f"<figcaption>{e(caption)}</figcaption></figure>")
+        parts += [f"<h2>{e(TITLE)}</h2>" + top + html_table(shown(rep.answer)),
                   "<ul>" + "".join(f"<li>{e(p)}</li>" for p in rep.answer_sentences) + "</ul>",
                   f"<p>{e(rep.notes.get(TITLE, ''))}</p>"]
     parts += ["<h2>Provenance</h2><ul>" + "".join(f"<li>{e(k)}: {e(str(v))}</li>" for k, v in rep.provenance.items())
@@ -59,6 +68,8 @@ def render_html(rep: Report) -> str:
             parts.append(f"<p>{e(rep.notes[title])}</p>")
     parts.append("<h2>Figures</h2>")
     for name, (caption, png) in rep.figures.items():
+        if name == FIGURE and rep.answer is not None:
+            continue            # at the top, with the answer
         data = base64.b64encode(png).decode("ascii")
         parts.append(f"<figure><img alt='{e(name)}' src='data:image/png;base64,{data}'>"
                      f"<figcaption>{e(caption)}</figcaption></figure>")
