@@ -145,6 +145,8 @@ def build_parser() -> argparse.ArgumentParser:
                     help="a manual's climb table (rate of climb at the climb speed, the same format with "
                          "climb_speed_kias and rate_of_climb_fpm); repeatable; validate_climb.csv, .json")
     va.add_argument("--processes", type=_processes, default=None, help="worker processes (default: all cores)")
+    va.add_argument("--units", choices=["si", "us"], default="si",
+                    help="validate.csv's distances in m (si) or ft (us), as the chart prints them")
     va.add_argument("--large", action="store_true", help="fly more chart cells and climb rows than the size guard "
                                                          "allows (harness.reconcile.validate.MAX_CELLS), knowingly")
     va.add_argument("--case-timeout-s", type=float, default=CASE_TIMEOUT_S,

@@ -14,6 +14,7 @@ from types import SimpleNamespace
 
 import docs_site
 import matplotlib.image as mpimg
+import pandas as pd
 import pytest
 from clirun import run
 
@@ -308,3 +309,23 @@ def test_c172s_climbs_within_8_percent_of_every_row_of_the_172s_table(c172s_clim
     _, rows, _ = c172s_climb
     assert len(rows) == 27 and all(r["status"] == "ok" for r in rows)
     assert max(abs(float(r["roc_error_pct"])) for r in rows) <= 8.0
+
+
+@pytest.mark.jsbsim
+def test_validate_writes_the_charts_own_feet_with_units_us(tmp_path):
+    """--units us: validate.csv's distances in ft under ft-named columns, so the 172M chart's 775 ft reads 775
+    (reference/poh_c172m_takeoff_sea_level.csv), not 236.22 m; the flown distances in ft by the international
+    foot; the rest as in SI (weights in lb, speeds in KCAS, errors in %)."""
+    chart = "reference/poh_c172m_takeoff_sea_level.csv"
+    for system in ("si", "us"):
+        got = run(["validate", "--aircraft", "c172m", "--chart", chart, "--units", system, "--out", tmp_path / system])
+        assert got.returncode == 0, got.stderr
+    si = pd.read_csv(tmp_path / "si" / "validate.csv")
+    us = pd.read_csv(tmp_path / "us" / "validate.csv")
+    charted = pd.read_csv(chart)
+    assert list(us["chart_ground_roll_ft"]) == pytest.approx(list(charted["ground_roll_ft"]), abs=1e-9)
+    assert list(us["chart_total_ft"]) == pytest.approx(list(charted["total_50ft_ft"]), abs=1e-9)
+    # both written to 12 significant digits (the CSV format)
+    assert list(us["jsbsim_ground_roll_ft"]) == pytest.approx(list(si["jsbsim_ground_roll_m"] / 0.3048), rel=1e-10)
+    assert "chart_ground_roll_m" not in us and list(us["ground_roll_error_pct"]) == list(si["ground_roll_error_pct"])
+    assert list(us["weight_lb"]) == list(si["weight_lb"]) and list(us["liftoff_kcas"]) == list(si["liftoff_kcas"])

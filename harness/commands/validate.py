@@ -21,6 +21,7 @@ from pathlib import Path
 from harness.api import Validation, validate
 from harness.commands.defaults import DEFAULT_AIRCRAFT
 from harness.io import output
+from harness.io.output_units import in_units
 from harness.reconcile import climb_check
 from harness.reconcile import validate as validate_cells
 
@@ -65,7 +66,7 @@ def _take_off(got: Validation, args: argparse.Namespace, out: Path) -> list[str]
               "figure": {"file": "validate.png", "panels": got.panels},
               "cells": rows[list(validate_cells.CSV_COLUMNS)].to_dict(orient="records")}
     # everything computed: now the files, each atomically
-    output.write_csv(out / "validate.csv", rows[list(validate_cells.CSV_COLUMNS)])
+    output.write_csv(out / "validate.csv", in_units(rows[list(validate_cells.CSV_COLUMNS)], args.units))
     output.write_json(out / "validate.json", record)
     output.atomic_write_bytes(out / "validate.png", got.figure)
     print(validate_cells.page_text(rows), end="")
