@@ -428,3 +428,18 @@ def test_the_answer_opens_the_report_as_a_picture_of_its_bands(built):
     md = (out / "report.md").read_text()
     assert md.index(f"](figures/{answer.FIGURE}.png)") < md.index("| method |")
 
+
+
+def test_what_explains_the_differences_is_a_table_a_line_a_step(built):
+    """The steps from the document's ground roll to JSBSim's lift-off, as the waterfall gives them, each with why
+    in one line; under them the paragraphs that are not steps."""
+    from harness.report import all_cases
+    rep, out = built
+    steps = rep.explanation_steps
+    assert list(steps["step"]) == list(rep.tables[all_cases.WATERFALL]["step"])
+    assert list(steps["s_m"]) == list(rep.tables[all_cases.WATERFALL]["s_m"])
+    assert steps["why"].str.len().between(20, 200).all() and "\n" not in "".join(steps["why"])
+    md = (out / "report.md").read_text()
+    section = md.split("## What explains the differences\n", 1)[1].split("\n## ", 1)[0]
+    assert section.lstrip().startswith("| step | s [m] | change [m] | why |")
+    assert section.count("\n| ") == len(steps) + 1           # the header and a row a step (the rule starts "|-")

@@ -50,6 +50,8 @@ def matrix_table(cases: pd.DataFrame, quantity: str = "s_m") -> pd.DataFrame:
 
 #: ``gap_waterfall``'s columns as printed
 WATERFALL_HEADERS = {"step": "step", "s_m": "s [m]", "change_m": "change [m]"}
+#: the explanation's steps as printed: the waterfall with why, one line a step
+EXPLANATION_HEADERS = {**WATERFALL_HEADERS, "why": "why"}
 
 
 def gap_waterfall(r: CaseResult) -> pd.DataFrame:
@@ -174,27 +176,24 @@ def explanation(report: Report, waterfall: pd.DataFrame, spread: pd.DataFrame, c
     static = run.timehistory[(run.timehistory.phase == 1) & (run.timehistory.t_s > -1.0)].thrust_n.mean()
     v_lof_cas = run.timehistory.loc[run.timehistory.t_s.sub(run.events["liftoff"]["t_s"]).abs().idxmin(), "vcas_mps"]
     doc_static = float(r.document.thrust(0.0, 0.0, r.document.rho_kgm3))
-    out = [
-        f"The document's numerical ground roll of {s_doc:.0f} m is reproduced by this project's ODE with the "
-        f"m-file model at {s_a:.1f} m ({ch[keys[1]]:+.1f} m). JSBSim's c172_roll, the same aeroplane with the "
-        f"same polar, mass and friction, reaches v_LOF = {run.conditions.v_lof_cas_mps:.1f} m/s after "
-        f"{s_x:.1f} m and lifts off after {s_l:.1f} m.",
-        f"Thrust model: replacing the m-file's propeller by the thrust JSBSim's propeller produced in the run "
-        f"moves the ODE by {ch[keys[2]]:+.1f} m, to {s_t:.1f} m. The m-file gives {doc_static / 1000:.1f} kN at "
-        f"standstill against {static / 1000:.2f} kN static thrust in JSBSim"
-        + (", but falls faster with speed (T = eta P / (v_G + v_Jet/2)); over the roll it delivers less, so the "
-           "document's roll is longer." if ch[keys[2]] < 0 else
-           "; over the roll it delivers more, so the document's roll is shorter."),
-        f"Attitude, wing height, gravity and density as JSBSim had them change it by {ch[keys[3]]:+.2f} m "
-        f"(ODE (b) {s_b:.1f} m). The quasi-steady force model of the hand methods then differs from JSBSim's "
-        f"6-DOF roll by {ch[keys[4]]:+.2f} m ({100 * ch[keys[4]] / s_x:+.3f} %): the harness measures what the "
-        f"methods compute.",
-        f"Rotation and lift-off dynamics add {ch[keys[5]]:+.1f} m beyond the v_LOF crossing: JSBSim rotates at "
-        f"v_R = v_LOF and the aircraft leaves the ground only at {v_lof_cas:.1f} m/s CAS. The document's "
-        f"ground roll ends at v_LOF by definition, so a POH-style lift-off distance is longer than any hand "
-        f"method's s_G by this much; against the POH's {POH_M[('concrete', 0.0)]:.0f} m, JSBSim lifts off after "
-        f"{s_l:.0f} m.",
+    why = [
+        "the document's own numerical integration of its m-file model (section 11)",
+        "the same model integrated here: the document reproduced",
+        f"the thrust JSBSim's propeller gave in the run: {static / 1000:.2f} kN static against the m-file's "
+        f"{doc_static / 1000:.1f} kN, "
+        + ("which falls faster with speed (T = eta P / (v_G + v_Jet/2)) and delivers less over the roll"
+           if ch[keys[2]] < 0 else "which delivers more over the roll"),
+        "the attitude, wing height, gravity and density JSBSim had: ODE (b), the hand methods' best input",
+        f"the quasi-steady force model against JSBSim's 6-DOF roll, {100 * ch[keys[4]] / s_x:+.3f} %: what the "
+        "harness measures of the methods",
+        f"rotation at v_R = v_LOF and lift-off at {v_lof_cas:.1f} m/s CAS, past where the document's s_G ends (the "
+        f"POH prints {POH_M[('concrete', 0.0)]:.0f} m)",
     ]
+    report.explanation_steps = waterfall.assign(why=why)
+    out = [f"JSBSim's c172_roll, the document's aeroplane with the same polar, mass and friction, reaches v_LOF = "
+           f"{run.conditions.v_lof_cas_mps:.1f} m/s after {s_x:.1f} m and lifts off after {s_l:.1f} m; the table "
+           f"above goes there from the document's {s_doc:.0f} m (its ODE (a) {s_a:.1f} m, with JSBSim's thrust "
+           f"{s_t:.1f} m, ODE (b) {s_b:.1f} m), one step a row."]
     b = spread[spread.thrust_model == "jsbsim"].set_index("method")
     a = spread[spread.thrust_model == "document"].set_index("method")
     n_cases = len(report.cases[report.cases.method == "jsbsim_v_lof_crossing"])

@@ -29,6 +29,9 @@ class Report:
     notes: dict[str, str] = field(default_factory=dict)       # title -> text under the table
     figures: dict[str, tuple[str, bytes]] = field(default_factory=dict)     # name -> (caption, PNG bytes)
     explanation: list[str] = field(default_factory=list)
+    #: the explanation's steps, from the document's ground roll to JSBSim's lift-off: a row per step, its
+    #: distance, its change and why in one line (``all_cases.EXPLANATION_HEADERS``); None where not built
+    explanation_steps: pd.DataFrame | None = None
     provenance: dict[str, Any] = field(default_factory=dict)
     failed: list[tuple[str, str]] = field(default_factory=list)        # (case label, reason)
     regression: str = ""

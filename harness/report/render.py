@@ -8,6 +8,7 @@ from typing import TYPE_CHECKING
 
 from harness.io import output
 from harness.io.render import CSS, html_table, markdown_table, with_headers
+from harness.report.all_cases import EXPLANATION_HEADERS
 from harness.report.answer import FIGURE, TITLE, shown
 from harness.report.deviations import DEVIATIONS
 
@@ -27,7 +28,10 @@ def render_markdown(rep: Report) -> str:
         lines += ["", rep.notes.get(TITLE, ""), ""]
     lines += ["## Provenance", ""]
     lines += [f"- {k}: {v}" for k, v in rep.provenance.items()]
-    lines += ["", "## What explains the differences", ""] + [f"- {p}" for p in rep.explanation]
+    lines += ["", "## What explains the differences", ""]
+    if rep.explanation_steps is not None:
+        lines += [markdown_table(with_headers(rep.explanation_steps, EXPLANATION_HEADERS)), ""]
+    lines += [f"- {p}" for p in rep.explanation]
     if rep.failed:
         lines += ["", "## Failed cases", ""] + [f"- **{label}**: FAILED: {err}" for label, err in rep.failed]
     for title, df in rep.tables.items():
@@ -58,7 +62,10 @@ def render_html(rep: Report) -> str:
                   f"<p>{e(rep.notes.get(TITLE, ''))}</p>"]
     parts += ["<h2>Provenance</h2><ul>" + "".join(f"<li>{e(k)}: {e(str(v))}</li>" for k, v in rep.provenance.items())
               + "</ul>",
-              "<h2>What explains the differences</h2>" + "".join(f"<p>{e(p)}</p>" for p in rep.explanation)]
+              "<h2>What explains the differences</h2>"
+              + (html_table(with_headers(rep.explanation_steps, EXPLANATION_HEADERS))
+                 if rep.explanation_steps is not None else "")
+              + "<ul>" + "".join(f"<li>{e(p)}</li>" for p in rep.explanation) + "</ul>"]
     if rep.failed:
         parts.append("<h2>Failed cases</h2><ul>" + "".join(
             f"<li class='failed'>{e(label)}: FAILED: {e(err)}</li>" for label, err in rep.failed) + "</ul>")
