@@ -92,6 +92,8 @@ def build_parser() -> argparse.ArgumentParser:
                        help=f"wall-clock limit of the run [s] (default {CASE_TIMEOUT_S:g})")
         p.add_argument("--root", default=None, help=argparse.SUPPRESS)  # another JSBSim root (tests)
         p.add_argument("--out", required=(name == "run"), metavar="DIR", help="directory for the result files")
+        p.add_argument("--units", choices=["si", "us"], default="si",
+                       help="the CSV files' distances, speeds, masses and forces in SI (si) or ft, kt, lb, lbf (us)")
     rep = sub.add_parser("report", help="the reconciliation report of the default case matrix")
     rep.add_argument("--out", default="results", metavar="DIR", help="output directory (default results/)")
     rep.add_argument("--processes", type=_processes, default=None, help="worker processes (default: all cores)")

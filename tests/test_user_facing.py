@@ -49,3 +49,19 @@ def test_a_run_prints_what_it_is():
     run = harness.fly("c172m", mass_kg=1000.0)
     text = repr(run)
     assert text.startswith("Run('c172m', mass_kg=1000.0, ") and f"ground_roll_m={run.ground_roll_m:.1f}" in text
+
+
+@pytest.mark.jsbsim
+def test_run_and_compare_write_us_units_under_their_names(tmp_path):
+    """--units us: the time history and compare.csv in ft, kt and lbf (the international foot and knot, the
+    pound-force of standard gravity), each column renamed with its unit; the same flight as in SI."""
+    for system in ("si", "us"):
+        got = clirun.run(["compare", "--units", system, "--out", str(tmp_path / system)])
+        assert got.returncode == 0, got.stderr
+    si, us = (pd.read_csv(tmp_path / s / "timehistory.csv") for s in ("si", "us"))
+    assert "s_m" not in us and list(us["t_s"]) == list(si["t_s"])
+    assert list(us["s_ft"]) == pytest.approx(list(si["s_m"] / 0.3048), rel=1e-10, abs=1e-9)
+    assert list(us["vcas_kt"]) == pytest.approx(list(si["vcas_mps"] / (1852 / 3600)), rel=1e-10, abs=1e-9)
+    assert list(us["thrust_lbf"]) == pytest.approx(list(si["thrust_n"] / (0.45359237 * 9.80665)), rel=1e-10)
+    table = {s: pd.read_csv(tmp_path / s / "compare.csv") for s in ("si", "us")}
+    assert list(table["us"]["s_ft"]) == pytest.approx(list(table["si"]["s_m"] / 0.3048), rel=1e-10, nan_ok=True)

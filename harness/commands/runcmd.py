@@ -15,6 +15,7 @@ from harness.api import Run, compare, fly
 from harness.commands.defaults import DEFAULT_AIRCRAFT
 from harness.io import output
 from harness.io.caseio import gather
+from harness.io.output_units import in_units
 from harness.sim.conditions import RUN_KEYS
 
 if TYPE_CHECKING:
@@ -41,7 +42,7 @@ def _verdict(args: argparse.Namespace, result: RunResult) -> int:
 
 def run_main(args: argparse.Namespace) -> int:
     result = _fly(args)
-    output.write_run(result, args.out)
+    output.write_run(result, args.out, args.units)
     print(result.summary())
     print(output.written_line(result, args.out))
     return _verdict(args, result)
@@ -87,8 +88,8 @@ def compare_main(args: argparse.Namespace) -> int:
     got = compare(Run(result))
     table, budget, budget_why = got.table, got.gap_budget, got.gap_budget_why
     if args.out:
-        output.write_run(result, args.out)
-        output.write_csv(Path(args.out) / "compare.csv", table)
+        output.write_run(result, args.out, args.units)
+        output.write_csv(Path(args.out) / "compare.csv", in_units(table, args.units))
         output.write_json(Path(args.out) / "compare.json", {"methods": table.to_dict("records"),
                                                            "gap_budget": budget, "gap_budget_why": budget_why or None,
                                                            "matched_notes": list(got.notes),

@@ -152,10 +152,12 @@ def written_line(result: RunResult, out_dir: str | Path, more: tuple[str, ...] =
                if result.script_outputs else ""))
 
 
-def write_run(result: RunResult, out_dir: str | Path) -> None:
-    """DIR/timehistory.csv, DIR/events.json and DIR/run.json of one JSBSim take-off."""
+def write_run(result: RunResult, out_dir: str | Path, units: str = "si") -> None:
+    """DIR/timehistory.csv, DIR/events.json and DIR/run.json of one JSBSim take-off; ``units``: the time history's
+    columns in SI or in US units (``harness.io.output_units``)."""
+    from harness.io.output_units import in_units
     out = Path(out_dir)
-    write_csv(out / "timehistory.csv", result.timehistory)
+    write_csv(out / "timehistory.csv", in_units(result.timehistory, units))
     write_json(out / "events.json", result.events)
     write_json(out / "run.json", {
         "aircraft": result.aircraft,
