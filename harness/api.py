@@ -692,7 +692,7 @@ def calibrate(base: str, chart: str | Path, name: str, *, out: str | Path | None
 # -- the report ------------------------------------------------------------------------------------------------
 def write_report(out: str | Path, *, aircraft: Iterable[str] | None = None, processes: int | None = None,
            case_timeout_s: float = CASE_TIMEOUT_S, aircraft_root: str | Path | None = None,
-           use_cache: bool = True) -> Report:
+           use_cache: bool = True, units: str = "si") -> Report:
     """Build the reconciliation report of the default case matrix and write it to ``out`` (``make report``).
 
     Writes ``out/report.html``, ``report.md`` and ``cases.csv``; returns the ``Report`` (its ``results``, the
@@ -710,6 +710,8 @@ def write_report(out: str | Path, *, aircraft: Iterable[str] | None = None, proc
         wall-clock limit of one case [s]
     use_cache
         read a flight flown before with the same files, case and code from the cache
+    units
+        "si" or "us": the CSV files' distances, speeds, masses and forces (``harness.io.output_units``)
     """
     from harness.report.aircraft_classes import CLASS_AIRCRAFT
     from harness.report.build import build_report
@@ -722,5 +724,5 @@ def write_report(out: str | Path, *, aircraft: Iterable[str] | None = None, proc
         get_profile(a, aircraft_root)
     rep = build_report(processes=processes, case_timeout_s=case_timeout_s, aircraft_root=aircraft_root,
                        class_aircraft=names, use_cache=use_cache)
-    write_report(rep, out)
+    write_report(rep, out, units)
     return rep

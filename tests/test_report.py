@@ -443,3 +443,20 @@ def test_what_explains_the_differences_is_a_table_a_line_a_step(built):
     section = md.split("## What explains the differences\n", 1)[1].split("\n## ", 1)[0]
     assert section.lstrip().startswith("| step | s [m] | change [m] | why |")
     assert section.count("\n| ") == len(steps) + 1           # the header and a row a step (the rule starts "|-")
+
+
+def test_the_report_writes_its_csv_files_in_us_units_when_asked(built, tmp_path):
+    """write_report(units="us") on the report already built (nothing flown again): cases.csv and each run's time
+    history in ft under renamed columns, the same numbers by the international foot; an unknown system refused
+    before anything is written."""
+    rep, out = built
+    write_report(rep, tmp_path / "us", units="us")
+    si, us = pd.read_csv(out / "cases.csv"), pd.read_csv(tmp_path / "us" / "cases.csv")
+    assert "s_m" in si and "s_m" not in us
+    assert list(us["s_ft"]) == pytest.approx(list(si["s_m"] / 0.3048), rel=1e-10, nan_ok=True)
+    run = next((out / "runs").iterdir()).name
+    th = pd.read_csv(tmp_path / "us" / "runs" / run / "timehistory.csv")
+    assert "s_ft" in th and "vcas_kt" in th
+    with pytest.raises(ValueError, match="--units: 'metric'"):
+        write_report(rep, tmp_path / "bad", units="metric")
+    assert not (tmp_path / "bad").exists()

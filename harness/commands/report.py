@@ -18,7 +18,7 @@ def main(args: argparse.Namespace) -> int:
     if args.aircraft is not None and not aircraft:
         raise ValueError("--aircraft: give one or more aircraft names, comma-separated")
     rep = write_report(args.out, aircraft=aircraft, processes=args.processes, case_timeout_s=args.case_timeout_s,
-                 aircraft_root=args.aircraft_root, use_cache=not args.no_cache)
+                 aircraft_root=args.aircraft_root, use_cache=not args.no_cache, units=args.units)
     print(f"report: {Path(args.out) / 'report.html'} ({rep.provenance['cases']} cases, "
           f"{len(rep.failed)} failed, {rep.provenance['run time [s]']} s; flights: {rep.provenance['flights']})")
     for label, err in rep.failed:

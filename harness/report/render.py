@@ -85,15 +85,18 @@ def render_html(rep: Report) -> str:
     return "\n".join(parts)
 
 
-def write_report(rep: Report, out_dir: str | Path) -> None:
-    """Everything is computed before the first byte is written; each file lands atomically."""
+def write_report(rep: Report, out_dir: str | Path, units: str = "si") -> None:
+    """Everything is computed before the first byte is written; each file lands atomically. ``units``: the
+    CSV files (``cases.csv``, each run's time history) in SI or US units (``harness.io.output_units``)."""
+    from harness.io.output_units import in_units
+    in_units(rep.cases.iloc[:0], units)          # an unknown system refused before anything is written
     out = Path(out_dir)
     md, page = render_markdown(rep), render_html(rep)
     for r in rep.results:
         if r.run is not None:
-            output.write_run(r.run, out / "runs" / r.case.label)
+            output.write_run(r.run, out / "runs" / r.case.label, units)
     for name, (_, png) in rep.figures.items():
         output.atomic_write_bytes(out / "figures" / f"{name}.png", png)
-    output.write_csv(out / "cases.csv", rep.cases)
+    output.write_csv(out / "cases.csv", in_units(rep.cases, units))
     output.atomic_write_text(out / "report.md", md)
     output.atomic_write_text(out / "report.html", page)
