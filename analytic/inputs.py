@@ -89,13 +89,16 @@ def _number(name: str, value: object) -> FloatArray:
 PHYSICAL_RANGES = {"oat_c": (-60.0, 60.0), "slope_deg": (-10.0, 10.0)}
 
 
+def did_you_mean(key: str, known: Sequence[str]) -> str:
+    """`` (did you mean oat_c?)``: the closest of ``known`` to a misspelt ``key``, or "" where none is close."""
+    import difflib
+    close = difflib.get_close_matches(key, known, n=1, cutoff=0.6)
+    return f" (did you mean {close[0]}?)" if close else ""
+
+
 def unknown_keys_message(unknown: Sequence[str], known: Sequence[str]) -> str:
     """``unknown key(s): oat (did you mean oat_c?); known keys: ...``, the known ones those the caller takes."""
-    import difflib
-    named = []
-    for key in unknown:
-        close = difflib.get_close_matches(key, known, n=1, cutoff=0.6)
-        named.append(f"{key} (did you mean {close[0]}?)" if close else key)
+    named = [key + did_you_mean(key, known) for key in unknown]
     return f"unknown key(s): {', '.join(named)}; known keys: {', '.join(known)}"
 
 

@@ -11,8 +11,7 @@ import pandas as pd
 
 from harness.io.manual_chart import BUNDLED, ChartError, read_chart, read_climb_table
 from harness.sim import units
-
-SPEED_COLUMNS = ("weight_lb", "liftoff_kias", "speed_50ft_kias")
+from harness.studies.recipe import SPEED_COLUMNS
 
 
 def catalogue() -> list[dict[str, object]]:
@@ -33,7 +32,7 @@ def catalogue() -> list[dict[str, object]]:
             break
         if entry is None:
             df = pd.read_csv(path)
-            if not all(c in df for c in SPEED_COLUMNS):
+            if not all(c in df for c in SPEED_COLUMNS[:3]):   # the speeds file's columns (recipe.read_speeds)
                 continue          # a figure file the code reads itself, not an input of a command
             entry = {"kind": "speeds by weight", "rows": len(df), "source": str(df["source"].iloc[0]),
                      "what": ", ".join(f"{w:g}" for w in df["weight_lb"]) + " lb"}

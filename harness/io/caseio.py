@@ -5,13 +5,12 @@ names the key (or the file) and the reason.
 """
 from __future__ import annotations
 
-import difflib
 import tomllib
 from collections.abc import Iterable, Sequence
 from pathlib import Path
 from typing import Any
 
-from analytic.inputs import _STRING_KEYS, KEYS
+from analytic.inputs import _STRING_KEYS, KEYS, did_you_mean
 from harness.io import case_units
 
 
@@ -38,9 +37,7 @@ def parse_set(items: Iterable[str] | None, known: Sequence[str] | None = None) -
                     raise ValueError(f"--set {key}: not a condition of a JSBSim run (the model defines it); a run "
                                      f"takes {', '.join(known)}")
                 raise ValueError(f"--set {key}: not a key this command takes; it takes {', '.join(known)}")
-            close = difflib.get_close_matches(key, known, n=1, cutoff=0.6)
-            raise ValueError(f"--set {key}: unknown key" + (f" (did you mean {close[0]}?)" if close else "")
-                             + f"; known keys: {', '.join(known)}")
+            raise ValueError(f"--set {key}: unknown key{did_you_mean(key, known)}; known keys: {', '.join(known)}")
         if key in _STRING_KEYS:
             out[key] = text
             continue

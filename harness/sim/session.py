@@ -635,17 +635,13 @@ class Session:
         result.engine = engine
         return result
 
-    #: the initial condition of the runway, in the order it is put back after a start in the air
-    _RUNWAY_IC = ("ic/h-agl-ft", "ic/theta-deg", "ic/phi-deg", "ic/psi-true-deg", "ic/u-fps", "ic/v-fps", "ic/w-fps",
-                  "ic/p-rad_sec", "ic/q-rad_sec", "ic/r-rad_sec")
-
     def _fly_from_air(self, c: RunConditions, fdm_mass_kg: float, height_m: float, v_cas_mps: float) -> RunResult:
         """One flight of the script's climb from an initial condition in the air, trimmed where JSBSim's trim can.
 
-        The runway's initial condition is put back afterwards, so that the session's next take-off starts on it.
+        Nothing of the runway's initial condition needs putting back: the session's next run loads its FDM afresh
+        (``prepare``).
         """
         fdm = self.fdm
-        runway = {name: fdm[name] for name in self._RUNWAY_IC}
         fdm["takeoff/air-start"] = 1.0
         fdm["takeoff/ground-trim"] = 0.0
         fdm["fcs/flap-cmd-norm"] = fdm["takeoff/flap-cmd-norm"]
@@ -660,27 +656,22 @@ class Session:
             fdm["fcs/mixture-cmd-norm"] = fdm["takeoff/air-start-mixture"]
             fdm["propulsion/set-running"] = -1
 
-        try:
-            with quiet_stdout():
+        with quiet_stdout():
+            start()
+            trimmed = True
+            try:
+                fdm["simulation/do_simple_trim"] = 1     # level flight at the speed; the script opens the throttle
+            except jsbsim.BaseError:
+                # a failed trim leaves the engine stopped and the controls where it gave up: start again
+                # from the initial condition, untrimmed (the pilot's speed hold settles it below the band)
+                trimmed = False
                 start()
-                trimmed = True
-                try:
-                    fdm["simulation/do_simple_trim"] = 1     # level flight at the speed; the script opens the throttle
-                except jsbsim.BaseError:
-                    # a failed trim leaves the engine stopped and the controls where it gave up: start again
-                    # from the initial condition, untrimmed (the pilot's speed hold settles it below the band)
-                    trimmed = False
-                    start()
-            # the manual's mixture for the altitude the climb starts at, not for the runway far below it
-            engine = {"mixture": float(fdm["takeoff/air-start-mixture"]),
-                      "leaned": self._leans_at(fdm["atmosphere/pressure-altitude"] * units.FT_M),
-                      "runup": "none: a climb started in the air" + ("" if trimmed else " (JSBSim's trim failed: "
-                                                                                        "started untrimmed)")}
-            return self._record(c, fdm_mass_kg, engine, "the climb")
-        finally:
-            for name, value in runway.items():
-                fdm[name] = value
-            fdm["ic/vc-kts"] = 0.0
+        # the manual's mixture for the altitude the climb starts at, not for the runway far below it
+        engine = {"mixture": float(fdm["takeoff/air-start-mixture"]),
+                  "leaned": self._leans_at(fdm["atmosphere/pressure-altitude"] * units.FT_M),
+                  "runup": "none: a climb started in the air" + ("" if trimmed else " (JSBSim's trim failed: "
+                                                                                    "started untrimmed)")}
+        return self._record(c, fdm_mass_kg, engine, "the climb")
 
     def _recorder(self) -> Recorder:
         """The recorder of the loaded FDM, bound at its first run."""
