@@ -205,6 +205,13 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+def _unraisable(info: Any) -> None:
+    """Python's unraisable hook but for the interrupt our own handler raised (kept in ``INTERRUPTED``)."""
+    if isinstance(info.exc_value, KeyboardInterrupt) and INTERRUPTED.is_set():
+        return
+    sys.__unraisablehook__(info)
+
+
 def _on_sigint(signum: int, frame: object) -> None:
     # kept (INTERRUPTED): a KeyboardInterrupt raised in a weakref callback is dropped by Python
     raise interrupt(signum)
@@ -229,9 +236,15 @@ def main(argv: Sequence[str] | None = None) -> int:
                 ours[signum] = previous
                 signal.signal(signum, _on_sigint)
         INTERRUPTED.clear()
+    # a signal's KeyboardInterrupt raised inside a weakref callback or __del__ is dropped by Python, which prints
+    # it as "Exception ignored ... Traceback": INTERRUPTED keeps it, so it is not printed
+    previous_hook = sys.unraisablehook
+    if ours:
+        sys.unraisablehook = _unraisable
     try:
         return _command(args)
     finally:
+        sys.unraisablehook = previous_hook
         for signum, previous in ours.items():
             signal.signal(signum, previous)
 

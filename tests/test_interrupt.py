@@ -62,3 +62,35 @@ def test_main_installs_the_handler_for_the_command_and_puts_the_previous_back(ca
         cli._command = real
     assert seen["handler"] is (cli._on_sigint if before is signal.default_int_handler else before)
     assert signal.getsignal(signal.SIGINT) is before
+
+
+@pytest.mark.filterwarnings("ignore::pytest.PytestUnraisableExceptionWarning")
+def test_an_interrupt_dropped_in_a_weakref_callback_prints_no_traceback(capsys):
+    """Python prints an exception raised in a weakref callback as "Exception ignored ... Traceback"; while a
+    command runs, the interrupt its handler raised there is kept (INTERRUPTED) and not printed, and any other
+    exception still is."""
+    class Thing:
+        pass
+
+    def interrupted(_):
+        raise cli.interrupt(signal.SIGINT)
+
+    def broken(_):
+        raise RuntimeError("not an interrupt")
+
+    import sys
+    previous = sys.unraisablehook
+    sys.unraisablehook = cli._unraisable
+    try:
+        thing = Thing()
+        ref = weakref.ref(thing, interrupted)
+        del thing
+        assert ref() is None and executor.INTERRUPTED.is_set()
+        assert "Traceback" not in capsys.readouterr().err
+        other = Thing()
+        ref2 = weakref.ref(other, broken)
+        del other
+        assert ref2() is None and "not an interrupt" in capsys.readouterr().err
+    finally:
+        sys.unraisablehook = previous
+        executor.INTERRUPTED.clear()
