@@ -10,7 +10,7 @@ changes, the JSBSim steps. ``bare_cpu_s`` then flies those runs again on the cor
 through ``Session.run``'s own set-up (the reset, the case, the atmosphere), with its step loop
 replaced by ``fdm.run()`` the recorded number of times and nothing read, and sums the CPU time of
 those loops. The one thing the loop still does is the manual's leaning above 3000 ft
-(``harness.sim.leaning``): it sets the mixture on the brakes and releases them, so without it a
+(``harness.sim.flight.leaning``): it sets the mixture on the brakes and releases them, so without it a
 leaned run would stand on its brakes for all its steps. A jet's retry at idle (two flights,
 ``Session.run``) is flown as one flight of both flights' steps.
 
@@ -27,9 +27,9 @@ import time
 from pathlib import Path
 from types import SimpleNamespace
 
-from harness.sim import session as session_module
-from harness.sim.recorder import Recorder, next_lean_step
-from harness.sim.session import Session
+from harness.sim.flight import session as session_module
+from harness.sim.flight.recorder import Recorder, next_lean_step
+from harness.sim.flight.session import Session
 
 
 @contextlib.contextmanager

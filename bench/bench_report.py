@@ -54,7 +54,7 @@ from harness.report import (  # noqa: E402
     document_example,
     flight_manual,
 )
-from harness.sim.session import Session  # noqa: E402
+from harness.sim.flight.session import Session  # noqa: E402
 
 PROCESSES = 2
 

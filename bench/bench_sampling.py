@@ -40,8 +40,8 @@ from bare_runs import bare_cpu_s, recording  # noqa: E402
 from history import record  # noqa: E402
 
 from harness.cli import main as harness  # noqa: E402
-from harness.sim.quiet import quiet_stdout  # noqa: E402
-from harness.sim.session import Session  # noqa: E402
+from harness.sim.flight.quiet import quiet_stdout  # noqa: E402
+from harness.sim.flight.session import Session  # noqa: E402
 
 SAMPLES = ["mass_kg=triangular(900,1000,1043)", "mu=uniform(0.015,0.03)", "headwind_mps=normal(2,1.5)",
            "oat_c=normal(15,8)", "v_lof_mps=normal(24.2,0.5)"]

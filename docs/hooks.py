@@ -74,8 +74,8 @@ def case_keys_us() -> str:
 
 
 def profile_keys() -> str:
-    """The keys of a take-off profile (``harness.sim.profiles.SECTIONS``)."""
-    from harness.sim.profiles import keys_markdown
+    """The keys of a take-off profile (``harness.sim.model.profiles.SECTIONS``)."""
+    from harness.sim.model.profiles import keys_markdown
     return keys_markdown()
 
 
@@ -91,7 +91,7 @@ def answer_baseline() -> str:
     """The report's answer table over the cases of the committed nightly baseline, by the report's own code."""
     import pandas as pd
 
-    from harness.io.render import markdown_table
+    from harness.presentation.tables import markdown_table
     from harness.report import answer
     folder = ROOT / "results" / "baseline"
     figures = pd.read_csv(folder / "cases.csv")
@@ -135,8 +135,8 @@ def nightly_tolerances() -> str:
 
 def package_sweep() -> str:
     """Every jsbsim package aircraft and take-off script through ``harness compare``: ``results/package_sweep.csv``
-    as ``make package-sweep`` wrote it, rendered by ``harness.regression.package_sweep.render``."""
-    from harness.regression import package_sweep as ps
+    as ``make package-sweep`` wrote it, rendered by ``harness.survey.package_sweep.render``."""
+    from harness.survey import package_sweep as ps
     _, no_aircraft, no_scripts = ps.flights()
     stamp = f"From `results/package_sweep.csv`, written by `make package-sweep`{_committed(ps.CSV_PATH)}:"
     return stamp + "\n\n" + ps.render(ps.read_table(), no_aircraft, no_scripts)
@@ -146,7 +146,7 @@ def stock_profiles() -> str:
     """The stock aircraft's profiles (``profiles/*.toml``) as their files give them: the inputs, not results.
 
     Each file is read by the harness's own reader first, so that a profile it would refuse stops the build."""
-    from harness.sim.profiles import read_profile
+    from harness.sim.model.profiles import read_profile
     rows = []
     for path in sorted((ROOT / "profiles").glob("*.toml"), key=lambda p: p.stem.lower()):
         read_profile(path)

@@ -36,13 +36,13 @@ import numpy as np
 import pandas as pd
 
 from harness.runner.executor import CASE_TIMEOUT_S
-from harness.sim.aircraft import DEFAULT_AIRCRAFT
+from harness.sim.model.aircraft import DEFAULT_AIRCRAFT
 
 if TYPE_CHECKING:
     from matplotlib.figure import Figure
 
     from harness.report.core import Report
-    from harness.sim.timehistory import RunResult
+    from harness.sim.record.timehistory import RunResult
 
 __all__ = ["Calibrated", "Comparison", "Limit", "Run", "Validation", "WhatIf", "calibrate", "compare", "fly", "hand",
            "in_units", "limit", "register_method", "unregister_method", "validate", "whatif", "write_report"]
@@ -165,7 +165,7 @@ class Run:
     Attributes
     ----------
     result
-        the harness's record of the run (``harness.sim.timehistory.RunResult``): what was flown
+        the harness's record of the run (``harness.sim.record.timehistory.RunResult``): what was flown
         (``conditions``, SI), the model's parameters (``model``), the rate and steps
     """
 
@@ -189,14 +189,14 @@ class Run:
 
     @property
     def checks(self) -> dict[str, Any]:
-        """The run checks (``harness.sim.timehistory.run_checks``): the measures and what broke."""
+        """The run checks (``harness.sim.record.timehistory.run_checks``): the measures and what broke."""
         return dict(self.result.checks)
 
     @property
     def timehistory(self) -> pd.DataFrame:
         """The time history, SI, one row per recorded step: ``t_s``, ``vcas_mps``, ``vtas_mps``, ``vg_mps``,
         ``s_m``, ``h_agl_m``, ``thrust_n``, ``drag_n``, ``lift_n``, ``gear_fx_n``, ``alpha_deg``,
-        ``theta_deg``, ``rpm``, ``power_w``, ``rho_kgm3``, ``wow`` and the rest of ``harness.sim.recorder``."""
+        ``theta_deg``, ``rpm``, ``power_w``, ``rho_kgm3``, ``wow`` and the rest of ``harness.sim.flight.recorder``."""
         return self.result.timehistory
 
     def _event(self, name: str, key: str) -> float:
@@ -224,8 +224,8 @@ class Run:
 
     def plot(self) -> Figure:
         """Airspeed and height against the distance from brake release, the events marked: a matplotlib Figure
-        (``harness.io.figures.run_figure``; a notebook shows it as the cell's value)."""
-        from harness.io import figures
+        (``harness.presentation.figures.run_figure``; a notebook shows it as the cell's value)."""
+        from harness.presentation import figures
         return figures.run_figure(self.result, f"{self.aircraft}: {self.status}")
 
     def __str__(self) -> str:
@@ -628,12 +628,12 @@ def validate(aircraft: str = DEFAULT_AIRCRAFT, *, charts: Sequence[str | Path] =
     -------
     Validation
     """
-    from harness.io import figures
+    from harness.presentation import figures
     from harness.reconcile import climb_check
     from harness.reconcile import validate as val
     from harness.runner.flightcache import FlightCache
     from harness.runner.flightplan import FlightPlan
-    from harness.sim.aircraft import get_profile
+    from harness.sim.model.aircraft import get_profile
     if not charts and not climbs:
         raise ValueError("give a take-off chart (--chart FILE.csv) or a climb table (--climb FILE.csv), or both")
     get_profile(aircraft, aircraft_root)
@@ -699,7 +699,7 @@ def calibrate(base: str, chart: str | Path, name: str, *, out: str | Path | None
               progress: Callable[[str], None] | None = None) -> Calibrated:
     """Calibrate ``base`` on one row of its manual's take-off chart and write the aircraft folder ``name``.
 
-    Three constants are fitted on the row alone (``harness.sim.calibration``): k_T, the propellers' thrust
+    Three constants are fitted on the row alone (``harness.sim.model.calibration``): k_T, the propellers' thrust
     factor; v_R, the rotation speed; and q_R, the pilot's pitch rate (the project's pilot) or theta_R, the
     commanded rotation attitude (the generic pilot, whose climb-out attitude is measured on the model). Given the
     manual's climb table, a fourth is fitted on it alone: y, the power leaning gains over full rich
@@ -789,7 +789,7 @@ def write_report(out: str | Path, *, aircraft: Iterable[str] | None = None, proc
     from harness.report.aircraft_classes import CLASS_AIRCRAFT
     from harness.report.build import build_report
     from harness.report.render import write_report
-    from harness.sim.aircraft import get_profile
+    from harness.sim.model.aircraft import get_profile
     names = tuple(aircraft) if aircraft is not None else CLASS_AIRCRAFT
     if aircraft is not None and not names:
         raise ValueError("aircraft: give one or more aircraft names")

@@ -51,7 +51,7 @@ def _script_option(p: argparse.ArgumentParser) -> None:
 
 
 def _aircraft_options(p: argparse.ArgumentParser, what: str = "fly") -> None:
-    from harness.sim.aircraft import known_aircraft
+    from harness.sim.model.aircraft import known_aircraft
     found = known_aircraft()
     p.add_argument("--aircraft", default=None, metavar="NAME",
                    help=f"the aircraft to {what} (default {DEFAULT_AIRCRAFT}): a folder NAME/NAME.xml found in "

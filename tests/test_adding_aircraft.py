@@ -6,7 +6,7 @@ import shutil
 import clirun
 import pytest
 
-from harness.sim.aircraft import PACKAGE_ROOT
+from harness.sim.model.aircraft import PACKAGE_ROOT
 
 pytestmark = pytest.mark.jsbsim
 

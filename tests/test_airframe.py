@@ -1,6 +1,6 @@
 """Flying machines that do not take off by a ground roll are refused from their files.
 
-Each kind of ``harness.sim.airframe.runway_refusal`` on a small aircraft file written here (the
+Each kind of ``harness.sim.model.airframe.runway_refusal`` on a small aircraft file written here (the
 numbers are this file's own: a 3-wheel gear, an engine and its thruster), one per kind, and a
 conventional aircraft that passes. Then the CLI on the jsbsim package's helicopter and airship:
 one line, exit 2, nothing written (the refusal comes before any flight). Sources: JSBSim's frames
@@ -12,7 +12,7 @@ from pathlib import Path
 import clirun
 import pytest
 
-from harness.sim.airframe import keel_only, runway_refusal
+from harness.sim.model.airframe import keel_only, runway_refusal
 
 TRICYCLE = """<ground_reactions>
   <contact type="BOGEY" name="NOSE"><location unit="IN"><x>0</x><y>0</y><z>-20</z></location></contact>
@@ -111,7 +111,7 @@ def test_a_hull_resting_on_its_keel_is_refused_and_a_gear_on_its_mains_is_not():
 
 
 def test_a_glider_is_named(tmp_path):
-    from harness.sim.aircraft import get_profile
+    from harness.sim.model.aircraft import get_profile
     folder = tmp_path / "mine"
     folder.mkdir()
     (folder / "mine.xml").write_text(f'<fdm_config name="mine">{TRICYCLE}<propulsion/></fdm_config>')
@@ -136,7 +136,7 @@ def test_a_run_whose_gear_does_not_hold_it_says_so_with_the_run_s_own_numbers():
     import numpy as np
     import pandas as pd
 
-    from harness.sim.timehistory import run_checks
+    from harness.sim.record.timehistory import run_checks
     t = np.linspace(-10.0, 20.0, 301)
     h = np.where(t < -9.0, 1.75, 1.75 - 5.0 * (t + 9.0))        # below 0 after t = -8.65 s, -143.25 m at the end
     df = pd.DataFrame({"t_s": t, "vg_mps": 0 * t, "vcas_mps": 0 * t, "lateral_m": 0 * t, "psi_rad": 0 * t,

@@ -25,9 +25,11 @@ BUILTIN_CASE = "c172_roll, surface concrete, headwind_kt 0"        # the report'
 
 
 def test_every_public_name_is_in_all_and_documented_with_units():
-    assert sorted(harness.__all__) == sorted(n for n in dir(harness) if not n.startswith("_")
-                                             and n not in ("api", "commands", "io", "reconcile", "regression",
-                                                           "report", "runner", "sim", "studies", "cli"))
+    # the package's own modules and folders (imported on the way) are not the API
+    folder = Path(harness.__file__).parent
+    modules = {p.stem for p in folder.glob("*.py")}
+    modules |= {p.name for p in folder.iterdir() if (p / "__init__.py").is_file()}
+    assert sorted(harness.__all__) == sorted(n for n in dir(harness) if not n.startswith("_") and n not in modules)
     for name in harness.__all__:
         obj = getattr(harness, name)
         doc = inspect.getdoc(obj) or ""

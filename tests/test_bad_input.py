@@ -123,7 +123,7 @@ def test_processes_below_one_exit_2():
 def test_an_out_folder_that_cannot_be_written_is_one_line_exit_2(tmp_path, command, where):
     import clirun
 
-    from harness.sim.aircraft import REPO_ROOT
+    from harness.sim.model.aircraft import REPO_ROOT
     blocker = tmp_path / "file"
     blocker.write_text("x")
     out = {"a file": blocker, "below a file": blocker / "sub", "read-only": "/proc/harness-out"}[where]
@@ -137,7 +137,7 @@ def test_an_out_folder_that_cannot_be_written_is_one_line_exit_2(tmp_path, comma
 def test_a_history_that_is_not_sqlite_is_one_line_exit_2(tmp_path, command):
     import clirun
 
-    from harness.sim.aircraft import REPO_ROOT
+    from harness.sim.model.aircraft import REPO_ROOT
     bogus = tmp_path / "history.sqlite"
     bogus.write_text("not a database\n" * 100)
     got = clirun.run([command, "--history", str(bogus), *(["--out", str(tmp_path / "n")] if command == "nightly"

@@ -6,7 +6,7 @@ from pathlib import Path
 import pytest
 
 from harness.sim import units
-from harness.sim.session import Session
+from harness.sim.flight.session import Session
 
 pytestmark = pytest.mark.jsbsim
 

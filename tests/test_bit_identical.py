@@ -10,7 +10,7 @@ import clirun
 import pandas as pd
 import pytest
 
-from harness.sim.session import Session
+from harness.sim.flight.session import Session
 
 pytestmark = pytest.mark.jsbsim
 

@@ -13,7 +13,7 @@ import pytest
 from harness.io.reference import kias_to_kcas, poh_c172m_figures, poh_c172m_sea_level
 from harness.reconcile.compare import compare, gap_budget
 from harness.sim import units
-from harness.sim.session import Session
+from harness.sim.flight.session import Session
 
 pytestmark = pytest.mark.jsbsim
 ROW = poh_c172m_sea_level()

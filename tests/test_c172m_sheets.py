@@ -13,7 +13,7 @@ from analytic.energy import SCREEN_HEIGHT_M, energy_height_gain_m
 from harness.reconcile import sheets
 from harness.runner.batch import run_batch
 from harness.sim import units
-from harness.sim.session import Session
+from harness.sim.flight.session import Session
 
 pytestmark = pytest.mark.jsbsim
 

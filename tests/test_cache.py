@@ -6,7 +6,7 @@ import pandas as pd
 import pytest
 
 from harness.runner.executor import HANG_HOOK
-from harness.sim.aircraft import REPO_ROOT
+from harness.sim.model.aircraft import REPO_ROOT
 from harness.studies.whatif import run_grid
 
 pytestmark = pytest.mark.jsbsim

@@ -20,9 +20,9 @@ import pytest
 from harness.cli import main
 from harness.io.manual_chart import read_chart
 from harness.sim import units
-from harness.sim.aircraft import get_profile
-from harness.sim.calibration import Calibration, calibrated_propellers
-from harness.sim.profiles import ProfileError
+from harness.sim.model.aircraft import get_profile
+from harness.sim.model.calibration import Calibration, calibrated_propellers
+from harness.sim.model.profiles import ProfileError
 from harness.studies import calibrate as cal
 from harness.studies.climb_fit import BOUNDS as BOUNDS_Y
 from harness.studies.recipe import CLIMB_ATTITUDE_SETTLED_DEG, climb_attitude_deg
@@ -212,7 +212,7 @@ def test_a_fit_that_does_not_converge_exits_1_and_writes_nothing(tmp_path, capsy
 @pytest.mark.jsbsim
 def test_c172m_through_the_layer_flies_as_c172m(tmp_path):
     """c172m's constants applied on top of its own files (a based folder) fly c172m's take-off to the metre."""
-    from harness.sim.session import Session
+    from harness.sim.flight.session import Session
     k_t, v_r, q_r = c172m_constants()
     with Session("c172m") as own:
         expected = own.run({"oat_c": 20.0})
@@ -228,7 +228,7 @@ def test_c172m_through_the_layer_flies_as_c172m(tmp_path):
 @pytest.mark.jsbsim
 def test_the_thrust_factor_reaches_the_propeller(tmp_path):
     """k_T 1 against c172m's 0.836: the roll is shorter with the larger factor (thrust T = k_T C_T rho n^2 D^4)."""
-    from harness.sim.session import Session
+    from harness.sim.flight.session import Session
     k_t, v_r, q_r = c172m_constants()
     rolls = []
     for k in (k_t, 1.0):
@@ -273,7 +273,7 @@ def test_c172s_stall_speed_flaps_10_against_the_172s_manual():
     (reference/poh_c172s_figures.csv; not used by the calibration): within 1.5 kt of the range."""
     from analytic.aero import stall_speed_mps
     from analytic.atmosphere import G0_MPS2, RHO_SL_KGM3
-    from harness.sim.session import Session
+    from harness.sim.flight.session import Session
     figures = pd.read_csv(REPO / "reference" / "poh_c172s_figures.csv").set_index("name")["value"]
     low, high = figures["stall_flaps10_aft_kcas"], figures["stall_flaps10_fwd_kcas"]
     with Session("c172s") as session:      # C_L,max measured in the air on the model at its take-off flaps
@@ -316,7 +316,7 @@ def test_the_accuracy_table_says_what_the_c172s_record_says():
 
 # -- the generic pilot's third constant: theta_R, and its climb attitude ------------------------------------------
 def test_the_generic_pilots_fit_varies_theta_r_and_keeps_q_r_neutral():
-    """Fit.constants by pilot kind (harness.sim.calibration): the generic pilot's third constant is theta_R, its
+    """Fit.constants by pilot kind (harness.sim.model.calibration): the generic pilot's third constant is theta_R, its
     q_R at NEUTRAL_RATE_DEGPS; the project's pilot's is q_R."""
     row = SimpleNamespace(mass_kg=1000.0)
     generic = cal.Fit("x", row, Path("."), 30.0, pilot="generic").constants(np.array([1.05, 50.0, 10.5]))
@@ -329,7 +329,7 @@ def test_the_generic_pilots_fit_varies_theta_r_and_keeps_q_r_neutral():
 
 
 def test_theta_r_is_refused_for_the_projects_own_pilot():
-    from harness.sim.session import Session
+    from harness.sim.flight.session import Session
     with pytest.raises(ValueError, match="only the generic pilot flies a commanded rotation attitude"):
         Session("c172m", calibration=Calibration(1.0, 25.0, 1043.0, 5.0, theta_rotate_deg=10.0))
 
@@ -338,7 +338,7 @@ def test_theta_r_is_refused_for_the_projects_own_pilot():
 def test_a_higher_commanded_attitude_lifts_c172s_off_slower():
     """theta_R reaches the generic pilot (takeoff/theta-rotate-deg) and does what it stands for: lift = weight at
     a higher attitude (a larger alpha, C_L) comes at a lower speed (Eq. (14)), so the lift-off CAS falls."""
-    from harness.sim.session import Session
+    from harness.sim.flight.session import Session
     rec = c172s_record()["constants"]
     speeds = []
     for theta in (rec["theta_rotate_deg"] - 1.0, rec["theta_rotate_deg"] + 1.0):
@@ -370,7 +370,7 @@ def test_a_calibrated_generic_pilots_second_run_flies_as_its_first():
     """A reset puts a script's <property> values back (takeoff/rotate-rate-degps to 0, the 1.5 s ramp); the
     session sets the calibration's q_R again before each run, so the same case flown first and flown again
     by one session gives the same distances (they differed by 3.5 m of ground roll before, c172s at 10 C)."""
-    from harness.sim.session import Session
+    from harness.sim.flight.session import Session
     with Session("c172s") as s:
         first, again = (s.run({"oat_c": 10.0, "mass_kg": 2550 * units.LB_KG}) for _ in range(2))
         assert s.fdm["takeoff/rotate-rate-degps"] == pytest.approx(c172s_record()["constants"]["rotate_rate_degps"])
@@ -408,7 +408,7 @@ def test_the_leaned_gain_fitted_on_one_leaned_row_flies_its_rate_and_leaves_full
     from dataclasses import replace
 
     from harness.reconcile.climb_check import payloads, read_tables
-    from harness.sim.leaning import LEAN_ABOVE_M
+    from harness.sim.flight.leaning import LEAN_ABOVE_M
     from harness.studies.climb_fit import fit_leaned_gain, fly_rows
     table = pd.read_csv(C172S_CLIMB)
     two = table[((table.pressure_altitude_ft == 2000) & (table.oat_c == -20))

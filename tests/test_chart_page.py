@@ -7,7 +7,8 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from harness.io.chart_page import MIN_SCALE_PCT, chart_error_map_figure, chart_pages
+from harness.presentation.chart_page import MIN_SCALE_PCT, chart_error_map_figure
+from harness.reconcile.chart_cells import chart_pages
 
 FT, LB = 0.3048, 0.45359237        # by definition
 

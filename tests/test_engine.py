@@ -15,9 +15,9 @@ from hypothesis import strategies as st
 
 from analytic import atmosphere
 from harness.sim import units
-from harness.sim.aircraft import REPO_ROOT
-from harness.sim.leaning import LEAN_ABOVE_M
-from harness.sim.session import Session
+from harness.sim.flight.leaning import LEAN_ABOVE_M
+from harness.sim.flight.session import Session
+from harness.sim.model.aircraft import REPO_ROOT
 
 pytestmark = pytest.mark.jsbsim
 

@@ -1,7 +1,7 @@
 """The engine audit of a calibrated base, the mixture at a high field and climbs that start in the air.
 
 Sources: Gagg & Farrar's lapse, 1.132 sigma - 0.132 at constant rpm on the standard day (SAE 340096, 1934; the
-law ``harness.sim.power_lapse`` cites); the ICAO standard atmosphere; the Cessna 172S flight manual's climb
+law ``harness.sim.model.power_lapse`` cites); the ICAO standard atmosphere; the Cessna 172S flight manual's climb
 table (``reference/poh_c172s_climb.csv``: its altitudes and OATs, not its rates) and speeds by weight
 (``reference/poh_c172s_speeds_by_weight.csv``); c172s's calibration record (``aircraft/c172s/calibration.json``),
 which the audit wrote: flying the base again reproduces what it measured.
@@ -18,9 +18,9 @@ import pytest
 
 from analytic.atmosphere import isa_temperature_c
 from harness.sim import units
-from harness.sim.climb import AIR_WINDOW_FT, measure_climb_from_air
-from harness.sim.session import Session
-from harness.sim.technique import kias_to_kcas
+from harness.sim.flight.session import Session
+from harness.sim.model.technique import kias_to_kcas
+from harness.sim.record.climb import AIR_WINDOW_FT, measure_climb_from_air
 from harness.studies import engine_audit
 
 pytestmark = pytest.mark.jsbsim
@@ -55,8 +55,8 @@ def test_c172s_full_throttle_torque_follows_gagg_ferrar_from_sea_level_to_8000_f
 
 
 def test_the_leaned_gain_acts_on_a_leaned_engine_only(c172s, without_gain):
-    """y on the indicated power of a leaned engine (``harness.sim.calibration``, constant 4): at 2000 ft, full rich,
-    the run-up is the same to the last digit; at 6000 ft, leaned, the brake power rises by more than y (the
+    """y on the indicated power of a leaned engine (``harness.sim.model.calibration``, constant 4): at 2000 ft,
+    full rich, the run-up is the same to the last digit; at 6000 ft, leaned, the brake power rises by more than y (the
     friction and pumping losses do not grow with it) and by less than twice y."""
     y = c172s.calibration.leaned_gain
     assert y > 0.0

@@ -11,7 +11,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from analytic import builtin_case  # noqa: E402
-from harness.io.figures import euler_convergence_figure, ground_roll_bars_figure  # noqa: E402
+from harness.presentation.figures import euler_convergence_figure, ground_roll_bars_figure  # noqa: E402
 from harness.report.document_example import EULER_STEPS_S  # noqa: E402
 
 

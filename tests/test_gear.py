@@ -1,4 +1,4 @@
-"""The tail-dragger detection from the gear's contact points (harness.sim.gear).
+"""The tail-dragger detection from the gear's contact points (harness.sim.model.gear).
 
 Sources: the contact points and empty CGs of the jsbsim package's aircraft files (their
 <ground_reactions> and <mass_balance><location name="CG">, read here), and the geometry of a
@@ -9,9 +9,9 @@ import xml.etree.ElementTree as ET
 
 import pytest
 
-from harness.sim.aircraft import PACKAGE_ROOT
-from harness.sim.gear import tail_dragger, three_point_deg
-from harness.sim.model import Contact, read_xml
+from harness.sim.model.aircraft import PACKAGE_ROOT
+from harness.sim.model.aircraft_xml import Contact, read_xml
+from harness.sim.model.gear import tail_dragger, three_point_deg
 
 
 def _file_cg_x_in(name):

@@ -103,7 +103,7 @@ def test_the_model_files_table_is_the_law_and_jsbsims_interpolation_of_it_holds(
 def test_each_model_flies_its_law_on_the_runway_and_in_the_climb(aircraft, law):
     # c172_roll is the document's aeroplane (Eq. 10), c172m the real one (lifting line): the
     # phi each run records is its law's at the wing height it had, within the table's 0.001
-    from harness.sim.session import Session
+    from harness.sim.flight.session import Session
     session = Session(aircraft)
     df = session.run({}).timehistory
     assert session.model.ground_effect == law

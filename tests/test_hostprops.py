@@ -14,8 +14,8 @@ import clirun
 import jsbsim
 import pytest
 
-from harness.sim import hostprops
-from harness.sim.xmlprep import mirror_controls
+from harness.sim.flight import hostprops
+from harness.sim.flight.xmlprep import mirror_controls
 
 TOY = """<?xml version="1.0"?>
 <fdm_config name="toy">
@@ -131,7 +131,7 @@ def test_fokker100_flies_with_its_hosts_pushback_property_defined(tmp_path):
 
 @pytest.mark.jsbsim
 def test_fokker50s_host_throttle_carries_the_harness_throttle():
-    from harness.sim.session import Session
+    from harness.sim.flight.session import Session
     with Session("fokker50") as session:
         assert session.host_properties["/controls/engines/engine[1]/throttle"].carries == "fcs/throttle-cmd-norm[1]"
         session.run({})

@@ -16,7 +16,7 @@ from pathlib import Path
 import pytest
 import small_report as small
 
-from harness.sim.aircraft import REPO_ROOT
+from harness.sim.model.aircraft import REPO_ROOT
 
 pytestmark = [pytest.mark.slow, pytest.mark.jsbsim]
 

@@ -11,7 +11,7 @@ import pytest
 
 from analytic.atmosphere import density_kgm3
 from harness.runner.batch import run_batch
-from harness.sim.session import Session
+from harness.sim.flight.session import Session
 
 pytestmark = pytest.mark.jsbsim
 
@@ -139,7 +139,7 @@ def test_cli_bad_input(tmp_path, args, code, message):
 def _copy_root(tmp_path):
     import shutil
 
-    from harness.sim.aircraft import REPO_ROOT
+    from harness.sim.model.aircraft import REPO_ROOT
     root = tmp_path / "root"
     for folder in ("aircraft", "engine", "systems", "scripts"):
         shutil.copytree(REPO_ROOT / folder, root / folder)

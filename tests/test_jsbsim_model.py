@@ -9,7 +9,7 @@ import pandas as pd
 import pytest
 
 from analytic.atmosphere import G0_MPS2
-from harness.sim.session import Session
+from harness.sim.flight.session import Session
 
 pytestmark = pytest.mark.jsbsim
 

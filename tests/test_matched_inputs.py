@@ -21,8 +21,8 @@ from harness.reconcile.compare import (
     roll_segment,
 )
 from harness.sim.conditions import RunConditions
-from harness.sim.model import ModelParameters
-from harness.sim.timehistory import RunResult
+from harness.sim.model.aircraft_xml import ModelParameters
+from harness.sim.record.timehistory import RunResult
 
 G = 9.80665          # standard gravity [m/s^2]
 MASS, S, SPAN = 1000.0, 16.0, 11.0

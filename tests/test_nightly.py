@@ -242,7 +242,7 @@ def test_a_baseline_value_moved_by_5_percent_exits_1_and_names_that_case(small, 
 def test_a_changed_aircraft_file_exits_1_and_names_exactly_the_figures_that_moved(small, tmp_path):
     import shutil
 
-    from harness.sim.aircraft import JSBSIM_ROOT
+    from harness.sim.model.aircraft import JSBSIM_ROOT
     copy = tmp_path / "aircraft"
     shutil.copytree(JSBSIM_ROOT / "aircraft", copy)
     xml = copy / "c172m" / "c172m.xml"
@@ -405,7 +405,7 @@ def test_the_trend_axis_counts_whole_runs_and_shows_their_dates():
 
     import matplotlib.image
 
-    from harness.io import figures
+    from harness.presentation import figures
     captured = {}
     real = figures._png
 

@@ -22,7 +22,7 @@ T37 = f"{jsbsim.get_default_root_dir()}/scripts/T37.xml"
 
 @pytest.fixture(scope="module")
 def t37():
-    from harness.sim.script_session import ScriptSession
+    from harness.sim.flight.script_session import ScriptSession
     with ScriptSession(T37) as session:
         yield session.run({})
 
@@ -65,7 +65,7 @@ def test_a_users_script_on_its_own_heading_reconciles_and_names_how_it_rolled():
     wheels, says so, and lands within 1 % (the code-to-code bound, docs/accuracy.md)."""
     from pathlib import Path
 
-    from harness.sim.script_session import ScriptSession
+    from harness.sim.flight.script_session import ScriptSession
     script = Path(__file__).resolve().parent / "data" / "own_takeoff_pa28_heading150.xml"
     with ScriptSession(script) as session:
         run = session.run({})

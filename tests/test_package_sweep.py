@@ -11,8 +11,8 @@ import math
 import docs_site
 import pytest
 
-from harness.regression import package_sweep as ps
-from harness.sim.gear import resting_contacts
+from harness.sim.model.gear import resting_contacts
+from harness.survey import package_sweep as ps
 
 IDENTITY = ["kind", "name", "aircraft", "class", "engines"]
 
@@ -195,7 +195,7 @@ def test_resting_contacts_leave_out_what_cannot_touch_first():
     """Camel's file lists its wing tips, canopy and tail top as BOGEY contacts too; the lower convex hull of
     its side view keeps the mains (x 30, z -65 in) and the tail skid (239, -18) and drops e.g. WING_TOP
     (30, +36), which lies 101 in above the mains at the same x."""
-    from harness.sim.model import read_xml
+    from harness.sim.model.aircraft_xml import read_xml
     camel = ps.PACKAGE_ROOT / "aircraft" / "Camel" / "Camel.xml"
     names = {c.name for c in resting_contacts(read_xml(camel, ps.PACKAGE_ROOT).contacts)}
     assert {"LEFT_MAIN", "RIGHT_MAIN", "TAIL"} <= names

@@ -12,9 +12,9 @@ import xml.etree.ElementTree as ET
 import numpy as np
 import pytest
 
-from harness.sim import power_lapse
-from harness.sim.calibration import Calibration
-from harness.sim.leaning import richest_running_mixture
+from harness.sim.flight.leaning import richest_running_mixture
+from harness.sim.model import power_lapse
+from harness.sim.model.calibration import Calibration
 
 FT = 0.3048
 

@@ -13,8 +13,8 @@ import clirun
 import docs_site
 import pytest
 
-from harness.sim.aircraft import PACKAGE_ROOT, find_aircraft, get_profile, known_aircraft
-from harness.sim.profiles import ProfileError, keys_markdown, read_profile
+from harness.sim.model.aircraft import PACKAGE_ROOT, find_aircraft, get_profile, known_aircraft
+from harness.sim.model.profiles import ProfileError, keys_markdown, read_profile
 
 REPO = Path(__file__).resolve().parents[1]
 PROJECT_PROFILES = sorted(REPO.glob("aircraft/*/takeoff.toml")) + sorted(REPO.glob("profiles/*.toml"))
@@ -181,7 +181,7 @@ def test_profile_prints_the_measured_stall_for_stall_ratio_speeds():
 def test_the_probe_finds_the_senses_that_were_typed_by_hand():
     # measured on c172p at 16 kt when they were typed: +0.3 rudder -2.2 deg/s of yaw, +0.3 steering +7.9 deg/s;
     # c172x's rudder also turns the nose left for a positive input
-    from harness.sim.session import Session
+    from harness.sim.flight.session import Session
     for name, rudder, steer in (("c172p", -1.0, 1.0), ("c172x", -1.0, None)):
         session = Session(name)
         assert session.pilot_parameters["takeoff/rudder-sense"] == rudder
@@ -194,7 +194,7 @@ def test_the_probe_finds_the_senses_that_were_typed_by_hand():
 def test_the_start_height_is_the_lowest_wheel_touching():
     # statics of a level attitude: the CG stands above the ground by its height over the lowest contact
     # point, read here from the model file's <location> (inches) and the loaded CG
-    from harness.sim.session import Session
+    from harness.sim.flight.session import Session
     session = Session("c172p")
     z = []
     for contact in ET.parse(PACKAGE_ROOT / "aircraft" / "c172p" / "c172p.xml").getroot().iter("contact"):
@@ -209,7 +209,7 @@ def test_the_start_height_is_the_lowest_wheel_touching():
 def test_skids_and_wing_tips_are_not_wheels():
     # c182 has six BOGEY contacts: its three wheels carry the weight at rest, the tail skid and the
     # wing tips carry nothing
-    from harness.sim.session import Session
+    from harness.sim.flight.session import Session
     session = Session("c182")
     assert [c.name for c in session.xml.contacts] == ["NOSE", "LEFT_MAIN", "RIGHT_MAIN"]
     assert session.model.mu == pytest.approx(0.02)

@@ -46,10 +46,16 @@ def test_the_rule_catches_a_violation(tmp_path):
 # the architecture, and an import that runs back up fails here. sim: the JSBSim boundary; io: files
 # in and out; runner: flying many cases; reconcile: one run against the hand methods and a manual;
 # studies: what-ifs, samples, the runway limit (each reconciles its cases); regression: the nightly
-# suite (its cases are a what-if's); report: the sections; api: the public functions (harness/api.py, one
-# module: import harness); commands: the CLI's subcommands, thin layers over the api
+# suite (its cases are a what-if's); survey: every package aircraft through compare, no baseline;
+# presentation: figures and tables as they are shown; report: the sections; api: the public functions
+# (harness/api.py, one module: import harness); commands: the CLI's subcommands, thin layers over the api
 HARNESS = Path(__file__).resolve().parents[1] / "harness"
-FLOORS = ["sim", "io", "runner", "reconcile", "studies", "regression", "report", "api", "commands"]
+FLOORS = ["sim", "io", "runner", "reconcile", "studies", "regression", "survey", "presentation", "report", "api",
+          "commands"]
+#: harness/sim/ in rooms, each importing only the rooms before it: the aircraft's files, what a flight
+#: leaves, then the flight itself; below them all the floor's own modules, which every room shares
+#: (units.py, the one boundary of JSBSim's units; paths.py, the JSBSim root; conditions.py, a case resolved)
+SIM_ROOMS = ["model", "record", "flight"]
 
 
 def _harness_imports(path):
@@ -70,13 +76,53 @@ def _floor_violations(path, layer):
             yield f"{layer}/{path.name}:{lineno} imports harness.{target}"
 
 
+def _sim_imports(path):
+    tree = ast.parse(path.read_text(), filename=str(path))
+    for node in ast.walk(tree):
+        if isinstance(node, ast.ImportFrom) and (node.module or "").startswith("harness.sim"):
+            parts = node.module.split(".")
+            if len(parts) == 2:     # from harness.sim import units, model, ...
+                yield from ((node.lineno, a.name) for a in node.names)
+            else:
+                yield node.lineno, parts[2]
+
+
+def _room_violations(path, room):
+    allowed = set(SIM_ROOMS[:SIM_ROOMS.index(room) + 1]) | {"units", "paths", "conditions"}
+    for lineno, target in _sim_imports(path):
+        if target not in allowed:
+            yield f"sim/{room}/{path.name}:{lineno} imports harness.sim.{target}"
+
+
 @pytest.mark.parametrize("layer", FLOORS)
 def test_harness_layers_import_only_downwards(layer):
     one_module = HARNESS / f"{layer}.py"
-    paths = [one_module] if one_module.is_file() else sorted((HARNESS / layer).glob("*.py"))
+    paths = [one_module] if one_module.is_file() else sorted((HARNESS / layer).rglob("*.py"))
     assert paths, layer
     bad = [v for path in paths for v in _floor_violations(path, layer)]
     assert bad == []
+
+
+@pytest.mark.parametrize("room", SIM_ROOMS)
+def test_the_rooms_of_sim_import_only_the_rooms_before_them(room):
+    paths = sorted((HARNESS / "sim" / room).glob("*.py"))
+    assert len(paths) > 2, room
+    assert [v for path in paths for v in _room_violations(path, room)] == []
+
+
+def test_sim_holds_its_rooms_and_its_two_boundary_modules_only():
+    sim = HARNESS / "sim"
+    assert {p.name for p in sim.iterdir() if p.is_dir() and (p / "__init__.py").is_file()} == set(SIM_ROOMS)
+    assert {p.name for p in sim.glob("*.py")} == {"__init__.py", "units.py", "paths.py", "conditions.py"}
+
+
+def test_the_room_rule_catches_an_import_from_a_later_room(tmp_path):
+    bad = tmp_path / "bad.py"
+    bad.write_text("from harness.sim.flight.session import Session\nfrom harness.sim import units, record\n"
+                   "from harness.sim.model import aircraft_xml\n")
+    assert list(_room_violations(bad, "model")) == ["sim/model/bad.py:1 imports harness.sim.flight",
+                                                    "sim/model/bad.py:2 imports harness.sim.record"]
+    assert list(_room_violations(bad, "flight")) == []
 
 
 def test_the_layer_rule_catches_an_upward_import(tmp_path):

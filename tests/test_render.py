@@ -1,10 +1,10 @@
-"""The pages' tables (harness/io/render.py): a table of many columns and few rows is shown transposed so
+"""The pages' tables (harness/presentation/tables.py): a table of many columns and few rows is shown transposed so
 that it fits a 1280 px window (the 172M sea-level row, 5 rows and 25 columns, was 1848 px)."""
 import re
 
 import pandas as pd
 
-from harness.io.render import MAX_COLUMNS, html_table
+from harness.presentation.tables import MAX_COLUMNS, html_table
 
 
 def _cells(page, tag):

@@ -27,7 +27,7 @@ from harness.report.build import flights as report_flights
 from harness.report.render import write_report
 from harness.runner.flightcache import FlightCache
 from harness.runner.flightplan import FlightPlan
-from harness.sim.session import Session
+from harness.sim.flight.session import Session
 
 pytestmark = pytest.mark.jsbsim
 CASES = small_report.CASES
@@ -268,7 +268,7 @@ def test_html_renders_in_headless_chromium_without_broken_images(built, tmp_path
 
 def test_every_figure_reads_at_the_size_shown(built):
     # no figure wider than the page's text column, no text below 9 pt as the page shows it
-    from harness.io.figures import SHOWN_WIDTH_PX, png_text_size
+    from harness.presentation.figures import SHOWN_WIDTH_PX, png_text_size
     for name, (_, png) in built[0].figures.items():
         width, smallest, shown_pt = png_text_size(png)
         assert width <= SHOWN_WIDTH_PX and shown_pt >= 9.0, (name, width, smallest, shown_pt)
@@ -458,7 +458,7 @@ def test_the_answer_opens_the_report_as_a_picture_of_its_bands(built):
     """The answer's bands as a figure right under its title, before the table and any paragraph: a reader sees it
     before reading it. The picture is drawn from the answer's own bands (the same PNG again from them)."""
     from analytic import LABELS
-    from harness.io import figures
+    from harness.presentation import figures
     from harness.report import answer
     rep, out = built
     page = (out / "report.html").read_text()
@@ -551,7 +551,7 @@ def test_the_reports_figures_in_us_units(built):
     """build_report(units="us") draws the figures in ft, kt and lbf (their cache key says so); the figures that
     return their Figure show the axes and the data scaled by the international foot (0.3048 m), the others are
     other PNGs than the SI ones. Drawn here from the small report's own runs: nothing flown again."""
-    from harness.io import figures
+    from harness.presentation import figures
     from harness.report import build, builtin_figures, core, regression
     rep, _ = built
     builtin = core.find_case(rep.results, *core.BUILTIN)

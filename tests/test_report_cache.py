@@ -14,7 +14,7 @@ from harness.reconcile.matrix import Case
 from harness.report.build import build_report
 from harness.runner.flightcache import FlightCache
 from harness.runner.worker import Spec
-from harness.sim.aircraft import JSBSIM_ROOT
+from harness.sim.model.aircraft import JSBSIM_ROOT
 
 CASES = [Case(a, "concrete", 0.0) for a in ("c172_roll", "c172m", "c172p")]
 

@@ -19,7 +19,7 @@ import pytest
 from harness.runner.batch import run_batch
 from harness.runner.executor import HANG_HOOK, LocalExecutor, ModelLoadError
 from harness.runner.worker import describe, fly_case, load_session
-from harness.sim.aircraft import REPO_ROOT
+from harness.sim.model.aircraft import REPO_ROOT
 
 pytestmark = pytest.mark.jsbsim
 CLI = [sys.executable, "-m", "harness.cli"]

@@ -1,6 +1,6 @@
 """A run that says it took off has taken off.
 
-Each check of ``harness.sim.timehistory.run_checks`` on a forced failure and on a clean run:
+Each check of ``harness.sim.record.timehistory.run_checks`` on a forced failure and on a clean run:
 a steering fault (the heading hold commanded 40 deg off the runway) drives c172_roll off
 the runway; it must come back as "not a take-off" with the reason, exit 1 from the CLI,
 and as a failed case in a batch. The bounds are the runway's (ICAO Annex 14: an 18 m code 1
@@ -13,8 +13,8 @@ import pandas as pd
 import pytest
 
 from harness.io.output import write_run
-from harness.sim.session import Session
-from harness.sim.timehistory import RUNWAY_HALF_WIDTH_M, run_checks
+from harness.sim.flight.session import Session
+from harness.sim.record.timehistory import RUNWAY_HALF_WIDTH_M, run_checks
 
 pytestmark = pytest.mark.jsbsim
 FAULT = {"ap/pilot/psi-cmd-deg": 40.0}   # the steering fault: the heading hold 40 deg off the runway's
@@ -75,7 +75,7 @@ def test_cli_says_why_and_exits_1(tmp_path):
 
     import clirun
 
-    from harness.sim.aircraft import REPO_ROOT
+    from harness.sim.model.aircraft import REPO_ROOT
     root = tmp_path / "root"
     for folder in ("aircraft", "engine", "systems", "scripts"):
         shutil.copytree(REPO_ROOT / folder, root / folder)

@@ -12,7 +12,7 @@ from pathlib import Path
 import clirun
 import pytest
 
-from harness.sim.aircraft import JSBSIM_ROOT, PACKAGE_ROOT
+from harness.sim.model.aircraft import JSBSIM_ROOT, PACKAGE_ROOT
 
 SCRIPT = Path(__file__).resolve().parent / "data" / "own_takeoff_c172x.xml"
 NOTICE = "executed at time"

@@ -11,10 +11,10 @@ import xml.etree.ElementTree as ET
 import numpy as np
 import pytest
 
-from harness.sim.climb import CLIMB_RUN_LIMIT_S
 from harness.sim.conditions import LEAN_RUNUP_LIMIT_S, T_LIMIT_S
-from harness.sim.stations import MassStations
-from harness.sim.xmlprep import all_engines, takeoff_script, without_output
+from harness.sim.flight.stations import MassStations
+from harness.sim.flight.xmlprep import all_engines, takeoff_script, without_output
+from harness.sim.record.climb import CLIMB_RUN_LIMIT_S
 
 LB_KG = 0.45359237        # the international pound [kg], by definition
 
@@ -152,7 +152,7 @@ def test_under_a_users_script_its_outputs_stay_and_are_written_in_the_sandbox(tm
 
 
 def test_a_users_script_takes_keys_not_resolved_conditions():
-    from harness.sim.script_session import ScriptSession
+    from harness.sim.flight.script_session import ScriptSession
     session = ScriptSession.__new__(ScriptSession)        # the refusal comes before anything is loaded
     with pytest.raises(ValueError, match="conditions: a user's script takes case keys"):
         session.run(conditions=object())
@@ -161,7 +161,7 @@ def test_a_users_script_takes_keys_not_resolved_conditions():
 def test_a_case_without_a_mass_flies_the_model_as_loaded_held_to_its_mtow():
     """c172x loads at 1124.9 kg, above the 2400 lb (1088.6 kg) its profile holds it to (profiles/c172x.toml)."""
     from harness.sim.conditions import default_mass_kg, resolve_conditions
-    from harness.sim.model import ModelParameters
+    from harness.sim.model.aircraft_xml import ModelParameters
     heavy = ModelParameters(mass_kg=1124.9, wing_area_m2=16.2, span_m=11.0, mu=0.02, max_mass_kg=1088.6)
     assert default_mass_kg(heavy) == 1088.6
     assert resolve_conditions({}, heavy).mass_kg == 1088.6

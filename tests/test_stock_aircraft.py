@@ -12,8 +12,8 @@ import pytest
 
 import analytic
 from harness.reconcile.compare import NO_PROPELLER, compare, gap_budget
-from harness.sim.session import Session
-from harness.sim.timehistory import RUNWAY_HALF_WIDTH_M
+from harness.sim.flight.session import Session
+from harness.sim.record.timehistory import RUNWAY_HALF_WIDTH_M
 
 pytestmark = pytest.mark.jsbsim
 
@@ -163,7 +163,7 @@ def test_the_report_section_per_aircraft_class():
     # jet has (b) only. The bands are the min and max over the aircraft's cases (concrete and grass,
     # no wind and 10 kt)
     from analytic import LABELS
-    from harness.io.figures import class_bands
+    from harness.presentation.figures import class_bands
     from harness.reconcile import classes
     from harness.report.aircraft_classes import class_paragraphs, shown
     table, info, failed = classes.build(("c172m", "737"))

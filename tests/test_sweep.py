@@ -144,7 +144,7 @@ def test_grid_rows_equal_the_scalar_methods_case_by_case():
     scipy's RK23 and DOP853 one case at a time on the cases ``compare`` builds, (a) and (b)."""
     from analytic import METHODS
     from harness.reconcile.compare import document_case, matched_case
-    from harness.sim.session import Session
+    from harness.sim.flight.session import Session
     from harness.studies.whatif import flown_case, reconcile
 
     session = Session("c172m")
@@ -168,7 +168,7 @@ def test_a_case_whose_inputs_do_not_build_fails_alone_in_a_grid():
     """reconcile builds all cases' (a) and (b) in one go; one whose inputs do not build (a mass below
     zero, refused by build_case) gets the 'compare' row with the reason, and the others the rows they
     have without it."""
-    from harness.sim.session import Session
+    from harness.sim.flight.session import Session
     from harness.studies.whatif import flown_case, reconcile
 
     session = Session("c172m")

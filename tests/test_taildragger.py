@@ -1,15 +1,15 @@
 """A tail-dragger flown by the generic pilot's tail-dragger technique (scripts/takeoff.xml, "Tail up").
 
 The jsbsim package's J3Cub (the fastest of its tail-draggers to fly): its gear found from its contact
-points (harness.sim.gear), it holds the centre line and lifts off with its tail raised in the roll.
+points (harness.sim.model.gear), it holds the centre line and lifts off with its tail raised in the roll.
 Sources: the run check's runway half width (RUNWAY_HALF_WIDTH_M, ICAO's narrowest runway); the
 three-point attitude from the contact points of J3Cub.xml (12.1 deg, tests/test_gear.py).
 """
 import pytest
 
-from harness.sim.gear import THETA_TAIL_UP_DEG, tail_dragger
-from harness.sim.session import Session
-from harness.sim.timehistory import RUNWAY_HALF_WIDTH_M
+from harness.sim.flight.session import Session
+from harness.sim.model.gear import THETA_TAIL_UP_DEG, tail_dragger
+from harness.sim.record.timehistory import RUNWAY_HALF_WIDTH_M
 
 pytestmark = pytest.mark.jsbsim
 

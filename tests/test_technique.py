@@ -12,7 +12,7 @@ from hypothesis import strategies as st
 
 from analytic.technique import scaled_speed, speeds_for_weight
 from harness.sim import units
-from harness.sim.technique import c172m, c172p, kias_to_kcas
+from harness.sim.model.technique import c172m, c172p, kias_to_kcas
 
 W = np.array([861.8, 952.5, 1043.3])       # 1900, 2100, 2300 lb [kg]
 V = np.array([53.2, 55.0, 56.4])           # the 172M's lift-off speeds there [kt CAS]

@@ -8,7 +8,7 @@ import pandas as pd
 import pytest
 
 from harness.io import output
-from harness.io.render import markdown_table
+from harness.presentation.tables import markdown_table
 
 
 @pytest.mark.parametrize("command, known, unknown", [

@@ -25,7 +25,7 @@ def _cli(*args, cwd=None):
 
 def test_a_users_script_flies_as_written_and_the_hand_methods_take_its_run():
     from harness.reconcile.compare import compare, gap_budget
-    from harness.sim.script_session import ScriptSession
+    from harness.sim.flight.script_session import ScriptSession
     session = ScriptSession(SCRIPT)
     assert session.profile.name == "c172x" and session.pilot_parameters == {}   # its own pilot, no generic one
     result = session.run({"mass_kg": 1000.0})
@@ -94,7 +94,7 @@ def test_nothing_the_script_writes_lands_outside_out(tmp_path):
 
 
 def test_two_runs_of_one_case_give_the_same_numbers_and_each_its_outputs():
-    from harness.sim.script_session import ScriptSession
+    from harness.sim.flight.script_session import ScriptSession
     session = ScriptSession(SCRIPT)
     first, second = (session.run({"mass_kg": 1000.0}) for _ in range(2))
     session.close()
@@ -107,7 +107,7 @@ def test_the_keys_the_script_leaves_open_apply(tmp_path):
     # oat_c and mass_kg act on a script's run as on the harness's own: hotter air and more mass, a longer roll
     # (section 8); JSBSim's air is at the OAT asked (a reset re-initialises the temperature bias, so the case is
     # applied after it)
-    from harness.sim.script_session import ScriptSession
+    from harness.sim.flight.script_session import ScriptSession
     session = ScriptSession(SCRIPT)
     base = session.run({"mass_kg": 1000.0})
     hot = session.run({"mass_kg": 1000.0, "oat_c": 35.0})
@@ -122,7 +122,7 @@ def test_the_keys_the_script_leaves_open_apply(tmp_path):
 
 def test_a_script_on_an_aircraft_with_stall_ratio_speeds_flies(tmp_path):
     # profiles/c310.toml gives stall ratios; under a user's script the script flies its own speeds
-    from harness.sim.script_session import ScriptSession
+    from harness.sim.flight.script_session import ScriptSession
     script = tmp_path / "c310_own.xml"
     # the package's c310 folder has reset00.xml (on the runway), not c172x's reset_at_rest
     script.write_text(SCRIPT.read_text().replace('<use aircraft="c172x" initialize="reset_at_rest"/>',

@@ -20,10 +20,10 @@ from clirun import run
 
 from harness.reconcile.climb_check import FPM, read_tables, table_rate_at
 from harness.reconcile.validate import chart_air_excess_power_mps
-from harness.sim.air_segment import air_budget
-from harness.sim.climb import measure_climb_from_air
-from harness.sim.session import Session
-from harness.sim.technique import kias_to_kcas
+from harness.sim.flight.session import Session
+from harness.sim.model.technique import kias_to_kcas
+from harness.sim.record.air_segment import air_budget
+from harness.sim.record.climb import measure_climb_from_air
 
 FT = 0.3048        # m, by definition
 LB = 0.45359237    # kg, by definition
@@ -191,7 +191,7 @@ def test_the_charts_air_distance_asks_the_energy_height_over_the_time_it_takes()
 @pytest.mark.jsbsim
 def test_the_runs_air_excess_power_is_its_air_segments_energy_budget(sea_level, sheet_flights):
     """Two routes to c172m's mean excess power from lift-off to 50 ft: validate's column, and the energy
-    budget of ``harness.sim.air_segment.air_budget`` on the same cell flown again."""
+    budget of ``harness.sim.record.air_segment.air_budget`` on the same cell flown again."""
     _, out = sea_level
     with open(out / "validate.csv") as f:
         row = next(r for r in csv.DictReader(f) if float(r["oat_c"]) == 20.0)

@@ -21,7 +21,7 @@ from analytic import (
     LABELS,  # noqa: E402
     atmosphere,  # noqa: E402
 )
-from harness.io import figures  # noqa: E402
+from harness.presentation import figures  # noqa: E402
 
 SERIES = [(m, tm) for m, tm, _ in figures.WHATIF_SERIES] + [("jsbsim_screen_50ft", "jsbsim")]
 

@@ -13,7 +13,7 @@ over 50 ft at 0-40 C, 2300 lb, short field, flaps up; and the chart's lift-off s
 manual's airspeed calibration puts at 56.4 KCAS. The manual's climb rate, its speed at 50 ft and the
 static rpm are checks (``tests/test_c172m.py``); the chart's other rows are not used, here or anywhere.
 
-The constants (``harness.sim.calibration``):
+The constants (``harness.sim.model.calibration``):
 1. ``k_T``, the installed thrust over the isolated blade-element propeller's (``<ct_factor>`` of
    ``engine/prop_DTM7553.xml``): the BEM neglects root losses and the blockage and scrubbing of the
    cowling and fuselage behind it.

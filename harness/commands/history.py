@@ -4,9 +4,10 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from harness.io import figures, history, output
+from harness.io import history, output
 from harness.io.output_units import name_in_units
-from harness.io.render import markdown_table
+from harness.presentation import figures
+from harness.presentation.tables import markdown_table
 
 DEFAULT_HISTORY = Path("results") / "history.sqlite"
 

@@ -11,12 +11,12 @@ import json
 from typing import Any
 
 from harness.sim import units
-from harness.sim.session import Session
+from harness.sim.flight.session import Session
 
 
 def technique_text(technique: Any) -> str:
     """A profile's technique as a reader reads it: a manual's name, its speeds by weight, or its stall ratios."""
-    from harness.sim.technique import StallRatios, Technique
+    from harness.sim.model.technique import StallRatios, Technique
     if technique is None:
         return "none: the model's own rotation speed"
     if isinstance(technique, StallRatios):

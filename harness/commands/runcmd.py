@@ -19,7 +19,7 @@ from harness.io.output_units import axis_unit, in_units
 from harness.sim.conditions import RUN_KEYS
 
 if TYPE_CHECKING:
-    from harness.sim.timehistory import RunResult
+    from harness.sim.record.timehistory import RunResult
 
 EXIT_NO_LIFT_OFF = 1
 

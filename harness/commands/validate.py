@@ -3,7 +3,7 @@
 Writes ``DIR/validate.csv`` (a row per cell: the chart's and JSBSim's ground roll and total, their errors,
 the times, the lift-off CAS, the chart and the row's source, ok or failed with the reason),
 ``DIR/validate.json`` (the same rows and the summary: worst and mean absolute error per quantity and weight,
-the cells failed) and ``DIR/validate.png`` (``harness.io.chart_page``'s heatmaps, a panel per weight and
+the cells failed) and ``DIR/validate.png`` (``harness.presentation.chart_page``'s heatmaps, a panel per weight and
 quantity), all at the end, atomically; prints the errors as the manual's page and one summary line.
 With ``--climb``, the manual's climb tables too (``harness.reconcile.climb_check``): ``DIR/validate_climb.csv``
 (a row per table row: the table's and JSBSim's rate of climb, the error) and ``DIR/validate_climb.json``.

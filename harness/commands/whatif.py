@@ -18,15 +18,15 @@ from harness.io import cache, output
 from harness.io.caseio import gather
 from harness.io.output_units import in_units
 from harness.report.whatif import answer_section, render
-from harness.sim.aircraft import DEFAULT_AIRCRAFT
 from harness.sim.conditions import RUN_KEYS
+from harness.sim.model.aircraft import DEFAULT_AIRCRAFT
 from harness.studies.grid import parse_grid
 
 EXIT_SOME_FAILED = 1
 
 
 def main(args: argparse.Namespace) -> int:
-    from harness.sim import userscript
+    from harness.sim.flight import userscript
     if args.script:
         script_aircraft = userscript.read(args.script).aircraft
         if args.aircraft not in (None, script_aircraft):

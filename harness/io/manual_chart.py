@@ -22,7 +22,7 @@ the units the file gave, or raises ``ChartError``, one line naming the file, the
 the reason: a missing column, a quantity without its unit, an unknown column, a number that is not one,
 a distance that is not positive, a total below its ground roll, a row without its source. A KIAS is
 kept as given beside its m/s: which airspeed calibration turns it into KCAS is the aircraft's
-(``harness.sim.technique.kias_to_kcas``), not the chart's.
+(``harness.sim.model.technique.kias_to_kcas``), not the chart's.
 
 A manual's climb table (``read_climb_table``, ``harness validate --climb``) has the same altitude, OAT,
 weight, flaps and source columns, and ``climb_speed_kias`` (or ``_kcas``) and ``rate_of_climb_fpm``

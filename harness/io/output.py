@@ -21,7 +21,7 @@ import numpy as np
 import pandas as pd
 
 if TYPE_CHECKING:
-    from harness.sim.timehistory import RunResult
+    from harness.sim.record.timehistory import RunResult
 
 
 def _umask() -> int:
@@ -175,7 +175,7 @@ def write_run(result: RunResult, out_dir: str | Path, units: str = "si") -> None
         # JSBSim's own console output (a script's event notices), kept out of the terminal
         atomic_write_text(out / JSBSIM_LOG, result.jsbsim_log)
     for name, data in getattr(result, "script_outputs", {}).items():
-        # what a user's script asked JSBSim to write (harness.sim.userscript), kept inside --out
+        # what a user's script asked JSBSim to write (harness.sim.flight.userscript), kept inside --out
         atomic_write_bytes(out / "script-output" / name, data)
 
 

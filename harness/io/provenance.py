@@ -8,7 +8,7 @@ from collections.abc import Iterable, Sequence
 from importlib import metadata
 from pathlib import Path
 
-from harness.sim.aircraft import REPO_ROOT
+from harness.sim.model.aircraft import REPO_ROOT
 
 PACKAGES = ("jsbsim", "numpy", "scipy", "pandas", "matplotlib")
 

@@ -10,8 +10,8 @@ from typing import Any
 import pandas as pd
 
 from harness.sim import units
+from harness.sim.model.technique import kias_to_kcas  # noqa: F401  (the manuals' airspeed calibration, one place)
 from harness.sim.paths import JSBSIM_ROOT
-from harness.sim.technique import kias_to_kcas  # noqa: F401  (the manuals' airspeed calibration, one place)
 
 FOLDER = JSBSIM_ROOT / "reference"
 

@@ -24,12 +24,12 @@ from harness.reconcile.matrix import Case, cases_frame, run_matrix
 from harness.runner.batch import executor_for
 from harness.runner.executor import CASE_TIMEOUT_S
 from harness.runner.worker import Flight, Spec
-from harness.sim.airframe import ENGINE_KINDS
+from harness.sim.model.airframe import ENGINE_KINDS
 from harness.sim.units import KT_MPS
 
 if TYPE_CHECKING:
     from harness.runner.executor import Outcome
-    from harness.sim.session import Session
+    from harness.sim.flight.session import Session
 
 SURFACES = ("concrete", "grass")
 HEADWINDS_KT = (0.0, 10.0)

@@ -5,7 +5,7 @@ chart's ground roll and total says nothing of the aeroplane's excess power in th
 table gives at the manual's climb speed (c172s's climb against the 172S table). Each row is flown as a
 climb started in the air below the row's altitude at the row's speed (KIAS through the profile's airspeed
 calibration at the row's flaps), flaps as the row says, at the row's weight, pressure altitude and OAT; the
-rate of climb is ``harness.sim.climb.measure_climb_from_air``'s, in a band of 500 ft around the row's
+rate of climb is ``harness.sim.record.climb.measure_climb_from_air``'s, in a band of 500 ft around the row's
 altitude, so that a row at an altitude where the aircraft could not take off (or only after a run-up that a
 runway there would need) is flown too. The table's rate is taken at the mean height flown where the table
 has other altitudes at the same weight, flaps and offset from ISA (a rate of climb lapses about 40 ft/min
@@ -28,11 +28,11 @@ from harness.io.manual_chart import ChartError, read_climb_table
 from harness.runner.batch import executor_for
 from harness.runner.executor import CASE_TIMEOUT_S, Outcome
 from harness.sim import units
-from harness.sim.climb import measure_climb_from_air
-from harness.sim.technique import Technique
+from harness.sim.model.technique import Technique
+from harness.sim.record.climb import measure_climb_from_air
 
 if TYPE_CHECKING:
-    from harness.sim.session import Session
+    from harness.sim.flight.session import Session
 
 FPM = 60.0 / units.FT_M
 #: the rows of validate_climb.csv, in order
@@ -94,7 +94,7 @@ def payloads(aircraft: str, rows: pd.DataFrame, technique: Technique | None,
     """What each row flies (altitude [m], OAT [C], speed [m/s CAS], mass [kg], flap command) and its
     speed's note, with the profile's ``technique`` (``validate.profile_technique``); ``ChartError`` for flaps
     the profile cannot set."""
-    from harness.sim.aircraft import get_profile
+    from harness.sim.model.aircraft import get_profile
     take_off_cmd = get_profile(aircraft, aircraft_root).flap_cmd_norm
     out, notes = [], []
     for r in rows.itertuples():

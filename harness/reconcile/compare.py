@@ -32,7 +32,7 @@ from analytic.sweep import ode_reference_many, run_many, stack_cases
 from analytic.thrust import TabulatedThrust
 
 if TYPE_CHECKING:
-    from harness.sim.timehistory import RunResult
+    from harness.sim.record.timehistory import RunResult
 
 #: samples (1/30 s each) the thrust table reaches past the lift-off speed
 THRUST_TABLE_MARGIN = 30

@@ -41,7 +41,7 @@ from harness.sim import units
 
 if TYPE_CHECKING:
     from harness.runner.worker import Flight
-    from harness.sim.timehistory import RunResult
+    from harness.sim.record.timehistory import RunResult
 
 AIRCRAFT = ("c172m", "c172_roll", "c172p")
 HEADWINDS_KT = (9.0, 18.0)

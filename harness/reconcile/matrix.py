@@ -24,7 +24,7 @@ from harness.sim import units
 if TYPE_CHECKING:
     from analytic import Takeoff
     from harness.runner.worker import Flight
-    from harness.sim.timehistory import RunResult
+    from harness.sim.record.timehistory import RunResult
 
 AIRCRAFT = ("c172_roll", "c172m", "c172p")
 SURFACES = ("concrete", "grass")

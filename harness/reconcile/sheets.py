@@ -4,7 +4,7 @@ Each aircraft flies its own charts (``CHARTS``, read by ``harness.io.manual_char
 ``harness validate`` does (``harness.reconcile.validate``): c172m every cell of the 172M chart at 2300 lb
 (``reference/poh_c172m_takeoff_2300lb.csv``), c172_roll its sea-level row only (``SEA_LEVEL_ONLY``), c172p
 every cell of the 172P chart at 2400 lb, flaps 10 deg (``reference/poh_c172p_takeoff_2400lb.csv``), each with
-its manual's technique (``harness.sim.technique``). Evidence only: c172m's three constants were fitted on
+its manual's technique (``harness.sim.model.technique``). Evidence only: c172m's three constants were fitted on
 the sea-level row of its sheet and nothing else; c172p is the jsbsim package's model as it is.
 
 The energy analysis (``analytic.energy``) asks, per cell of the 172M sheet, whether the chart's
@@ -38,12 +38,12 @@ from harness.runner.batch import executor_for
 from harness.runner.executor import CASE_TIMEOUT_S
 from harness.runner.worker import Flight, Spec
 from harness.sim import units
-from harness.sim.air_segment import air_budget, share_of_air
-from harness.sim.climb import excess_power_between, measure_climb_from_air
-from harness.sim.technique import TECHNIQUES
+from harness.sim.model.technique import TECHNIQUES
+from harness.sim.record.air_segment import air_budget, share_of_air
+from harness.sim.record.climb import excess_power_between, measure_climb_from_air
 
 if TYPE_CHECKING:
-    from harness.sim.session import Session
+    from harness.sim.flight.session import Session
 
 #: aircraft -> (its manual, its own take-off chart files in reference/, ``harness.io.manual_chart``'s format):
 #: an aircraft flown against its own chart is one line here
@@ -152,7 +152,7 @@ def fly_climbs(processes: int | None = None, case_timeout_s: float = CASE_TIMEOU
     """c172m's steady climbs at the climb table's speeds and standard temperatures, sea level to 8000 ft.
 
     One row per table row: the table's rate of climb and c172m's, measured in a climb started in the air
-    through the row's altitude (``harness.sim.climb.measure_climb_from_air``), the table taken at the mean
+    through the row's altitude (``harness.sim.record.climb.measure_climb_from_air``), the table taken at the mean
     height flown (within a few feet of the row's), and both as excess power. Columns:
     ``pressure_altitude_ft``, ``oat_c``, ``climb_kias``, ``measured_at_ft``, ``table_roc_fpm``,
     ``c172m_roc_fpm``, ``c172m_vs_table_pct``, ``table_vy_excess_power_fpm``, ``c172m_vy_excess_power_fpm``
@@ -265,7 +265,7 @@ GROUND_WITH_THRUST = "ground_roll_with_that_thrust_pct"
 
 
 def air_table(cells: pd.DataFrame) -> pd.DataFrame:
-    """Per cell of the 172M sheet, c172m's air segment as an energy budget (``harness.sim.air_segment``;
+    """Per cell of the 172M sheet, c172m's air segment as an energy budget (``harness.sim.record.air_segment``;
     ``cells["_budget"]``, computed once in ``build``).
 
     Columns: ``pressure_altitude_ft``, ``oat_c``, ``chart_air_m``, ``c172m_air_m``, ``energy_gain_m``,

@@ -6,7 +6,7 @@ Each cell of a chart (``harness.io.manual_chart``: pressure altitude, OAT, weigh
 cell's pressure altitude, OAT and weight, the aircraft flying its own profile's technique and flaps. A chart's
 speeds are compared with the profile's, never flown instead of them, and a lift-off speed below the model's
 stall speed is refused (``check_speeds``). ``cell_rows`` puts JSBSim's lift-off and 50 ft distances beside
-the chart's ground roll and total; ``harness.io.chart_page`` shapes the errors as the manual's page.
+the chart's ground roll and total; ``harness.presentation.chart_page`` shapes the errors as the manual's page.
 
 Validation measures; it does not judge: there is no tolerance here (the tests and docs/accuracy.md judge).
 """
@@ -23,14 +23,14 @@ from analytic import registry
 from analytic.aero import stall_speed_mps
 from analytic.atmosphere import G0_MPS2, RHO_SL_KGM3, density_altitude_m, density_kgm3, tas_from_cas_mps
 from analytic.energy import energy_height_gain_m, mean_specific_excess_power_mps
-from harness.io.chart_page import QUANTITIES, chart_pages
 from harness.io.manual_chart import ChartError, read_chart
 from harness.reconcile import matrix
+from harness.reconcile.chart_cells import QUANTITIES, chart_pages
 from harness.reconcile.matrix import Case, CaseResult, run_matrix
 from harness.runner.executor import CASE_TIMEOUT_S
 from harness.sim import units
-from harness.sim.aircraft import get_profile
-from harness.sim.technique import TECHNIQUES, Technique, kias_to_kcas
+from harness.sim.model.aircraft import get_profile
+from harness.sim.model.technique import TECHNIQUES, Technique, kias_to_kcas
 
 if TYPE_CHECKING:
     from harness.runner.worker import Flight
@@ -131,7 +131,7 @@ def profile_technique(aircraft: str, aircraft_root: str | Path | None = None) ->
         return TECHNIQUES[technique]()
     if technique is None or isinstance(technique, Technique):
         return technique
-    from harness.sim.session import Session
+    from harness.sim.flight.session import Session
     with Session(aircraft, aircraft_root=aircraft_root) as session:
         return session.technique if isinstance(session.technique, Technique) else None
 
@@ -180,8 +180,8 @@ def speed_note(cell: Any, technique: Technique | None) -> str:
 def model_stall(aircraft: str, aircraft_root: str | Path | None = None) -> tuple[float, float, float]:
     """``(C_L,max, the flaps it was measured at [deg], the wing area [m^2])`` of the model, for Eq. (14)'s stall
     speed: C_L,max measured in the air at its profile's take-off flaps, elevator neutral
-    (``harness.sim.probe.measure_cl_max``); ValueError where it cannot be measured."""
-    from harness.sim.session import Session
+    (``harness.sim.flight.probe.measure_cl_max``); ValueError where it cannot be measured."""
+    from harness.sim.flight.session import Session
     with Session(aircraft, aircraft_root=aircraft_root) as session:
         cl_max, _, flaps_deg = session.measure_cl_max()
         return float(cl_max), float(flaps_deg), float(session.model.wing_area_m2)
@@ -192,7 +192,7 @@ def check_speeds(aircraft: str, cells: pd.DataFrame, technique: Technique | None
     """Refuse a cell whose lift-off speed lies below the model's stall speed at its weight (ValueError, one line).
 
     The stall speed is Eq. (14)'s, v_S = sqrt(2 m g / (rho_0 S C_L,max)) as a calibrated airspeed, with the
-    C_L,max measured on the model at its profile's take-off flaps (``harness.sim.probe.measure_cl_max``: in
+    C_L,max measured on the model at its profile's take-off flaps (``harness.sim.flight.probe.measure_cl_max``: in
     the air, elevator neutral). Returns how the check went, for the record: "" where the chart gives no
     speeds, or why it could not be made (a model whose C_L,max cannot be measured).
     """
@@ -298,7 +298,7 @@ def cell_rows(cells: pd.DataFrame, results: Sequence[CaseResult], technique: Tec
     """One row per cell: the chart's distances, JSBSim's and their errors [%], the times, the lift-off CAS.
 
     Columns: ``CSV_COLUMNS`` and the cell's SI position (``mass_kg``, ``pressure_altitude_m``,
-    ``density_altitude_m``), which ``harness.io.chart_page`` reads. JSBSim's ground roll is its distance
+    ``density_altitude_m``), which ``harness.presentation.chart_page`` reads. JSBSim's ground roll is its distance
     to lift-off and its total the distance to 50 ft, both from brake release; an error is JSBSim / chart - 1.
     A cell that did not fly is ``status`` "failed" with its reason in ``note`` and no JSBSim numbers.
     The energy check (``analytic.energy``): ``chart_air_fpm``, the mean specific excess power the chart's air
@@ -345,7 +345,7 @@ def _errors(values: pd.Series) -> dict[str, Any]:
 
 
 def summary(rows: pd.DataFrame) -> dict[str, Any]:
-    """Per quantity (``harness.io.chart_page.QUANTITIES``) and weight, and over every weight (``all``): the
+    """Per quantity (``harness.presentation.chart_page.QUANTITIES``) and weight, and over every weight (``all``): the
     worst error (the largest in size, with its sign) and the mean absolute error [%], over the cells flown;
     the cells failed, each with its reason."""
     out: dict[str, Any] = {"cells": int(len(rows)), "cells_failed": int((rows["status"] != "ok").sum())}

@@ -17,7 +17,7 @@ import pandas as pd
 
 from harness.io import output, provenance
 from harness.regression.suite import Group, SuiteError, Tolerance, load_tolerances
-from harness.sim.aircraft import JSBSIM_ROOT, get_profile
+from harness.sim.model.aircraft import JSBSIM_ROOT, get_profile
 
 #: the committed baseline
 DEFAULT_BASELINE = JSBSIM_ROOT / "results" / "baseline"

@@ -14,8 +14,8 @@ from pathlib import Path
 from typing import Any
 
 from harness.sim import units
-from harness.sim.aircraft import JSBSIM_ROOT, get_profile
 from harness.sim.conditions import RUN_KEYS
+from harness.sim.model.aircraft import JSBSIM_ROOT, get_profile
 from harness.studies.grid import parse_spec
 
 DEFAULT_SUITE = JSBSIM_ROOT / "suites" / "nightly.toml"

@@ -9,7 +9,7 @@ import numpy as np
 import pandas as pd
 
 from analytic import LABELS, registry_ids
-from harness.io import figures
+from harness.presentation import figures
 from harness.reconcile import classes
 from harness.report.bands import band
 

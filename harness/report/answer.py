@@ -182,7 +182,7 @@ def add(rep: _Opened, sources: Sequence[tuple[pd.DataFrame, Sequence[str]]], man
     manual = manual_errors_from_row(manual_row) if manual_row is not None and len(manual_row) else None
     rep.answer = table(jsbsim, manual, manual_name)
     rep.answer_sentences = sentences(rep.answer, n_cases)
-    from harness.io import figures
+    from harness.presentation import figures
     rep.figures[FIGURE] = (
         "The answer at a glance: each method's band of distance error to v_LOF, against JSBSim ((b) thick: the "
         f"run's own thrust and polar; (a) thin: the document's propeller) and against {manual_name} (pale).",

@@ -5,7 +5,7 @@ from collections.abc import Iterable
 from typing import TYPE_CHECKING
 
 from analytic import LABELS, METHODS
-from harness.io import figures
+from harness.presentation import figures
 from harness.reconcile.matrix import POH_M
 from harness.report.core import jsbsim_s, method_s
 from harness.report.document_example import EULER_DT_S, EULER_STEPS_S

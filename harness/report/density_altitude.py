@@ -9,7 +9,7 @@ import numpy as np
 import pandas as pd
 
 from analytic import LABELS, atmosphere
-from harness.io import figures
+from harness.presentation import figures
 from harness.report.core import series_column, series_header
 from harness.sim import units
 from harness.studies import whatif

@@ -12,10 +12,10 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from analytic import LABELS, registry
-from harness.io import figures
-from harness.io.chart_page import QUANTITIES
 from harness.io.reference import poh_c172m_figures
+from harness.presentation import figures
 from harness.reconcile import manual, sheets, validate
+from harness.reconcile.chart_cells import QUANTITIES
 from harness.reconcile.manual import (
     STANDARD_OAT_C,
     TAGS,
@@ -218,7 +218,7 @@ def add_sheets(rep: Report, processes: int | None, case_timeout_s: float, aircra
     rep.headers[SHEET_AIR] = AIR_HEADERS
     rep.notes[SHEET_AIR] = (
         "Each run's work of thrust (T cos alpha) and drag along the path, lift-off to 50 ft, against the energy "
-        "height it gained (harness/sim/air_segment.py): 'energy closure' checks the books. The candidates for "
+        "height it gained (harness/sim/record/air_segment.py): 'energy closure' checks the books. The candidates for "
         "missing physics, each as the part of the air distance it moves at first order (an energy gained elsewhere "
         "takes the segment's mean excess power): c172m's ground effect (the lifting-line law, not the document's "
         "Eq. (10): c172m's README), the Eq. (10) law instead, the induced drag of a lift other than the weight "

@@ -10,10 +10,10 @@ from typing import Any
 
 import pandas as pd
 
-from harness.io import figures as plots
 from harness.io import history
 from harness.io.output_units import name_in_units
-from harness.io.render import CSS, html_table, markdown_table
+from harness.presentation import figures as plots
+from harness.presentation.tables import CSS, html_table, markdown_table
 from harness.regression.nightly import Check, case_id, change_pct
 from harness.regression.suite import Group
 

@@ -10,7 +10,7 @@ import pandas as pd
 
 from analytic import registry
 from analytic.registry import registry_ids
-from harness.sim.aircraft import REPO_ROOT
+from harness.sim.model.aircraft import REPO_ROOT
 
 if TYPE_CHECKING:
     from harness.report.core import Report

@@ -8,7 +8,7 @@ from typing import TYPE_CHECKING
 
 from harness.io import output
 from harness.io.output_units import page_table
-from harness.io.render import CSS, html_table, markdown_table, with_headers
+from harness.presentation.tables import CSS, html_table, markdown_table, with_headers
 from harness.report.all_cases import EXPLANATION_HEADERS
 from harness.report.answer import FIGURE, TITLE, shown
 from harness.report.deviations import DEVIATIONS

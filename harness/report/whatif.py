@@ -17,9 +17,9 @@ import numpy as np
 import pandas as pd
 
 from analytic import LABELS, registry
-from harness.io import figures
 from harness.io.output_units import axis_unit
-from harness.io.render import CSS, html_table, markdown_table
+from harness.presentation import figures
+from harness.presentation.tables import CSS, html_table, markdown_table
 from harness.report import answer
 from harness.sim import units
 from harness.studies import spread

@@ -15,12 +15,12 @@ from typing import TYPE_CHECKING, Any
 from harness.runner.executor import CASE_TIMEOUT_S, Executor, LocalExecutor
 from harness.runner.flightplan import current_plan
 from harness.runner.worker import CaseFn, Flight, Spec, describe, fly_case, load_session
-from harness.sim import userscript
-from harness.sim.aircraft import get_profile
-from harness.sim.script_session import check_aircraft
+from harness.sim.flight import userscript
+from harness.sim.flight.script_session import check_aircraft
+from harness.sim.model.aircraft import get_profile
 
 if TYPE_CHECKING:
-    from harness.sim.timehistory import RunResult
+    from harness.sim.record.timehistory import RunResult
 
 
 @dataclass
@@ -88,7 +88,7 @@ def run_batch(aircraft: str | None, cases: Iterable[Mapping[str, Any]], regulato
               script: str | Path | None = None) -> list[CaseOutcome]:
     """Fly every case of ``cases`` (a list of key dicts) on ``aircraft``; outcomes in input order.
 
-    ``script``: a user's own take-off script (``harness.sim.userscript``); ``aircraft`` None takes its.
+    ``script``: a user's own take-off script (``harness.sim.flight.userscript``); ``aircraft`` None takes its.
     """
     cases = [dict(keys) for keys in cases]
     executor = executor_for(aircraft, len(cases), fly_case, processes, rate_hz, root, aircraft_root, case_timeout_s,

@@ -19,7 +19,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from harness.io import cache
-from harness.sim.aircraft import JSBSIM_ROOT, get_profile
+from harness.sim.model.aircraft import JSBSIM_ROOT, get_profile
 
 if TYPE_CHECKING:
     from harness.runner.worker import Spec

@@ -11,12 +11,12 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from harness.sim.script_session import ScriptSession
-from harness.sim.session import Session
+from harness.sim.flight.script_session import ScriptSession
+from harness.sim.flight.session import Session
 
 if TYPE_CHECKING:      # the executor's record; an import at run time would make the leaf depend on it
     from harness.runner.executor import Outcome
-    from harness.sim.timehistory import RunResult
+    from harness.sim.record.timehistory import RunResult
 
 #: a case function: the worker's loaded session and a case's payload (pickled to it), its answer (pickled back)
 CaseFn = Callable[[Session, Any], Any]
@@ -27,7 +27,7 @@ class Spec:
     """What a worker loads: ``load_session``'s arguments.
 
     ``root``: the JSBSim root (None: the project's); ``aircraft_root``: a folder of the user's own aircraft,
-    searched first; ``script``: a user's take-off script (``harness.sim.userscript``), or None for the
+    searched first; ``script``: a user's take-off script (``harness.sim.flight.userscript``), or None for the
     harness's own.
     """
 

@@ -19,8 +19,8 @@ from analytic.validation import require_finite, require_non_negative, require_po
 from analytic.wind import regulatory_wind_mps
 
 if TYPE_CHECKING:
-    from harness.sim.model import ModelParameters
-    from harness.sim.technique import Technique
+    from harness.sim.model.aircraft_xml import ModelParameters
+    from harness.sim.model.technique import Technique
 
 #: the case keys a JSBSim run takes; the rest describe the hand methods' aircraft
 RUN_KEYS = ("mass_kg", "mu", "surface", "headwind_mps", "pressure_altitude_m", "oat_c", "slope_deg", "v_lof_mps")
@@ -67,7 +67,7 @@ def resolve_conditions(keys: dict[str, Any], model: ModelParameters, regulatory_
                        technique: Technique | None = None) -> RunConditions:
     """Case keys -> ``RunConditions``; the model's own figures where a key is not given.
 
-    With a ``technique`` (``harness.sim.technique.Technique``) the speeds follow the mass: the
+    With a ``technique`` (``harness.sim.model.technique.Technique``) the speeds follow the mass: the
     climb-out speed is the manual's speed at 50 ft at this mass; the rotation speed, where the model
     carries one (a calibration, flown at the model's own mass), keeps its fraction of the manual's lift-off speed,
     and where it carries none it is the manual's lift-off speed (the document's v_LOF ~ v_R).

@@ -2,7 +2,7 @@
 
 The recipe of c172m, for any aircraft with a propeller: its base model flies the row's cells (one
 weight, one pressure altitude, the chart's temperatures) with the manual's technique, and three constants
-are fitted on the row alone (``harness.sim.calibration``):
+are fitted on the row alone (``harness.sim.model.calibration``):
 
 1. k_T (``ct_factor``), the installed thrust over the isolated propeller's: a blade-element or table
    propeller neglects the blockage and scrubbing of the cowling and fuselage behind it;
@@ -50,11 +50,11 @@ from analytic.atmosphere import G0_MPS2, RHO_SL_KGM3
 from harness.io.manual_chart import ManualChart
 from harness.reconcile.validate import chart_kcas, model_stall
 from harness.sim import units
-from harness.sim.aircraft import find_aircraft, get_profile, profile_file
-from harness.sim.calibration import Calibration
-from harness.sim.profiles import PROFILE_NAME
-from harness.sim.session import Session
-from harness.sim.technique import Technique
+from harness.sim.flight.session import Session
+from harness.sim.model.aircraft import find_aircraft, get_profile, profile_file
+from harness.sim.model.calibration import Calibration
+from harness.sim.model.profiles import PROFILE_NAME
+from harness.sim.model.technique import Technique
 
 #: the fit's tolerances: c172m's (its targets on the 172M chart's row, docs/accuracy.md), the weights of the minimax
 TOLERANCE_GROUND, TOLERANCE_TOTAL, TOLERANCE_LIFTOFF_KT = 0.03, 0.05, 1.0
@@ -179,7 +179,7 @@ def folder_profile(base: str, chart: ManualChart, speeds: pd.DataFrame | None, a
         t["source"] = str(chart.cells["source"].iloc[0])
     t["flaps_deg"] = flaps
     if airspeed_calibration and "manual" not in t:
-        # a named manual's technique carries its own airspeed calibration (harness.sim.technique)
+        # a named manual's technique carries its own airspeed calibration (harness.sim.model.technique)
         t["airspeed_calibration"] = airspeed_calibration
     prof["calibration"] = {"record": RECORD_NAME}
     return prof
@@ -220,7 +220,7 @@ class Fit:
     aircraft_root: Path
     liftoff_at_row_mps: float
     history: list[tuple[np.ndarray, float]] = field(default_factory=list)
-    #: the pilot kind ([aircraft] pilot): which third constant is fitted (``harness.sim.calibration``)
+    #: the pilot kind ([aircraft] pilot): which third constant is fitted (``harness.sim.model.calibration``)
     pilot: str = "own"
     #: the base engine's power-lapse correction, measured before the fit and flown by every trial
     power_lapse: tuple[tuple[float, float], ...] = ()
@@ -282,7 +282,7 @@ def fly_row(name: str, aircraft_root: str | Path, cal: Calibration, row: Row) ->
 def check_above_stall(name: str, aircraft_root: Path, row: Row, technique: Technique) -> float:
     """The model's stall speed at the row's mass and take-off flaps [m/s CAS]; ValueError where a speed is below it.
 
-    Eq. (14) of the document with the C_L,max measured on the model (``harness.sim.probe.measure_cl_max``) at
+    Eq. (14) of the document with the C_L,max measured on the model (``harness.sim.flight.probe.measure_cl_max``) at
     sea-level density (a calibrated airspeed).
     """
     cl_max, flaps, wing_area_m2 = model_stall(name, aircraft_root)       # harness validate's measure
@@ -448,7 +448,7 @@ def readme_text(rec: Mapping[str, Any]) -> str:
              "way rather than editing it. The folder holds no JSBSim file: the session loads "
              f"{rec['base']['from']}'s `{rec['base']['name']}` ({Path(rec['base']['file']).name}, sha256 "
              f"{rec['base']['sha256'][:12]}, JSBSim {rec['base']['jsbsim_version']}) and applies the constants of "
-             f"`{RECORD_NAME}` on top of it (`harness.sim.calibration`).",
+             f"`{RECORD_NAME}` on top of it (`harness.sim.model.calibration`).",
              "",
              "| constant | value | what it stands for |", "|---|---|---|",
              f"| k_T | {c['ct_factor']:.4f} | {_code(rec['what_they_are']['ct_factor'])} |",
@@ -545,7 +545,7 @@ def resolved(name: str, aircraft_root: Path) -> tuple[Technique, Any]:
     profile = get_profile(name, aircraft_root)
     t = profile.technique
     if not isinstance(t, Technique):
-        from harness.sim.technique import TECHNIQUES
+        from harness.sim.model.technique import TECHNIQUES
         if isinstance(t, str):
             return TECHNIQUES[t](), profile
         raise ValueError(f"{name}: calibrate needs the manual's speeds ([technique] of its profile)")

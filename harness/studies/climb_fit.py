@@ -5,7 +5,7 @@ temperature, flaps up: the excess power (T - D) v / W. Flown with the constants 
 (k_T, v_R, theta_R or q_R) and the engine audit's lapse, the rows at and below the manual's leaning altitude
 (3000 ft: full rich) and the rows above it (leaned for maximum rpm) see different engines, and the table tells
 them apart where the model cannot: JSBSim's piston engine makes as much power at full rich as leaned up to about
-3000 ft, a real one does not (``harness.sim.calibration``, constant 4). So the table determines one constant:
+3000 ft, a real one does not (``harness.sim.model.calibration``, constant 4). So the table determines one constant:
 
 - **y, the leaned gain** (``leaned_gain``), from the rows flown leaned alone: the minimax of their rate-of-climb
   errors [%] over y, a bounded scalar minimisation (Brent's method, ``scipy.optimize.minimize_scalar``).
@@ -32,9 +32,9 @@ from scipy.optimize import minimize_scalar
 
 from harness.reconcile import climb_check
 from harness.sim import units
-from harness.sim.calibration import Calibration
-from harness.sim.climb import AIR_START_BELOW_FT, measure_climb_from_air
-from harness.sim.technique import Technique
+from harness.sim.model.calibration import Calibration
+from harness.sim.model.technique import Technique
+from harness.sim.record.climb import AIR_START_BELOW_FT, measure_climb_from_air
 
 #: y's bounds [-]: from leaning costing a fifth of the power to its gaining 30 %, far beyond any engine's
 BOUNDS = (-0.2, 0.3)
@@ -58,7 +58,7 @@ def fly_rows(name: str, aircraft_root: Path, cal: Calibration, rows: pd.DataFram
     ``roc_error_pct`` as ``harness validate --climb`` gives them, and ``failed`` (why, or ""). A climb that does
     not hold its speed (too little power at a trial's constants) has no rate: NaN, its error ``FAILED_PCT``.
     ``table``: the whole table the rows are of, in which the rate at the height flown is taken (default ``rows``)."""
-    from harness.sim.session import Session
+    from harness.sim.flight.session import Session
     table = rows if table is None else table
     out = []
     with Session(name, aircraft_root=aircraft_root, calibration=cal) as session:

@@ -2,7 +2,7 @@
 
 Three measurements on the base, each a full-throttle static run-up on the brakes at the standard day of a
 pressure altitude (the last step before brake release, once the rpm has settled), and what the recipe does
-with them (``harness.sim.power_lapse`` says why the lapse needs it):
+with them (``harness.sim.model.power_lapse`` says why the lapse needs it):
 
 1. **Power lapse** at best-power mixture (leaned for maximum rpm at every altitude, the mixture of the law and
    of the engine maker's charts): the torque ratio to sea level's against Gagg-Ferrar. Where it departs by
@@ -26,8 +26,9 @@ import numpy as np
 import pandas as pd
 
 from analytic.atmosphere import density_kgm3, isa_temperature_c, pressure_pa
-from harness.sim import power_lapse, units
-from harness.sim.calibration import Calibration
+from harness.sim import units
+from harness.sim.model import power_lapse
+from harness.sim.model.calibration import Calibration
 
 #: the base's lapse is corrected where its torque ratio departs from the law by more than this anywhere [-]
 LAPSE_TOLERANCE = 0.01
@@ -53,7 +54,7 @@ def runup(session: Any, pressure_altitude_m: float, oat_c: float | None = None) 
 
 def _session(name: str, aircraft_root: str | Path | None, calibration: Calibration | None,
              lean_above_m: float | None = None) -> Any:
-    from harness.sim.session import Session
+    from harness.sim.flight.session import Session
     session = Session(name, aircraft_root=aircraft_root, calibration=calibration)
     if lean_above_m is not None:
         session.lean_above_m = lean_above_m
@@ -139,7 +140,7 @@ def mixture_cost(name: str, aircraft_root: str | Path, calibration: Calibration,
             "richening_real_engine": [float(v) for v in 1.0 / np.sqrt(rich["sigma"].to_numpy())],
             "richening_jsbsim": [float(v) for v in np.asarray(pressure_pa(0.0)) / np.asarray(pressure_pa(h_m))],
             "how": "full-throttle static run-up, standard day: torque at full rich over torque at the mixture of "
-                   "maximum rpm (the leaning sweep of harness.sim.leaning at every altitude)"}
+                   "maximum rpm (the leaning sweep of harness.sim.flight.leaning at every altitude)"}
 
 
 def temperature_check(name: str, aircraft_root: str | Path, calibration: Calibration,
@@ -205,7 +206,7 @@ def audit_lines(rec: dict[str, Any]) -> list[str]:
         if lapse.get("corrected"):
             k = lapse["correction"]["factor"]
             done = (f"corrected: k(h_p) {min(k):.3f} to {max(k):.3f} on the indicated power "
-                    f"(`harness.sim.power_lapse`); then within {100 * lapse['result_worst_departure']:.2f} % "
+                    f"(`harness.sim.model.power_lapse`); then within {100 * lapse['result_worst_departure']:.2f} % "
                     f"from sea level to {max(base['pressure_altitude_ft']):.0f} ft")
         else:
             done = f"none: within the {100 * lapse['tolerance']:g} % tolerance"
@@ -221,7 +222,7 @@ def audit_lines(rec: dict[str, Any]) -> list[str]:
         lines.append(
             f"| mixture | full rich over leaned for maximum rpm: {cells} | the manual's technique: full rich up to "
             "3000 ft, leaned for maximum rpm above, on the brakes before the roll and in a climb "
-            "(`harness.sim.leaning`); above about 8500 ft the sweep starts at the richest mixture the engine "
+            "(`harness.sim.flight.leaning`); above about 8500 ft the sweep starts at the richest mixture the engine "
             f"runs on{gain} | the manual's chart note 1; a fixed lever richens a real engine's mixture as "
             f"1/sqrt(sigma), {100 * (mixture['richening_real_engine'][at] - 1):.1f} % at {h[at]:.0f} ft, "
             f"JSBSim's as 1/p, {100 * (mixture['richening_jsbsim'][at] - 1):.1f} % (FGPiston::doFuelFlow); "

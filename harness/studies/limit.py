@@ -30,7 +30,7 @@ from harness.runner.executor import CASE_TIMEOUT_S
 if TYPE_CHECKING:
     from analytic import Takeoff
     from harness.runner.batch import CaseOutcome
-    from harness.sim.timehistory import RunResult
+    from harness.sim.record.timehistory import RunResult
 
 TOLERANCE = 1e-3          # of the available distance
 EVENTS = {"liftoff": "liftoff", "50ft": "screen_50ft"}

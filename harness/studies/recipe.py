@@ -19,8 +19,8 @@ import pandas as pd
 
 from analytic.atmosphere import G0_MPS2, RHO_SL_KGM3, isa_temperature_c
 from harness.sim import units
-from harness.sim.calibration import Calibration
-from harness.sim.leaning import LEAN_ABOVE_M
+from harness.sim.flight.leaning import LEAN_ABOVE_M
+from harness.sim.model.calibration import Calibration
 from harness.studies import calibrate as cal
 from harness.studies import engine_audit
 
@@ -64,8 +64,8 @@ def rotation_attitudes_deg(name: str, root: Path, masses_kg: list[float],
     lift-off speed, C_L = 2 m g / (rho_0 S v^2), Eq. (14): at the row's weight the fit's start for theta_R, which
     the fit then moves; between the manual's weights, the shift of theta_R by weight (not fitted).
     """
-    from harness.sim.probe import alpha_for_cl
-    from harness.sim.session import Session
+    from harness.sim.flight.probe import alpha_for_cl
+    from harness.sim.flight.session import Session
     with Session(name, aircraft_root=root) as session:
         alpha, cl, _ = session.lift_curve()
         wing_area_m2 = session.model.wing_area_m2
@@ -81,11 +81,11 @@ def climb_attitude_deg(name: str, root: Path, mass_kg: float, v_screen_cas_mps: 
     speed hold: at a climb attitude the model cannot hold at the 50 ft speed, it reaches the screen some
     knots fast and spends the energy of those knots on the way (c172r: 64 KCAS at 50 ft for the manual's
     60.6). The pilot of a manual's short-field take-off flies the attitude of that speed: measured here as
-    the mean attitude of the model's own steady climb at it (``harness.sim.climb.measure_climb``, 100 to
+    the mean attitude of the model's own steady climb at it (``harness.sim.record.climb.measure_climb``, 100 to
     650 ft), at the row's weight and pressure altitude, standard temperature, with ``calibration``. Not fitted.
     """
-    from harness.sim.climb import measure_climb
-    from harness.sim.session import Session
+    from harness.sim.flight.session import Session
+    from harness.sim.record.climb import measure_climb
     with Session(name, aircraft_root=root, calibration=calibration) as session:
         m = measure_climb(session, pressure_altitude_m, float(isa_temperature_c(pressure_altitude_m)),
                           v_screen_cas_mps, mass_kg=mass_kg)
@@ -109,7 +109,7 @@ def calibrate(base: str, chart_path: str | Path, name: str, *, out: str | Path |
     command prints as it goes (the row, the derived attitudes); ``progress`` every evaluation of the fit.
     """
     from harness.io.manual_chart import read_chart
-    from harness.sim.aircraft import check_name, find_aircraft, get_profile
+    from harness.sim.model.aircraft import check_name, find_aircraft, get_profile
     from harness.sim.paths import JSBSIM_ROOT
     check_name(name, "--name")
     find_aircraft(base, aircraft_root, field="--base")

@@ -32,14 +32,14 @@ from harness.reconcile.compare import MatchedInputs, document_inputs, matched_ca
 from harness.runner.batch import executor_for
 from harness.runner.executor import CASE_TIMEOUT_S
 from harness.runner.worker import Flight, Spec
-from harness.sim.aircraft import JSBSIM_ROOT, get_profile
 from harness.sim.conditions import V_ROTATE_DOCUMENT_MPS
+from harness.sim.model.aircraft import JSBSIM_ROOT, get_profile
 from harness.studies.grid import GridCase, grid_cases
 
 if TYPE_CHECKING:
     from analytic import Takeoff
-    from harness.sim.session import Session
-    from harness.sim.timehistory import RunResult
+    from harness.sim.flight.session import Session
+    from harness.sim.record.timehistory import RunResult
 
 PROGRESS_AFTER_S = 3.0   # the bar shows only once a grid has run this long
 #: cases reconciled at once: the hand methods' fixed cost of a call (~0.1 s) spread thin enough (0.8 ms a

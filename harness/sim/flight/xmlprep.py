@@ -14,13 +14,13 @@ from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from harness.sim import userscript
-from harness.sim.calibration import Calibration, calibrated_propellers
-from harness.sim.climb import CLIMB_RUN_LIMIT_S
 from harness.sim.conditions import LEAN_RUNUP_LIMIT_S, T_LIMIT_S
+from harness.sim.flight import userscript
+from harness.sim.model.calibration import Calibration, calibrated_propellers
+from harness.sim.record.climb import CLIMB_RUN_LIMIT_S
 
 if TYPE_CHECKING:
-    from harness.sim.model import Engine
+    from harness.sim.model.aircraft_xml import Engine
 
 #: the levers the script sets for engine 0, repeated for every other engine
 ENGINE_LEVERS = ("fcs/throttle-cmd-norm", "fcs/mixture-cmd-norm", "fcs/advance-cmd-norm")
@@ -42,7 +42,7 @@ def without_output(package_dir: Path, name: str, sandbox: Path, outputs_to: Path
     ``model``: the model file's name where the folder flies another aircraft's model (a calibrated
     folder's ``[aircraft] base``; default ``name``). Its sibling folders are linked beside it, so that
     a project model's ``file="../c172_roll/..."`` resolves. ``calibration``: its thrust factor is
-    written into sandbox copies of the model's propellers (``harness.sim.calibration``), the engine
+    written into sandbox copies of the model's propellers (``harness.sim.model.calibration``), the engine
     files being looked up in the model's folder, then in ``engine_dir``; the session then flies from the
     sandbox's engine folder (``calibrated_engine_dir``), which links every file of ``engine_dir`` beside them.
     """
@@ -116,7 +116,7 @@ def takeoff_script(script: Path, aircraft: str, initialize: str | None, engines:
     time is pushed past the harness's own limits (a run-up of minutes while leaning, the roll, then
     the climb), so that they, not the script, end a run. ``engines``: the model's
     (``AircraftXml.engines``), each ``(kind, ...)``. ``carried``: control -> the host properties a
-    component of the model computes it from (``harness.sim.hostprops``), which get its settings too.
+    component of the model computes it from (``harness.sim.flight.hostprops``), which get its settings too.
     """
     try:
         tree = ET.parse(script)

@@ -2,7 +2,7 @@
 
 A tail-dragger stands on two main wheels ahead of its centre of gravity and a tail wheel (or
 skid) aft of it; a tricycle on a nose wheel ahead and its mains aft. Which one a model has is
-read from the wheels' locations in the structural frame (``harness.sim.model.Contact``: x aft,
+read from the wheels' locations in the structural frame (``harness.sim.model.aircraft_xml.Contact``: x aft,
 y right, z up, inches) and the loaded CG's x, never typed per aircraft.
 
 The three-point attitude is the pitch at which the mains and the tail wheel touch together: a
@@ -18,7 +18,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from harness.sim.model import Contact
+from harness.sim.model.aircraft_xml import Contact
 
 #: the attitude a tail-dragger's pilot raises the tail to in the roll [deg]: the structural frame's x axis
 #: (the fuselage datum, in which JSBSim's body axes and the contact points are given) level
@@ -73,7 +73,7 @@ def resting_contacts(contacts: Sequence[Contact], tolerance_in: float = 0.5) -> 
     """The BOGEY contacts an aircraft can stand on, from the file alone: those on the lower convex hull of
     the side view (x aft, z up) [in], within ``tolerance_in`` of it.
 
-    A run finds its wheels as the contacts that carry weight at rest (``harness.sim.session``); the files
+    A run finds its wheels as the contacts that carry weight at rest (``harness.sim.flight.session``); the files
     alone cannot say that, but a contact above the line between two others (a wing tip, a canopy, the top
     of the tail, as Camel's file has them, all of type BOGEY) can never touch the runway first.
     """

@@ -51,7 +51,7 @@ AUDIT_ALTITUDES_FT = (0.0, 1000.0, 2000.0, 3000.0, 4000.0, 6000.0, 8000.0, 10000
 #: the property the base engine's ISFC (as loaded) is declared in, and the correction's factor
 BASE_BSFC = "propulsion/lapse/bsfc-base-lbs_hphr"
 FACTOR = "propulsion/lapse/power-factor"
-#: a calibration's leaned gain y (``harness.sim.calibration``) and whether the technique has leaned the engine
+#: a calibration's leaned gain y (``harness.sim.model.calibration``) and whether the technique has leaned the engine
 #: (1) or flies it full rich (0): the session sets it before each flight
 LEANED_GAIN = "propulsion/lapse/leaned-gain"
 LEANED = "propulsion/lapse/leaned"

@@ -20,14 +20,15 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from harness.sim import units, userscript
+from harness.sim import units
 from harness.sim.conditions import S_LIMIT_M, T_LIMIT_S
-from harness.sim.timehistory import CHANNELS, ENGINE_POWER, ENGINE_RPM, LATCHED, RECORD_HZ
+from harness.sim.flight import userscript
+from harness.sim.record.timehistory import CHANNELS, ENGINE_POWER, ENGINE_RPM, LATCHED, RECORD_HZ
 
 if TYPE_CHECKING:
     import jsbsim
 
-    from harness.sim.model import AircraftXml
+    from harness.sim.model.aircraft_xml import AircraftXml
 
 
 def property_node(pm: jsbsim.FGPropertyManager, name: str) -> jsbsim.FGPropertyNode:
@@ -53,7 +54,7 @@ class Recorder:
     Parameters
     ----------
     fdm : the loaded FDM (after its first ``run_ic``)
-    xml : the model's contacts and engines (``harness.sim.model.read_xml``)
+    xml : the model's contacts and engines (``harness.sim.model.aircraft_xml.read_xml``)
     document_aero : the model carries the document's polar (c172_roll): its channels are recorded
     rate_hz : the integration rate [Hz]
     """

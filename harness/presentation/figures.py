@@ -20,8 +20,8 @@ import numpy as np
 
 from analytic import euler, ode_reference
 from analytic.methods import ode_time_history
-from harness.io.chart_page import chart_error_map_figure, subplots
 from harness.io.output_units import axis_unit, unit_suffix
+from harness.presentation.chart_page import chart_error_map_figure, subplots
 from harness.sim import units
 
 if TYPE_CHECKING:
@@ -30,7 +30,7 @@ if TYPE_CHECKING:
     from numpy.typing import NDArray
 
     from analytic import Takeoff
-    from harness.sim.timehistory import RunResult
+    from harness.sim.record.timehistory import RunResult
 
 EVENT_STYLE = {"v_lof_crossing": ("v_LOF crossing", "tab:red"), "nose_off": ("nose-off", "tab:purple"),
                "liftoff": ("lift-off", "tab:green"), "screen_50ft": ("50 ft", "tab:gray")}
@@ -69,7 +69,7 @@ def png_text_size(png: bytes) -> tuple[int, float, float]:
     width = struct.unpack(">I", png[16:20])[0]
     at = png.find(b"tEXt" + TEXT_KEY + b"\0")
     if at < 0:
-        raise ValueError("not a figure of harness.io.figures (no smallest-text-pt chunk)")
+        raise ValueError("not a figure of harness.presentation.figures (no smallest-text-pt chunk)")
     length = struct.unpack(">I", png[at - 4:at])[0]
     smallest = float(png[at + 4 + len(TEXT_KEY) + 1:at + 4 + length])
     shown_px = smallest * DPI / 72.0 * min(1.0, SHOWN_WIDTH_PX / width)
@@ -626,7 +626,7 @@ def chart_error_maps(cells: pd.DataFrame, title: str) -> bytes:
     """One aircraft's errors against its manual's chart as the manual's page: a heatmap per weight and quantity
     (ground roll, total over 50 ft), pressure altitude down, OAT across, each on its own scale centred on 0.
 
-    ``cells`` is ``harness.reconcile.validate.cell_rows``'s frame; the panels are ``harness.io.chart_page``'s.
+    ``cells`` is ``harness.reconcile.validate.cell_rows``'s frame; the panels are ``harness.presentation.chart_page``'s.
     """
     return _png(chart_error_map_figure(cells, title))
 

@@ -1,4 +1,4 @@
-"""A session on a user's own take-off script (``--script``), flown as written (``harness.sim.userscript``).
+"""A session on a user's own take-off script (``--script``), flown as written (``harness.sim.flight.userscript``).
 
 The script brings its aircraft, IC, events and pilot: nothing of the profile's pilot, technique or
 settings is added, and every run loads the script afresh, so that each starts from the script's load
@@ -15,14 +15,15 @@ import jsbsim
 import numpy as np
 
 from analytic import atmosphere
-from harness.sim import hostprops, units, userscript
-from harness.sim.aircraft import find_aircraft
-from harness.sim.apply_case import apply_mass_and_friction
+from harness.sim import units
 from harness.sim.conditions import CLIMB_LIMIT_S, RunConditions, resolve_conditions
-from harness.sim.quiet import quiet_stdout
-from harness.sim.session import ModelPaths, Session
-from harness.sim.timehistory import LATCHED, RunResult, to_timehistory
-from harness.sim.userscript import UserScript
+from harness.sim.flight import hostprops, userscript
+from harness.sim.flight.apply_case import apply_mass_and_friction
+from harness.sim.flight.quiet import quiet_stdout
+from harness.sim.flight.session import ModelPaths, Session
+from harness.sim.flight.userscript import UserScript
+from harness.sim.model.aircraft import find_aircraft
+from harness.sim.record.timehistory import LATCHED, RunResult, to_timehistory
 
 #: FGFDMExec::ResetToInitialConditions's mode bits
 START_NEW_OUTPUT, DONT_EXECUTE_RUN_IC = 1, 2

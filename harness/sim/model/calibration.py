@@ -25,7 +25,7 @@ on, ``[calibration]`` holds them); a session applies them when it loads the base
    weight.
 
 Besides the constants, a calibration carries the base engine's power-lapse correction (``power_lapse``,
-``harness.sim.power_lapse``): measured on the base before the fit, not fitted. Where the manual's climb table is
+``harness.sim.model.power_lapse``): measured on the base before the fit, not fitted. Where the manual's climb table is
 given (``harness calibrate --climb``), a fourth constant is fitted on it alone:
 
 4. ``leaned_gain`` y, the power that leaning for maximum rpm gains over full rich: JSBSim's piston engine makes
@@ -33,7 +33,7 @@ given (``harness calibrate --climb``), a fourth constant is fitted on it alone:
    real engine's full-rich mixture, set rich for detonation and cooling margin, costs a few per cent. The
    manual's technique flies full rich up to 3000 ft and leaned above, so its climb table steps at that altitude,
    and the take-off row (full rich at sea level) cannot see it. Applied on the indicated power of an engine the
-   technique has leaned (``harness.sim.power_lapse``): 1 + y there, 1 at full rich.
+   technique has leaned (``harness.sim.model.power_lapse``): 1 + y there, 1 at full rich.
 
 This module only shapes the XML (no JSBSim): ``calibrated_propellers`` rewrites an aircraft tree.
 """
@@ -69,7 +69,7 @@ class Calibration:
         to theta_R at that mass (linear between, the ends held): the model's lift-curve attitude at the manual's
         lift-off speed there over its attitude at ``v_rotate_mass_kg``; () for theta_R at every mass
     power_lapse : the base engine's full-throttle power correction k(h_p) to Gagg-Ferrar, pairs of (pressure
-        altitude [m], factor [-]) rising in altitude, or () for none (``harness.sim.power_lapse``)
+        altitude [m], factor [-]) rising in altitude, or () for none (``harness.sim.model.power_lapse``)
     leaned_gain : y, the leaned engine's indicated power over the full-rich engine's, minus 1: fitted on the
         manual's climb table (``harness calibrate --climb``), else 0 [-]
     record : the calibration record (JSON) the constants come from, or None (a fit's trial)
@@ -95,7 +95,7 @@ class Calibration:
             if not low <= value <= high:
                 raise ValueError(f"calibration {name}: {value!r} lies outside [{low:g}, {high:g}]")
         if self.power_lapse:
-            from harness.sim.power_lapse import check_table
+            from harness.sim.model.power_lapse import check_table
             check_table([h for h, _ in self.power_lapse], [k for _, k in self.power_lapse])
 
 

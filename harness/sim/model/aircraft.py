@@ -8,7 +8,7 @@ installed package (never copied) as independent second opinions. All fly
 What a profile holds is only what the model files cannot say: which point mass takes
 a change of take-off mass, where the wheels touch at the start, and the gains of the
 script's pitch pilot for aircraft without pilot aids of their own. Everything physical
-(mass, S, b, mu, aerodynamics) is read from the loaded model (``harness.sim.model``).
+(mass, S, b, mu, aerodynamics) is read from the loaded model (``harness.sim.model.aircraft_xml``).
 """
 import re
 import xml.etree.ElementTree as ET
@@ -19,11 +19,11 @@ from typing import Any
 import numpy as np
 
 from harness.sim import units
-from harness.sim.airframe import runway_refusal, wheel_points
-from harness.sim.calibration import Calibration
+from harness.sim.model.airframe import runway_refusal, wheel_points
+from harness.sim.model.calibration import Calibration
+from harness.sim.model.profiles import PROFILE_NAME, ProfileError, read_profile
+from harness.sim.model.technique import TECHNIQUES, StallRatios, Technique, document_stall_ratios, kias_to_kcas
 from harness.sim.paths import JSBSIM_ROOT, package_root
-from harness.sim.profiles import PROFILE_NAME, ProfileError, read_profile
-from harness.sim.technique import TECHNIQUES, StallRatios, Technique, document_stall_ratios, kias_to_kcas
 
 REPO_ROOT = JSBSIM_ROOT       # in a checkout the two are one (the repo root is the JSBSim root)
 #: the one default aircraft of every command and of the public API: the calibrated 172M
@@ -45,7 +45,7 @@ def runway_ic_path(root: str | Path | None = None) -> Path:
 
 @dataclass(frozen=True)
 class AircraftProfile:
-    """How the harness flies one JSBSim aircraft: its profile file, resolved (``harness.sim.profiles``).
+    """How the harness flies one JSBSim aircraft: its profile file, resolved (``harness.sim.model.profiles``).
 
     Parameters
     ----------
@@ -65,7 +65,7 @@ class AircraftProfile:
     wing : "high" or "low" (the profile's word: the model files do not say it), or None
     script_parameters : ``takeoff/*`` properties of the script's generic pilot from the file
     technique : the flight manual's take-off technique the pilot flies: a name of
-        ``harness.sim.technique.TECHNIQUES`` (flaps, lift-off and 50 ft speeds by weight), a
+        ``harness.sim.model.technique.TECHNIQUES`` (flaps, lift-off and 50 ft speeds by weight), a
         ``Technique`` from the profile's own speeds, or None
     flap_cmd_norm : the take-off flaps as the model's ``fcs/flap-cmd-norm`` (0 for flaps up)
     document_aero : True if the model's roll aerodynamics are the document's form (its files
@@ -75,7 +75,7 @@ class AircraftProfile:
         full, and where the brakes do not hold the aircraft at full power, idle (the run says so)
     base : the JSBSim aircraft a calibrated folder flies (its ``[aircraft] base``), or None: the folder's own
         ``NAME.xml``; ``aircraft_dir`` and ``model_file`` are then the base's
-    calibration : the constants applied on top of the base (``harness.sim.calibration``), or None
+    calibration : the constants applied on top of the base (``harness.sim.model.calibration``), or None
     temperature_correction : "lycoming": the project's correction of the engine's power for temperature added
         to a base model that lacks it (``xmlprep.add_system``), or None
     """
@@ -211,7 +211,7 @@ def _check_folder(aircraft_dir: Path, name: str) -> None:
 
 
 def _check_kind(aircraft_dir: Path, name: str, jsbsim_root: Path) -> None:
-    """A flying machine that does not take off by a ground roll (``harness.sim.airframe``) is refused here."""
+    """A flying machine that does not take off by a ground roll (``harness.sim.model.airframe``) is refused here."""
     reason = runway_refusal(aircraft_dir / f"{name}.xml", jsbsim_root)
     if reason:
         raise ValueError(f"aircraft {name} {reason}")
@@ -310,7 +310,7 @@ def get_profile(name: str, aircraft_root: str | Path | None = None, root: str | 
 def _base_and_calibration(name: str, folder: Path, path: Path | None, data: dict[str, dict[str, Any]],
                           aircraft_root: str | Path | None, root: str | Path | None
                           ) -> tuple[str | None, Calibration | None]:
-    """A calibrated folder's base aircraft and the constants of its record (``harness.sim.calibration``)."""
+    """A calibrated folder's base aircraft and the constants of its record (``harness.sim.model.calibration``)."""
     base = data["aircraft"].get("base")
     record = data.get("calibration", {}).get("record")
     if _calibrated(folder) and base is None:

@@ -19,7 +19,7 @@ from pathlib import Path
 import numpy as np
 
 from harness.sim import units
-from harness.sim.model import _find, _parse, included_files
+from harness.sim.model.aircraft_xml import _find, _parse, included_files
 
 #: inches per unit of a JSBSim ``<location>``
 #: pounds per unit of a JSBSim weight
@@ -92,7 +92,7 @@ def thrusters(path: Path, jsbsim_root: Path, propulsion: ET.Element | None) -> l
     """Every engine of the ``<propulsion>`` section, its kinds read from its files."""
     if propulsion is None:
         return []
-    from harness.sim.model import engine_folders
+    from harness.sim.model.aircraft_xml import engine_folders
     folders = engine_folders(path.parent, jsbsim_root)
     out = []
     for engine in propulsion.findall("engine"):

@@ -19,7 +19,7 @@ The neutral value is 0 (a switch not thrown, a force not applied, wings not fold
 - a property from which a component computes a control the harness sets (fokker50's EEC writes
   ``fcs/throttle-cmd-norm`` = multiplier x host throttle, every step, over what the script set):
   the harness's setting of that control is written into the host property as well
-  (``HostProperty.carries``; ``harness.sim.xmlprep.mirror_controls``), so that the harness's throttle
+  (``HostProperty.carries``; ``harness.sim.flight.xmlprep.mirror_controls``), so that the harness's throttle
   drives the model as its host's would. Its value until the script first sets it is 0.
 """
 from __future__ import annotations
@@ -33,7 +33,7 @@ from pathlib import Path
 
 import jsbsim
 
-from harness.sim.model import included_files
+from harness.sim.model.aircraft_xml import included_files
 
 #: a property path: segments of letters, digits, ``_-.`` and an optional index, joined by "/", at least two
 _SEGMENT = r"[A-Za-z_](?:[\w\-.]*[\w\-])?(?:\[\d+\])?"
@@ -145,7 +145,7 @@ def _model_reads(aircraft_file: Path, jsbsim_root: Path, mtime_ns: int) -> Reads
 
 
 def model_reads(aircraft_file: str | Path, jsbsim_root: str | Path) -> Reads:
-    """``reads`` of an aircraft file and every file it includes (``harness.sim.model.included_files``)."""
+    """``reads`` of an aircraft file and every file it includes (``harness.sim.model.aircraft_xml.included_files``)."""
     path = Path(aircraft_file)
     return _model_reads(path, Path(jsbsim_root), path.stat().st_mtime_ns)
 

@@ -17,7 +17,7 @@ from harness.sim import units
 if TYPE_CHECKING:
     import jsbsim
 
-    from harness.sim.aircraft import AircraftProfile
+    from harness.sim.model.aircraft import AircraftProfile
 
 #: [lb]: a mass given to the gram may round past the last station's capacity
 ROUNDING_LBS = 0.01

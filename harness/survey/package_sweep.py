@@ -7,7 +7,7 @@ What is flown is decided from the package's files, never typed by hand:
   The others are listed with the reason (``Skipped``).
 - **class**, in this order:
 
-  1. *tail-dragger* (whatever the engines): ``harness.sim.gear.tail_dragger``, the rule the harness flies
+  1. *tail-dragger* (whatever the engines): ``harness.sim.model.gear.tail_dragger``, the rule the harness flies
      its tail-dragger technique by, on the file's BOGEY contacts and the empty CG of ``<mass_balance>``:
      exactly one contact aft of the CG (the tail wheel or skid), the others ahead of it on either side of
      the centre line (the main wheels). A tricycle's main wheels are aft of the CG.
@@ -20,7 +20,7 @@ What is flown is decided from the package's files, never typed by hand:
      t6texan2 are modelled as turbines with direct thrust, so here they are jets.
 - **take-off scripts**: a ``scripts/*.xml`` ``<runscript>`` whose aircraft is one of the flown aircraft,
   whose initial condition starts on the ground (its height above the terrain at most
-  ``harness.sim.userscript.AIRBORNE_START_M``, the harness's own bound of an air start: v1's
+  ``harness.sim.flight.userscript.AIRBORNE_START_M``, the harness's own bound of an air start: v1's
   ``altitude`` and ``altitudeAGL`` are heights above the terrain, ``altitudeMSL`` less ``elevation``;
   v2's ``<position>`` the same) and that gives throttle (an event ``<set>`` of
   ``fcs/throttle-cmd-norm...`` to a value above 0).
@@ -53,12 +53,12 @@ import pandas as pd
 
 from harness.io import output
 from harness.sim import units
-from harness.sim.aircraft import PACKAGE_ROOT
-from harness.sim.airframe import ENGINE_KINDS, section
-from harness.sim.gear import resting_contacts, tail_dragger
-from harness.sim.model import included_files, location_in, read_xml
+from harness.sim.flight.userscript import AIRBORNE_START_M
+from harness.sim.model.aircraft import PACKAGE_ROOT
+from harness.sim.model.aircraft_xml import included_files, location_in, read_xml
+from harness.sim.model.airframe import ENGINE_KINDS, section
+from harness.sim.model.gear import resting_contacts, tail_dragger
 from harness.sim.paths import JSBSIM_ROOT
-from harness.sim.userscript import AIRBORNE_START_M
 
 #: (b)'s matched ODE within this of JSBSim's v_LOF crossing reconciles a run (docs/aircraft.md) [%]
 TOLERANCE_PCT = 1.0
@@ -186,7 +186,7 @@ def read_aircraft(folder: Path, root: Path = PACKAGE_ROOT) -> Flight | Skipped:
         return Skipped(name, f"its files do not load ({str(exc).replace(str(root) + '/', '')})")
     assert gear is not None
     cg_x_in = _cg_x_in(section(xml, included, "mass_balance"))
-    # the harness's own rule (harness.sim.gear), on the contacts it can stand on and the file's empty CG
+    # the harness's own rule (harness.sim.model.gear), on the contacts it can stand on and the file's empty CG
     contacts = resting_contacts(read_xml(main, root).contacts)
     tail = cg_x_in is not None and tail_dragger(contacts, cg_x_in) is not None
     return Flight("aircraft", name, name, "tail-dragger" if tail else engine_class(engines), _engines_text(engines))
@@ -428,7 +428,7 @@ def render(frame: pd.DataFrame, no_aircraft: Iterable[Skipped], no_scripts: Iter
 # ----------------------------------------------------------------------------------------- command line
 
 def main(argv: Sequence[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(prog="python -m harness.regression.package_sweep",
+    parser = argparse.ArgumentParser(prog="python -m harness.survey.package_sweep",
                                      description="every jsbsim package aircraft and take-off script through "
                                                  "harness compare, as a table")
     parser.add_argument("--out", default="results/package", help="folder of the runs' files (DIR/NAME)")

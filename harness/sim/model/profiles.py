@@ -3,7 +3,7 @@
 A profile says how the harness flies one JSBSim aircraft in the take-off script: its take-off
 flaps and speeds (a manual's technique), the point masses that take a change of mass, its
 empty mass and MTOW, and the pilot's gains where the script's generic pilot will not do.
-Everything else is read from the model or measured on it (``harness.sim.aircraft``): the wheels'
+Everything else is read from the model or measured on it (``harness.sim.model.aircraft``): the wheels'
 start height from the gear's contact points, the senses of rudder and nose-wheel steering by a
 short probe, the generic pitch gains scaled by the model's inertia and wing.
 
@@ -64,7 +64,7 @@ AIRCRAFT_KEYS: dict[str, KeySpec] = {
 }
 #: [technique]
 TECHNIQUE_KEYS: dict[str, KeySpec] = {
-    "manual": ("str", None, "a flight manual's technique by name (harness.sim.technique.TECHNIQUES), "
+    "manual": ("str", None, "a flight manual's technique by name (harness.sim.model.technique.TECHNIQUES), "
                             "or give liftoff and at_50ft"),
     "flaps_cmd_norm": ("fraction", None, "take-off flaps as the model's fcs/flap-cmd-norm"),
     "flaps_deg": ("number", None, "the take-off flaps the manual's speeds are for (documentation)"),
@@ -100,7 +100,7 @@ PILOT_KEYS: dict[str, KeySpec] = {
     "rudder_sense": ("sense", None, "+1 if a positive fcs/rudder-cmd-norm yaws the nose right (default: probed)"),
     "steer_sense": ("sense", None, "+1 if a positive fcs/steer-cmd-norm yaws the nose right (default: probed)"),
 }
-#: [calibration]: the constants ``harness calibrate`` fitted (harness.sim.calibration), kept in its record
+#: [calibration]: the constants ``harness calibrate`` fitted (harness.sim.model.calibration), kept in its record
 CALIBRATION_KEYS: dict[str, KeySpec] = {
     "record": ("str", None, "the calibration record beside the profile (JSON written by harness calibrate): the "
                             "thrust factor, rotation speed and pitch rate (or rotation attitude) applied on top of "

@@ -24,9 +24,10 @@ from pathlib import Path
 import jsbsim
 import numpy as np
 
-from harness.sim import hostprops, units
-from harness.sim.hostprops import HostProperty
-from harness.sim.quiet import quiet_stdout
+from harness.sim import units
+from harness.sim.flight import hostprops
+from harness.sim.flight.hostprops import HostProperty
+from harness.sim.flight.quiet import quiet_stdout
 
 #: the folders JSBSim loads a model from: its root, the aircraft folder's parent, engines, systems
 ModelPaths = tuple[Path, Path, Path, Path]
@@ -57,7 +58,7 @@ def start_height_ft(fdm: jsbsim.FGFDMExec, units_index: Iterable[int]) -> float:
 def _model_alone(paths: ModelPaths, name: str, purpose: str,
                  controls: Iterable[str] = ()) -> tuple[jsbsim.FGFDMExec, dict[str, HostProperty]]:
     """A fresh FDM of the model alone, no script, no output (``paths``: root, aircraft, engine, systems folders),
-    and the host properties it reads, defined (``harness.sim.hostprops``; ``controls``: what the probe sets)."""
+    and the host properties it reads, defined (``harness.sim.flight.hostprops``; ``controls``: what the probe sets)."""
     root, aircraft_path, engine_path, systems_path = paths
     with quiet_stdout():
         fdm = jsbsim.FGFDMExec(str(root))

@@ -124,7 +124,7 @@ class StallRatios:
     For a model whose manual's speeds it cannot fly (its C_L,max is below the real aircraft's)
     or that has no manual: the lift-off and 50 ft speeds are ``liftoff`` and ``screen`` times
     the stall speed of Eq. (14) at the take-off mass, with the model's C_L,max at the take-off
-    flaps (``harness.sim.probe.measure_cl_max``) and sea-level density (a calibrated airspeed).
+    flaps (``harness.sim.flight.probe.measure_cl_max``) and sea-level density (a calibrated airspeed).
     """
 
     liftoff: float

@@ -1,15 +1,15 @@
 """One loaded JSBSim aircraft that flies ``scripts/takeoff.xml`` case after case.
 
 A ``Session`` loads the model once (``load_fdm``): the XML prepared in its sandbox
-(``harness.sim.xmlprep``), and what the profile does not type measured on the model
-(``harness.sim.probe``). Each ``run`` resets it to the initial conditions, puts the case in
-(``harness.sim.apply_case``: the mass through the stations of ``harness.sim.stations``, the
+(``harness.sim.flight.xmlprep``), and what the profile does not type measured on the model
+(``harness.sim.flight.probe``). Each ``run`` resets it to the initial conditions, puts the case in
+(``harness.sim.flight.apply_case``: the mass through the stations of ``harness.sim.flight.stations``, the
 surface, wind, runway elevation and temperature, slope, rotation speed), flies it
-(``harness.sim.recorder``) and returns the time history in SI with the take-off events
-(``harness.sim.timehistory``). What the model reads from its simulator host is defined at load
-(``harness.sim.hostprops``), and what JSBSim prints goes into the run's log (``harness.sim.quiet``),
+(``harness.sim.flight.recorder``) and returns the time history in SI with the take-off events
+(``harness.sim.record.timehistory``). What the model reads from its simulator host is defined at load
+(``harness.sim.flight.hostprops``), and what JSBSim prints goes into the run's log (``harness.sim.flight.quiet``),
 not the terminal. A user's own script has a session of its own
-(``harness.sim.script_session``). JSBSim's units are converted in these modules only, through
+(``harness.sim.flight.script_session``). JSBSim's units are converted in these modules only, through
 ``harness.sim.units``.
 """
 from __future__ import annotations
@@ -23,17 +23,13 @@ from typing import TYPE_CHECKING, Any
 import jsbsim
 import numpy as np
 
-from harness.sim import hostprops, power_lapse, units
-from harness.sim.aircraft import JSBSIM_ROOT, PACKAGE_ROOT, get_profile, runway_ic_path, script_path
-from harness.sim.airframe import keel_only
-from harness.sim.apply_case import apply_case, check_applied, set_atmosphere
-from harness.sim.calibration import RATE_PROPERTY, THETA_PROPERTY, Calibration
+from harness.sim import units
 from harness.sim.conditions import CLIMB_LIMIT_S, V_ROTATE_DOCUMENT_MPS, RunConditions, resolve_conditions
-from harness.sim.gear import THETA_TAIL_UP_DEG, tail_dragger
-from harness.sim.hostprops import HostProperty
-from harness.sim.leaning import LEAN_ABOVE_M, lean_for_max_rpm, richest_running_mixture
-from harness.sim.model import ModelParameters, read_xml
-from harness.sim.probe import (
+from harness.sim.flight import hostprops
+from harness.sim.flight.apply_case import apply_case, check_applied, set_atmosphere
+from harness.sim.flight.hostprops import HostProperty
+from harness.sim.flight.leaning import LEAN_ABOVE_M, lean_for_max_rpm, richest_running_mixture
+from harness.sim.flight.probe import (
     GENERIC_PILOT,
     NO_EFFECT_DEGPS,
     PITCH_GAIN_KEYS,
@@ -50,13 +46,11 @@ from harness.sim.probe import (
     start_height_ft,
     wheels_at_rest,
 )
-from harness.sim.quiet import console_to, quiet_stdout, take_log
-from harness.sim.recorder import Recorder
-from harness.sim.stations import MassStations
-from harness.sim.technique import TECHNIQUES, StallRatios, Technique
-from harness.sim.timehistory import HELD_SPEED_MPS, LATCHED, Flown, RunResult, to_timehistory
-from harness.sim.userscript import AIRBORNE_START_M
-from harness.sim.xmlprep import (
+from harness.sim.flight.quiet import console_to, quiet_stdout, take_log
+from harness.sim.flight.recorder import Recorder
+from harness.sim.flight.stations import MassStations
+from harness.sim.flight.userscript import AIRBORNE_START_M
+from harness.sim.flight.xmlprep import (
     add_system,
     calibrated_engine_dir,
     has_system,
@@ -64,9 +58,17 @@ from harness.sim.xmlprep import (
     takeoff_script,
     without_output,
 )
+from harness.sim.model import power_lapse
+from harness.sim.model.aircraft import JSBSIM_ROOT, PACKAGE_ROOT, get_profile, runway_ic_path, script_path
+from harness.sim.model.aircraft_xml import ModelParameters, read_xml
+from harness.sim.model.airframe import keel_only
+from harness.sim.model.calibration import RATE_PROPERTY, THETA_PROPERTY, Calibration
+from harness.sim.model.gear import THETA_TAIL_UP_DEG, tail_dragger
+from harness.sim.model.technique import TECHNIQUES, StallRatios, Technique
+from harness.sim.record.timehistory import HELD_SPEED_MPS, LATCHED, Flown, RunResult, to_timehistory
 
 if TYPE_CHECKING:
-    from harness.sim.userscript import UserScript
+    from harness.sim.flight.userscript import UserScript
 
 #: the tail-dragger technique (scripts/takeoff.xml, "Tail up"): the stick on the brakes and early in the
 #: roll (fully back: elevator -1 is nose up), and the speed from which the pilot raises the tail, as a
@@ -108,7 +110,7 @@ class Session:
 
     Parameters
     ----------
-    aircraft : an aircraft name (``harness.sim.aircraft.find_aircraft``: ``aircraft_root``, the
+    aircraft : an aircraft name (``harness.sim.model.aircraft.find_aircraft``: ``aircraft_root``, the
         project's aircraft, the jsbsim package's)
     rate_hz : integration rate [Hz]; the script's is 120
     root : JSBSim root holding ``aircraft/<name>`` for the project's aircraft (default: the repo)
@@ -126,10 +128,10 @@ class Session:
     #: the take-off script's run-up time [s] as loaded (``takeoff/release-at-sec``); None: a user's script
     _release_at_s: float | None
     #: above this pressure altitude the run-up leans for maximum rpm [m]: the manual's 3000 ft
-    #: (``harness.sim.leaning``); the engine audit sets it to -inf (best power everywhere) or +inf (full rich)
+    #: (``harness.sim.flight.leaning``); the engine audit sets it to -inf (best power everywhere) or +inf (full rich)
     lean_above_m: float = LEAN_ABOVE_M
-    #: a climb that starts in the air (``harness.sim.climb.measure_climb_from_air``): (height above the runway [m],
-    #: calibrated airspeed [m/s]) of the initial condition; None, a take-off from the runway
+    #: a climb that starts in the air (``harness.sim.record.climb.measure_climb_from_air``): (height above the
+    #: runway [m], calibrated airspeed [m/s]) of the initial condition; None, a take-off from the runway
     air_start: tuple[float, float] | None = None
 
     def __init__(self, aircraft: str, rate_hz: float = 120.0, root: str | Path | None = None,
@@ -215,7 +217,7 @@ class Session:
                                                       "over full rich, fitted on the manual's climb table")
             add_system(main, system, declared, before=TEMPERATURE_SYSTEM.removesuffix(".xml") if own else None)
             self.measured["power_lapse"] = (lapse, "the calibration's: the base engine's full-throttle power "
-                                                   "corrected to Gagg-Ferrar (harness.sim.power_lapse)")
+                                                   "corrected to Gagg-Ferrar (harness.sim.model.power_lapse)")
         if temperature:
             add_system(main, self.root / "systems" / TEMPERATURE_SYSTEM, {TEMPERATURE_BSFC: bsfc})
             self.measured["bsfc_std"] = (bsfc, "measured: the base engine's BSFC as loaded, Lycoming's temperature "
@@ -285,7 +287,7 @@ class Session:
 
     def model_paths(self) -> ModelPaths:
         """(JSBSim root, aircraft folder, engine folder, systems folder) the session loads its model from, for
-        a probe of the model alone (``harness.sim.probe``): a package aircraft's own engines and systems."""
+        a probe of the model alone (``harness.sim.flight.probe``): a package aircraft's own engines and systems."""
         root, aircraft_dir = self._load_from
         engine_path, systems_path = root / "engine", root / "systems"
         if self.profile.from_package:
@@ -300,7 +302,7 @@ class Session:
     def _mirror_engines(self, package_engines: Path) -> Path | None:
         """The sandbox's engine folder for a model whose engines or propellers only the package has (a package
         model copied into a folder of one's own), None where the root's hold every one."""
-        from harness.sim.model import engine_files
+        from harness.sim.model.aircraft_xml import engine_files
         if not any(path.parent == package_engines for path in engine_files(self.profile.model_file, self.root)):
             return None
         mirror = self.sandbox / "engine-mirror"
@@ -340,7 +342,7 @@ class Session:
         return fdm, paths
 
     def _reads(self, aircraft_dir: Path) -> hostprops.Reads:
-        """What the model's files read (``harness.sim.hostprops``)."""
+        """What the model's files read (``harness.sim.flight.hostprops``)."""
         return hostprops.model_reads(aircraft_dir / f"{self.profile.name}.xml",
                                      PACKAGE_ROOT if self.profile.from_package else self.root)
 
@@ -435,7 +437,7 @@ class Session:
         wing_area_m2 = fdm["metrics/Sw-sqft"] * units.SQFT_M2
         mass_kg = fdm["inertia/mass-slugs"] * units.SLUG_KG
         how = (f"C_L,max {cl_max:.3f} at alpha {alpha_deg:g} deg, flaps {flaps_deg:g} deg, measured in the air "
-               "(harness.sim.probe.measure_cl_max)")
+               "(harness.sim.flight.probe.measure_cl_max)")
         self.measured["cl_max"] = (cl_max, "measured: " + how)
         return ratios.technique(cl_max, wing_area_m2, flaps_deg, mass_kg, how)
 
@@ -479,7 +481,7 @@ class Session:
         return params
 
     def _tail_dragger_technique(self, fdm: jsbsim.FGFDMExec, params: dict[str, float]) -> dict[str, float]:
-        """The script's tail-dragger technique where the gear is a tail-dragger's (``harness.sim.gear``); else {}."""
+        """The script's tail-dragger technique where the gear is a tail-dragger's (``sim.model.gear``); else {}."""
         gear = tail_dragger(self.xml.contacts, fdm["inertia/cg-x-in"])
         self.measured["gear"] = ("tail-dragger" if gear else "not a tail-dragger",
                                  "model files: " + (gear.describe() if gear else
@@ -492,7 +494,7 @@ class Session:
                "takeoff/runup-elevator-norm": "default: stick fully back on the brakes and early in the roll, "
                                               "the tail held down against a nose-over",
                "takeoff/theta-tail-up-deg": "default: the tail raised to the fuselage datum level "
-                                            "(harness.sim.gear.THETA_TAIL_UP_DEG)",
+                                            "(harness.sim.model.gear.THETA_TAIL_UP_DEG)",
                "takeoff/tail-up-of-vr": "default: the tail comes up from this fraction of the case's v_R, a "
                                         "quarter of the dynamic pressure at the rotation: where the elevator has "
                                         "the authority to raise it (J3Cub's tail rose within 2 s)"}
@@ -509,13 +511,13 @@ class Session:
 
     def measure_cl_max(self) -> tuple[float, float, float]:
         """``(C_L,max, alpha there [deg], flaps [deg])`` of the model at its take-off flaps, measured in the air
-        (``harness.sim.probe.measure_cl_max``; ValueError where it cannot be measured)."""
+        (``harness.sim.flight.probe.measure_cl_max``; ValueError where it cannot be measured)."""
         return measure_cl_max(self.model_paths(), self.profile.name, self.profile.flap_cmd_norm,
                               self.profile.model_settings)
 
     def lift_curve(self) -> tuple[np.ndarray, np.ndarray, float]:
         """``(alpha [deg], C_L, flaps [deg])`` of the model at its take-off flaps up to its stall, measured in the
-        air (``harness.sim.probe.lift_curve``)."""
+        air (``harness.sim.flight.probe.lift_curve``)."""
         return lift_curve(self.model_paths(), self.profile.name, self.profile.flap_cmd_norm,
                           self.profile.model_settings)
 
@@ -532,7 +534,7 @@ class Session:
     def run(self, keys: dict[str, Any] | None = None, regulatory_wind: bool = False,
             conditions: RunConditions | None = None) -> RunResult:
         """Fly one case (``_fly``) with JSBSim's console output kept in the result, not on the terminal;
-        the result also lists the host properties the harness defined (``harness.sim.hostprops``)."""
+        the result also lists the host properties the harness defined (``harness.sim.flight.hostprops``)."""
         try:
             with console_to(self._log):
                 result = self._fly(keys, regulatory_wind, conditions)
@@ -544,7 +546,7 @@ class Session:
 
     def _fly(self, keys: dict[str, Any] | None = None, regulatory_wind: bool = False,
              conditions: RunConditions | None = None) -> RunResult:
-        """Fly one case; returns a ``RunResult`` (``harness.sim.timehistory``).
+        """Fly one case; returns a ``RunResult`` (``harness.sim.record.timehistory``).
 
         The first run of a session flies the freshly loaded model and is reproducible bit
         for bit. Later runs reset JSBSim to the initial conditions, which is not bit-exact:

@@ -14,12 +14,12 @@ import numpy as np
 
 from analytic import atmosphere
 from harness.sim import units
-from harness.sim.quiet import quiet_stdout
+from harness.sim.flight.quiet import quiet_stdout
 
 if TYPE_CHECKING:
     from harness.sim.conditions import RunConditions
-    from harness.sim.model import ModelParameters
-    from harness.sim.stations import MassStations
+    from harness.sim.flight.stations import MassStations
+    from harness.sim.model.aircraft_xml import ModelParameters
 
 #: the runway-slope force, which only c172_roll carries (an external_reactions force of its own)
 SLOPE_FORCE = "external_reactions/slope/weight-component-lbs"

@@ -16,11 +16,11 @@ import pandas as pd
 
 from analytic.energy import SCREEN_HEIGHT_M  # CS/FAR 23.53 screen height, 50 ft
 from harness.sim import units
-from harness.sim.climb import climb_figure, describe
+from harness.sim.record.climb import climb_figure, describe
 
 if TYPE_CHECKING:
     from harness.sim.conditions import RunConditions
-    from harness.sim.model import Contact, ModelParameters
+    from harness.sim.model.aircraft_xml import Contact, ModelParameters
 
 #: properties read every step, in this order (raw JSBSim units)
 CHANNELS = [
@@ -103,7 +103,7 @@ class RunResult:
 
     checks: dict[str, Any] = field(default_factory=dict)   # run_checks(): the measures and what broke
     script_outputs: dict[str, bytes] = field(default_factory=dict)   # a user's script: the files its outputs wrote
-    #: properties the model reads and nothing defines, defined by the harness (``harness.sim.hostprops``):
+    #: properties the model reads and nothing defines, defined by the harness (``harness.sim.flight.hostprops``):
     #: name -> {"value", "why", "carries"}
     host_properties: dict[str, dict[str, Any]] = field(default_factory=dict)
     jsbsim_log: str = ""         # what JSBSim printed on its console while loading (first run) and flying
@@ -259,7 +259,7 @@ def run_checks(df: pd.DataFrame, events: Events, climb: dict[str, Any] | None = 
     whether a wheel touched again, and whether it got there at all; and the order of the events
     in time and distance. Where it touched again or never reached the screen height, the
     message gives the figure that decides whether it could have climbed (``climb``:
-    ``harness.sim.climb.climb_figure``).
+    ``harness.sim.record.climb.climb_figure``).
     """
     t = df["t_s"].to_numpy()
     liftoff = events.get("liftoff")
@@ -344,7 +344,7 @@ class Flown:
     """What ``to_timehistory`` reads of the ``Session`` that flew a run."""
 
     aircraft: str               # the profile's name
-    model: ModelParameters      # ``harness.sim.model``'s measured figures of the aircraft
+    model: ModelParameters      # ``harness.sim.model.aircraft_xml``'s measured figures of the aircraft
     contacts: tuple[Contact, ...]   # the model's gear contacts (``name``, ``unit``), as its XML lists them
     document_aero: bool         # the model flies the document's polar (its aero/polar/* channels exist)
     rate_hz: float

@@ -38,10 +38,10 @@ import pandas as pd
 
 from analytic.aero import aspect_ratio, ground_effect
 from harness.sim import units
-from harness.sim.climb import _along_path, climb_figure
+from harness.sim.record.climb import _along_path, climb_figure
 
 if TYPE_CHECKING:
-    from harness.sim.timehistory import Events, RunResult
+    from harness.sim.record.timehistory import Events, RunResult
 
 G0 = units.G0_MPS2
 

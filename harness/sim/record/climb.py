@@ -22,8 +22,8 @@ from analytic.energy import polar_drag_n, specific_excess_power_mps
 from harness.sim import units
 
 if TYPE_CHECKING:
-    from harness.sim.aircraft import AircraftProfile
-    from harness.sim.model import ModelParameters
+    from harness.sim.model.aircraft import AircraftProfile
+    from harness.sim.model.aircraft_xml import ModelParameters
 
 G0 = units.G0_MPS2
 #: a run counts as having reached a speed within this of it [kt]: a speed hold settles onto its
@@ -53,7 +53,7 @@ def climb_figure(df: pd.DataFrame, model: ModelParameters, mass_kg: float,
 
     Parameters
     ----------
-    df : the run's time history (``harness.sim.timehistory``), SI
+    df : the run's time history (``harness.sim.record.timehistory``), SI
     model : its ``ModelParameters``
     mass_kg : the mass flown [kg]
     v_climb_cas_mps : the climb-out speed [m/s CAS]; None: the highest airspeed of the run
@@ -108,7 +108,7 @@ SPEED_HELD_KT = 0.3
 
 
 class _ClimbRun(Protocol):
-    """What ``measure_climb`` reads of a run: a ``harness.sim.timehistory.RunResult``."""
+    """What ``measure_climb`` reads of a run: a ``harness.sim.record.timehistory.RunResult``."""
 
     timehistory: pd.DataFrame
     flown_mass_kg: float
@@ -118,7 +118,7 @@ class _ClimbRun(Protocol):
 
 
 class ClimbSession(Protocol):
-    """What ``measure_climb`` uses of a ``harness.sim.session.Session`` (which imports this module)."""
+    """What ``measure_climb`` uses of a ``harness.sim.flight.session.Session`` (which imports this module)."""
 
     properties: dict[str, float]
     climb_limit_s: float
