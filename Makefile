@@ -57,7 +57,7 @@ package-sweep: $(STAMP)
 
 # the aircraft harness calibrate writes, from neutral constants, a few minutes each: c172s on the
 # package's c172r, the 172S sea-level row and the 172S climb table; c172m's recipe rerun on c172m's base
-# and the 172M sea-level row into results/ (tests/test_calibrate.py compares it with c172m's constants);
+# and the 172M sea-level row into results/ (tests/studies/test_calibrate.py compares it with c172m's constants);
 # c172s's climb against the 172S table into results/validate_c172s/, which the docs render
 calibrate: $(STAMP)
 	$(BIN)/harness calibrate --base c172r --chart reference/poh_c172s_takeoff_sea_level.csv --name c172s \

@@ -168,7 +168,7 @@ def c172s_readme() -> str:
 
 def validate_climb(aircraft: str) -> str:
     """``results/validate_AIRCRAFT/validate_climb.csv``: ``harness validate --climb`` as committed, row by row
-    (``tests/test_validate.py`` flies the table again and holds the file to it)."""
+    (``tests/reconcile/test_validate.py`` flies the table again and holds the file to it)."""
     path = ROOT / "results" / f"validate_{aircraft}" / "validate_climb.csv"
     with path.open(newline="") as f:
         rows = list(csv.DictReader(f))

@@ -13,7 +13,7 @@ over 60 radial stations (McCormick, *Aerodynamics, Aeronautics and Flight Mechan
 
 ``CHORD_SCALE`` (1.0 for the committed file) scales the blade's chord, the derivation's one free
 parameter; ``CT_FACTOR`` is c172m's calibration constant 2 (installed over isolated thrust), written
-into the file as ``<ct_factor>``. ``tests/test_propeller_derivation.py`` regenerates the committed
+into the file as ``<ct_factor>``. ``tests/aircraft/test_propeller_derivation.py`` regenerates the committed
 file with it to the byte.
 """
 import argparse

@@ -16,7 +16,7 @@
   follows the air mass, MAP/T. Writing ISFC = ISFC_std x sqrt(T_std/T) each step turns
   the 1/T of the air mass into Lycoming's 1/sqrt(T) without touching the fuel-air ratio,
   so the mixture, the leaning and the altitude lapse (JSBSim's own, checked against
-  Gagg-Ferrar in tests/test_engine.py) stay as they are. T_std is the ISA temperature at
+  Gagg-Ferrar in tests/aircraft/test_engine.py) stay as they are. T_std is the ISA temperature at
   the pressure altitude the engine is at; on a standard day the factor is exactly 1.
   The correction acts on indicated power; the friction is not scaled, so the brake power
   moves by about 1.13 x the square root (the test measures it).

@@ -9,7 +9,7 @@ C++, not through ``sys.stdout``) still shows where a test looks for it. The work
 the environment are the command's own and restored afterwards.
 
 What needs a process of its own stays one: a command interrupted or killed by a signal, and the
-entry point as installed (``tests/test_install.py``, ``tests/test_robust_batches.py``).
+entry point as installed (``tests/test_install.py``, ``tests/runner/test_robust_batches.py``).
 """
 import contextlib
 import io

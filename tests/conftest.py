@@ -58,8 +58,8 @@ def ci_nightly(tmp_path_factory):
     """The committed suite on the committed baseline, flown once, as the CI recipes run it: the one
     ``harness nightly`` line of ``.github/workflows/nightly.yml`` (``tests/ci_recipes.py``; the GitLab
     block of ``docs/ci.md`` must give the same line), run in an empty folder that stands for the job's
-    checkout, so that its relative paths (history, JUnit file, page) land there. ``tests/test_nightly.py``
-    checks what it finds, ``tests/test_workflow.py`` that the recipes' paths are the files it wrote.
+    checkout, so that its relative paths (history, JUnit file, page) land there. ``tests/regression/test_nightly.py``
+    checks what it finds, ``tests/regression/test_workflow.py`` that the recipes' paths are the files it wrote.
 
     Returns (the workspace, the arguments as run, the ``CompletedProcess``).
     """

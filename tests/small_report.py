@@ -1,4 +1,4 @@
-"""The small report the suite builds once (``conftest.small_report``): ``tests/test_report.py`` reads it, and the
+"""The small report the suite builds once (``conftest.small_report``): ``tests/report/test_report.py`` reads it, and the
 installed wheel's ``harness report`` reads its flights (``tests/test_install.py``).
 
 Its matrix is the built-in case, grass with 10 kt, and a case that must fail; every other section is the default

@@ -245,3 +245,15 @@ def test_no_file_of_the_project_names_an_issue_number():
              for n, line in enumerate((root / name).read_text(errors="ignore").splitlines(), 1)
              if pattern.search(line)]
     assert named == []
+
+
+def test_the_tests_are_laid_out_like_the_code():
+    # a floor's tests in tests/<floor>/, the hand methods' in tests/analytic/, the aircraft files' (aircraft/,
+    # engine/, systems/) in tests/aircraft/; at the top, the public API's, the CLI's (its commands run through
+    # it) and the project's own (install, docs, layout)
+    tests = Path(__file__).resolve().parent
+    folders = {p.name for p in tests.iterdir() if p.is_dir() and any(p.glob("test_*.py"))}
+    floors = {f for f in FLOORS if (HARNESS / f).is_dir()}
+    assert folders == (floors - {"commands"}) | {"analytic", "aircraft"}
+    top = {p.name for p in tests.glob("test_*.py")}
+    assert "test_api.py" in top and "test_cli_hand.py" in top

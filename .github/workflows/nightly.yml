@@ -1,7 +1,7 @@
 # The nightly regression of the README ("Nightly regression: `harness nightly`, `harness history`"):
 # the committed suite against the committed baseline, its JUnit file published as test results,
 # the nightly page and the report uploaded, and the history database carried from night to night.
-# The GitLab CI recipe of the same steps is docs/ci.md. tests/test_workflow.py reads this file: every
+# The GitLab CI recipe of the same steps is docs/ci.md. tests/regression/test_workflow.py reads this file: every
 # `harness ...` line must parse with the CLI's own parser, the paths must agree from step to step,
 # and its `harness nightly` line is run in the test suite.
 name: nightly

@@ -4,7 +4,7 @@
 Usage (from the repo root): ``python aircraft/c172_roll/ground_effect_table.py`` prints the
 table; ``--write`` replaces the one in ``polar.xml``. The numbers are not typed: they are
 ``analytic.aero.ground_effect_factor_lifting_line`` at ``BREAKPOINTS`` (h/b), and
-``tests/test_ground_effect.py`` checks that the file's table is this one and that JSBSim's
+``tests/analytic/test_ground_effect.py`` checks that the file's table is this one and that JSBSim's
 linear interpolation between its rows stays within 0.001 of the law.
 """
 import argparse

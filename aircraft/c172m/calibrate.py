@@ -11,7 +11,7 @@ Data it fits: the sea-level row of the 172M flight manual's take-off chart,
 ``reference/poh_c172m_takeoff_sea_level.csv`` (the 172M POH's Section 5 chart): ground roll and total
 over 50 ft at 0-40 C, 2300 lb, short field, flaps up; and the chart's lift-off speed, 52 KIAS, which the
 manual's airspeed calibration puts at 56.4 KCAS. The manual's climb rate, its speed at 50 ft and the
-static rpm are checks (``tests/test_c172m.py``); the chart's other rows are not used, here or anywhere.
+static rpm are checks (``tests/aircraft/test_c172m.py``); the chart's other rows are not used, here or anywhere.
 
 The constants (``harness.sim.model.calibration``):
 1. ``k_T``, the installed thrust over the isolated blade-element propeller's (``<ct_factor>`` of

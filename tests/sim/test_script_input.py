@@ -14,7 +14,7 @@ import pytest
 
 from harness.sim.model.aircraft import JSBSIM_ROOT, PACKAGE_ROOT
 
-SCRIPT = Path(__file__).resolve().parent / "data" / "own_takeoff_c172x.xml"
+SCRIPT = Path(__file__).resolve().parents[1] / "data" / "own_takeoff_c172x.xml"
 NOTICE = "executed at time"
 
 
@@ -35,7 +35,7 @@ def test_jsbsims_notices_go_to_the_log_not_the_terminal(tmp_path):
     noisy.write_text(text.replace('<event name="Brakes off">', '<event name="Brakes off">\n      <notify/>', 1))
     for command in ("run", "compare"):
         out = tmp_path / command
-        # at 1000 kg, as tests/test_user_script.py flies it (at its loaded mass it leaves the centre line)
+        # at 1000 kg, as tests/sim/test_user_script.py flies it (at its loaded mass it leaves the centre line)
         got = clirun.run([command, "--script", noisy, "--set", "mass_kg=1000", "--out", out])
         assert got.returncode == 0, got.stderr
         assert NOTICE not in got.stdout and NOTICE not in got.stderr

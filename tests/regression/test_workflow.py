@@ -9,7 +9,7 @@ and GitLab's (``artifacts:reports:junit``, ``artifacts:when``, ``cache:when``,
 ``$CI_PIPELINE_SOURCE == "schedule"``); ``harness nightly``'s own outputs (docs/commands/nightly.md:
 ``DIR/nightly.md``, ``DIR/nightly.html``, ``DIR/figures.csv``, one run per nightly in the history). Each recipe's
 ``harness nightly`` line is run here, on the committed suite and baseline (``ci_nightly`` in
-``tests/conftest.py``, the flights ``tests/test_nightly.py`` checks too: flown once for both).
+``tests/conftest.py``, the flights ``tests/regression/test_nightly.py`` checks too: flown once for both).
 """
 import shlex
 import xml.etree.ElementTree as ET

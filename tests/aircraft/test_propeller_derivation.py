@@ -10,7 +10,7 @@ from pathlib import Path
 
 import pytest
 
-ENGINES = Path(__file__).resolve().parents[1] / "engine"
+ENGINES = Path(__file__).resolve().parents[2] / "engine"
 
 
 @pytest.mark.slow

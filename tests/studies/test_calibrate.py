@@ -24,10 +24,11 @@ from harness.sim.model.aircraft import get_profile
 from harness.sim.model.calibration import Calibration, calibrated_propellers
 from harness.sim.model.profiles import ProfileError
 from harness.studies import calibrate as cal
+from harness.studies import calibration_folder, calibration_record
 from harness.studies.climb_fit import BOUNDS as BOUNDS_Y
 from harness.studies.recipe import CLIMB_ATTITUDE_SETTLED_DEG, climb_attitude_deg
 
-REPO = Path(__file__).resolve().parents[1]
+REPO = Path(__file__).resolve().parents[2]
 C172S_ROW = REPO / "reference" / "poh_c172s_takeoff_sea_level.csv"
 C172S_SPEEDS = REPO / "reference" / "poh_c172s_speeds_by_weight.csv"
 C172M_ROW = REPO / "reference" / "poh_c172m_takeoff_sea_level.csv"
@@ -48,11 +49,11 @@ def write_folder(root: Path, name: str, profile: dict, constants: Calibration | 
     folder = root / name
     folder.mkdir(parents=True)
     if constants is not None:
-        profile = {**profile, "calibration": {"record": cal.RECORD_NAME}}
-        (folder / cal.RECORD_NAME).write_text(json.dumps({"constants": {
+        profile = {**profile, "calibration": {"record": calibration_record.RECORD_NAME}}
+        (folder / calibration_record.RECORD_NAME).write_text(json.dumps({"constants": {
             "ct_factor": constants.ct_factor, "v_rotate_cas_mps": constants.v_rotate_cas_mps,
             "v_rotate_mass_kg": constants.v_rotate_mass_kg, "rotate_rate_degps": constants.rotate_rate_degps}}))
-    (folder / "takeoff.toml").write_text(cal.toml_text(profile, "test"))
+    (folder / "takeoff.toml").write_text(calibration_folder.toml_text(profile, "test"))
     return folder
 
 
@@ -66,27 +67,27 @@ def test_toml_text_reads_back_to_the_same_values():
     profile = {"aircraft": {"base": "c172r", "mtow_lb": 2550.0, "mass_pointmasses": [1, 2], "signed_ballast": False},
                "technique": {"liftoff_kias": [51.0, 48.0], "source": 'a "quoted" source'},
                "set": {"fcs/mixture-cmd-norm": 1.0}, "calibration": {"record": "calibration.json"}}
-    assert tomllib.loads(cal.toml_text(profile, "two\nlines")) == profile
+    assert tomllib.loads(calibration_folder.toml_text(profile, "two\nlines")) == profile
 
 
 def test_folder_profile_of_c172s_carries_the_172s_technique_by_weight():
     chart = read_chart(C172S_ROW)
-    prof = cal.folder_profile("c172r", chart, pd.read_csv(C172S_SPEEDS), "172S", mtow_lb=2550.0,
-                              temperature_correction="lycoming")
+    prof = calibration_folder.folder_profile("c172r", chart, pd.read_csv(C172S_SPEEDS), "172S", mtow_lb=2550.0,
+                                             temperature_correction="lycoming")
     t = prof["technique"]
     # reference/poh_c172s_speeds_by_weight.csv, heaviest first
     assert (t["liftoff_kias"], t["at_50ft_kias"], t["at_mass_lb"]) == ([51.0, 48.0, 44.0], [56.0, 54.0, 50.0],
                                                                          [2550.0, 2400.0, 2200.0])
     assert t["flaps_deg"] == 10.0 and t["airspeed_calibration"] == "172S"
     assert prof["aircraft"]["base"] == "c172r" and prof["aircraft"]["mtow_lb"] == 2550.0
-    assert prof["calibration"] == {"record": cal.RECORD_NAME}
+    assert prof["calibration"] == {"record": calibration_record.RECORD_NAME}
 
 
 def test_172s_airspeed_calibration_turns_51_kias_into_57_6_kcas(tmp_path):
     # reference/airspeed_calibration.csv, 172S flaps 10: 50 -> 57 and 60 -> 63 KCAS, linear: 57 + 0.1 x 6
     chart = read_chart(C172S_ROW)
-    prof = cal.folder_profile("c172r", chart, pd.read_csv(C172S_SPEEDS), "172S", mtow_lb=2550.0)
-    cal.trial_folder(tmp_path, "c172s_t", prof)
+    prof = calibration_folder.folder_profile("c172r", chart, pd.read_csv(C172S_SPEEDS), "172S", mtow_lb=2550.0)
+    calibration_folder.trial_folder(tmp_path, "c172s_t", prof)
     technique, _ = cal.resolved("c172s_t", tmp_path)
     assert technique.liftoff_at(2550 * units.LB_KG) / units.KT_MPS == pytest.approx(57.6, abs=1e-9)
     assert cal.chart_row(chart, technique).liftoff_cas_mps / units.KT_MPS == pytest.approx(57.6, abs=1e-9)
@@ -104,7 +105,7 @@ def test_a_chart_of_two_weights_is_not_one_row(tmp_path):
 def test_chart_flaps_other_than_the_base_profiles_need_the_flap_command():
     chart = read_chart(C172M_ROW)      # flaps 0; c172r's profile flies flaps 10
     with pytest.raises(ValueError, match="--flaps-cmd-norm"):
-        cal.folder_profile("c172r", chart, None, None)
+        calibration_folder.folder_profile("c172r", chart, None, None)
 
 
 def test_calibrated_propellers_inline_the_propulsion_file_and_set_ct_factor(tmp_path):
@@ -240,7 +241,7 @@ def test_the_thrust_factor_reaches_the_propeller(tmp_path):
 
 
 def c172s_record() -> dict:
-    return json.loads((C172S / cal.RECORD_NAME).read_text())
+    return json.loads((C172S / calibration_record.RECORD_NAME).read_text())
 
 
 @pytest.mark.jsbsim
@@ -261,7 +262,7 @@ def test_c172s_record_names_its_base_row_and_sources():
     rec = c172s_record()
     assert rec["base"]["name"] == "c172r" and rec["base"]["from"] == "the jsbsim package"
     assert rec["row"]["file"].endswith("reference/poh_c172s_takeoff_sea_level.csv")
-    assert rec["row"]["sha256"] == cal._sha256(C172S_ROW)
+    assert rec["row"]["sha256"] == calibration_record._sha256(C172S_ROW)
     # the folder holds no JSBSim file: the base's are never copied
     assert not list(C172S.glob("*.xml"))
     assert get_profile("c172s").base == "c172r"
@@ -290,7 +291,8 @@ def test_c172m_recipe_rerun_reproduces_c172m_constants():
     constants in c172m's files: k_T and v_R within c172m's own fit's first steps (0.005 and 0.5 kt,
     aircraft/c172m/calibrate.py STEPS), its worst error no worse than c172m's 0.680 (c172m's README) by more
     than the objective's step noise. q_R is not compared: the row determines it poorly (c172m's README)."""
-    rec = json.loads((REPO / "results" / "calibrate_c172m" / "c172m_recipe" / cal.RECORD_NAME).read_text())
+    recipe = REPO / "results" / "calibrate_c172m" / "c172m_recipe"
+    rec = json.loads((recipe / calibration_record.RECORD_NAME).read_text())
     k_t, v_r, _ = c172m_constants()
     c = rec["constants"]
     assert abs(c["ct_factor"] - k_t) <= 0.005
@@ -306,10 +308,10 @@ def test_the_accuracy_table_says_what_the_c172s_record_says():
     accuracy = docs_site.page("accuracy.md")
     row = next(line for line in accuracy.splitlines() if line.startswith("| c172s (c172r calibrated"))
     assert ("missed" in row) == (not c172s_record()["fit"]["within_tolerances"])
-    assert (C172S / "README.md").read_text() == cal.readme_text(c172s_record())
+    assert (C172S / "README.md").read_text() == calibration_record.readme_text(c172s_record())
     # an XML element's name is code there, which the site's HTML would otherwise drop as a tag
     assert "their `<ct_factor>`" in (C172S / "README.md").read_text()
-    _, body = cal.readme_text(c172s_record()).split("\n", 1)            # under the page's heading, as it is,
+    _, body = calibration_record.readme_text(c172s_record()).split("\n", 1)   # under the page's heading, as it is,
     body = docs_site.hooks()._demoted(body, 2)                           # its own headings two levels down
     assert body.strip() in docs_site.page("adding-an-aircraft.md")
 
@@ -435,7 +437,7 @@ def test_c172s_record_fits_y_on_the_leaned_rows_of_its_climb_table_alone():
     the take-off constants come from the sea-level row, which y does not move (it is flown full rich)."""
     rec = c172s_record()
     climb = rec["climb"]
-    assert climb["tables"][0]["sha256"] == cal._sha256(C172S_CLIMB)
+    assert climb["tables"][0]["sha256"] == calibration_record._sha256(C172S_CLIMB)
     assert rec["constants"]["leaned_gain"] == climb["leaned_gain"] and "leaned_gain" in rec["fitted"]
     assert [r["fitted"] for r in climb["rows"]] == [r["pressure_altitude_ft"] >= 4000.0 for r in climb["rows"]]
     assert len(climb["rows"]) == len(pd.read_csv(C172S_CLIMB))

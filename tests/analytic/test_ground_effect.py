@@ -17,7 +17,7 @@ from hypothesis import strategies as st
 from analytic import aero
 from analytic.inputs import build_case
 
-REPO = Path(__file__).resolve().parents[1]
+REPO = Path(__file__).resolve().parents[2]
 
 
 def wieselsberger_phi(hb):

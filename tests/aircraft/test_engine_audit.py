@@ -25,7 +25,7 @@ from harness.studies import engine_audit
 
 pytestmark = pytest.mark.jsbsim
 
-REPO = Path(__file__).resolve().parents[1]
+REPO = Path(__file__).resolve().parents[2]
 RECORD = json.loads((REPO / "aircraft" / "c172s" / "calibration.json").read_text())
 
 

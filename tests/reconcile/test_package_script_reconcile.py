@@ -66,7 +66,7 @@ def test_a_users_script_on_its_own_heading_reconciles_and_names_how_it_rolled():
     from pathlib import Path
 
     from harness.sim.flight.script_session import ScriptSession
-    script = Path(__file__).resolve().parent / "data" / "own_takeoff_pa28_heading150.xml"
+    script = Path(__file__).resolve().parents[1] / "data" / "own_takeoff_pa28_heading150.xml"
     with ScriptSession(script) as session:
         run = session.run({})
     assert run.status == "ok", run.status

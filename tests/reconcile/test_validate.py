@@ -2,7 +2,7 @@
 
 Sources: the 172M chart's sea-level row (``reference/poh_c172m_takeoff_sea_level.csv``, its header's speeds),
 each run's own events (the errors are recomputed here as JSBSim's distance / the chart's - 1), the definition
-of the foot (0.3048 m), Eq. (14) for the stall speed, and ``tests/test_c172m_sheets.py``'s case that lifts off
+of the foot (0.3048 m), Eq. (14) for the stall speed, and ``tests/reconcile/test_c172m_sheets.py``'s case that lifts off
 but cannot climb to 50 ft (1300 kg at 2400 m, 40 C). The flights are the sheet section's (``sheet_flights``),
 read from its cache: validate flies none of them again.
 """
@@ -158,7 +158,7 @@ def test_a_liftoff_speed_below_the_stall_speed_exits_2_and_writes_nothing(tmp_pa
 @pytest.mark.jsbsim
 def test_a_cell_that_cannot_fly_exits_1_and_the_others_are_written(sheet_flights, tmp_path, monkeypatch):
     # the sheet's 2300 lb, sea level, 20 C cell (read from the cache), and a cell beyond the chart that lifts off
-    # but cannot climb to 50 ft within 90 s (tests/test_c172m_sheets.py: 1300 kg at 2400 m, 40 C)
+    # but cannot climb to 50 ft within 90 s (tests/reconcile/test_c172m_sheets.py: 1300 kg at 2400 m, 40 C)
     monkeypatch.setenv("TAKEOFF_HARNESS_CACHE", str(sheet_flights[1]))
     header = ("pressure_altitude_m", "oat_c", "mass_kg", "ground_roll_m", "total_50ft_m", "source")
     chart = _chart(tmp_path / "two.csv", [(0, 20, 2300 * LB, 895 * FT, 1575 * FT, "172M chart, sea level, 20 C"),
@@ -277,7 +277,7 @@ def test_the_committed_climb_validation_is_what_the_suite_flies(c172s_climb):
     """``results/validate_c172s/validate_climb.csv``, which the docs' accuracy page renders, against the table
     flown here: every row, the same rate to the last digit it prints."""
     _, rows, _ = c172s_climb
-    with open(Path(__file__).resolve().parents[1] / "results" / "validate_c172s" / "validate_climb.csv") as f:
+    with open(Path(__file__).resolve().parents[2] / "results" / "validate_c172s" / "validate_climb.csv") as f:
         committed = list(csv.DictReader(f))
     assert [(r["pressure_altitude_ft"], r["oat_c"]) for r in committed] == [
         (r["pressure_altitude_ft"], r["oat_c"]) for r in rows]
@@ -295,7 +295,7 @@ def test_the_readme_quotes_c172s_climb_as_measured(c172s_climb):
     errors = [float(r["roc_error_pct"]) for r in rows]
     assert (int(quoted[1]), int(quoted[2])) == (round(min(errors)), round(max(errors)))
     # the rows the calibration fitted y on, as its record says
-    record = json.loads((Path(__file__).resolve().parents[1] / "aircraft" / "c172s" / "calibration.json").read_text())
+    record = json.loads((Path(__file__).resolve().parents[2] / "aircraft" / "c172s" / "calibration.json").read_text())
     fitted = [r["fitted"] for r in record["climb"]["rows"]]
     counts = re.search(r"y, fitted on the (\d+) rows flown leaned, the (\d+) full-rich rows not fitted", text)
     assert counts and (int(counts[1]), int(counts[2])) == (sum(fitted), len(fitted) - sum(fitted))

@@ -6,7 +6,7 @@ import pytest
 
 from harness.io.manual_chart import read_climb_table
 
-REPO = Path(__file__).resolve().parents[1]
+REPO = Path(__file__).resolve().parents[2]
 
 
 def test_charts_lists_every_input_file_the_package_ships(tmp_path):

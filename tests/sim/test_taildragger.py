@@ -3,7 +3,7 @@
 The jsbsim package's J3Cub (the fastest of its tail-draggers to fly): its gear found from its contact
 points (harness.sim.model.gear), it holds the centre line and lifts off with its tail raised in the roll.
 Sources: the run check's runway half width (RUNWAY_HALF_WIDTH_M, ICAO's narrowest runway); the
-three-point attitude from the contact points of J3Cub.xml (12.1 deg, tests/test_gear.py).
+three-point attitude from the contact points of J3Cub.xml (12.1 deg, tests/sim/test_gear.py).
 """
 import pytest
 

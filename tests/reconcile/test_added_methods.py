@@ -19,7 +19,7 @@ from analytic import registry
 from analytic.inputs import build_case
 from analytic.sweep import run_many, stack_cases
 
-REPO = Path(__file__).resolve().parents[1]
+REPO = Path(__file__).resolve().parents[2]
 EXAMPLE = REPO / "examples" / "anderson_takeoff.py"
 
 #: a method written outside the project's tree, as an engineer's own file is

@@ -16,7 +16,7 @@ import pytest
 from harness.sim.model.aircraft import PACKAGE_ROOT, find_aircraft, get_profile, known_aircraft
 from harness.sim.model.profiles import ProfileError, keys_markdown, read_profile
 
-REPO = Path(__file__).resolve().parents[1]
+REPO = Path(__file__).resolve().parents[2]
 PROJECT_PROFILES = sorted(REPO.glob("aircraft/*/takeoff.toml")) + sorted(REPO.glob("profiles/*.toml"))
 
 

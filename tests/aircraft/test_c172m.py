@@ -136,7 +136,7 @@ def test_no_step_from_the_committed_constants_improves_the_fit():
     # its answer, not numbers typed in by hand: half a step along any constant does not do better
     import sys
     from pathlib import Path
-    sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "aircraft" / "c172m"))
+    sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "aircraft" / "c172m"))
     import calibrate
     committed = calibrate.current()
     fit = calibrate.row_fit()

@@ -78,7 +78,7 @@ def test_a_profile_can_fix_the_run_up_throttle(tmp_path):
     # [technique] runup_throttle: the file's value, and no fallback
     profiles = tmp_path / "profiles"
     profiles.mkdir()
-    (profiles / "c172p.toml").write_text((Path(__file__).parents[1] / "profiles" / "c172p.toml").read_text()
+    (profiles / "c172p.toml").write_text((Path(__file__).parents[2] / "profiles" / "c172p.toml").read_text()
                                          .replace("[technique]", "[technique]\nrunup_throttle = 0.5", 1))
     session = Session("c172p", root=_root_with_profiles(tmp_path / "root", profiles))
     result = session.run({})
@@ -119,7 +119,7 @@ def _root_with_profiles(tmp_path, folder):
     return tmp_path
 
 
-MANUAL_PROFILES = Path(__file__).parent / "data" / "manual_profiles"
+MANUAL_PROFILES = Path(__file__).parents[1] / "data" / "manual_profiles"
 
 
 @pytest.mark.parametrize("aircraft, why", [

@@ -15,7 +15,7 @@ import pytest
 
 pytestmark = pytest.mark.jsbsim
 
-SCRIPT = Path(__file__).resolve().parent / "data" / "own_takeoff_c172x.xml"
+SCRIPT = Path(__file__).resolve().parents[1] / "data" / "own_takeoff_c172x.xml"
 
 
 def _cli(*args, cwd=None):
