@@ -16,5 +16,5 @@ class _BuildPy(build_py):
         return [] if package == DATA_ONLY else super().find_package_modules(package, package_dir)
 
 
-setup(packages=find_packages(include=["analytic", "analytic.*", "harness", "harness.*"]) + [DATA_ONLY],
+setup(packages=[*find_packages(include=["analytic", "analytic.*", "harness", "harness.*"]), DATA_ONLY],
       cmdclass={"build_py": _BuildPy})

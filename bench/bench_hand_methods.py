@@ -15,12 +15,12 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from history import record  # noqa: E402
+from history import record
 
-import analytic  # noqa: E402
-from analytic.inputs import build_case  # noqa: E402
-from analytic.sweep import ode23_many, ode_reference_many, stack_cases  # noqa: E402
-from analytic.thrust import TabulatedThrust  # noqa: E402
+import analytic
+from analytic.inputs import build_case
+from analytic.sweep import ode23_many, ode_reference_many, stack_cases
+from analytic.thrust import TabulatedThrust
 
 N_VECTOR = 100_000
 N_ODE = 200
@@ -71,7 +71,7 @@ def _tabulated(case):
 def grid_odes(rng):
     cases = [_tabulated(build_case(mass_kg=m, headwind_mps=w, oat_c=t).case)
              for m, w, t in zip(rng.uniform(850, 1100, N_GRID), rng.uniform(-3, 6, N_GRID),
-                                rng.uniform(-10, 35, N_GRID))]
+                                rng.uniform(-10, 35, N_GRID), strict=True)]
     sweep = stack_cases(cases)
     print(f"\nwhat-if grid: {N_GRID} cases with {KNOTS}-knot thrust tables")
     print(f"{'method':<38}{'all at once':>14}{'one by one':>14}{'ratio':>8}{'max rel diff':>14}")

@@ -21,12 +21,12 @@ from pathlib import Path
 import jsbsim
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from history import record  # noqa: E402
+from history import record
 
-from harness.runner.batch import executor_for  # noqa: E402
-from harness.sim.flight.quiet import quiet_stdout  # noqa: E402
-from harness.sim.flight.session import Session  # noqa: E402
-from harness.sim.model.aircraft import JSBSIM_ROOT, script_path  # noqa: E402
+from harness.runner.batch import executor_for
+from harness.sim.flight.quiet import quiet_stdout
+from harness.sim.flight.session import Session
+from harness.sim.model.aircraft import JSBSIM_ROOT, script_path
 
 REPEATS = 7
 BATCH = 9          # cases per batch repeat: 8 intervals between returns

@@ -39,14 +39,14 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).parent))
 
-import numpy as np  # noqa: E402
-from bare_runs import bare_cpu_s, recording  # noqa: E402
-from bench_harness_run import bare_loop  # noqa: E402
-from history import record  # noqa: E402
+import numpy as np
+from bare_runs import bare_cpu_s, recording
+from bench_harness_run import bare_loop
+from history import record
 
-from harness.cli import main as harness  # noqa: E402
-from harness.commands import report as report_command  # noqa: E402
-from harness.report import (  # noqa: E402
+from harness.cli import main as harness
+from harness.commands import report as report_command
+from harness.report import (
     aircraft_classes,
     all_cases,
     builtin_figures,
@@ -54,7 +54,7 @@ from harness.report import (  # noqa: E402
     document_example,
     flight_manual,
 )
-from harness.sim.flight.session import Session  # noqa: E402
+from harness.sim.flight.session import Session
 
 PROCESSES = 2
 
@@ -101,7 +101,7 @@ def measure(n_steps, say):
         with recording() as records, contextlib.redirect_stdout(io.StringIO()):
             code = harness(["report", "--out", out, "--processes", str(PROCESSES)])
         wall = time.perf_counter() - start
-        parent_cpu, workers_cpu = (now - before for now, before in zip(_cpu_s(), cpu0))
+        parent_cpu, workers_cpu = (now - before for now, before in zip(_cpu_s(), cpu0, strict=True))
         # the same command again on the same cache and an unchanged tree
         start = time.perf_counter()
         with contextlib.redirect_stdout(io.StringIO()):

@@ -36,12 +36,12 @@ import pandas as pd
 
 sys.path.insert(0, str(Path(__file__).parent))
 
-from bare_runs import bare_cpu_s, recording  # noqa: E402
-from history import record  # noqa: E402
+from bare_runs import bare_cpu_s, recording
+from history import record
 
-from harness.cli import main as harness  # noqa: E402
-from harness.sim.flight.quiet import quiet_stdout  # noqa: E402
-from harness.sim.flight.session import Session  # noqa: E402
+from harness.cli import main as harness
+from harness.sim.flight.quiet import quiet_stdout
+from harness.sim.flight.session import Session
 
 SAMPLES = ["mass_kg=triangular(900,1000,1043)", "mu=uniform(0.015,0.03)", "headwind_mps=normal(2,1.5)",
            "oat_c=normal(15,8)", "v_lof_mps=normal(24.2,0.5)"]
@@ -75,7 +75,7 @@ def timed(n, executor):
     with tempfile.TemporaryDirectory() as out:
         start = time.perf_counter()
         with recording() as records, contextlib.redirect_stdout(io.StringIO()):
-            code = harness(args + ["--out", out])
+            code = harness([*args, "--out", out])
         wall = time.perf_counter() - start
         frame = pd.read_csv(Path(out) / "whatif.csv", usecols=["sample", "jsbsim_steps"]) if code == 0 else None
     steps = float(frame.groupby("sample")["jsbsim_steps"].first().sum()) if frame is not None else float("nan")
@@ -134,7 +134,7 @@ def main(argv=None):
     peak_mb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
     print(f"parent peak RSS                  {peak_mb:8.1f} MB (goal < 1 GB)")
     if args.record:
-        record("bench_sampling", figures + [(f"parent peak, {sizes[-1]} cases", f"{peak_mb:.0f}", "MB", "< 1 GB")])
+        record("bench_sampling", [*figures, (f"parent peak, {sizes[-1]} cases", f"{peak_mb:.0f}", "MB", "< 1 GB")])
     return 0
 
 

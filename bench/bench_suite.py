@@ -18,10 +18,10 @@ import time
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from bench_harness_run import bare_loop  # noqa: E402
-from history import record  # noqa: E402
+from bench_harness_run import bare_loop
+from history import record
 
-from harness.sim.flight.session import Session  # noqa: E402
+from harness.sim.flight.session import Session
 
 CHECKOUT = Path(__file__).resolve().parents[1]
 GOAL_S = 360.0          # within 6 minutes of wall time, the install included

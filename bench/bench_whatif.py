@@ -21,10 +21,10 @@ import time
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from history import record  # noqa: E402
+from history import record
 
-from harness.cli import main as harness  # noqa: E402
-from harness.studies.whatif import run_grid  # noqa: E402
+from harness.cli import main as harness
+from harness.studies.whatif import run_grid
 
 N_MASSES = 60   # x 2 surfaces = 120 cases
 
@@ -49,8 +49,8 @@ def command(processes):
     with tempfile.TemporaryDirectory() as out:
         start = time.perf_counter()
         with contextlib.redirect_stdout(io.StringIO()):
-            code = harness(["whatif", "--aircraft", "c172m", "--no-cache", "--processes", str(processes), "--out", out]
-                           + COMMAND_GRID)
+            code = harness(["whatif", "--aircraft", "c172m", "--no-cache", "--processes", str(processes),
+                            "--out", out, *COMMAND_GRID])
         wall = time.perf_counter() - start
     if code != 0:
         raise SystemExit(f"harness whatif exited {code}")

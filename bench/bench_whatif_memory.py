@@ -16,7 +16,7 @@ import tempfile
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from history import record  # noqa: E402
+from history import record
 
 OATS_C = "-5:40:5"            # 10
 SURFACES = "concrete,grass"   # 2

@@ -17,6 +17,7 @@ into the file as ``<ct_factor>``. ``tests/aircraft/test_propeller_derivation.py`
 file with it to the byte.
 """
 import argparse
+import functools
 import sys
 
 import numpy as np
@@ -59,6 +60,17 @@ def _tip_loss(x, phi):
     return 2/np.pi*np.arccos(np.exp(-f))
 
 
+def _station_balance(vi, wt, *, v, omega, x, r, c, beta):
+    """Blade-element thrust less annular-momentum thrust of one station: zero at the induced velocity vi."""
+    va = v+vi
+    phi = np.arctan2(va, omega*r-wt)
+    cl, cd = section_polar(beta-phi)
+    w2 = va**2+(omega*r-wt)**2
+    blade = BLADES*0.5*RHO_KGM3*w2*c*(cl*np.cos(phi)-cd*np.sin(phi))
+    momentum = 4*np.pi*r*RHO_KGM3*abs(va)*vi*_tip_loss(x, phi)
+    return blade-momentum, (cl, cd, phi, w2)
+
+
 def coefficients(advance_ratio, chord_scale, n_rps=N_RPS):
     """(C_T, C_P) at advance ratio J = V / (n D): C_T = T / (rho n^2 D^4), C_P = P / (rho n^3 D^5)."""
     v = advance_ratio*n_rps*DIAMETER_M
@@ -71,20 +83,12 @@ def coefficients(advance_ratio, chord_scale, n_rps=N_RPS):
         c = chord_m(x, chord_scale)
         beta = np.arctan(PITCH_M/(2*np.pi*r))
 
-        def balance(vi, wt=0.0):
-            # blade-element thrust less annular-momentum thrust: zero at the induced velocity vi
-            va = v+vi
-            phi = np.arctan2(va, omega*r-wt)
-            cl, cd = section_polar(beta-phi)
-            w2 = va**2+(omega*r-wt)**2
-            blade = BLADES*0.5*RHO_KGM3*w2*c*(cl*np.cos(phi)-cd*np.sin(phi))
-            momentum = 4*np.pi*r*RHO_KGM3*abs(va)*vi*_tip_loss(x, phi)
-            return blade-momentum, (cl, cd, phi, w2)
+        balance = functools.partial(_station_balance, v=v, omega=omega, x=x, r=r, c=c, beta=beta)
         lo = -0.45*v if v > 0 else 0.0
         wt = 0.0
         for _ in range(30):   # fixed point on the swirl (tangential induced) velocity
             try:
-                vi = brentq(lambda u: balance(u, wt)[0], lo+1e-6, 80.0)
+                vi = brentq(lambda u, f=balance, w=wt: f(u, w)[0], lo+1e-6, 80.0)
             except ValueError:
                 vi = lo+1e-6
             _, (cl, cd, phi, w2) = balance(vi, wt)
@@ -101,7 +105,7 @@ def coefficients(advance_ratio, chord_scale, n_rps=N_RPS):
 
 def tables(chord_scale):
     """[(J, C_T, C_P)] over ``ADVANCE_RATIOS``."""
-    return [(j,)+coefficients(j, chord_scale) for j in ADVANCE_RATIOS]
+    return [(j, *coefficients(j, chord_scale)) for j in ADVANCE_RATIOS]
 
 
 def propeller_xml(chord_scale, ct_factor=1.0):

@@ -76,7 +76,7 @@ def test_the_speed_where_excess_thrust_vanishes_is_named():
 def test_eq23_log_argument_not_positive():
     # A = 300 - 0.02*1043*9.81 = 95 N > 0, but B v_LOF^2 ~ 925 N > A: ln of a negative number
     case = build_case(thrust_n=300.0).case
-    with pytest.raises(ValueError, match="log argument of Eq. \\(23\\) is not positive"):
+    with pytest.raises(ValueError, match=r"log argument of Eq\. \(23\) is not positive"):
         analytic.eq23(case)
 
 
@@ -253,7 +253,7 @@ def test_the_euler_step_guard_and_large_past_it(monkeypatch):
     from harness.reconcile import hand
     assert MAX_EULER_STEPS == 10 ** 6      # as docs/commands/hand.md quotes it
     case = analytic.builtin_case()
-    with pytest.raises(ValueError, match="euler_dt_s: 0.01 s takes about 2.0.e\\+03 steps"):
+    with pytest.raises(ValueError, match=r"euler_dt_s: 0\.01 s takes about 2\.0.e\+03 steps"):
         analytic.euler(case, dt_s=0.01, max_steps=100)
     assert float(analytic.euler(case, dt_s=0.01, max_steps=None).s_m) > 0.0
     monkeypatch.setattr(hand, "MAX_EULER_STEPS", 100)

@@ -76,7 +76,7 @@ def test_case_file(tmp_path):
     (("--set", "slope_deg=-12"), "slope_deg: must lie in [-10, 10], got -12"),
 ])
 def test_bad_input_exits_2_with_a_message(args, message):
-    code, out, err = run(*args)
+    code, _out, err = run(*args)
     assert code == 2
     assert message in err
     assert "Traceback" not in err

@@ -41,7 +41,7 @@ def test_wheel_runs_outside_the_checkout(tmp_path, small_report, report_cache):
                str(wheel))
     assert got.returncode == 0, got.stderr
     purelib = Path(_run(str(python), "-c", "import sysconfig; print(sysconfig.get_paths()['purelib'])").stdout.strip())
-    (purelib / "deps.pth").write_text("\n".join(site.getsitepackages() + [sysconfig.get_paths()["purelib"]]) + "\n")
+    (purelib / "deps.pth").write_text("\n".join([*site.getsitepackages(), sysconfig.get_paths()["purelib"]]) + "\n")
     away = tmp_path / "elsewhere"
     away.mkdir()
     where = _run(str(python), "-c", "import harness.sim.paths as p; print(p.JSBSIM_ROOT, p.CHECKOUT)", cwd=away)

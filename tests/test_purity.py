@@ -178,7 +178,7 @@ def _cycles(graph):
         stack.append(m)
         for d in sorted(graph[m]):
             if state.get(d) == "open":
-                out.append(stack[stack.index(d):] + [d])
+                out.append([*stack[stack.index(d):], d])
             elif d not in state:
                 visit(d)
         stack.pop()
@@ -209,10 +209,10 @@ def _method_lists(path, ids):
     """Literal tuples, lists and sets in ``path`` that spell out ``ids`` (or all but the ODE RK23)."""
     wanted = {frozenset(ids), frozenset(ids) - {"ode23"}, frozenset(i for i in ids if not i.startswith("ode"))}
     for node in ast.walk(ast.parse(path.read_text(), filename=str(path))):
-        if isinstance(node, (ast.Tuple, ast.List, ast.Set)) and node.elts and all(
-                isinstance(e, ast.Constant) and isinstance(e.value, str) for e in node.elts):
-            if frozenset(e.value for e in node.elts) in wanted:
-                yield f"{path.name}:{node.lineno}"
+        if (isinstance(node, (ast.Tuple, ast.List, ast.Set)) and node.elts
+                and all(isinstance(e, ast.Constant) and isinstance(e.value, str) for e in node.elts)
+                and frozenset(e.value for e in node.elts) in wanted):
+            yield f"{path.name}:{node.lineno}"
 
 
 def test_the_hand_methods_are_listed_once():

@@ -26,7 +26,8 @@ _TABLE = re.compile(r"(<!-- lifting-line table: begin -->).*?(<!-- lifting-line 
 
 
 def table_rows():
-    return [(float(x), float(p)) for x, p in zip(BREAKPOINTS, ground_effect_factor_lifting_line(BREAKPOINTS, 1.0))]
+    factors = ground_effect_factor_lifting_line(BREAKPOINTS, 1.0)
+    return [(float(x), float(p)) for x, p in zip(BREAKPOINTS, factors, strict=True)]
 
 
 def table_text(indent="            "):

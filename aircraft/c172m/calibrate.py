@@ -89,7 +89,7 @@ def main() -> None:
                               start=tuple(float(v) for v in current()), say=print)
     c = record["constants"]
     x = (c["ct_factor"], c["v_rotate_cas_mps"] / units.KT_MPS, c["rotate_rate_degps"])
-    print(", ".join(f"{name} = {value:.4g}" for name, value in zip(NAMES, x))
+    print(", ".join(f"{name} = {value:.4g}" for name, value in zip(NAMES, x, strict=True))
           + f"; worst error {record['fit']['worst']:.3f} of its tolerance")
     for r in record["residuals"]:
         print(f"  {r['oat_c']:4.0f} C: ground roll {r['ground_roll_error_pct']:+5.1f} %, over 50 ft "

@@ -120,7 +120,7 @@ def test_rate_of_climb_at_78_kias_against_the_manual():
 def test_matched_ode_within_1_percent_of_jsbsim(sea_level_row):
     # the code-to-code bound (docs/accuracy.md) on c172m too: ODE (b) to the v_LOF crossing
     for oat, result in sea_level_row.items():
-        table, cases = compare(result)
+        _table, cases = compare(result)
         budget = gap_budget(result, cases["jsbsim"])
         assert budget["ode_matched_m"] == pytest.approx(budget["jsbsim_m"], rel=0.01), oat
 

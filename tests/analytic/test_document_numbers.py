@@ -84,7 +84,7 @@ def test_default_cl_max_is_eq14_solved_by_hand_for_the_m_files_stall_speed():
     case = analytic.builtin_case()
     assert case.cl_max == pytest.approx(cl_max, rel=1e-12)
     # and the m-file's 25.5 m/s is its comment's 57 mph (1 mph = 0.44704 m/s exactly): 25.48 m/s
-    assert 57 * 0.44704 == pytest.approx(25.5, abs=0.05)
+    assert pytest.approx(25.5, abs=0.05) == 57 * 0.44704
 
 
 def test_eq14_gives_back_the_stall_speed_it_was_solved_for():

@@ -2,7 +2,7 @@
 
 Sources: the scalar methods themselves (``analytic.methods.ode``, scipy's RK23, and
 ``ode_reference``, DOP853 at rtol 1e-11), numpy's ``interp`` for each table, and
-the scalar methods on ``harness.reconcile.compare``'s cases for what a grid row must say about a
+the scalar methods on ``harness.reconcile.cases``' cases for what a grid row must say about a
 flown case. The issue asks
 the vectorised ODE to give the scalar answers to 1e-6.
 """
@@ -123,8 +123,8 @@ def test_one_case_that_cannot_lift_off_fails_alone(cases):
     # 1043 kg with a thrust far below the friction of grass (Table 2's 0.08 x m g): no lift-off
     weak = replace(cases[1], thrust=ConstantThrust(300.0))
     strong = [replace(c, thrust=ConstantThrust(2100.0)) for c in cases[:3]]
-    results = run_many(stack_cases(strong[:1] + [weak] + strong[1:]))
-    for name, (s, t, errors) in results.items():
+    results = run_many(stack_cases([*strong[:1], weak, *strong[1:]]))
+    for name, (s, _t, errors) in results.items():
         if name == "eq15":       # Eq. (15) ignores friction: it always "lifts off"
             continue
         assert np.isnan(s[1]) and "lift" in errors[1], name
@@ -143,7 +143,7 @@ def test_grid_rows_equal_the_scalar_methods_case_by_case():
     """A grid's reconciliation (vectorised, in the parent) says what the scalar methods say per case:
     scipy's RK23 and DOP853 one case at a time on the cases ``compare`` builds, (a) and (b)."""
     from analytic import METHODS
-    from harness.reconcile.compare import document_case, matched_case
+    from harness.reconcile.cases import document_case, matched_case
     from harness.sim.flight.session import Session
     from harness.studies.whatif import flown_case, reconcile
 
@@ -151,9 +151,9 @@ def test_grid_rows_equal_the_scalar_methods_case_by_case():
     keys_list = [{}, {"surface": "grass", "headwind_mps": -2.0}, {"pressure_altitude_m": 1500.0, "oat_c": 30.0}]
     results = [session.run(k) for k in keys_list]
     session.close()
-    rows = reconcile([flown_case({}, k, r) for k, r in zip(keys_list, results)])
+    rows = reconcile([flown_case({}, k, r) for k, r in zip(keys_list, results, strict=True)])
     tolerance = {"ode23": 1e-9, "ode": 1e-6}
-    for r, case_rows in zip(results, rows):
+    for r, case_rows in zip(results, rows, strict=True):
         for model, case in (("document", document_case(r).case), ("jsbsim", matched_case(r))):
             for method, fn in METHODS.items():
                 want = fn(case)
@@ -183,6 +183,6 @@ def test_a_case_whose_inputs_do_not_build_fails_alone_in_a_grid():
     assert bad["status"].startswith("comparison failed: mass_kg")
     assert not [r for r in rows[1]
                 if r["thrust_model"] in ("document", "jsbsim") and not r["method"].startswith("jsbsim")]
-    for got, want in zip((rows[0], rows[2]), alone):
+    for got, want in zip((rows[0], rows[2]), alone, strict=True):
         assert [(r["method"], r["thrust_model"], r["s_m"], r["t_s"]) for r in got] == \
                [(r["method"], r["thrust_model"], r["s_m"], r["t_s"]) for r in want]

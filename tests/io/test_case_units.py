@@ -52,7 +52,7 @@ def test_a_grid_in_a_manuals_unit_is_its_si_axis():
     axes = parse_grid(["headwind_kt=0,10", "pressure_altitude_ft=0:4000:2000"])
     assert axes == {"headwind_mps": [0.0, pytest.approx(10 * 1852 / 3600)],
                     "pressure_altitude_m": [0.0, pytest.approx(609.6), pytest.approx(1219.2)]}
-    with pytest.raises(ValueError, match="--grid oat_f: 200 .* lies outside the physical range"):
+    with pytest.raises(ValueError, match=r"--grid oat_f: 200 .* lies outside the physical range"):
         parse_grid(["oat_f=200"])
     with pytest.raises(ValueError, match="headwind_mps is given twice"):
         parse_grid(["headwind_kt=0", "headwind_mps=1"])

@@ -7,12 +7,12 @@ on the figure drawn with matplotlib's defaults (a negative control), so that it 
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+import matplotlib.pyplot as plt
+import numpy as np
 
-from analytic import builtin_case  # noqa: E402
-from harness.presentation.figures import euler_convergence_figure, ground_roll_bars_figure  # noqa: E402
-from harness.report.document_example import EULER_STEPS_S  # noqa: E402
+from analytic import builtin_case
+from harness.presentation.figures import euler_convergence_figure, ground_roll_bars_figure
+from harness.report.document_example import EULER_STEPS_S
 
 
 def overlapping_tick_labels(ax):

@@ -12,16 +12,16 @@ from itertools import product
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-import pandas as pd  # noqa: E402
-import pytest  # noqa: E402
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
+import pytest
 
 from analytic import (
-    LABELS,  # noqa: E402
-    atmosphere,  # noqa: E402
+    LABELS,
+    atmosphere,
 )
-from harness.presentation import figures  # noqa: E402
+from harness.presentation import figures
 
 SERIES = [(m, tm) for m, tm, _ in figures.WHATIF_SERIES] + [("jsbsim_screen_50ft", "jsbsim")]
 
@@ -30,7 +30,7 @@ def grid_frame(axes):
     """One row per case x series, as ``whatif.run_cases`` gives them, over the product of ``axes``."""
     rows = []
     for values in product(*axes.values()):
-        case = dict(zip(axes, values))
+        case = dict(zip(axes, values, strict=True))
         pa, oat = case.get("pressure_altitude_m", 0.0), case.get("oat_c", 15.0)
         rho = float(atmosphere.density_kgm3(pa, oat))
         mu = 0.05 if case.get("surface") == "grass" else 0.02
@@ -88,7 +88,7 @@ def test_a_band_spans_the_distance_over_the_axes_held():
     ok = frame[(frame.method == "jsbsim_liftoff")]
     _, _, held, drawn = figures._lines_and_bands(ok, "density_altitude_m", "mass_kg", ["surface", "headwind_mps"])
     assert held == {"surface": "concrete", "headwind_mps": 3.0}
-    for mass, xs, s, xb, lo, hi in drawn:
+    for mass, _xs, s, _xb, lo, hi in drawn:
         mine = ok[ok.mass_kg == mass]
         assert np.allclose(lo, mine.groupby("density_altitude_m")["s_m"].min().to_numpy())
         assert np.allclose(hi, mine.groupby("density_altitude_m")["s_m"].max().to_numpy())
@@ -155,8 +155,8 @@ def test_us_units_draw_the_same_lines_in_ft_and_lb():
     frame = grid_frame(axes)
     si = figures.whatif_manual_chart_figure(frame, list(axes))
     us = figures.whatif_manual_chart_figure(frame, list(axes), "us")
-    for a, b in zip(si.axes, us.axes):
-        for la, lb in zip(drawn_lines(a), drawn_lines(b)):
+    for a, b in zip(si.axes, us.axes, strict=True):
+        for la, lb in zip(drawn_lines(a), drawn_lines(b), strict=True):
             np.testing.assert_allclose(lb.get_ydata(), np.asarray(la.get_ydata()) / 0.3048, rtol=1e-12)
     assert us.axes[0].get_ylabel() == "distance [ft]" and si.axes[0].get_ylabel() == "distance [m]"
     assert us.axes[0].get_title().endswith(", 1984 lb") and si.axes[0].get_title().endswith(", 900 kg")

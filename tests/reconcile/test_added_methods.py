@@ -158,7 +158,7 @@ def test_hand_lists_a_method_written_outside_the_project(outside):
     assert proc.returncode == 0, proc.stderr
     import json
     data = json.loads(proc.stdout)["methods"]
-    s, t = _load(outside, "hand").constant_accel(analytic.builtin_case())
+    s, _t = _load(outside, "hand").constant_accel(analytic.builtin_case())
     assert data["constant_accel"]["s_m"] == pytest.approx(float(s), rel=1e-12)
     assert data["boom"]["s_m"] is None and data["eq5"]["s_m"] == pytest.approx(297.3, abs=0.05)  # doc. sec. 11
     lines = proc.stderr.strip().splitlines()

@@ -26,7 +26,7 @@ OATS_C = (0.0, 20.0, 30.0, 40.0)
 def grid():
     cases = [{"mass_kg": m, "pressure_altitude_m": h, "oat_c": t} for m in MASSES for h in ALTITUDES_M for t in OATS_C]
     outcomes = run_batch("c172m", cases)
-    return {(c["mass_kg"], c["pressure_altitude_m"], c["oat_c"]): o for c, o in zip(cases, outcomes)}
+    return {(c["mass_kg"], c["pressure_altitude_m"], c["oat_c"]): o for c, o in zip(cases, outcomes, strict=True)}
 
 
 def test_every_case_at_or_below_1000_kg_is_a_valid_take_off_to_50_ft(grid):

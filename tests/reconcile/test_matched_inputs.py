@@ -12,14 +12,14 @@ import pytest
 
 from analytic.atmosphere import RHO_SL_KGM3
 from analytic.sweep import ode_reference_many, stack_cases
-from harness.reconcile.compare import (
+from harness.reconcile.cases import (
     DEPARTURE_Q_TOLERANCE,
     airspeed_departure,
-    compare_many,
     matched_case,
     matched_inputs,
     roll_segment,
 )
+from harness.reconcile.compare import compare_many
 from harness.sim.conditions import RunConditions
 from harness.sim.model.aircraft_xml import ModelParameters
 from harness.sim.record.timehistory import RunResult

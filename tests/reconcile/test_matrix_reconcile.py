@@ -30,7 +30,8 @@ def test_compare_many_is_the_scalar_methods_on_every_aircraft():
     m-file and tabulated thrust), against the scalar methods one case at a time (scipy's RK23 and
     DOP853 for the ODEs, the same closed forms and Euler): the sweep's ODEs hold them to 1e-9/1e-6."""
     from analytic import METHODS
-    from harness.reconcile.compare import compare_many, document_case, matched_case
+    from harness.reconcile.cases import document_case, matched_case
+    from harness.reconcile.compare import compare_many
     from harness.reconcile.matrix import Case
 
     results = run_matrix([Case("c172m", "concrete", 0.0), Case("c172p", "grass", 10.0)], processes=1,
@@ -39,7 +40,7 @@ def test_compare_many_is_the_scalar_methods_on_every_aircraft():
     assert all(r.ok for r in results)
     assert len({matched_case(r).ground_effect for r in runs}) == 2     # two laws, stacked apart
     tolerance = {"ode23": 1e-9, "ode": 1e-6}
-    for run, comparison in zip(runs, compare_many(runs)):
+    for run, comparison in zip(runs, compare_many(runs), strict=True):
         assert comparison.ok and comparison.error is None
         table = comparison.table
         for model, case in (("document", document_case(run).case), ("jsbsim", matched_case(run))):
@@ -60,7 +61,8 @@ def test_the_gap_budget_integrates_the_recorded_forces_as_the_dop853_ode_does():
     import numpy as np
 
     from analytic.methods import integrate_to_speed
-    from harness.reconcile.compare import _increasing, compare, effective_thrust, gap_budget, matched_ode_m, roll_window
+    from harness.reconcile.cases import effective_thrust, roll_window, strictly_increasing
+    from harness.reconcile.compare import compare, gap_budget, matched_ode_m
 
     [r] = run_matrix([Case("c172m", "grass", 10.0)], processes=1, regulatory_wind=False, reconcile=None)
     run = r.run
@@ -72,7 +74,7 @@ def test_the_gap_budget_integrates_the_recorded_forces_as_the_dop853_ode_does():
     from analytic import ode_reference
     assert budget["ode_matched_m"] == pytest.approx(float(ode_reference(matched).s_m), rel=1e-6)   # scalar DOP853
     w, c = roll_window(run), run.conditions
-    vg, t_eff, t_along, drag, lift, gear = _increasing(
+    vg, t_eff, t_along, drag, lift, gear = strictly_increasing(
         w["vg_mps"].to_numpy(), effective_thrust(w, c.mu), w["thrust_along_n"].to_numpy(),
         w["drag_n"].to_numpy(), w["lift_n"].to_numpy(), w["gear_fx_n"].to_numpy())
     m, weight = matched.mass_kg, matched.mass_kg * matched.g_mps2

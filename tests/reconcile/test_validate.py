@@ -82,7 +82,7 @@ def sea_level(sheet_flights, tmp_path_factory):
 
 @pytest.mark.jsbsim
 def test_every_cell_flew_and_none_was_flown_again(sea_level):
-    got, out = sea_level
+    got, _out = sea_level
     assert got.returncode == 0, got.stderr
     assert "flights: 0 flown, 5 read from the cache" in got.stdout       # the sheet section's five cells
     assert "c172m against the chart, 5 cells" in got.stdout and "0 failed" in got.stdout
@@ -210,8 +210,8 @@ CLIMB_HEADER = ("pressure_altitude_ft", "oat_c", "weight_lb", "flaps_deg", "clim
 
 
 @pytest.mark.parametrize("header, row, why", [
-    (CLIMB_HEADER[:5] + ("source",), (0, 15, 2300, 0, 78, "x"), "missing column: rate_of_climb"),
-    (CLIMB_HEADER[:4] + ("climb_speed",) + CLIMB_HEADER[5:], (0, 15, 2300, 0, 78, 645, "x"),
+    ((*CLIMB_HEADER[:5], "source"), (0, 15, 2300, 0, 78, "x"), "missing column: rate_of_climb"),
+    ((*CLIMB_HEADER[:4], "climb_speed", *CLIMB_HEADER[5:]), (0, 15, 2300, 0, 78, 645, "x"),
      "climb_speed: no unit given"),
     (CLIMB_HEADER, (0, 15, 2300, 20, 78, 645, "x"), "flaps_deg: 20 deg: the profile's flap command is known for"),
 ])
@@ -281,7 +281,7 @@ def test_the_committed_climb_validation_is_what_the_suite_flies(c172s_climb):
         committed = list(csv.DictReader(f))
     assert [(r["pressure_altitude_ft"], r["oat_c"]) for r in committed] == [
         (r["pressure_altitude_ft"], r["oat_c"]) for r in rows]
-    for mine, theirs in zip(rows, committed):
+    for mine, theirs in zip(rows, committed, strict=True):
         assert float(theirs["jsbsim_roc_fpm"]) == pytest.approx(float(mine["jsbsim_roc_fpm"]), rel=1e-6)
 
 

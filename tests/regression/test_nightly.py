@@ -335,8 +335,8 @@ def test_a_nightly_killed_halfway_leaves_the_history_unchanged(small, tmp_path):
     shutil.copytree(small, work)
     before = history.runs(work / "history.sqlite")
     env = dict(os.environ, TAKEOFF_HARNESS_TEST_HANG_CASE="1")     # the second case hangs in its worker
-    args = CLI + ["nightly", "--suite", str(work / "suite.toml"), "--baseline", str(work / "baseline"),
-                  "--history", str(work / "history.sqlite"), "--out", str(work / "out2")]
+    args = [*CLI, "nightly", "--suite", str(work / "suite.toml"), "--baseline", str(work / "baseline"),
+            "--history", str(work / "history.sqlite"), "--out", str(work / "out2")]
     proc = subprocess.Popen(args, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
                             start_new_session=True)
     time.sleep(8.0)

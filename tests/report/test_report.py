@@ -93,7 +93,7 @@ class _Sources(HTMLParser):
 
 
 def test_report_numbers_are_the_api_numbers(built):
-    rep, out = built
+    _rep, out = built
     cases = pd.read_csv(out / "cases.csv")
     # the same case flown and compared through the public API, independently of the report
     result = Session("c172_roll").run(CASES[1].keys, regulatory_wind=True)
@@ -302,7 +302,7 @@ def test_against_the_flight_manual_section(built):
     result = Session("c172m").run({"mass_kg": 2300.0 * units.LB_KG, "oat_c": 20.0, "pressure_altitude_m": 0.0})
     cell = row[row["oat_c"] == 20.0].iloc[0]
     assert cell["jsbsim_c172m_liftoff_m"] == pytest.approx(result.events["liftoff"]["s_m"], rel=1e-6)
-    from harness.reconcile.compare import matched_case
+    from harness.reconcile.cases import matched_case
     ode_b = METHODS["ode"](matched_case(result, 56.4 * units.KT_MPS))
     assert cell["ode_b_s_m"] == pytest.approx(float(ode_b.s_m), rel=1e-6)
     # the time beside the distance here too (the manual prints none): JSBSim's to lift-off,

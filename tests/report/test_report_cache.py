@@ -6,6 +6,7 @@ them (a comment in a file: the bytes differ, the flight does not). c172m include
 files (``aircraft/c172m/c172m.xml``), so a change to those flies both; c172p is the jsbsim package's.
 """
 import shutil
+from types import SimpleNamespace
 
 import pytest
 
@@ -124,13 +125,13 @@ def test_harness_report_keeps_its_flights_unless_told_not_to(args, use_cache, mo
     from harness.report import build, render
     asked = {}
 
-    class Built:
-        provenance = {"cases": 0, "run time [s]": 0.0, "flights": "0 flown"}
-        failed, explanation, regression = [], [], ""
+    def built():
+        return SimpleNamespace(provenance={"cases": 0, "run time [s]": 0.0, "flights": "0 flown"}, failed=[],
+                               explanation=[], regression="")
 
     def build_stub(**options):
         asked.update(options)
-        return Built()
+        return built()
     monkeypatch.setattr(build, "build_report", build_stub)
     monkeypatch.setattr(render, "write_report", lambda rep, out, units="si": None)
     assert main(["report", "--out", str(tmp_path), *args]) == 0

@@ -45,7 +45,7 @@ def test_regression_lists_moved_new_and_gone_rows(tmp_path):
                   ("c172_roll", "concrete", 0.0, "eq5", "jsbsim", 230.10, 16.02),          # moved 1 m
                   rows[3]])                                                              # new
     table, sentence = regression_table(now, path)
-    assert sorted(zip(table["method"], table["change"])) == [("eq5", "moved"), ("euler", "gone"),
+    assert sorted(zip(table["method"], table["change"], strict=True)) == [("eq5", "moved"), ("euler", "gone"),
                                                              ("jsbsim_liftoff", "new")]
     moved = table[table.change == "moved"].iloc[0]
     assert moved.ds_m == 230.10 - 229.10

@@ -242,7 +242,7 @@ def test_run_matrix_under_a_plan_gives_the_numbers_it_gives_alone(monkeypatch):
     assert maps == []                         # no batch of its own: all from the plan's pool
     assert [r.ok for r in planned] == [r.ok for r in alone] == [True, True, False]
     assert planned[2].error == alone[2].error and "mass_kg" in planned[2].error
-    for p, a in zip(planned[:2], alone[:2]):
+    for p, a in zip(planned[:2], alone[:2], strict=True):
         for event in ("v_lof_crossing", "liftoff"):
             # Session.run: a reset run agrees with a fresh load to about 1e-8 relative
             assert p.run.events[event]["s_m"] == pytest.approx(a.run.events[event]["s_m"], rel=1e-7)

@@ -89,8 +89,8 @@ def test_a_malformed_model_ends_the_report_at_once(tmp_path):
     xml = aircraft / "c172_roll" / "c172_roll.xml"
     xml.write_text(xml.read_text().replace("</fdm_config>", "</fdm_confi>"))
     started = time.monotonic()
-    got = subprocess.run(CLI + ["report", "--out", str(tmp_path / "rep"), "--processes", "2",
-                                "--aircraft-root", str(aircraft)], capture_output=True, text=True, timeout=120)
+    got = subprocess.run([*CLI, "report", "--out", str(tmp_path / "rep"), "--processes", "2",
+                          "--aircraft-root", str(aircraft)], capture_output=True, text=True, timeout=120)
     assert time.monotonic() - started < 30.0
     assert got.returncode == 2, got.stderr
     lines = got.stderr.strip().splitlines()
@@ -108,8 +108,8 @@ def test_jsbsim_crashing_is_one_line_not_a_dead_command(tmp_path):
     # reading past the element is undefined behaviour: on a loaded machine JSBSim has read it without
     # crashing; up to three tries, each a fresh process
     for attempt in range(3):
-        got = subprocess.run(CLI + ["run", "--aircraft", "c172_roll", "--out", str(tmp_path / f"out{attempt}"),
-                                    "--root", str(root)], capture_output=True, text=True, timeout=60)
+        got = subprocess.run([*CLI, "run", "--aircraft", "c172_roll", "--out", str(tmp_path / f"out{attempt}"),
+                              "--root", str(root)], capture_output=True, text=True, timeout=60)
         if got.returncode != 0:
             break
         shutil.rmtree(tmp_path / f"out{attempt}", ignore_errors=True)
@@ -130,7 +130,7 @@ def test_ctrl_c_leaves_no_child_processes(tmp_path):
     # A cache of its own: with the suite's, a report another test of this worker built is read whole, no
     # case flies, nothing hangs, and the report ends 0 before Ctrl-C comes
     env = dict(os.environ, TAKEOFF_HARNESS_TEST_HANG_CASE="1", TAKEOFF_HARNESS_CACHE=str(tmp_path / "cache"))
-    proc = subprocess.Popen(CLI + ["report", "--out", str(tmp_path / "rep"), "--processes", "2"],
+    proc = subprocess.Popen([*CLI, "report", "--out", str(tmp_path / "rep"), "--processes", "2"],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, start_new_session=True, env=env,
                             preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     time.sleep(6.0)                                       # the workers are flying by now
@@ -161,8 +161,8 @@ def test_workers_do_not_outlive_a_what_if_killed_by_its_parent(tmp_path, signum)
     workers go with it (SIGTERM: the command kills them and exits 143 with one line; SIGKILL: each worker is
     told by the kernel that its parent died, and leaves), one of them in a case that hangs."""
     env = dict(os.environ, TAKEOFF_HARNESS_TEST_HANG_CASE="1", TAKEOFF_HARNESS_CACHE=str(tmp_path / "cache"))
-    proc = subprocess.Popen(CLI + ["whatif", "--grid", "mass_kg=900:1040:20", "--processes", "2",
-                                   "--out", str(tmp_path / "w")],
+    proc = subprocess.Popen([*CLI, "whatif", "--grid", "mass_kg=900:1040:20", "--processes", "2",
+                             "--out", str(tmp_path / "w")],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, start_new_session=True, env=env)
     deadline = time.monotonic() + 30.0
     while len(_group(proc.pid)) < 3 and time.monotonic() < deadline:     # the command and its two workers
@@ -198,7 +198,7 @@ def test_a_malformed_script_ends_the_command_at_once(tmp_path):
     root = _root(tmp_path)
     script = root / "scripts" / "takeoff.xml"
     script.write_text(script.read_text().replace("</runscript>", "</runscrip>"))
-    got = subprocess.run(CLI + ["run", "--out", str(tmp_path / "out"), "--root", str(root)],
+    got = subprocess.run([*CLI, "run", "--out", str(tmp_path / "out"), "--root", str(root)],
                          capture_output=True, text=True, timeout=60)
     assert got.returncode == 2
     lines = got.stderr.strip().splitlines()
@@ -216,15 +216,15 @@ def test_aircraft_root_flies_a_users_modified_copy(tmp_path):
                                 '<property value="0.062">   aero/polar/cd0 </property>'))
     import json
     for name, extra in (("stock", []), ("mine", ["--aircraft-root", str(aircraft)])):
-        got = subprocess.run(CLI + ["run", "--aircraft", "c172m", "--out", str(tmp_path / name)] + extra,
+        got = subprocess.run([*CLI, "run", "--aircraft", "c172m", "--out", str(tmp_path / name), *extra],
                              capture_output=True, text=True, timeout=60)
         assert got.returncode == 0, got.stderr
     runs = {n: json.loads((tmp_path / n / "run.json").read_text()) for n in ("stock", "mine")}
     assert runs["mine"]["model"]["cd0"] == 0.062 and runs["stock"]["model"]["cd0"] == 0.031
     events = {n: json.loads((tmp_path / n / "events.json").read_text()) for n in ("stock", "mine")}
     assert events["mine"]["liftoff"]["s_m"] > events["stock"]["liftoff"]["s_m"] + 5.0
-    bad = subprocess.run(CLI + ["run", "--aircraft", "c172m", "--out", str(tmp_path / "x"), "--aircraft-root",
-                                str(tmp_path / "nowhere")], capture_output=True, text=True, timeout=60)
+    bad = subprocess.run([*CLI, "run", "--aircraft", "c172m", "--out", str(tmp_path / "x"),
+                          "--aircraft-root", str(tmp_path / "nowhere")], capture_output=True, text=True, timeout=60)
     assert bad.returncode == 2 and "--aircraft-root" in bad.stderr
 
 

@@ -36,9 +36,10 @@ def _engine(engine="my_engine", thruster="my_prop", pitch=0.0):
             f'<pitch>{pitch}</pitch><yaw>0</yaw></orient></thruster></engine>')
 
 
-def _aircraft(tmp_path, engines=(_engine(),), gear=TRICYCLE, extra="", aero_z=30.0, pointmass="",
+def _aircraft(tmp_path, engines=None, gear=TRICYCLE, extra="", aero_z=30.0, pointmass="",
               engine_xml='<piston_engine name="e"><maxhp>160</maxhp></piston_engine>',
               thruster_xml='<propeller name="p"><minpitch>20</minpitch><maxpitch>20</maxpitch></propeller>'):
+    engines = (_engine(),) if engines is None else engines
     folder = tmp_path / "aircraft" / "mine"
     (folder / "Engines").mkdir(parents=True)
     (folder / "Engines" / "my_engine.xml").write_text(engine_xml)

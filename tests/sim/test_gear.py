@@ -55,12 +55,12 @@ def test_written_layouts():
     tail = Contact("T", 200.0, 2, 0.0, -25.0)
     # a point 35 in above and 200 in aft of the main axle: atan2(35, 200)
     assert three_point_deg(mains, tail) == pytest.approx(math.degrees(math.atan2(35.0, 200.0)))
-    assert tail_dragger(mains + [tail], cg_x_in=20.0) is not None
+    assert tail_dragger([*mains, tail], cg_x_in=20.0) is not None
     # the same wheels with the CG behind the tail wheel, or ahead of the mains: not a tail-dragger
-    assert tail_dragger(mains + [tail], cg_x_in=210.0) is None
-    assert tail_dragger(mains + [tail], cg_x_in=-10.0) is None
+    assert tail_dragger([*mains, tail], cg_x_in=210.0) is None
+    assert tail_dragger([*mains, tail], cg_x_in=-10.0) is None
     # a bicycle: two wheels ahead on the centre line
     centre = [Contact("F1", 0.0, 0), Contact("F2", -20.0, 1), tail]
     assert tail_dragger(centre, cg_x_in=20.0) is None
     # a wheel exactly under the CG belongs to neither side: no layout is guessed
-    assert tail_dragger(mains + [tail, Contact("C", 20.0, 3)], cg_x_in=20.0) is None
+    assert tail_dragger([*mains, tail, Contact("C", 20.0, 3)], cg_x_in=20.0) is None

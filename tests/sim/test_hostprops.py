@@ -66,7 +66,7 @@ class _Tree:
     def get_property_manager(self):
         return self
 
-    def hasNode(self, name):   # noqa: N802 - JSBSim's spelling
+    def hasNode(self, name):
         return name in self.names
 
 

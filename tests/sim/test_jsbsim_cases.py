@@ -190,8 +190,7 @@ def test_a_session_is_a_context_manager_that_removes_its_sandbox():
         sandbox = Path(session._sandbox.name)
         assert sandbox.is_dir()
     assert not sandbox.exists()
-    with pytest.raises(RuntimeError, match="inside"):
-        with Session("c172_roll") as session:
-            sandbox = Path(session._sandbox.name)
-            raise RuntimeError("inside")
+    with pytest.raises(RuntimeError, match="inside"), Session("c172_roll") as session:
+        sandbox = Path(session._sandbox.name)
+        raise RuntimeError("inside")
     assert not sandbox.exists()

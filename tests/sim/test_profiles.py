@@ -96,7 +96,7 @@ def test_an_unknown_aircraft_lists_those_found():
     assert {"c172p", "c172r", "c182", "pa28", "c310", "737", "global5000"} <= set(found)
     # the package's non-aircraft (a ball, a bomb, a balloon: no engine or no gear) are not listed
     assert not {"ball", "mk82", "weather-balloon"} & set(found)
-    with pytest.raises(ValueError, match="aircraft ball .*has no engine"):
+    with pytest.raises(ValueError, match=r"aircraft ball .*has no engine"):
         get_profile("ball")
 
 
@@ -128,7 +128,7 @@ def _own_folder(tmp_path, drop):
                                            ("ground_reactions", "has no landing gear (no <ground_reactions>)")])
 def test_an_aircraft_folder_without_engine_or_gear_exits_2_naming_it(tmp_path, drop, missing):
     root = _own_folder(tmp_path, drop)
-    code, out, err = _cli("profile", "my172", "--aircraft-root", str(root))
+    code, _out, err = _cli("profile", "my172", "--aircraft-root", str(root))
     assert code == 2 and missing in err and "my172" in err and "Traceback" not in err
     assert len(err.strip().splitlines()) == 1
 
@@ -136,7 +136,7 @@ def test_an_aircraft_folder_without_engine_or_gear_exits_2_naming_it(tmp_path, d
 def test_a_bad_profile_beside_the_aircraft_exits_2_naming_key_and_file(tmp_path):
     root = _own_folder(tmp_path, "nothing")
     (root / "my172" / "takeoff.toml").write_text('[aircraft]\npilot = "generic"\nmtow_kts = 3\n')
-    code, out, err = _cli("run", "--aircraft", "my172", "--aircraft-root", str(root), "--out", str(tmp_path / "o"))
+    code, _out, err = _cli("run", "--aircraft", "my172", "--aircraft-root", str(root), "--out", str(tmp_path / "o"))
     assert code == 2 and "mtow_kts: wrong unit 'kts'" in err and str(root / "my172" / "takeoff.toml") in err
     assert "Traceback" not in err
 

@@ -69,7 +69,7 @@ def test_where_the_brakes_do_not_hold_full_power_the_run_up_is_at_idle(aircraft)
     assert "run-up: idle on the brakes" in result.summary()
     df = result.timehistory
     assert df["thrust_n"][df["t_s"] > 5.0].iloc[0] > 2.0 * df["thrust_n"][df["t_s"] <= 0.0].iloc[-1]   # it spools up
-    table, cases = compare(result)
+    _table, cases = compare(result)
     budget = gap_budget(result, cases["jsbsim"])
     assert budget["ode_matched_m"] == pytest.approx(budget["jsbsim_m"], rel=0.01)
 
@@ -177,7 +177,7 @@ def test_the_report_section_per_aircraft_class():
     assert jet["a_ds_min_pct"].isna().all()
     assert (shown(table)[table["aircraft"] == "737"]["(a) distance [%]"] == "does not apply").all()
     ode = table[(table["method"] == "ode")]
-    for lo, hi in zip(ode["b_ds_min_pct"], ode["b_ds_max_pct"]):
+    for lo, hi in zip(ode["b_ds_min_pct"], ode["b_ds_max_pct"], strict=True):
         assert -1.0 < lo <= hi < 1.0              # the code-to-code bound (docs/accuracy.md)
     assert class_bands(table, LABELS)[:8] == b"\x89PNG\r\n\x1a\n"
     sentences = class_paragraphs(table, info)

@@ -37,7 +37,7 @@ def test_a_users_script_flies_as_written_and_the_hand_methods_take_its_run():
     df = result.timehistory
     assert result.conditions.v_lof_cas_mps == pytest.approx(np.interp(ev["nose_off"]["t_s"], df.t_s, df.vcas_mps))
     assert ev["nose_off"]["t_s"] < ev["liftoff"]["t_s"]
-    table, cases = compare(result)
+    _table, cases = compare(result)
     budget = gap_budget(result, cases["jsbsim"])
     assert budget["ode_matched_m"] == pytest.approx(budget["jsbsim_m"], rel=0.01)
     session.close()
@@ -49,7 +49,7 @@ def test_a_users_script_flies_as_written_and_the_hand_methods_take_its_run():
     ("slope_deg=1", "slope_deg: not with --script"),
 ])
 def test_keys_the_script_decides_are_refused_by_name(key, message):
-    code, out, err = _cli("run", "--script", SCRIPT, "--set", key, "--out", "unused")
+    code, _out, err = _cli("run", "--script", SCRIPT, "--set", key, "--out", "unused")
     assert code == 2 and message in err and "Traceback" not in err
 
 
@@ -59,7 +59,7 @@ def test_a_key_whose_property_the_script_sets_is_refused(tmp_path):
         '<set name="fcs/throttle-cmd-norm" value="1.0"/>',
         '<set name="fcs/throttle-cmd-norm" value="1.0"/>\n'
         '      <set name="atmosphere/wind-north-fps" value="-10"/>', 1))
-    code, out, err = _cli("compare", "--script", windy, "--set", "headwind_mps=3")
+    code, _out, err = _cli("compare", "--script", windy, "--set", "headwind_mps=3")
     assert code == 2 and "headwind_mps: the script windy.xml sets it itself (atmosphere/wind-north-fps)" in err
 
 
@@ -67,7 +67,7 @@ def test_a_script_that_never_leaves_the_ground_exits_1_in_one_line(tmp_path):
     idle = tmp_path / "idle.xml"
     idle.write_text(SCRIPT.read_text().replace('<set name="fcs/throttle-cmd-norm" value="1.0"/>',
                                                '<set name="fcs/throttle-cmd-norm" value="0.2"/>', 1))
-    code, out, err = _cli("run", "--script", idle, "--out", tmp_path / "out")
+    code, _out, err = _cli("run", "--script", idle, "--out", tmp_path / "out")
     lines = err.strip().splitlines()
     assert code == 1 and len(lines) == 1 and "never left the ground" in lines[0] and "idle.xml" in lines[0]
 
@@ -134,7 +134,7 @@ def test_a_script_on_an_aircraft_with_stall_ratio_speeds_flies(tmp_path):
 
 def test_whatif_flies_a_users_script_over_a_grid(tmp_path):
     import pandas as pd
-    code, out, err = _cli("whatif", "--script", SCRIPT, "--grid", "mass_kg=980,1000", "--out", tmp_path / "wi",
+    code, _out, err = _cli("whatif", "--script", SCRIPT, "--grid", "mass_kg=980,1000", "--out", tmp_path / "wi",
                           "--processes", "1")
     assert code == 0, err
     frame = pd.read_csv(tmp_path / "wi" / "whatif.csv")
@@ -143,9 +143,9 @@ def test_whatif_flies_a_users_script_over_a_grid(tmp_path):
 
 
 def test_a_script_for_another_aircraft_or_malformed_is_refused(tmp_path):
-    code, out, err = _cli("run", "--script", SCRIPT, "--aircraft", "c172p", "--out", tmp_path / "o")
+    code, _out, err = _cli("run", "--script", SCRIPT, "--aircraft", "c172p", "--out", tmp_path / "o")
     assert code == 2 and "the script" in err and "flies c172x, not c172p" in err
     bad = tmp_path / "bad.xml"
     bad.write_text(SCRIPT.read_text().replace("</runscript>", "</runscrip>"))
-    code, out, err = _cli("run", "--script", bad, "--out", tmp_path / "o")
+    code, _out, err = _cli("run", "--script", bad, "--out", tmp_path / "o")
     assert code == 2 and "bad.xml: malformed XML" in err and "Traceback" not in err

@@ -98,7 +98,7 @@ def test_a_chart_of_two_weights_is_not_one_row(tmp_path):
     df.loc[0, "weight_lb"] = 2400
     df.to_csv(tmp_path / "two.csv", index=False)
     chart = read_chart(tmp_path / "two.csv")
-    with pytest.raises(ValueError, match="one row of a chart.*2 values of weight"):
+    with pytest.raises(ValueError, match=r"one row of a chart.*2 values of weight"):
         cal.chart_row(chart, None)  # type: ignore[arg-type]
 
 

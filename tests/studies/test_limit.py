@@ -37,7 +37,7 @@ def test_largest_mass_for_a_runway_flies_at_the_answer_and_not_2_percent_more():
     assert _liftoff({"mass_kg": 1.02 * m}) > 300.0
     # each hand method's answer is its own: at that mass it gives the runway (a: the document's model,
     # ending at the lift-off speed JSBSim had at its answer)
-    for method, by in answer["methods"].items():
+    for _method, by in answer["methods"].items():
         assert set(by) == {"document", "jsbsim"}
     assert answer["methods"]["eq23"]["document"] is not None and answer["methods"]["ode"]["jsbsim"] is not None
     # 300 m takes more than c172m's MTOW, 2300 lb (its profile, the 172M manual): the answer says so, and the
@@ -121,7 +121,7 @@ def test_hand_method_answers_solve_their_own_equation():
     (("--available-m", "5000", "--solve", "mass_kg"), "everything fits"),
 ])
 def test_no_answer_is_said_plainly(args, message):
-    code, out, err = _limit(*args)
+    code, out, _err = _limit(*args)
     assert code == 1 and message in out
 
 
@@ -132,7 +132,7 @@ def test_no_answer_is_said_plainly(args, message):
     (("--available-m", "300", "--solve", "mass_kg", "--set", "oat_c=99"), "oat_c: must lie in [-60, 60]"),
 ])
 def test_bad_arguments_exit_2(args, message):
-    code, out, err = _limit(*args)
+    code, _out, err = _limit(*args)
     assert code == 2 and message in err and "Traceback" not in err
 
 

@@ -56,7 +56,7 @@ def test_pressure_altitude_for_a_density_altitude(da, oat):
     # altitude, so the range's two ends bracket every answer), it is refused, not extrapolated
     target = atmosphere.isa_density_kgm3(da)
     if not atmosphere.density_kgm3(11000.0, oat) <= target <= atmosphere.density_kgm3(-610.0, oat):
-        with pytest.raises(ValueError, match="pressure_altitude_m .*must lie in"):
+        with pytest.raises(ValueError, match=r"pressure_altitude_m .*must lie in"):
             atmosphere.pressure_altitude_for_density_m(da, oat)
         return
     pa = atmosphere.pressure_altitude_for_density_m(da, oat)
@@ -65,7 +65,7 @@ def test_pressure_altitude_for_a_density_altitude(da, oat):
 
 
 def test_density_altitude_alone_is_isa():
-    [(given, keys)] = grid_cases({"density_altitude_m": [1500.0]}, {})
+    [(_given, keys)] = grid_cases({"density_altitude_m": [1500.0]}, {})
     assert keys["pressure_altitude_m"] == 1500.0
     assert keys["oat_c"] == pytest.approx(15.0 - 6.5 * 1.5)
 
@@ -76,7 +76,7 @@ def test_density_altitude_reaches_jsbsim(tmp_path):
     from harness.studies.whatif import run_grid
     frame = run_grid("c172m", {"density_altitude_m": [0.0, 1500.0, 2400.0]}, {"oat_c": 30.0}, processes=2)
     rows = frame[frame.method == "jsbsim_liftoff"]
-    for rho, da in zip(rows.rho_kgm3, (0.0, 1500.0, 2400.0)):     # JSBSim's air at brake release
+    for rho, da in zip(rows.rho_kgm3, (0.0, 1500.0, 2400.0), strict=True):     # JSBSim's air at brake release
         assert rho == pytest.approx(float(atmosphere.isa_density_kgm3(da)), rel=1e-3)
     assert list(rows.density_altitude_m) == pytest.approx([0.0, 1500.0, 2400.0], abs=0.5)
 
@@ -256,7 +256,7 @@ def test_the_chunks_rows_join_as_pd_concat_would_with_their_words_as_categories(
 
 
 def _flown_case():
-    from harness.reconcile.compare import MatchedInputs
+    from harness.reconcile.cases import MatchedInputs
     from harness.studies.whatif import FlownCase, HandInputs, Reached
     matched = MatchedInputs(keys={"mass_kg": 1000.0, "mu": 0.02}, ground_effect="eq10",
                             airspeed_mps=np.array([0.0, 15.0, 30.0]), thrust_n=np.array([2500.0, 2200.0, 1800.0]),
