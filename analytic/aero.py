@@ -51,7 +51,7 @@ def ground_effect_factor_lifting_line(wing_height_m: ArrayLike, span_m: ArrayLik
 
     and D_self = pi^2 / 2 (its uniform downwash). The integrand is smooth for h > 0;
     Gauss-Legendre in t and s with ``nodes`` points converges to 5 digits at 100 for
-    h/b >= 0.02 (``tests/test_ground_effect.py``). Prandtl's biplane interference factor is
+    h/b >= 0.02 (``tests/analytic/test_ground_effect.py``). Prandtl's biplane interference factor is
     this D_mutual / D_self; Wieselsberger's fit of it, (1 - 1.32 h/b) / (1.05 + 7.4 h/b), agrees
     to 0.0013 over 0.033 <= h/b <= 0.25 (same test).
 

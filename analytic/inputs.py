@@ -116,17 +116,8 @@ def check_keys(given: Mapping[str, Any], known: Sequence[str] | None = None) -> 
             require_in_range(name, _number(name, given[name]), low, high)
 
 
-def build_case(regulatory_wind: bool = False, **given: Any) -> Inputs:
-    """Resolve case keys (``KEYS``) into a ``Takeoff``; unknown keys and conflicts raise ValueError.
-
-    Numeric keys may be arrays and broadcast (a sweep). Only the keys given are
-    overrides; the rest take the built-in case's defaults. ``regulatory_wind=True``
-    counts 50 % of a headwind and 150 % of a tailwind (``analytic.wind``).
-    """
-    check_keys(given)
-    if "rho_kgm3" in given and ({"pressure_altitude_m", "oat_c"} & set(given)):
-        raise ValueError("rho_kgm3: give either rho_kgm3 or pressure_altitude_m/oat_c, not both")
-
+def _typed_values(given: Mapping[str, Any]) -> dict[str, Any]:
+    """Every key's value, the given ones over the defaults: the names checked as names, the rest as numbers."""
     v: dict[str, Any] = {k: given.get(k, spec.default) for k, spec in KEYS.items()}
     for k in KEYS:
         if k in _STRING_KEYS:
@@ -134,7 +125,12 @@ def build_case(regulatory_wind: bool = False, **given: Any) -> Inputs:
                 raise ValueError(f"{k}: expected a name, got {v[k]!r}")
         elif v[k] is not None:
             v[k] = _number(k, v[k])
+    return v
 
+
+def _derive_unset(v: dict[str, Any]) -> None:
+    """The keys left unset derived in place: mu from the surface, the density from the pressure altitude and
+    temperature (ISA where none is given), C_L,max from the m-file's stall speed."""
     if v["mu"] is None:
         v["mu"] = np.asarray(surface_mu(v["surface"]))
     else:
@@ -147,14 +143,31 @@ def build_case(regulatory_wind: bool = False, **given: Any) -> Inputs:
         v["cl_max"] = aero.cl_max_from_stall_speed(V_STALL_DOCUMENT_MPS, KEYS["mass_kg"].default,
                                                    KEYS["wing_area_m2"].default, atmosphere.RHO_SL_KGM3,
                                                    G_DOCUMENT_MPS2)
-    thrust: ThrustModel
-    if v["thrust_n"] is None:
-        thrust = MFilePropellerThrust(power_w=v["power_w"], prop_diameter_m=v["prop_diameter_m"],
-                                      prop_rps=v["prop_rps"], cruise_speed_mps=v["cruise_speed_mps"],
-                                      cruise_rps=v["cruise_rps"], v_jet_mps=v["v_jet_mps"],
-                                      power_lapse=v["power_lapse"])
-    else:
-        thrust = ConstantThrust(v["thrust_n"])
+
+
+def _thrust_model(v: Mapping[str, Any]) -> ThrustModel:
+    """A constant thrust where ``thrust_n`` is given, else the m-file's propeller model of the keys."""
+    if v["thrust_n"] is not None:
+        return ConstantThrust(v["thrust_n"])
+    return MFilePropellerThrust(power_w=v["power_w"], prop_diameter_m=v["prop_diameter_m"],
+                                prop_rps=v["prop_rps"], cruise_speed_mps=v["cruise_speed_mps"],
+                                cruise_rps=v["cruise_rps"], v_jet_mps=v["v_jet_mps"],
+                                power_lapse=v["power_lapse"])
+
+
+def build_case(regulatory_wind: bool = False, **given: Any) -> Inputs:
+    """Resolve case keys (``KEYS``) into a ``Takeoff``; unknown keys and conflicts raise ValueError.
+
+    Numeric keys may be arrays and broadcast (a sweep). Only the keys given are
+    overrides; the rest take the built-in case's defaults. ``regulatory_wind=True``
+    counts 50 % of a headwind and 150 % of a tailwind (``analytic.wind``).
+    """
+    check_keys(given)
+    if "rho_kgm3" in given and ({"pressure_altitude_m", "oat_c"} & set(given)):
+        raise ValueError("rho_kgm3: give either rho_kgm3 or pressure_altitude_m/oat_c, not both")
+    v = _typed_values(given)
+    _derive_unset(v)
+    thrust = _thrust_model(v)
     wind = regulatory_wind_mps(v["headwind_mps"]) if regulatory_wind else v["headwind_mps"]
     case = Takeoff(
         mass_kg=v["mass_kg"], wing_area_m2=v["wing_area_m2"], span_m=v["span_m"],

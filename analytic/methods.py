@@ -33,7 +33,7 @@ if TYPE_CHECKING:
     import pandas as pd
 
 #: Euler step of Table 3 when none is given [s]; the error it leaves against the
-#: reference ODE is shown by ``tests/test_methods_numerical.py`` and the report.
+#: reference ODE is shown by ``tests/analytic/test_methods_numerical.py`` and the report.
 EULER_DT_S = 0.05
 #: Integration horizon [s]; the excess-thrust check makes hitting it a bug, not a case.
 T_MAX_S = 3600.0
@@ -60,7 +60,7 @@ def _raise_no_lift_off(case: Takeoff, v_ground: FloatArray, excess: FloatArray, 
     """Raise for the first case whose excess thrust is <= 0 somewhere below lift-off."""
     bad = excess <= 0.0
     first_case = np.argwhere(np.any(bad, axis=0))[0] if bad.ndim > 1 else ()
-    column = (slice(None),) + tuple(first_case)
+    column = (slice(None), *tuple(first_case))
     k = int(np.argmax(bad[column]))
     v_zero = float(np.broadcast_to(v_ground, excess.shape)[column][k])
     v_needed = float(np.broadcast_to(case.v_ground_lof_mps, case.shape)[tuple(first_case)])
@@ -81,14 +81,14 @@ def check_reaches_lift_off(case: Takeoff, where: str = "case") -> None:
     for first in range(0, _CHECK_POINTS, _CHECK_CHUNK):
         v_ground = frac[first:first + _CHECK_CHUNK] * case.v_ground_lof_mps
         excess = np.broadcast_to(case.forces(v_ground).excess_n,
-                                 np.broadcast_shapes(v_ground.shape, (1,) + case.shape))
+                                 np.broadcast_shapes(v_ground.shape, (1, *case.shape)))
         if not np.all(np.isfinite(excess)):
             raise ValueError(f"{where}: the excess thrust is not a number somewhere below lift-off "
                              "(a NaN or infinite input)")
         if np.any(excess <= 0.0):
             v_all = frac * case.v_ground_lof_mps
             _raise_no_lift_off(case, v_all, np.broadcast_to(case.forces(v_all).excess_n,
-                                                            np.broadcast_shapes(v_all.shape, (1,) + case.shape)),
+                                                            np.broadcast_shapes(v_all.shape, (1, *case.shape))),
                                where)
 
 

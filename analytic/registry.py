@@ -110,7 +110,7 @@ def hand_ids() -> tuple[str, ...]:
 
 def judged_ids() -> tuple[str, ...]:
     """The hand methods proper and the converged ODE they are judged by (``REFERENCE``)."""
-    return hand_ids() + (REFERENCE,)
+    return (*hand_ids(), REFERENCE)
 
 
 def added() -> tuple[HandMethod, ...]:

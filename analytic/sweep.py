@@ -140,8 +140,8 @@ def ode23_many(case: Takeoff, rtol: float = 1e-5, atol: float = 1e-6) -> GroundR
         s_new = s + h * (_B[0] * k1[1] + _B[1] * k2[1] + _B[2] * k3[1])
         a_new = accel(v_new)
         k = (k1, k2, k3, (a_new, v_new))
-        err_v = h * sum(e * ki[0] for e, ki in zip(_E, k))
-        err_s = h * sum(e * ki[1] for e, ki in zip(_E, k))
+        err_v = h * sum(e * ki[0] for e, ki in zip(_E, k, strict=True))
+        err_s = h * sum(e * ki[1] for e, ki in zip(_E, k, strict=True))
         scale_v = atol + np.maximum(np.abs(v), np.abs(v_new)) * rtol
         scale_s = atol + np.maximum(np.abs(s), np.abs(s_new)) * rtol
         norm = _rms(err_v / scale_v, err_s / scale_s)

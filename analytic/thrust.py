@@ -111,7 +111,7 @@ class _PerCase:
 
     def breakpoints_mps(self) -> FloatArray:
         """Airspeeds [m/s] where T(v) is not smooth, shape (..., k); quadratures split there."""
-        return np.zeros(self.shape + (0,))
+        return np.zeros((*self.shape, 0))
 
 
 @dataclass(frozen=True)

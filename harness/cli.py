@@ -258,7 +258,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = parser.parse_args(argv)
     # Ctrl-C and SIGTERM end the command, remembered (harness.runner.executor.INTERRUPTED); not where the
     # signal is ignored or handled by someone else, nor outside the main thread (signal handlers live there)
-    ours: dict[int, Any] = {}
+    ours: dict[signal.Signals, Any] = {}
     if threading.current_thread() is threading.main_thread():
         for signum, default in HANDLED.items():
             previous = signal.getsignal(signum)

@@ -27,10 +27,17 @@ def _run(*args, env=None, **kw):
     return subprocess.run(args, capture_output=True, text=True, env=env, **kw)
 
 
+def _sources(tmp_path):
+    """The checkout as it stands, without what builds leave: setuptools copies modules into ``build/lib`` and
+    keeps there any it copied before, so a module moved since the last build would ship twice in the wheel."""
+    import shutil
+    junk = shutil.ignore_patterns("build", ".venv", ".git", "*.egg-info", "__pycache__", ".*_cache", "site")
+    return shutil.copytree(REPO_ROOT, tmp_path / "sources", ignore=junk)
+
+
 def test_wheel_runs_outside_the_checkout(tmp_path, small_report, report_cache):
     dist = tmp_path / "dist"
-    got = _run(sys.executable, "-m", "pip", "wheel", "--no-deps", "-q", "-w", str(dist),
-               str(REPO_ROOT))
+    got = _run(sys.executable, "-m", "pip", "wheel", "--no-deps", "-q", "-w", str(dist), str(_sources(tmp_path)))
     assert got.returncode == 0, got.stderr
     [wheel] = dist.glob("takeoff_harness-*.whl")
     venv = tmp_path / "venv"

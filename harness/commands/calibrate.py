@@ -12,7 +12,7 @@ import sys
 from typing import Any
 
 from harness.runner.executor import LocalExecutor
-from harness.studies.calibrate import RECORD_NAME
+from harness.studies.calibration_record import RECORD_NAME
 
 #: how long a calibration may take in its worker [s]: a fit of a few hundred row flights takes minutes
 CALIBRATION_TIMEOUT_S = 24 * 3600.0

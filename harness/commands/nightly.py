@@ -12,12 +12,19 @@ from __future__ import annotations
 import argparse
 import sys
 import time
+from collections.abc import Sequence
+from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
+
+import pandas as pd
 
 from harness.io import history, output
+from harness.io.history import ResultRow, UpdateRow
 from harness.io.junit import write_junit
 from harness.regression.baseline import DEFAULT_BASELINE, load_baseline, run_provenance, write_baseline
 from harness.regression.nightly import (
+    Check,
     baseline_checks,
     figure_names,
     figures_and_status,
@@ -27,7 +34,9 @@ from harness.regression.nightly import (
 )
 from harness.regression.suite import (
     DEFAULT_SUITE,
+    Group,
     SuiteError,
+    Tolerance,
     load_suite,
     tolerance_for,
 )
@@ -39,24 +48,93 @@ DEFAULT_HISTORY = Path("results") / "history.sqlite"
 DEFAULT_OUT = Path("results") / "nightly"
 
 
-def main(args: argparse.Namespace) -> int:
-    suite_path = Path(args.suite) if args.suite else DEFAULT_SUITE
-    baseline_dir = Path(args.baseline) if args.baseline else DEFAULT_BASELINE
-    history_path = Path(args.history) if args.history else DEFAULT_HISTORY
-    out = Path(args.out) if args.out else DEFAULT_OUT
+@dataclass(frozen=True)
+class _Baseline:
+    """The baseline a nightly is held to: its figures, their tolerances, and the provenance of the run it was."""
+
+    figures: pd.DataFrame
+    tolerances: list[Tolerance]
+    provenance: dict[str, Any]
+
+
+def _check_update(args: argparse.Namespace) -> None:
+    """ValueError where ``--update-baseline`` lacks its reason or, for the default baseline, a checkout."""
     if args.update_baseline and not (args.reason or "").strip():
         raise ValueError("--update-baseline: give --reason TEXT, why these numbers are the new baseline")
     if args.update_baseline and args.baseline is None and CHECKOUT is None:
         raise ValueError("--update-baseline: the default baseline is committed with the project; "
                          "run it in a checkout or give --baseline DIR")
+
+
+def _baseline(baseline_dir: Path, groups: Sequence[Group]) -> _Baseline:
+    """The baseline, with a tolerance for every figure a run can give, checked before flying."""
+    figures, tolerances, provenance = load_baseline(baseline_dir)
+    for group in groups:
+        for figure in figure_names():
+            tolerance_for(tolerances, group.name, figure, baseline_dir / "tolerances.toml")
+    return _Baseline(figures, tolerances, provenance)
+
+
+def _result_rows(checks: Sequence[Check], figures: pd.DataFrame, base: _Baseline | None) -> list[ResultRow]:
+    """The history's results: each figure against the baseline, or, for an update, this run's figures."""
+    if base is None:        # an update: this run's figures are the results
+        return [(r.group, r.case, r.figure, r.value, float("nan"), float("nan"), "baseline")
+                for r in figures.itertuples()]
+    return [(c.group, c.case, c.name, c.now, c.baseline, c.tolerance,
+             "ok" if c.ok else ("known" if c.skipped else "failed")) for c in checks if c.kind == "baseline"]
+
+
+def _updates(baseline_dir: Path, figures: pd.DataFrame) -> list[UpdateRow]:
+    """The figures an update changes against the old baseline, at the precision the baseline keeps."""
+    try:
+        old = load_baseline(baseline_dir)[0]
+    except SuiteError as exc:     # none yet, or one this nightly cannot read: every figure is new
+        print(f"harness nightly: the old baseline is not compared ({exc})", file=sys.stderr)
+        old = figures.iloc[0:0]
+    merged = figures.merge(old[["group", "case", "figure", "value"]], on=["group", "case", "figure"],
+                           how="outer", suffixes=("", "_old"))
+    updates = []
+    for r in merged.itertuples():
+        # at the precision the baseline keeps (cases.csv: 12 significant digits)
+        new, was = (float(f"{x:.12g}") for x in (r.value, r.value_old))
+        if not (new == was or (new != new and was != was)):
+            updates.append((r.group, r.case, r.figure, r.value_old, r.value))
+    return updates
+
+
+def _write_pages(args: argparse.Namespace, out: Path, figures: pd.DataFrame, md: str, page: str,
+                 trend: bytes | None, checks: Sequence[Check], started: float) -> None:
+    """The run's files: its figures, the page as markdown and HTML, the trend, the JUnit file if asked."""
+    output.write_csv(out / "figures.csv", figures)
+    output.atomic_write_text(out / "nightly.md", md + "\n")
+    output.atomic_write_text(out / "nightly.html", page)
+    if trend:
+        output.atomic_write_bytes(out / "nightly_trend.png", trend)
+    if args.junit:
+        write_junit(args.junit, checks, time.perf_counter() - started)
+
+
+def _say_failures(checks: Sequence[Check], failed: Sequence[Check], changes: Sequence[str], out: Path) -> None:
+    """The summary line, the first failures, and what changed since the baseline."""
+    n_moved = sum(1 for c in failed if c.kind == "baseline")
+    print(f"nightly: {len(checks)} checks, {n_moved} figures moved, {len(failed) - n_moved} invariants or cases "
+          f"failed, {sum(1 for c in checks if c.skipped)} known failures; {out / 'nightly.html'}")
+    for c in failed[:20]:
+        print(f"  FAILED [{c.group}] {c.case}: {c.name}: {c.message}", file=sys.stderr)
+    if len(failed) > 20:
+        print(f"  ... and {len(failed) - 20} more (see {out / 'nightly.md'})", file=sys.stderr)
+    for line in changes:
+        print(f"  changed since the baseline: {line}", file=sys.stderr)
+
+
+def main(args: argparse.Namespace) -> int:
+    suite_path = Path(args.suite) if args.suite else DEFAULT_SUITE
+    baseline_dir = Path(args.baseline) if args.baseline else DEFAULT_BASELINE
+    history_path = Path(args.history) if args.history else DEFAULT_HISTORY
+    out = Path(args.out) if args.out else DEFAULT_OUT
+    _check_update(args)
     groups = load_suite(suite_path)
-    base = tolerances = None
-    before = {}
-    if not args.update_baseline:
-        base, tolerances, before = load_baseline(baseline_dir)
-        for group in groups:       # every figure a run can give has a tolerance, checked before flying
-            for figure in figure_names():
-                tolerance_for(tolerances, group.name, figure, baseline_dir / "tolerances.toml")
+    base = None if args.update_baseline else _baseline(baseline_dir, groups)
     started = time.perf_counter()
     flown = fly_suite(groups, processes=args.processes, case_timeout_s=args.case_timeout_s,
                       aircraft_root=args.aircraft_root)
@@ -64,49 +142,26 @@ def main(args: argparse.Namespace) -> int:
     prov = run_provenance(suite_path, groups, args.aircraft_root)
     checks = invariant_checks(figures, status, groups)
     if base is not None:
-        checks += baseline_checks(figures, base, tolerances, baseline_dir / "tolerances.toml")
+        checks += baseline_checks(figures, base.figures, base.tolerances, baseline_dir / "tolerances.toml")
     failed = [c for c in checks if not c.ok and not c.skipped]
     exit_code = EXIT_MOVED if failed else 0
-    changes = what_changed(before, prov) if any(c.kind == "baseline" for c in failed) else []
-    results = [(c.group, c.case, c.name, c.now, c.baseline, c.tolerance,
-                "ok" if c.ok else ("known" if c.skipped else "failed")) for c in checks if c.kind == "baseline"]
-    if base is None:        # an update: this run's figures are the results
-        results = [(r.group, r.case, r.figure, r.value, float("nan"), float("nan"), "baseline")
-                   for r in figures.itertuples()]
-    updates = []
-    if args.update_baseline:
-        try:
-            old = load_baseline(baseline_dir)[0]
-        except SuiteError as exc:     # none yet, or one this nightly cannot read: every figure is new
-            print(f"harness nightly: the old baseline is not compared ({exc})", file=sys.stderr)
-            old = figures.iloc[0:0]
-        merged = figures.merge(old[["group", "case", "figure", "value"]], on=["group", "case", "figure"],
-                               how="outer", suffixes=("", "_old"))
-        for r in merged.itertuples():
-            # at the precision the baseline keeps (cases.csv: 12 significant digits)
-            new, was = (float(f"{x:.12g}") for x in (r.value, r.value_old))
-            if not (new == was or (new != new and was != was)):
-                updates.append((r.group, r.case, r.figure, r.value_old, r.value))
+    changes = (what_changed(base.provenance if base is not None else {}, prov)
+               if any(c.kind == "baseline" for c in failed) else [])
+    results = _result_rows(checks, figures, base)
+    updates = _updates(baseline_dir, figures) if args.update_baseline else []
     # the history holds what happened: the run is recorded last, with the exit code the command gives and a
     # baseline update only where the baseline was written (a refused one is kind "baseline-refused")
     this_run = [(group, case, figure, value) for group, case, figure, value, *_ in results] if base is not None else []
     trend = nightly_page.trend(history_path, groups, this_run, prov["time_utc"])
-    md, page = nightly_page.render(checks, changes, trend, prov, exit_code,
-                                   args.reason if args.update_baseline else None, args.units)
+    reason = args.reason if args.update_baseline else None
+    md, page = nightly_page.render(checks, changes, trend, prov, exit_code, reason, args.units)
     kind = "baseline-refused" if args.update_baseline else "nightly"
 
     def record(code: int) -> None:
-        history.record_run(history_path, dict(prov, exit_code=code, kind=kind,
-                                              reason=args.reason if args.update_baseline else None), results,
+        history.record_run(history_path, dict(prov, exit_code=code, kind=kind, reason=reason), results,
                            updates if kind == "baseline-update" else [])
     try:
-        output.write_csv(out / "figures.csv", figures)
-        output.atomic_write_text(out / "nightly.md", md + "\n")
-        output.atomic_write_text(out / "nightly.html", page)
-        if trend:
-            output.atomic_write_bytes(out / "nightly_trend.png", trend)
-        if args.junit:
-            write_junit(args.junit, checks, time.perf_counter() - started)
+        _write_pages(args, out, figures, md, page, trend, checks, started)
         if args.update_baseline and failed:
             # a baseline is what a good run gives: one with cases that did not fly or broke an invariant is
             # refused
@@ -120,13 +175,5 @@ def main(args: argparse.Namespace) -> int:
         record(1)               # the run flew; what it could not write, the command says (exit 1)
         raise
     record(exit_code)
-    n_moved = sum(1 for c in failed if c.kind == "baseline")
-    print(f"nightly: {len(checks)} checks, {n_moved} figures moved, {len(failed) - n_moved} invariants or cases "
-          f"failed, {sum(1 for c in checks if c.skipped)} known failures; {out / 'nightly.html'}")
-    for c in failed[:20]:
-        print(f"  FAILED [{c.group}] {c.case}: {c.name}: {c.message}", file=sys.stderr)
-    if len(failed) > 20:
-        print(f"  ... and {len(failed) - 20} more (see {out / 'nightly.md'})", file=sys.stderr)
-    for line in changes:
-        print(f"  changed since the baseline: {line}", file=sys.stderr)
+    _say_failures(checks, failed, changes, out)
     return exit_code

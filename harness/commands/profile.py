@@ -12,11 +12,15 @@ from typing import Any
 
 from harness.sim import units
 from harness.sim.flight.session import Session
+from harness.sim.model.technique import Technique
+
+#: one row of ``harness profile``: (key, value, unit, source); a source the profile does not know is None
+ProfileRow = tuple[str, Any, str, str | None]
 
 
 def technique_text(technique: Any) -> str:
     """A profile's technique as a reader reads it: a manual's name, its speeds by weight, or its stall ratios."""
-    from harness.sim.model.technique import StallRatios, Technique
+    from harness.sim.model.technique import StallRatios
     if technique is None:
         return "none: the model's own rotation speed"
     if isinstance(technique, StallRatios):
@@ -29,7 +33,7 @@ def technique_text(technique: Any) -> str:
     return str(technique)
 
 
-def rows(session: Session, system: str = "si") -> list[tuple[str, Any, str, str]]:
+def rows(session: Session, system: str = "si") -> list[ProfileRow]:
     """``[(key, value, unit, source)]`` of a loaded session's profile and measurements; ``system`` "us": the
     masses, lengths and areas in lb, ft and ft^2 (``US_ROWS``), converted before they are rounded."""
     p, m, src = session.profile, session.model, session.profile.sources
@@ -38,15 +42,17 @@ def rows(session: Session, system: str = "si") -> list[tuple[str, Any, str, str]
         new, factor = US_ROWS[unit] if system == "us" else (unit, 1.0)
         return round(value * factor, digits), new
 
-    out = [("aircraft folder", str(p.aircraft_dir), "", "found: " + ("the jsbsim package" if p.from_package
-                                                                    else "the project or --aircraft-root")),
+    mtow: tuple[Any, str] = ("not given", "") if p.mtow_kg is None else q(p.mtow_kg, "kg")
+    found = "found: " + ("the jsbsim package" if p.from_package else "the project or --aircraft-root")
+    out: list[ProfileRow] = [
+           ("aircraft folder", str(p.aircraft_dir), "", found),
            ("profile file", str(p.profile_file or "none"), "", "searched beside the aircraft, then profiles/"),
            ("pilot", p.pilot, "", src["pilot"]),
            ("document_aero", p.document_aero, "", src["document_aero"]),
            ("initialize", p.initialize or "scripts/runway.xml", "", src["initialize"]),
-           ("mtow", *(("not given", "") if p.mtow_kg is None else q(p.mtow_kg, "kg")), src["mtow"]),
+           ("mtow", *mtow, src["mtow"]),
            ("loaded mass", *q(m.mass_kg, "kg"), "model files (inertia/mass-slugs)"),
-           ("minimum mass (empty + pilot)", *q(m.min_mass_kg, "kg"), src["empty_mass"] + " + 190 lb pilot"),
+           ("minimum mass (empty + pilot)", *q(m.min_mass_kg, "kg"), f"{src['empty_mass']} + 190 lb pilot"),
            ("mass_pointmasses", list(p.mass_pointmasses), "", src["mass_pointmasses"]),
            ("signed_ballast", p.signed_ballast, "", src["signed_ballast"]),
            ("technique", technique_text(p.technique), "", src["manual"]),
@@ -56,8 +62,8 @@ def rows(session: Session, system: str = "si") -> list[tuple[str, Any, str, str]
            ("wing area", *q(m.wing_area_m2, "m^2", 3), "model files (metrics/Sw-sqft)"),
            ("span", *q(m.span_m, "m", 3), "model files (metrics/bw-ft)"),
            ("rolling friction mu", m.mu, "", "model files (gear rolling_friction_coeff)")]
-    if session.technique is not None:
-        t = session.technique
+    t = session.technique
+    if isinstance(t, Technique):      # once the model is loaded, stall ratios are a Technique measured on it
         out.append(("lift-off speed at the loaded mass", round(t.liftoff_at(m.mass_kg) / units.KT_MPS, 2), "kt CAS",
                     t.source))
         out.append(("speed at 50 ft at the loaded mass", round(t.screen_at(m.mass_kg) / units.KT_MPS, 2), "kt CAS",
@@ -82,7 +88,7 @@ def rows(session: Session, system: str = "si") -> list[tuple[str, Any, str, str]
     return out
 
 
-def engine_rows(session: Session) -> list[tuple[str, Any, str, str]]:
+def engine_rows(session: Session) -> list[ProfileRow]:
     """The engine's full-throttle torque over sea level's at each audit altitude against Gagg-Ferrar, measured."""
     from harness.studies.engine_audit import lapse_table
     df = lapse_table(session.profile.name, session.aircraft_root, session.calibration, lean_above_m=-float("inf"))

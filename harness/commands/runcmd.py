@@ -51,13 +51,13 @@ def run_main(args: argparse.Namespace) -> int:
 def comparison_table(result: RunResult, table: pd.DataFrame, budget: Mapping[str, float] | None,
                      notes: Sequence[str] = (), budget_why: str = "", system: str = "si") -> str:
     """What ``harness compare`` prints; ``system`` "us": distances in ft (the international foot)."""
-    ev = result.events
+    crossing, liftoff = result.events["v_lof_crossing"], result.events["liftoff"]
+    if crossing is None:
+        raise ValueError(f"{result.aircraft}: the run did not reach v_LOF ({result.status}): nothing to compare")
     k, u = axis_unit("_m", system)
     lines = [result.summary(), "",
-             f"JSBSim: v_LOF crossing s = {ev['v_lof_crossing']['s_m'] * k:.1f} {u}, "
-             f"t = {ev['v_lof_crossing']['t_s']:.2f} s"
-             + (f"; lift-off s = {ev['liftoff']['s_m'] * k:.1f} {u}, t = {ev['liftoff']['t_s']:.2f} s"
-                if ev["liftoff"] else ""),
+             f"JSBSim: v_LOF crossing s = {crossing['s_m'] * k:.1f} {u}, t = {crossing['t_s']:.2f} s"
+             + (f"; lift-off s = {liftoff['s_m'] * k:.1f} {u}, t = {liftoff['t_s']:.2f} s" if liftoff else ""),
              "", f"{'method':<24}{'thrust':<10}{f's_G [{u}]':>9}{'t [s]':>8}{'ds cross':>10}{'dt cross':>10}"
              f"{'ds LOF':>9}{'dt LOF':>9}"]
     for _, r in table.iterrows():

@@ -78,7 +78,7 @@ def to_si(keys: Mapping[str, Any], where: str = "") -> dict[str, Any]:
 
 
 def _number(value: Any, where: str) -> Any:
-    if isinstance(value, bool) or isinstance(value, str) or value is None:
+    if isinstance(value, (bool, str)) or value is None:
         raise ValueError(f"{where}: must be a number, got {value!r}")
     return np.asarray(value, dtype=float) if np.ndim(value) else float(value)
 

@@ -18,7 +18,7 @@ def parse_set(items: Iterable[str] | None, known: Sequence[str] | None = None) -
     """``["mass_kg=900", "surface=grass"]`` -> {"mass_kg": 900.0, "surface": "grass"}; ``known``: the keys the
     command takes (default every key), which a misspelt key's message lists, the closest named."""
     known = tuple(KEYS) if known is None else tuple(known)
-    out = {}
+    out: dict[str, float | str] = {}
     for item in items or ():
         key, sep, text = item.partition("=")
         key, text = key.strip(), text.strip()

@@ -122,6 +122,8 @@ def record_run(path: str | Path, run: Mapping[str, Any], results: Iterable[Resul
                  json.dumps(run["file_hashes"], sort_keys=True), str(run["suite"]), run["suite_hash"],
                  int(run["exit_code"]), run["kind"], run.get("reason")))
             run_id = cur.lastrowid
+            if run_id is None:
+                raise RuntimeError(f"{path}: the runs table gave no id for the run just inserted")
             conn.executemany(
                 "INSERT INTO results (run_id, grp, case_id, figure, value, baseline, tolerance, status)"
                 " VALUES (?, ?, ?, ?, ?, ?, ?, ?)",

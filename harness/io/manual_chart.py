@@ -165,6 +165,17 @@ def read_table(path: str | Path, fmt: TableFormat) -> ManualChart:
     """A manual's table in ``path`` in the format ``fmt``, in SI; ``ChartError`` naming what is wrong. A name
     that is no file here may be one of the package's (``bundled``)."""
     path = bundled(path)
+    raw = _read_csv(path, fmt)
+    given = _given_units(raw, path, fmt)
+    _check_columns(given, raw, path, fmt)
+    columns = {q: ("mass_kg" if q == "weight" and u == "kg" else f"{q}_{u}") for q, u in given.items()}
+    frame = pd.DataFrame(_si_cells(raw, given, columns, path))
+    _check_rows(frame, columns, path, fmt)
+    return ManualChart(path, frame, given)
+
+
+def _read_csv(path: Path, fmt: TableFormat) -> pd.DataFrame:
+    """The file's cells as text, its column names stripped; ``ChartError`` where it is no CSV of rows."""
     try:
         raw = pd.read_csv(path, dtype=str, keep_default_na=False, skipinitialspace=True)
     except FileNotFoundError:
@@ -177,6 +188,11 @@ def read_table(path: str | Path, fmt: TableFormat) -> ManualChart:
                          "is comma-separated (CSV)")
     if raw.empty:
         raise ChartError(f"{path}: no rows: {fmt.what} gives one row per cell")
+    return raw
+
+
+def _given_units(raw: pd.DataFrame, path: Path, fmt: TableFormat) -> dict[str, str]:
+    """quantity -> the unit its column names; ``ChartError`` for a quantity without a unit, twice, or unknown."""
     given: dict[str, str] = {}
     for column in raw.columns:
         quantity, unit = _split(column, fmt.quantities)
@@ -191,6 +207,11 @@ def read_table(path: str | Path, fmt: TableFormat) -> ManualChart:
             raise ChartError(f"{path}: {column}: no unit given (name the column {hint})")
         elif column not in PLAIN:
             raise ChartError(f"{path}: {column}: not a column of {fmt.what} (harness.io.manual_chart)")
+    return given
+
+
+def _check_columns(given: dict[str, str], raw: pd.DataFrame, path: Path, fmt: TableFormat) -> None:
+    """``ChartError`` for a required column missing, or one of the pair ``fmt.together`` without the other."""
     for need in fmt.required:
         if need not in given and need not in raw.columns:
             what = "the source of its numbers" if need == "source" else (need if need == "oat_c" else _units_hint(need))
@@ -199,20 +220,24 @@ def read_table(path: str | Path, fmt: TableFormat) -> ManualChart:
         raise ChartError(f"{path}: {fmt.together[1] if fmt.together[0] in given else fmt.together[0]}: give the "
                          "lift-off speed and the speed at 50 ft together (the chart's technique)")
 
-    def number(column: str) -> np.ndarray:
-        values = pd.to_numeric(raw[column].str.strip(), errors="coerce").to_numpy(dtype=float)
-        bad = np.nonzero(~np.isfinite(values))[0]
-        if len(bad):
-            row = int(bad[0])
-            raise ChartError(f"{path}: row {row + 2}: {column}: {raw[column].iloc[row]!r} is not a number")
-        return values
 
-    cells: dict[str, object] = {}
-    columns = {q: ("mass_kg" if q == "weight" and u == "kg" else f"{q}_{u}") for q, u in given.items()}
+def _numbers(raw: pd.DataFrame, column: str, path: Path) -> np.ndarray:
+    """The column's values as floats; ``ChartError`` naming the first row that is not a number."""
+    values: np.ndarray = pd.to_numeric(raw[column].str.strip(), errors="coerce").to_numpy(dtype=float)
+    bad = np.nonzero(~np.isfinite(values))[0]
+    if len(bad):
+        row = int(bad[0])
+        raise ChartError(f"{path}: row {row + 2}: {column}: {raw[column].iloc[row]!r} is not a number")
+    return values
+
+
+def _si_cells(raw: pd.DataFrame, given: dict[str, str], columns: dict[str, str], path: Path) -> dict[str, np.ndarray]:
+    """The cells' columns in SI (``SI_NAME``), ``oat_c`` (within its physical range), ``flaps_deg`` and ``source``."""
+    cells: dict[str, np.ndarray] = {}
     for quantity, column in columns.items():
         factor = QUANTITIES["mass" if column == "mass_kg" else quantity][given[quantity]]
-        cells[SI_NAME[quantity]] = number(column) * factor
-    cells["oat_c"] = number("oat_c")
+        cells[SI_NAME[quantity]] = _numbers(raw, column, path) * factor
+    cells["oat_c"] = _numbers(raw, "oat_c", path)
     low, high = PHYSICAL_RANGES["oat_c"]
     outside = np.nonzero((cells["oat_c"] < low) | (cells["oat_c"] > high))[0]
     if len(outside):
@@ -220,9 +245,13 @@ def read_table(path: str | Path, fmt: TableFormat) -> ManualChart:
         raise ChartError(f"{path}: row {row + 2}: oat_c: {raw['oat_c'].iloc[row].strip()} C lies outside the "
                          f"physical range {low:g}..{high:g} C")
     if "flaps_deg" in raw.columns:
-        cells["flaps_deg"] = number("flaps_deg")
+        cells["flaps_deg"] = _numbers(raw, "flaps_deg", path)
     cells["source"] = raw["source"].str.strip().to_numpy()
-    frame = pd.DataFrame(cells)
+    return cells
+
+
+def _check_rows(frame: pd.DataFrame, columns: dict[str, str], path: Path, fmt: TableFormat) -> None:
+    """``ChartError`` for a quantity of ``fmt.positive`` not positive, a row without a source, a cell given twice."""
     for quantity in fmt.positive:
         if quantity in columns:
             bad = np.nonzero(frame[SI_NAME[quantity]].to_numpy() <= 0.0)[0]
@@ -239,5 +268,3 @@ def read_table(path: str | Path, fmt: TableFormat) -> ManualChart:
         named = {"mass_kg": "weight", "pressure_altitude_m": "pressure altitude", "oat_c": "OAT", "flaps_deg": "flaps"}
         raise ChartError(f"{path}: row {j + 2}: the cell of row {first + 2} ({', '.join(named[k] for k in keys)}) is "
                          "given twice: a chart has one number per cell")
-    return ManualChart(path, frame, given)
-

@@ -146,7 +146,7 @@ JSBSIM_LOG = "jsbsim.log"
 
 def written_line(result: RunResult, out_dir: str | Path, more: tuple[str, ...] = ()) -> str:
     """The ``written: ...`` line naming what ``write_run`` (and the caller: ``more``) wrote into ``out_dir``."""
-    return (f"written: {Path(out_dir) / 'timehistory.csv'}, {', '.join(('events.json', 'run.json') + more)}"
+    return (f"written: {Path(out_dir) / 'timehistory.csv'}, {', '.join(('events.json', 'run.json', *more))}"
             + (f", {JSBSIM_LOG} (JSBSim's console output)" if result.jsbsim_log else "")
             + (f"; the script's outputs: {', '.join('script-output/' + n for n in result.script_outputs)}"
                if result.script_outputs else ""))

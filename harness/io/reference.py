@@ -30,7 +30,7 @@ def poh_c172m_sea_level() -> pd.DataFrame:
 def poh_c172m_figures() -> dict[str, float]:
     """name -> value (in the unit of the file's ``unit`` column) of ``poh_c172m_figures.csv``."""
     df = pd.read_csv(FOLDER / "poh_c172m_figures.csv")
-    return dict(zip(df["name"], df["value"].astype(float)))
+    return dict(zip(df["name"], df["value"].astype(float), strict=True))
 
 
 @lru_cache(maxsize=None)
@@ -64,7 +64,7 @@ def climb_table(name: str) -> pd.DataFrame:
 def poh_c172p_figures() -> dict[str, float]:
     """name -> value of ``poh_c172p_figures.csv`` (the 172P chart header: weight, flaps, speeds)."""
     df = pd.read_csv(FOLDER / "poh_c172p_figures.csv")
-    return dict(zip(df["name"], df["value"].astype(float)))
+    return dict(zip(df["name"], df["value"].astype(float), strict=True))
 
 
 @lru_cache(maxsize=None)

@@ -10,26 +10,20 @@ not squashed on one axis. Pressure altitudes and weights are shown in the chart'
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import Any
+from typing import TYPE_CHECKING
 
 import numpy as np
 import pandas as pd
-from matplotlib.backends.backend_agg import FigureCanvasAgg
-from matplotlib.figure import Figure
 
+from harness.presentation.canvas import subplots
 from harness.reconcile.chart_cells import QUANTITIES, chart_pages
+
+if TYPE_CHECKING:
+    from matplotlib.figure import Figure
 
 #: the colour scale's half range never below this [%]: a model within a few tenths is not painted as far off
 MIN_SCALE_PCT = 5.0
 
-
-def subplots(nrows: int = 1, ncols: int = 1, *, figsize: tuple[float, float] | None = None,
-             layout: str | None = None, **subplot_kw: Any) -> tuple[Figure, Any]:
-    """A figure and its axes without pyplot: no global backend, nothing kept open, so a notebook that calls
-    the harness keeps its own (inline) backend. ``matplotlib.pyplot.subplots``'s arguments."""
-    fig = Figure(figsize=figsize, layout=layout)
-    FigureCanvasAgg(fig)            # the canvas that measures text and writes PNG, this figure's own
-    return fig, fig.subplots(nrows, ncols, **subplot_kw)
 
 def _scale(values: np.ndarray) -> float:
     finite = np.abs(values[np.isfinite(values)])
@@ -46,8 +40,8 @@ def chart_error_map_figure(cells: pd.DataFrame, title: str,
     pages = chart_pages(cells, tuple(quantities))
     weights = sorted({w for w, _ in pages})
     fig, axes = subplots(len(weights), len(quantities), squeeze=False,
-                             figsize=(4.6 * len(quantities), 0.9 + 0.45 * max(len(g) for g in pages.values())
-                                      * len(weights) + 0.6 * len(weights)))
+                         figsize=(4.6 * len(quantities), 0.9 + 0.45 * max(len(g) for g in pages.values())
+                                  * len(weights) + 0.6 * len(weights)))
     for i, weight in enumerate(weights):
         for j, (quantity, name) in enumerate(quantities.items()):
             ax, grid = axes[i][j], pages[(weight, quantity)]

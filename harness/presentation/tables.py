@@ -11,7 +11,8 @@ import pandas as pd
 
 def fmt(x: Any) -> str:
     if isinstance(x, (float, np.floating)):
-        return "" if np.isnan(x) else f"{x:.2f}" if abs(x) < 10 else f"{x:.1f}"
+        value = float(x)            # a numpy float formats as the Python float it holds
+        return "" if np.isnan(value) else f"{value:.2f}" if abs(value) < 10 else f"{value:.1f}"
     return str(x)
 
 
@@ -30,7 +31,7 @@ def markdown_table(df: pd.DataFrame) -> str:
     head = "| " + " | ".join(_cell(str(c)) for c in df.columns) + " |"
     rule = "|" + "|".join("---" for _ in df.columns) + "|"
     body = ["| " + " | ".join(_cell(fmt(v)) for v in row) + " |" for row in df.itertuples(index=False)]
-    return "\n".join([head, rule] + body)
+    return "\n".join([head, rule, *body])
 
 
 CSS = ("body{font-family:sans-serif;max-width:1200px;margin:2em auto;padding:0 1em;color:#222}"
@@ -63,7 +64,7 @@ def transposed(df: pd.DataFrame) -> tuple[list[str], list[list[Any]]]:
     k = _key_width(df)
     head = [" / ".join(str(c) for c in df.columns[:k])] + [
         " / ".join(fmt(v) for v in row) for row in df.iloc[:, :k].itertuples(index=False)]
-    body = [[str(c)] + list(df[c]) for c in df.columns[k:]]
+    body = [[str(c), *df[c]] for c in df.columns[k:]]
     return head, body
 
 

@@ -84,11 +84,12 @@ def flights(aircraft: Iterable[str], aircraft_root: str | Path | None = None) ->
 
 def _describe_all(aircraft: Iterable[str], aircraft_root: str | Path | None,
                   case_timeout_s: float) -> tuple[dict[str, dict[str, Any]], list[tuple[str, str]]]:
-    out, failed = {}, []
+    out: dict[str, dict[str, Any]] = {}
+    failed: list[tuple[str, str]] = []
     for a in aircraft:
         outcome = executor_for(a, 1, describe, 1, aircraft_root=aircraft_root,
                                case_timeout_s=case_timeout_s).map([None])[0]
-        if outcome.ok:
+        if outcome.error is None:
             out[a] = outcome.value
         else:
             failed.append((a, outcome.error))
@@ -137,8 +138,8 @@ def build(aircraft: Sequence[str], processes: int | None = None, case_timeout_s:
     cases = [c for a in info for c in _cases(a, info[a])]
     results = run_matrix(cases, processes=processes, regulatory_wind=REGULATORY_WIND, case_timeout_s=case_timeout_s,
                          aircraft_root=aircraft_root, reconcile="table") if cases else []
-    failed += [(r.case.label, r.error) for r in results if not r.ok]
-    failed += [(r.case.label, r.run.status) for r in results if r.ok and r.run.status != "ok"]
-    frame = cases_frame([r for r in results if not r.ok or r.run.status == "ok"])
+    failed += [(r.case.label, r.error) for r in results if r.error is not None]
+    failed += [(r.case.label, r.flown.status) for r in results if r.ok and r.flown.status != "ok"]
+    frame = cases_frame([r for r in results if not r.ok or r.flown.status == "ok"])
     table = bands(frame, info) if len(frame) else pd.DataFrame()
     return table, info, failed

@@ -137,7 +137,7 @@ def table_rows(rows: pd.DataFrame, flown: Sequence[tuple[float, ...]], outcomes:
                notes: Sequence[str]) -> pd.DataFrame:
     """``CSV_COLUMNS`` per row of the table: the table's rate and JSBSim's [ft/min], the error [%]."""
     out = []
-    for r, payload, outcome, note in zip(rows.itertuples(), flown, outcomes, notes):
+    for r, payload, outcome, note in zip(rows.itertuples(), flown, outcomes, notes, strict=True):
         base = {"weight_lb": r.weight_lb, "pressure_altitude_ft": r.pressure_altitude_ft, "oat_c": r.oat_c,
                 "flaps_deg": r.flaps_deg, "climb_kias": r.climb_speed_mps / units.KT_MPS if r.speed_unit == "kias"
                 else np.nan, "climb_kcas": payload[2] / units.KT_MPS, "table": r.table, "source": r.source}

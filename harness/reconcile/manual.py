@@ -34,12 +34,14 @@ from analytic.atmosphere import density_kgm3, tas_from_cas_mps
 from analytic.energy import mean_specific_excess_power_mps
 from harness.io.reference import kias_to_kcas, poh_c172m_figures, poh_c172m_sea_level
 from harness.reconcile import matrix, sheets
-from harness.reconcile.compare import document_case, hand_methods_many, matched_case
+from harness.reconcile.cases import document_case, matched_case
+from harness.reconcile.compare import hand_methods_many
 from harness.reconcile.matrix import Case, CaseResult, run_matrix
 from harness.runner.executor import CASE_TIMEOUT_S
 from harness.sim import units
 
 if TYPE_CHECKING:
+    from analytic import Takeoff
     from harness.runner.worker import Flight
     from harness.sim.record.timehistory import RunResult
 
@@ -62,7 +64,7 @@ def _row_case(aircraft: str, oat_c: float) -> Case:
 
 def _cases() -> tuple[list[Case], list[Case]]:
     row = [_row_case(a, oat) for a in AIRCRAFT for oat in poh_c172m_sea_level()["oat_c"]]
-    rules = [Case("c172m", "concrete", w, extra=RULES_KEYS) for w in (0.0,) + HEADWINDS_KT]
+    rules = [Case("c172m", "concrete", w, extra=RULES_KEYS) for w in (0.0, *HEADWINDS_KT)]
     rules += [Case("c172m", "concrete", -w, extra=RULES_KEYS) for w in TAILWINDS_KT]
     rules += [Case("c172m", "grass", 0.0, extra=RULES_KEYS)]
     return row, rules
@@ -106,14 +108,14 @@ def _hands(runs: Sequence[RunResult], v_lof_cas_mps: float) -> list[dict[str, fl
     """Per run: s_G [m] and time [s] of every hand method, (a) and (b), to the manual's lift-off speed; NaN
     where one cannot lift off. The methods run on all the runs at once (``hand_methods_many``)."""
     blank = {hand_column(m, tag, q): np.nan for tag in TAGS for m in registry.judged_ids() for q in ("s_m", "t_s")}
-    todo = []
+    todo: list[tuple[int, str, Takeoff]] = []
     for i, run in enumerate(runs):
         try:
             todo += [(i, "a", document_case(run, v_lof_cas_mps).case), (i, "b", matched_case(run, v_lof_cas_mps))]
         except ValueError:
             continue     # the run's inputs do not make a hand-method case: every method NaN, the row stays
     out = [dict(blank) for _ in runs]
-    for (i, tag, _), got in zip(todo, hand_methods_many([case for _, _, case in todo])):
+    for (i, tag, _), got in zip(todo, hand_methods_many([case for _, _, case in todo]), strict=True):
         for m in registry.judged_ids():
             s, t, error = got[m]
             if not error:                # one that cannot lift off stays NaN
@@ -139,18 +141,18 @@ def build(processes: int | None = None, case_timeout_s: float = CASE_TIMEOUT_S,
                          case_timeout_s=case_timeout_s, aircraft_root=aircraft_root,
                          reconcile=None)     # the hand methods end at the manual's speed here (_hands)
     by_case = {r.case: r for r in results}
-    failed = [(r.case.label, r.error) for r in results if not r.ok]
+    failed = [(r.case.label, r.error) for r in results if r.error is not None]
     v_lof = kias_to_kcas(poh_c172m_figures()["liftoff_kias"]) * units.KT_MPS
 
     def s(case: Case, event: str, quantity: str = "s_m") -> float:
-        r = by_case[case]
-        return r.run.events[event][quantity] if r.ok and r.run.events.get(event) else np.nan
+        ev = by_case[case].flown.events.get(event) if by_case[case].ok else None
+        return ev[quantity] if ev else np.nan
 
     sea_level = poh_c172m_sea_level()
     c172m_cells = [by_case[_row_case("c172m", oat)] for oat in sea_level["oat_c"]]
-    hands = iter(_hands([r.run for r in c172m_cells if r.ok], v_lof))
+    hands = iter(_hands([r.flown for r in c172m_cells if r.ok], v_lof))
     rows = []
-    for cell, c172m in zip(sea_level.itertuples(), c172m_cells):
+    for cell, c172m in zip(sea_level.itertuples(), c172m_cells, strict=True):
         line = {"oat_c": cell.oat_c, "manual_ground_roll_m": cell.ground_roll_m}
         for a in AIRCRAFT:
             case = _row_case(a, cell.oat_c)
@@ -175,7 +177,7 @@ def build(processes: int | None = None, case_timeout_s: float = CASE_TIMEOUT_S,
     return ManualSection(row, _rules(by_case, v_lof), failed)
 
 
-def chart_excess_power_fpm(oat_c: ArrayLike, air_distance_m: ArrayLike) -> NDArray[np.float64] | np.float64:
+def chart_excess_power_fpm(oat_c: ArrayLike, air_distance_m: ArrayLike) -> float | NDArray[np.float64]:
     """Mean specific excess power [ft/min] the chart's air distance needs at sea level and ``oat_c``.
 
     From the chart's speeds, lift-off 52 KIAS and 59 KIAS at 50 ft, through the manual's
@@ -206,20 +208,20 @@ def _rules(by_case: Mapping[Case, CaseResult], v_lof: float) -> pd.DataFrame:
     base = by_case[Case("c172m", "concrete", 0.0, extra=RULES_KEYS)]
     if not base.ok:
         return pd.DataFrame()
-    g0, t0 = base.run.events["liftoff"]["s_m"], base.run.events["screen_50ft"]["s_m"]
+    g0, t0 = base.event("liftoff")["s_m"], base.event("screen_50ft")["s_m"]
     variants = [(w, "concrete") for w in HEADWINDS_KT + tuple(-x for x in TAILWINDS_KT)] + [(0.0, "grass")]
     flown = [by_case[Case("c172m", surface, w, extra=RULES_KEYS)] for w, surface in variants]
-    hand0, *hands = _hands([base.run] + [r.run for r in flown if r.ok], v_lof)
-    hands = iter(hands)
+    hand0, *others = _hands([base.flown, *(r.flown for r in flown if r.ok)], v_lof)
+    hands = iter(others)
     rows = []
-    for (w, surface), r in zip(variants, flown):
+    for (w, surface), r in zip(variants, flown, strict=True):
+        screen = r.flown.events.get("screen_50ft") if r.ok else None
         what = (f"headwind {w:g} kt" if w > 0 else f"tailwind {-w:g} kt" if w < 0 else "dry grass")
         line = {"case": what,
                 "manual_ground_roll_factor": manual_factor(w, surface == "grass"),
-                "jsbsim_c172m_liftoff_factor": r.run.events["liftoff"]["s_m"] / g0 if r.ok else np.nan,
+                "jsbsim_c172m_liftoff_factor": r.event("liftoff")["s_m"] / g0 if r.ok else np.nan,
                 "manual_total_50ft_factor": manual_factor(w, surface == "grass", False, g0, t0),
-                "jsbsim_c172m_screen_50ft_factor": (r.run.events["screen_50ft"]["s_m"] / t0
-                                                    if r.ok and r.run.events.get("screen_50ft") else np.nan)}
+                "jsbsim_c172m_screen_50ft_factor": screen["s_m"] / t0 if screen else np.nan}
         if r.ok:
             hand = next(hands)
             line.update({hand_factor_column(m, tag): hand[c] / hand0[c]

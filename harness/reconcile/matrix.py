@@ -6,7 +6,7 @@ document's Bild 7), sea-level ISA.
 """
 from __future__ import annotations
 
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
@@ -24,7 +24,7 @@ from harness.sim import units
 if TYPE_CHECKING:
     from analytic import Takeoff
     from harness.runner.worker import Flight
-    from harness.sim.record.timehistory import RunResult
+    from harness.sim.record.timehistory import Event, RunResult
 
 AIRCRAFT = ("c172_roll", "c172m", "c172p")
 SURFACES = ("concrete", "grass")
@@ -69,6 +69,20 @@ class CaseResult:
     def ok(self) -> bool:
         return self.error is None
 
+    @property
+    def flown(self) -> RunResult:
+        """The run; RuntimeError where the case has none (it failed before or in its flight)."""
+        if self.run is None:
+            raise RuntimeError(f"{self.case.label}: no run ({self.error or 'none recorded'})")
+        return self.run
+
+    def event(self, name: str) -> Event:
+        """The run's event ``name`` (``{"t_s", "s_m"}``); RuntimeError where it has no run or never reached it."""
+        ev = self.flown.events.get(name)
+        if ev is None:
+            raise RuntimeError(f"{self.case.label}: the run has no {name}")
+        return ev
+
 
 def flights(cases: Sequence[Case], regulatory_wind: bool = True,
             aircraft_root: str | Path | None = None) -> list[Flight]:
@@ -94,25 +108,29 @@ def run_matrix(cases: Sequence[Case], processes: int | None = None, regulatory_w
     """
     if reconcile not in ("budget", "table", None):
         raise ValueError(f"reconcile: 'budget', 'table' or None, not {reconcile!r}")
-    out, flown = [], []
+    out: list[CaseResult] = []
+    flown: list[tuple[Case, RunResult]] = []
     for aircraft in dict.fromkeys(c.aircraft for c in cases):
         mine = [c for c in cases if c.aircraft == aircraft]
         # a model that does not load (ModelLoadError) ends the whole matrix: it is not a case's fault
         own = aircraft_root   # searched first; an aircraft not in it is found in the project or the package
         outcomes = run_batch(aircraft, [c.keys for c in mine], regulatory_wind=regulatory_wind,
                              processes=processes, case_timeout_s=case_timeout_s, aircraft_root=own)
-        for case, outcome in zip(mine, outcomes):
-            if not outcome.ok:
+        for case, outcome in zip(mine, outcomes, strict=True):
+            if outcome.error is not None:
                 out.append(CaseResult(case, error=outcome.error))
                 continue
             result = outcome.result
+            if result is None:
+                raise RuntimeError(f"{case.label}: the batch gave neither a run nor an error")
             if result.status != "ok" or result.events["v_lof_crossing"] is None:
                 out.append(CaseResult(case, run=result, error=result.status))
             elif reconcile is None:
                 out.append(CaseResult(case, result))
             else:
                 flown.append((case, result))
-    out += _reconciled(flown, reconcile)
+    if reconcile is not None:      # else every flown case is kept as it flew, above
+        out += _reconciled(flown, reconcile)
     order = {c: i for i, c in enumerate(cases)}
     return sorted(out, key=lambda r: order[r.case])
 
@@ -120,13 +138,13 @@ def run_matrix(cases: Sequence[Case], processes: int | None = None, regulatory_w
 def _reconciled(flown: Sequence[tuple[Case, RunResult]], reconcile: str) -> list[CaseResult]:
     """The hand methods on every flown case at once (``compare_many``), and each gap budget if asked."""
     out = []
-    for (case, result), got in zip(flown, compare_many([r for _, r in flown])):
+    for (case, result), got in zip(flown, compare_many([r for _, r in flown]), strict=True):
         if not got.ok:
             why = got.error or "; ".join(got.reasons.values())
             out.append(CaseResult(case, run=result, error=f"comparison failed: {why}"))
             continue
         assert got.matched is not None and got.table is not None
-        budget = {}
+        budget: dict[str, float] = {}
         if reconcile == "budget":
             try:
                 budget = gap_budget(result, got.matched, s_model_m=matched_ode_m(got.table))
@@ -168,9 +186,12 @@ def cases_frame(results: Iterable[CaseResult]) -> pd.DataFrame:
                              thrust_model="", s_m=np.nan, t_s=np.nan, ds_vs_jsbsim_pct=np.nan,
                              dt_vs_jsbsim_pct=np.nan, ds_vs_document_pct=np.nan, error=r.error))
             continue
-        s_j, t_j = r.run.events["v_lof_crossing"]["s_m"], r.run.events["v_lof_crossing"]["t_s"]
-        entries = [("jsbsim_v_lof_crossing", "jsbsim", r.run.events["v_lof_crossing"]),
-                   ("jsbsim_liftoff", "jsbsim", r.run.events["liftoff"])]
+        if r.table is None:
+            raise RuntimeError(f"{c.label}: not compared (run_matrix's reconcile 'table' or 'budget' compares)")
+        crossing = r.event("v_lof_crossing")
+        s_j, t_j = crossing["s_m"], crossing["t_s"]
+        entries: list[tuple[str, str, Mapping[str, Any]]] = [("jsbsim_v_lof_crossing", "jsbsim", crossing),
+                                                             ("jsbsim_liftoff", "jsbsim", r.event("liftoff"))]
         entries += [(row.method, row.thrust_model, {"s_m": row.s_m, "t_s": row.t_s, "note": row.note})
                     for row in r.table.itertuples()]
         for method, thrust_model, ev in entries:

@@ -80,7 +80,7 @@ def chart_cells(aircraft: str) -> pd.DataFrame:
     cells = _charts(aircraft).copy()
     flaps = cells["flaps_deg"].to_numpy(dtype=float)
     cells["manual"] = [f"{CHARTS[aircraft][0]}, {w:g} lb, " + ("flaps up" if f == 0.0 else f"flaps {f:g} deg")
-                       for w, f in zip(cells["weight_lb"], np.nan_to_num(flaps))]
+                       for w, f in zip(cells["weight_lb"], np.nan_to_num(flaps), strict=True)]
     return cells
 
 
@@ -167,9 +167,10 @@ def fly_climbs(processes: int | None = None, case_timeout_s: float = CASE_TIMEOU
     finally:
         executor.close()
     full = poh_c172m_climb()
-    rows, failed = [], []
-    for r, (pa_m, oat_c, v_cas), out in zip(table.itertuples(), payloads, outcomes):
-        if not out.ok:
+    rows: list[dict[str, float]] = []
+    failed: list[tuple[str, str]] = []
+    for r, (pa_m, oat_c, v_cas), out in zip(table.itertuples(), payloads, outcomes, strict=True):
+        if out.error is not None:
             failed.append((f"c172m climb at {r.pressure_altitude_ft:g} ft", out.error))
             continue
         m = out.value
@@ -238,7 +239,7 @@ def build(processes: int | None = None, case_timeout_s: float = CASE_TIMEOUT_S, 
     cases = sheet_cases(aircraft)
     results = run_matrix(cases, processes=processes, regulatory_wind=REGULATORY_WIND, case_timeout_s=case_timeout_s,
                          aircraft_root=aircraft_root, reconcile=None)     # JSBSim's events only
-    failed = [(r.case.label, r.error) for r in results if not r.ok]
+    failed = [(r.case.label, r.error) for r in results if r.error is not None]
     pages, frames = {}, []
     for a in dict.fromkeys(aircraft):
         mine = [r for r in results if r.case.aircraft == a]           # in the sheet's order (run_matrix keeps it)

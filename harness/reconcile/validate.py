@@ -229,7 +229,7 @@ def _liftoff_kcas(result: CaseResult) -> float:
     t = _event(result, "liftoff", "t_s")
     if not np.isfinite(t):
         return np.nan
-    th = result.run.timehistory
+    th = result.flown.timehistory
     return float(np.interp(t, th["t_s"].to_numpy(), th["vcas_mps"].to_numpy())) / units.KT_MPS
 
 
@@ -261,7 +261,7 @@ def run_air_excess_power_mps(result: CaseResult) -> float:
     t1, t2 = _event(result, "liftoff", "t_s"), _event(result, "screen_50ft", "t_s")
     if not (np.isfinite(t1) and np.isfinite(t2)) or t2 <= t1:
         return float("nan")
-    th = result.run.timehistory
+    th = result.flown.timehistory
     t, v = th["t_s"].to_numpy(), th["vtas_mps"].to_numpy()
     h = th["h_agl_m"].to_numpy()
     gain = float(energy_height_gain_m(np.interp(t1, t, v), np.interp(t2, t, v),
@@ -286,7 +286,7 @@ def _hand_ground_rolls(results: Sequence[CaseResult]) -> list[dict[str, float]]:
     from harness.reconcile.compare import compare_many
     out: list[dict[str, float]] = [{} for _ in results]
     flown = [(i, r.run) for i, r in enumerate(results) if r.ok and r.run is not None]
-    for (i, _), got in zip(flown, compare_many([run for _, run in flown])):
+    for (i, _), got in zip(flown, compare_many([run for _, run in flown]), strict=True):
         if got.table is not None:
             b = got.table[got.table.thrust_model == "jsbsim"].set_index("method")["s_m"]
             out[i] = {m: float(s) for m, s in b.items()}
@@ -310,7 +310,7 @@ def cell_rows(cells: pd.DataFrame, results: Sequence[CaseResult], technique: Tec
     """
     rows = []
     hands = _hand_ground_rolls(results) if hand else None
-    for k, (cell, result) in enumerate(zip(cells.itertuples(), results)):
+    for k, (cell, result) in enumerate(zip(cells.itertuples(), results, strict=True)):
         ground, total = _event(result, "liftoff", "s_m"), _event(result, "screen_50ft", "s_m")
         notes = [result.error or "", speed_note(cell, technique)]
         rows.append({"weight_lb": cell.weight_lb, "pressure_altitude_ft": cell.pressure_altitude_ft,
@@ -341,14 +341,14 @@ def _errors(values: pd.Series) -> dict[str, Any]:
     if finite.empty:
         return {"worst_pct": None, "mean_abs_pct": None, "cells": 0}
     return {"worst_pct": float(finite.loc[finite.abs().idxmax()]), "mean_abs_pct": float(finite.abs().mean()),
-            "cells": int(len(finite))}
+            "cells": len(finite)}
 
 
 def summary(rows: pd.DataFrame) -> dict[str, Any]:
     """Per quantity (``harness.presentation.chart_page.QUANTITIES``) and weight, and over every weight (``all``): the
     worst error (the largest in size, with its sign) and the mean absolute error [%], over the cells flown;
     the cells failed, each with its reason."""
-    out: dict[str, Any] = {"cells": int(len(rows)), "cells_failed": int((rows["status"] != "ok").sum())}
+    out: dict[str, Any] = {"cells": len(rows), "cells_failed": int((rows["status"] != "ok").sum())}
     for quantity in QUANTITIES:
         per = {f"{w:g} lb": _errors(part[quantity]) for w, part in rows.groupby("weight_lb", sort=True)}
         out[quantity] = {"all": _errors(rows[quantity]), **per}
@@ -392,8 +392,9 @@ def page_text(rows: pd.DataFrame) -> str:
         lines.append(f"{weight:g} lb, {QUANTITIES[quantity]}: JSBSim against the chart [%], pressure altitude [ft] "
                      "down, OAT across")
         widths = [max(len(str(c)), *(len(v) for v in table[c])) for c in table.columns]
-        lines.append("  ".join(str(c).rjust(w) for c, w in zip(table.columns, widths)))
-        lines += ["  ".join(v.rjust(w) for v, w in zip(row, widths)) for row in table.itertuples(index=False)]
+        lines.append("  ".join(str(c).rjust(w) for c, w in zip(table.columns, widths, strict=True)))
+        lines += ["  ".join(v.rjust(w) for v, w in zip(row, widths, strict=True))
+                  for row in table.itertuples(index=False)]
         lines.append("")
     return "\n".join(lines)
 

@@ -18,6 +18,7 @@ only its case).
 """
 from __future__ import annotations
 
+import itertools
 import json
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
@@ -39,9 +40,8 @@ FIGURE_COLUMNS = ["group", "case", "aircraft", "given", "figure", "value"]
 
 def figure_names() -> tuple[str, ...]:
     """Every figure a flown case gives: JSBSim's events, each registered hand method (a) and (b), the run-up."""
-    return tuple(f"{tag}.{q}" for tag in list(JSBSIM_EVENTS) + [f"{m}({tm})" for m in registry.registry_ids()
-                                                                  for tm in ("document", "jsbsim")]
-                 for q in ("s_m", "t_s")) + ("static_rpm", "static_thrust_n")
+    tags = [*JSBSIM_EVENTS, *(f"{m}({tm})" for m in registry.registry_ids() for tm in ("document", "jsbsim"))]
+    return (*(f"{tag}.{q}" for tag in tags for q in ("s_m", "t_s")), "static_rpm", "static_thrust_n")
 
 
 def added_method_of(figure: str) -> str | None:
@@ -79,7 +79,7 @@ def case_id(aircraft: str, given: Mapping[str, Any]) -> str:
 def fly_suite(groups: Iterable[Group], processes: int | None = None, case_timeout_s: float = CASE_TIMEOUT_S,
               aircraft_root: str | Path | None = None) -> dict[str, list[tuple[str, list[GridCase], pd.DataFrame]]]:
     """Every case of every group flown and reconciled: {group name: [(aircraft, given, rows frame)]}."""
-    out = {}
+    out: dict[str, list[tuple[str, list[GridCase], pd.DataFrame]]] = {}
     for group in groups:
         out[group.name] = []
         for aircraft in group.aircraft:
@@ -187,7 +187,7 @@ def invariant_checks(figures: pd.DataFrame, status: Mapping[tuple[str, str], str
         figs = by_case[(group, cid)]
         events = [(e, _value(figs, f"{e}.t_s"), _value(figs, f"{e}.s_m")) for e in EVENT_ORDER]
         reached = [e for e in events if e[1] == e[1]]
-        bad = [f"{b[0]} before {a[0]}" for a, b in zip(reached, reached[1:]) if b[1] < a[1] or b[2] < a[2]]
+        bad = [f"{b[0]} before {a[0]}" for a, b in itertools.pairwise(reached) if b[1] < a[1] or b[2] < a[2]]
         checks.append(Check("invariant", group, cid, "events in order", not bad, "; ".join(bad)))
         s_ode, s_cross = _value(figs, "ode(jsbsim).s_m"), _value(figs, "jsbsim_v_lof_crossing.s_m")
         if s_cross == s_cross:

@@ -49,13 +49,14 @@ def shown(table: pd.DataFrame) -> pd.DataFrame:
     for tag in ("b", "a"):
         for quantity, what in (("ds", "distance"), ("dt", "time")):
             out[f"({tag}) {what} [%]"] = [band(lo, hi, missing="does not apply") for lo, hi in
-                                          zip(table[f"{tag}_{quantity}_min_pct"], table[f"{tag}_{quantity}_max_pct"])]
+                                          zip(table[f"{tag}_{quantity}_min_pct"], table[f"{tag}_{quantity}_max_pct"],
+                                              strict=True)]
     return out
 
 
 def class_paragraphs(table: pd.DataFrame, info: Mapping[str, Mapping[str, Any]]) -> list[str]:
     """One plain sentence per method: its band over every aircraft flown, (b) and (a)."""
-    out = []
+    out: list[str] = []
     if table.empty:
         return out
     for method in registry_ids():

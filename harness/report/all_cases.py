@@ -12,7 +12,17 @@ import pandas as pd
 from analytic import LABELS, ode_reference
 from analytic.registry import hand_ids
 from harness.reconcile.matrix import DOCUMENT_NUMERICAL_M, POH_M
-from harness.report.core import BUILTIN, find_case, jsbsim_s, method_s, series_column, series_header
+from harness.report.core import (
+    BUILTIN,
+    document_of,
+    find_case,
+    jsbsim_s,
+    matched_of,
+    method_s,
+    run_of,
+    series_column,
+    series_header,
+)
 from harness.report.document_example import BILD7_RATIOS, wind_paragraph
 
 if TYPE_CHECKING:
@@ -24,7 +34,7 @@ if TYPE_CHECKING:
 MATRIX_INDEX = ["aircraft", "surface", "headwind_kt"]
 #: the matrix tables' series: JSBSim's events, then each hand method and the ODE, (b) and (a)
 MATRIX_SERIES = ([("jsbsim_v_lof_crossing", None), ("jsbsim_liftoff", None)]
-                 + [(m, tag) for tag in ("b", "a") for m in hand_ids() + ("ode",)])
+                 + [(m, tag) for tag in ("b", "a") for m in (*hand_ids(), "ode")])
 
 
 def matrix_headers(quantity: str) -> dict[str, str]:
@@ -40,10 +50,10 @@ def matrix_table(cases: pd.DataFrame, quantity: str = "s_m") -> pd.DataFrame:
     ``ode_b_s_m``, ...; ``matrix_headers``).
     """
     ok = cases[cases.method != "failed"]
-    keep = ok[ok.method.isin(("jsbsim_v_lof_crossing", "jsbsim_liftoff") + hand_ids() + ("ode",))].copy()
+    keep = ok[ok.method.isin(("jsbsim_v_lof_crossing", "jsbsim_liftoff", *hand_ids(), "ode"))].copy()
     keep["column"] = np.where(keep.thrust_model == "jsbsim", keep.method + f"_{quantity}",
                               keep.method + f"_a_{quantity}")
-    keep.loc[keep.method.isin(hand_ids() + ("ode",)) & (keep.thrust_model == "jsbsim"), "column"] = (
+    keep.loc[keep.method.isin((*hand_ids(), "ode")) & (keep.thrust_model == "jsbsim"), "column"] = (
         keep.method + f"_b_{quantity}")
     wide = keep.pivot_table(index=MATRIX_INDEX, columns="column", values=quantity, sort=False).reset_index()
     return wide[[c for c in matrix_headers(quantity) if c in wide.columns]]
@@ -61,7 +71,7 @@ def gap_waterfall(r: CaseResult) -> pd.DataFrame:
     Columns (``WATERFALL_HEADERS``): ``step`` (as printed), ``s_m`` the distance after it, ``change_m`` what it
     changed.
     """
-    doc_case, matched = r.document, r.matched
+    doc_case, matched = document_of(r), matched_of(r)
     s_doc = DOCUMENT_NUMERICAL_M.get((r.case.surface, r.case.headwind_kt), np.nan)
     s_a = method_s(r, "ode", "document")                      # computed once, by compare()
     s_thrust = float(ode_reference(replace(doc_case, thrust=matched.thrust)).s_m)
@@ -90,7 +100,7 @@ def method_spread(cases: pd.DataFrame) -> pd.DataFrame:
     Columns (``SPREAD_HEADERS``): ``method``, ``thrust_model``, then per quantity (``distance``, ``time``)
     ``{quantity}_min_pct``, ``{quantity}_max_pct`` and ``{quantity}_mean_abs_pct`` (the mean |error|).
     """
-    ok = cases[cases.method.isin(hand_ids() + ("ode23", "ode"))]
+    ok = cases[cases.method.isin((*hand_ids(), "ode23", "ode"))]
     out = {}
     for column, what in (("ds_vs_jsbsim_pct", "distance"), ("dt_vs_jsbsim_pct", "time")):
         g = ok.groupby(["method", "thrust_model"], sort=False)[column]
@@ -169,14 +179,17 @@ def explanation(report: Report, waterfall: pd.DataFrame, spread: pd.DataFrame, c
     r = find_case(report.results, *BUILTIN)
     if r is None:
         return ["The built-in case (c172_roll, concrete, no wind) failed, so no explanation can be written."]
-    w = dict(zip(waterfall["step"], waterfall["s_m"]))
-    ch = dict(zip(waterfall["step"], waterfall["change_m"]))
+    w = dict(zip(waterfall["step"], waterfall["s_m"], strict=True))
+    ch = dict(zip(waterfall["step"], waterfall["change_m"], strict=True))
     keys = list(w)
     s_doc, s_a, s_t, s_b, s_x, s_l = (w[k] for k in keys)
-    run = r.run
+    run, document = run_of(r), document_of(r)
+    liftoff = run.events["liftoff"]
+    if liftoff is None:
+        raise ValueError(f"{r.case.label}: events: the run has no lift-off to explain")
     static = run.timehistory[(run.timehistory.phase == 1) & (run.timehistory.t_s > -1.0)].thrust_n.mean()
-    v_lof_cas = run.timehistory.loc[run.timehistory.t_s.sub(run.events["liftoff"]["t_s"]).abs().idxmin(), "vcas_mps"]
-    doc_static = float(r.document.thrust(0.0, 0.0, r.document.rho_kgm3))
+    v_lof_cas = run.timehistory.loc[run.timehistory.t_s.sub(liftoff["t_s"]).abs().idxmin(), "vcas_mps"]
+    doc_static = float(document.thrust(0.0, 0.0, document.rho_kgm3))
     why = [
         "the document's own numerical integration of its m-file model (section 11)",
         "the same model integrated here: the document reproduced",

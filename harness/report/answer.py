@@ -28,7 +28,7 @@ CROSSING = "jsbsim_v_lof_crossing"
 TITLE = "The answer: how far each hand method can be trusted (error bands against JSBSim and the flight manual)"
 def columns_read(case_columns: Iterable[str]) -> list[str]:
     """The columns ``errors`` reads: a what-if of 100 000 cases copies these, not every column."""
-    return list(dict.fromkeys(list(case_columns) + ["method", "thrust_model", "s_m", "t_s"]))
+    return list(dict.fromkeys([*case_columns, "method", "thrust_model", "s_m", "t_s"]))
 
 
 def errors(frame: pd.DataFrame, case_columns: Sequence[str]) -> pd.DataFrame:
@@ -36,13 +36,13 @@ def errors(frame: pd.DataFrame, case_columns: Sequence[str]) -> pd.DataFrame:
 
     Failed cases and methods that did not lift off are left out (they have no number to band).
     """
-    ok = frame.loc[frame["method"].isin(registry_ids() + (CROSSING,)), columns_read(case_columns)]
-    crossing = ok[ok["method"] == CROSSING][list(case_columns) + ["s_m", "t_s"]]
+    ok = frame.loc[frame["method"].isin((*registry_ids(), CROSSING)), columns_read(case_columns)]
+    crossing = ok[ok["method"] == CROSSING][[*case_columns, "s_m", "t_s"]]
     hand = ok[ok["method"].isin(registry_ids())].merge(crossing, on=list(case_columns), suffixes=("", "_jsbsim"))
     hand = hand.assign(ds_pct=100.0 * (hand["s_m"] / hand["s_m_jsbsim"] - 1.0),
                        dt_pct=100.0 * (hand["t_s"] / hand["t_s_jsbsim"] - 1.0))
     return hand[np.isfinite(hand["ds_pct"]) & np.isfinite(hand["dt_pct"])][
-        list(case_columns) + ["method", "thrust_model", "ds_pct", "dt_pct"]]
+        [*case_columns, "method", "thrust_model", "ds_pct", "dt_pct"]]
 
 
 #: the answer's bands, one row per method x thrust model x basis x quantity: ``basis`` "jsbsim" (against
@@ -70,22 +70,23 @@ class Answer:
     bands: pd.DataFrame
     manual_name: str = "the flight manual"
 
-    def band(self, method: str, thrust_model: str, basis: str = "jsbsim",
-             quantity: str = "distance") -> pd.Series | None:
-        """The band's row (a Series of ``BAND_COLUMNS``), or None where the answer has none (no manual)."""
+    def band(self, method: str, thrust_model: str, basis: str = "jsbsim", quantity: str = "distance") -> pd.Series:
+        """The band's row (a Series of ``BAND_COLUMNS``); ValueError where the answer has none (the "manual"
+        basis of an answer given no manual: ``has_manual``)."""
         b = self.bands
         mine = b[(b["method"] == method) & (b["thrust_model"] == thrust_model) & (b["basis"] == basis)
                  & (b["quantity"] == quantity)]
-        return mine.iloc[0] if len(mine) else None
+        if not len(mine):
+            raise ValueError(f"band: the answer has no {basis} band of {method} ({thrust_model} thrust, {quantity})")
+        return mine.iloc[0]
 
-    def text(self, method: str, thrust_model: str, basis: str = "jsbsim", quantity: str = "distance") -> str | None:
-        """The band as printed, "-1.0 to +2.0" (``NOT_FLOWN`` where no case lifted off), or None where absent.
+    def text(self, method: str, thrust_model: str, basis: str = "jsbsim", quantity: str = "distance") -> str:
+        """The band as printed, "-1.0 to +2.0" (``NOT_FLOWN`` where no case lifted off); ValueError where absent
+        (``band``).
 
         Against JSBSim the reference ODE's band has two decimals: it lies within a tenth of a per cent.
         """
         row = self.band(method, thrust_model, basis, quantity)
-        if row is None:
-            return None
         digits = 2 if method == "ode" and basis == "jsbsim" else 1
         return band(row["err_min_pct"], row["err_max_pct"], digits)
 
@@ -138,8 +139,8 @@ def sentences(answer: Answer, n_cases: int) -> list[str]:
         if a_d != NOT_FLOWN:
             text += (f"; with the document's propeller model (a) {a_d} % in distance and "
                      f"{answer.text(m, 'document', quantity='time')} % in time")
-        manual = answer.text(m, "jsbsim", "manual")
-        if manual and manual != NOT_FLOWN:
+        manual = answer.text(m, "jsbsim", "manual") if answer.has_manual else NOT_FLOWN
+        if manual != NOT_FLOWN:
             text += (f"; against {manual_name}'s ground roll {manual} % (b), "
                      f"{answer.text(m, 'document', 'manual')} % (a)")
         out.append(text + f" (over {answer.band(m, 'jsbsim')['n']} of the {n_cases} cases).")

@@ -80,7 +80,8 @@ def build_report(cases: Sequence[Case] | None = None, processes: int | None = No
     else:
         rep.read = flight_cache.read
         rep.provenance["flights"] = f"{flown} flown{which}, {rep.read} read from the cache ({folder})"
-        if not plan.unsettled and plan.broken is None:    # a worker's death or time-out: not kept
+        # a worker's death or time-out is not kept, nor a report with a flight that cannot be (no key)
+        if key is not None and not plan.unsettled and plan.broken is None:
             kept = copy.copy(rep)
             kept.read = flown + rep.read      # what a report read from the cache read in all
             cache.store_pickle(key, kept, folder / "reports")
@@ -134,7 +135,7 @@ def _build(cases: Sequence[Case], started: dt.datetime, t0: float, processes: in
                          case_timeout_s=case_timeout_s, aircraft_root=aircraft_root)
     frame = cases_frame(results)
     rep = Report(results, frame, units=units)
-    rep.failed = [(r.case.label, r.error) for r in results if not r.ok]
+    rep.failed = [(r.case.label, r.error) for r in results if r.error is not None]     # not ok
     document_example.add_tables(rep, results)
     all_cases.add_matrix(rep, frame)
     builtin = find_case(results, *BUILTIN)
@@ -161,7 +162,7 @@ def _build(cases: Sequence[Case], started: dt.datetime, t0: float, processes: in
         "run time [s]": round(time.perf_counter() - t0, 1),
     }
     regression.add(rep, frame, baseline)
-    answer.add(rep, [(frame, ["aircraft", "surface", "headwind_kt"])] + list(rep.frames.values()),
+    answer.add(rep, [(frame, ["aircraft", "surface", "headwind_kt"]), *rep.frames.values()],
                rep.tables.get(flight_manual.MANUAL_ROW))
     rep.tables["Inputs of each case"] = pd.DataFrame(
         [dict(case=r.case.label, **(r.run.conditions.as_dict() if r.run else r.case.keys),

@@ -11,8 +11,10 @@ import pandas as pd
 from harness.reconcile.manual import hand_column
 
 if TYPE_CHECKING:
+    from analytic import Takeoff
     from harness.reconcile.matrix import CaseResult
     from harness.report.answer import Answer
+    from harness.sim.record.timehistory import RunResult
 
 BUILTIN = ("c172_roll", "concrete", 0.0)
 
@@ -51,15 +53,46 @@ def find_case(results: Iterable[CaseResult], aircraft: str, surface: str, headwi
     return None
 
 
+def run_of(r: CaseResult) -> RunResult:
+    """The case's JSBSim run; ValueError naming the case where it has none (it failed)."""
+    if r.run is None:
+        raise ValueError(f"{r.case.label}: run: the case has no JSBSim run ({r.error or 'not flown'})")
+    return r.run
+
+
+def table_of(r: CaseResult) -> pd.DataFrame:
+    """The case's comparison with the hand methods (``compare``); ValueError where it was not compared."""
+    if r.table is None:
+        raise ValueError(f"{r.case.label}: table: the case was not compared with the hand methods "
+                         f"({r.error or 'flown without a comparison'})")
+    return r.table
+
+
+def matched_of(r: CaseResult) -> Takeoff:
+    """The case's (b) hand-method case, the run's own thrust and aerodynamics; ValueError where it has none."""
+    if r.matched is None:
+        raise ValueError(f"{r.case.label}: matched: the case has no (b) case ({r.error or 'not compared'})")
+    return r.matched
+
+
+def document_of(r: CaseResult) -> Takeoff:
+    """The case's (a) hand-method case, the document's m-file propeller; ValueError where it has none."""
+    if r.document is None:
+        raise ValueError(f"{r.case.label}: document: the case has no (a) case ({r.error or 'not compared'})")
+    return r.document
+
+
 def _method_value(r: CaseResult | None, method: str, thrust_model: str, column: str) -> float:
     if r is None:
         return np.nan
-    row = r.table[(r.table.method == method) & (r.table.thrust_model == thrust_model)]
+    table = table_of(r)
+    row = table[(table.method == method) & (table.thrust_model == thrust_model)]
     return float(row[column].iloc[0]) if len(row) else np.nan
 
 
 def _jsbsim_value(r: CaseResult | None, event: str, key: str) -> float:
-    return np.nan if r is None or r.run.events.get(event) is None else r.run.events[event][key]
+    reached = None if r is None else run_of(r).events.get(event)
+    return np.nan if reached is None else reached[key]
 
 
 def series_column(method: str, tag: str | None, quantity: str) -> str:

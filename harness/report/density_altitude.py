@@ -47,7 +47,7 @@ def _pivot(frame: pd.DataFrame, quantity: str, series: Sequence[tuple[str, str |
     Columns: ``INDEX``, then ``series_column(method, tag, quantity)`` of each series flown (``headers``).
     """
     jsbsim = [m for m, tag in series if tag is None]
-    keep = frame[frame.method.isin(jsbsim + ["eq5", "eq23", "euler", "ode"])]
+    keep = frame[frame.method.isin([*jsbsim, "eq5", "eq23", "euler", "ode"])]
     method = keep.method.astype(str)         # a what-if's words are categories, which do not add
     keep = keep.assign(column=np.where(method.str.startswith("jsbsim"), method + f"_{quantity}",
                                        method + np.where(keep.thrust_model == "jsbsim", "_b", "_a") + f"_{quantity}"))

@@ -12,7 +12,16 @@ from analytic import euler_table
 from analytic.wind import eq12_wind_ratio, regulatory_wind_mps
 from harness.io.reference import document_table, document_value
 from harness.reconcile.matrix import DOCUMENT_CLOSED_FORM_M, DOCUMENT_NUMERICAL_M, HEADWINDS_KT, POH_M
-from harness.report.core import BUILTIN, find_case, jsbsim_s, jsbsim_t, method_s, method_t
+from harness.report.core import (
+    BUILTIN,
+    document_of,
+    find_case,
+    jsbsim_s,
+    jsbsim_t,
+    matched_of,
+    method_s,
+    method_t,
+)
 from harness.sim import units
 
 if TYPE_CHECKING:
@@ -154,16 +163,17 @@ def add_tables(rep: Report, results: Sequence[CaseResult]) -> None:
 
 def add_builtin_notes(rep: Report, builtin: CaseResult) -> None:
     """Section 11's mean airspeed and thrust, and Table 3, for the built-in case."""
-    mean_a = builtin.document.forces(builtin.document.v_mean_air_mps - builtin.document.headwind_mps)
-    mean_b = builtin.matched.forces(builtin.matched.v_mean_air_mps - builtin.matched.headwind_mps)
+    document, matched = document_of(builtin), matched_of(builtin)
+    mean_a = document.forces(document.v_mean_air_mps - document.headwind_mps)
+    mean_b = matched.forces(matched.v_mean_air_mps - matched.headwind_mps)
     rep.notes[SECTION11] = (
         f"Mean airspeed of Eq. (7): document {document_value('mean_airspeed', 'eq7'):g} m/s, this project "
-        f"{float(builtin.document.v_mean_air_mps):.2f} m/s. "
+        f"{float(document.v_mean_air_mps):.2f} m/s. "
         f"Mean thrust at v_av: document {document_value('mean_thrust', 'mfile'):g} N, "
         f"m-file model {float(mean_a.thrust_n):.0f} N, JSBSim's propeller "
         f"{float(mean_b.thrust_n):.0f} N. The ground roll s_G ends at v_LOF (document section 3); JSBSim "
         f"lifts off later, after rotating at v_R = v_LOF.")
-    table3 = euler_table(builtin.document, dt_s=EULER_DT_S)
+    table3 = euler_table(document, dt_s=EULER_DT_S)
     rep.tables[TABLE3] = pd.concat([table3.head(5), table3.tail(3)])
     rep.notes[TABLE3] = (
         f"dt = {EULER_DT_S} s, {len(table3) - 1} steps; interpolated s_G = {table3.attrs['s_G_m']:.2f} m, "

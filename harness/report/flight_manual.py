@@ -162,7 +162,7 @@ def _sheet_pages(rep: Report, section: SheetSection) -> None:
     first = True
     for aircraft, rows in section.pages.items():
         sheet_names = dict(zip(section.cells.loc[section.cells["aircraft"] == aircraft, "weight_lb"],
-                               section.cells.loc[section.cells["aircraft"] == aircraft, "manual"]))
+                               section.cells.loc[section.cells["aircraft"] == aircraft, "manual"], strict=True))
         for (weight_lb, quantity), table in validate.page_tables(rows).items():
             title = sheet_title(aircraft, sheet_names[weight_lb], quantity)
             rep.tables[title] = table
@@ -266,7 +266,7 @@ def manual_paragraphs(section: ManualSection) -> list[str]:
         out.append("The chart's wind rules against c172m's ground roll: "
                    + ", ".join(f"{c}: manual {m:.2f}, c172m " + (f"{j:.2f}" if np.isfinite(j) else "not a take-off")
                                for c, m, j in zip(rules["case"], rules["manual_ground_roll_factor"],
-                                                  rules["jsbsim_c172m_liftoff_factor"]))
+                                                  rules["jsbsim_c172m_liftoff_factor"], strict=True))
                    + f". The rule is on the safe side (longer than c172m) in {int(safe.sum())} of {len(flown)} wind "
                      f"cases flown"
                    + (f" ({', '.join(missing)}: not a take-off, see the failed cases)" if missing else "")

@@ -37,6 +37,43 @@ def _checks_frame(checks: Iterable[Check]) -> pd.DataFrame:
 
 
 
+def _tables(moved: Sequence[Check], broken: Sequence[Check], known: Sequence[Check]) -> list[tuple[str, pd.DataFrame]]:
+    """The page's tables by title: what moved (against the baseline), what broke, the known failures."""
+    tables = []
+    if moved:
+        df = pd.DataFrame([dict(group=c.group, case=c.case, figure=c.name, baseline=c.baseline, now=c.now,
+                                difference=c.now - c.baseline,
+                                **{"difference [%]": change_pct(c.now, c.baseline)},
+                                tolerance=c.tolerance, message=c.message) for c in moved])
+        tables.append(("What moved", df))
+    if broken:
+        tables.append(("Invariants broken and cases that did not fly", _checks_frame(broken)[
+            ["kind", "group", "case", "check", "message"]]))
+    if known:
+        tables.append(("Known failures (shown, not counted)", _checks_frame(known)[
+            ["group", "case", "check", "baseline", "now", "message", "known"]]))
+    return tables
+
+
+def _why_moved(changes: Sequence[str]) -> list[str]:
+    """The Markdown's section on why the figures moved: the changes since the baseline's run, or none."""
+    if changes:
+        return ["## Why it moved", "", "Between the baseline's run and this one:", "", *[f"- {c}" for c in changes],
+                ""]
+    return ["## Why it moved", "", "Nothing in the hashed files, packages or commit changed: the machine or "
+            "JSBSim's own nondeterminism moved it.", ""]
+
+
+def _trend_figure(trend_png: bytes) -> tuple[list[str], str]:
+    """The headline trend: (Markdown lines naming ``nightly_trend.png``, the HTML figure inlined)."""
+    data = base64.b64encode(trend_png).decode("ascii")
+    return (["## Trend of the headline figures", "", "- figure `nightly_trend.png`", ""],
+            "<h2>Trend of the headline figures</h2>"
+            f"<figure><img alt='trend of the headline figures' src='data:image/png;base64,{data}'>"
+            "<figcaption>Each headline figure of the first case of each group over the nightly "
+            "history.</figcaption></figure>")
+
+
 def render(checks: Sequence[Check], changes: Sequence[str], trend_png: bytes | None, prov: Mapping[str, Any],
            exit_code: int, update_reason: str | None = None, units: str = "si") -> tuple[str, str]:
     """nightly.md and nightly.html; ``units`` "us": the tables' figures in ft and lbf (``name_in_units``), the
@@ -53,25 +90,9 @@ def render(checks: Sequence[Check], changes: Sequence[str], trend_png: bytes | N
           f"failed, {len(known)} known failures).", ""]
     if update_reason:
         md += [f"The baseline was rewritten with these numbers: {update_reason}", ""]
-    tables = []
+    tables = _tables(moved, broken, known)
     if moved:
-        df = pd.DataFrame([dict(group=c.group, case=c.case, figure=c.name, baseline=c.baseline, now=c.now,
-                                difference=c.now - c.baseline,
-                                **{"difference [%]": change_pct(c.now, c.baseline)},
-                                tolerance=c.tolerance, message=c.message) for c in moved])
-        tables.append(("What moved", df))
-    if moved and changes:
-        md += (["## Why it moved", "", "Between the baseline's run and this one:", ""] + [f"- {c}" for c in changes]
-               + [""])
-    elif moved:
-        md += ["## Why it moved", "", "Nothing in the hashed files, packages or commit changed: the machine or "
-               "JSBSim's own nondeterminism moved it.", ""]
-    if broken:
-        tables.append(("Invariants broken and cases that did not fly", _checks_frame(broken)[
-            ["kind", "group", "case", "check", "message"]]))
-    if known:
-        tables.append(("Known failures (shown, not counted)", _checks_frame(known)[
-            ["group", "case", "check", "baseline", "now", "message", "known"]]))
+        md += _why_moved(changes)
     # the status as HTML, not the markdown's asterisks
     status = "ok" if exit_code == 0 else "failed"
     head = (html.escape(f"{prov['time_utc']}, commit {prov['git_commit']}, jsbsim {prov['versions'].get('jsbsim')}: ")
@@ -89,12 +110,9 @@ def render(checks: Sequence[Check], changes: Sequence[str], trend_png: bytes | N
         md += [f"## {title}", "", markdown_table(df), ""]
         page.append(f"<h2>{html.escape(title)}</h2>" + html_table(df))
     if trend_png:
-        md += ["## Trend of the headline figures", "", "- figure `nightly_trend.png`", ""]
-        data = base64.b64encode(trend_png).decode("ascii")
-        page.append("<h2>Trend of the headline figures</h2>"
-                    f"<figure><img alt='trend of the headline figures' src='data:image/png;base64,{data}'>"
-                    "<figcaption>Each headline figure of the first case of each group over the nightly "
-                    "history.</figcaption></figure>")
+        md_trend, page_trend = _trend_figure(trend_png)
+        md += md_trend
+        page.append(page_trend)
     page.append("</body></html>")
     return "\n".join(md), "\n".join(page)
 

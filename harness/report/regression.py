@@ -22,7 +22,7 @@ KEY_COLUMNS = ["aircraft", "surface", "headwind_kt", "method", "thrust_model"]
 
 def report_methods() -> tuple[str, ...]:
     """JSBSim's two events and every registered method: the rows the regression holds to the baseline."""
-    return ("jsbsim_v_lof_crossing", "jsbsim_liftoff") + registry_ids()
+    return ("jsbsim_v_lof_crossing", "jsbsim_liftoff", *registry_ids())
 
 
 def baseline_matrix(baseline_path: str | Path) -> pd.DataFrame:
@@ -44,7 +44,7 @@ def baseline_matrix(baseline_path: str | Path) -> pd.DataFrame:
     m["thrust_model"] = np.where(name.str.contains("(", regex=False), name.str.extract(r"\((.*)\)$")[0], "jsbsim")
     m = m[m.quantity.isin(["s_m", "t_s"])]
     m["tol"] = [tolerance_for(tolerances, "matrix", f, path.parent / "tolerances.toml").width(v)
-                for f, v in zip(m["figure"], m["value"])]
+                for f, v in zip(m["figure"], m["value"], strict=True)]
     wide = m.pivot_table(index=KEY_COLUMNS, columns="quantity", values=["value", "tol"], sort=False)
     wide.columns = [q if kind == "value" else f"tol_{q}" for kind, q in wide.columns]
     return wide.reset_index()
@@ -76,7 +76,7 @@ def regression_table(cases: pd.DataFrame, baseline_path: str | Path) -> tuple[pd
     added = sorted(set(mine.loc[mine.method.map(registry.is_added).astype(bool), "method"]))
     later = (f" The rows of {', '.join(added)} (a method added beside the document's) are not in the baseline yet: "
              "`harness nightly --update-baseline` takes them in." if added else "")
-    table = moved[KEY_COLUMNS + ["s_m_baseline", "s_m", "ds_m", "t_s_baseline", "t_s", "dt_s"]].copy()
+    table = moved[[*KEY_COLUMNS, "s_m_baseline", "s_m", "ds_m", "t_s_baseline", "t_s", "dt_s"]].copy()
     table.insert(len(KEY_COLUMNS), "change", moved["_merge"].map(
         {"both": "moved", "left_only": "new", "right_only": "gone"}).astype(str))
     if len(table) == 0:

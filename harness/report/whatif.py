@@ -60,7 +60,8 @@ def manual_tables(frame: pd.DataFrame, unit: str = "si") -> dict[str, pd.DataFra
             pivot = pivot.pivot_table(index=pa_label, columns="oat_c", values="s_m", aggfunc="first", sort=False)
             pivot = (pivot * factor).reset_index()
             pivot.columns = [pa_label] + [f"{c:g} C [{name}]" for c in pivot.columns[1:]]
-            title = f"JSBSim {what} [{name}]" + "".join(f", {_given(k, v, unit)}" for k, v in zip(others, label))
+            title = f"JSBSim {what} [{name}]" + "".join(f", {_given(k, v, unit)}"
+                                                        for k, v in zip(others, label, strict=True))
             tables[title] = pivot
     return tables
 
@@ -69,7 +70,7 @@ def method_errors(frame: pd.DataFrame) -> pd.DataFrame:
     """Each hand method's error against JSBSim's v_LOF crossing over the grid: distance and time [%]."""
     axes = list(frame.attrs.get("axes", ()))
     # the columns it reads, not every column of every row: a copy of the rows is a copy per case
-    ok = frame.loc[frame.status == "ok", list(dict.fromkeys(axes + ["method", "thrust_model", "s_m", "t_s"]))]
+    ok = frame.loc[frame.status == "ok", list(dict.fromkeys([*axes, "method", "thrust_model", "s_m", "t_s"]))]
     cross = ok[ok.method == "jsbsim_v_lof_crossing"].set_index(axes)[["s_m", "t_s"]]
     hand = ok[ok.method.isin(LABELS)].copy()
     if hand.empty or cross.empty:
@@ -141,7 +142,7 @@ def sensitivities(frame: pd.DataFrame) -> pd.DataFrame:
     for axis in axes:
         unit, text = SENSITIVITY_UNITS[axis]
         others = [a for a in frame.attrs["axes"] if a != axis]
-        line = {"axis": text}
+        line: dict[str, str | float] = {"axis": text}
         series = [("jsbsim_liftoff", "jsbsim", "JSBSim lift-off [%]"),
                   ("jsbsim_v_lof_crossing", "jsbsim", "JSBSim to v_R [%]"),
                   ("ode", "jsbsim", "ODE (b) [%]"), ("eq23", "jsbsim", "Eq. (23) (b) [%]"),
@@ -177,44 +178,76 @@ def whatif_figures(frame: pd.DataFrame, unit: str = "si") -> dict[str, bytes]:
     return out
 
 
-def render(frame: pd.DataFrame, tables: Mapping[str, pd.DataFrame], errors: pd.DataFrame,
-           failed: Sequence[tuple[str, str]], aircraft: str, unit: str, pngs: Mapping[str, bytes] | None = None,
-           notes: Sequence[str] = (), dists: Mapping[str, Dist] | None = None, args: argparse.Namespace | None = None,
-           opening: tuple[pd.DataFrame, list[str], str] | None = None) -> tuple[str, str]:
+def _over(frame: pd.DataFrame, dists: Mapping[str, Dist] | None, args: argparse.Namespace | None) -> str:
+    """What the cases span, as the page's first line says it: the grid's axes, and a sample's distributions."""
     over = ", ".join(frame.attrs["axes"]) or "no grid axis"
     if dists:
+        if args is None:
+            raise ValueError("args: a sampled what-if's page names its sampler, samples and seed: give them")
         over += (f"; {args.samples} {args.sampler} samples (seed {args.seed}) of "
                  + ", ".join(f"{k} ~ {d.kind}{d.params}" for k, d in dists.items()))
-    md = [f"# What-if grid: {aircraft}", "", f"{frame.attrs['n_cases']} cases over {over}; {len(failed)} failed.", ""]
-    page = [f"<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'><title>What-if grid: {html.escape(aircraft)}"
-            f"</title><style>{CSS}</style></head><body><h1>What-if grid: {html.escape(aircraft)}</h1>",
-            f"<p>{html.escape(md[2])}</p>"]
-    if opening is not None:
-        table, said, note = opening
-        md += [f"## {answer.TITLE}", "", markdown_table(table), ""] + [f"- {p}" for p in said] + ["", note, ""]
-        page += [f"<h2>{html.escape(answer.TITLE)}</h2>" + html_table(table),
-                 "<ul>" + "".join(f"<li>{html.escape(p)}</li>" for p in said) + "</ul>", f"<p>{html.escape(note)}</p>"]
-    for note in notes:
-        md += [f"- {note}"]
-        page.append(f"<p class='note'>{html.escape(note)}</p>")
-    if notes:
-        md.append("")
+    return over
+
+
+def _opening(opening: tuple[pd.DataFrame, list[str], str]) -> tuple[list[str], list[str]]:
+    """The answer table the page opens with, its sentences and note: (Markdown lines, HTML parts)."""
+    table, said, note = opening
+    md = [f"## {answer.TITLE}", "", markdown_table(table), "", *[f"- {p}" for p in said], "", note, ""]
+    page = [f"<h2>{html.escape(answer.TITLE)}</h2>" + html_table(table),
+            "<ul>" + "".join(f"<li>{html.escape(p)}</li>" for p in said) + "</ul>", f"<p>{html.escape(note)}</p>"]
+    return md, page
+
+
+def _sections(frame: pd.DataFrame, tables: Mapping[str, pd.DataFrame], errors: pd.DataFrame,
+              dists: Mapping[str, Dist] | None) -> dict[str, pd.DataFrame]:
+    """The page's tables by title: the given ones, the grid's sensitivities (not a sample's), the errors."""
     sections = dict(tables)
     sens = sensitivities(frame) if not dists else pd.DataFrame()
     if not sens.empty:
         sections["Sensitivities of the distance, fitted over the grid, beside the rules of thumb"] = sens
     if not errors.empty:
         sections["Each hand method against JSBSim's distance to the v_LOF crossing, over the grid"] = errors
-    for title, df in sections.items():
-        md += [f"## {title}", "", markdown_table(df), ""]
-        page.append(f"<h2>{html.escape(title)}</h2>" + html_table(df))
-    for i, (caption, png) in enumerate((pngs or {}).items()):
+    return sections
+
+
+def _figures(pngs: Mapping[str, bytes]) -> tuple[list[str], list[str]]:
+    """The figures: named in the Markdown (``whatif_<i>.png``), inlined in the HTML."""
+    md: list[str] = []
+    page: list[str] = []
+    for i, (caption, png) in enumerate(pngs.items()):
         md += [f"- figure `whatif_{i}.png`: {caption}", ""]
         data = base64.b64encode(png).decode("ascii")
         page.append(f"<figure><img alt='figure {i}' src='data:image/png;base64,{data}'>"
                     f"<figcaption>{html.escape(caption)}</figcaption></figure>")
+    return md, page
+
+
+def render(frame: pd.DataFrame, tables: Mapping[str, pd.DataFrame], errors: pd.DataFrame,
+           failed: Sequence[tuple[str, str]], aircraft: str, unit: str, pngs: Mapping[str, bytes] | None = None,
+           notes: Sequence[str] = (), dists: Mapping[str, Dist] | None = None, args: argparse.Namespace | None = None,
+           opening: tuple[pd.DataFrame, list[str], str] | None = None) -> tuple[str, str]:
+    over = _over(frame, dists, args)
+    md = [f"# What-if grid: {aircraft}", "", f"{frame.attrs['n_cases']} cases over {over}; {len(failed)} failed.", ""]
+    page = [f"<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'><title>What-if grid: {html.escape(aircraft)}"
+            f"</title><style>{CSS}</style></head><body><h1>What-if grid: {html.escape(aircraft)}</h1>",
+            f"<p>{html.escape(md[2])}</p>"]
+    if opening is not None:
+        md_opening, page_opening = _opening(opening)
+        md += md_opening
+        page += page_opening
+    for note in notes:
+        md += [f"- {note}"]
+        page.append(f"<p class='note'>{html.escape(note)}</p>")
+    if notes:
+        md.append("")
+    for title, df in _sections(frame, tables, errors, dists).items():
+        md += [f"## {title}", "", markdown_table(df), ""]
+        page.append(f"<h2>{html.escape(title)}</h2>" + html_table(df))
+    md_figures, page_figures = _figures(pngs or {})
+    md += md_figures
+    page += page_figures
     if failed:
-        md += ["## Failed cases", ""] + [f"- {label}: {why}" for label, why in failed] + [""]
+        md += ["## Failed cases", "", *[f"- {label}: {why}" for label, why in failed], ""]
         page.append("<h2>Failed cases</h2><ul>" + "".join(
             f"<li class='failed'>{html.escape(label)}: {html.escape(why)}</li>" for label, why in failed) + "</ul>")
     page.append("</body></html>")
@@ -233,7 +266,7 @@ def sampled_sections(frame: pd.DataFrame, dists: Mapping[str, Dist], grid_axes: 
     numeric = [k for k in dists if k != "surface"] + (["surface"] if "surface" in dists else [])
     for label, cell in cells:
         label = label if isinstance(label, tuple) else (label,)
-        where = "".join(f", {k} = {v}" for k, v in zip(grid_axes, label))
+        where = "".join(f", {k} = {v}" for k, v in zip(grid_axes, label, strict=True))
         sections[f"Distances over the samples{where} [m]: mean, sd, percentiles with "
                  f"{100 * spread.CONFIDENCE:g} % bootstrap intervals"] = spread.percentile_table(cell, seed)
         sections[f"How often each hand method is conservative{where}: longer than JSBSim"] = (

@@ -53,15 +53,17 @@ def executor_for(aircraft: str | None, n_cases: int, case_fn: CaseFn = fly_case,
         if aircraft is None:
             check_aircraft(user_script, aircraft_root, root)   # the script's aircraft, named as the script's
             aircraft = user_script.aircraft
+    if aircraft is None:
+        raise ValueError("aircraft: none given, and no script to take it from")
     get_profile(aircraft, aircraft_root, root)  # an unknown name or a bad profile fails here, not in every worker
     processes = min(processes or os.cpu_count() or 1, max(n_cases, 1))
-    load_args = (aircraft, rate_hz, root, aircraft_root, script)
+    spec = Spec(aircraft, rate_hz, root, aircraft_root, script)
+    load_args = (spec.aircraft, spec.rate_hz, spec.root, spec.aircraft_root, spec.script)
     what = describe(aircraft, root, aircraft_root, script)
 
     def local() -> LocalExecutor:
         return LocalExecutor(load_session, load_args, case_fn, what, processes, case_timeout_s)
     plan = current_plan()
-    spec = Spec(*load_args)
     if plan is not None and executor == "local" and not scheduler and plan.serves(spec):
         # a job flying all its cases in one pool (the report): this batch reads them from it
         return plan.executor(spec, case_fn, what, local)

@@ -21,9 +21,10 @@ import importlib.util
 import os
 import signal
 from collections.abc import Callable, Iterable
+from dataclasses import dataclass
 from typing import Any
 
-from harness.runner.executor import ModelLoadError, Outcome
+from harness.runner.executor import ModelLoadError, Outcome, all_landed
 
 #: test hook (environment): a Dask worker given the case of this index kills itself (SIGKILL)
 KILL_HOOK = "TAKEOFF_HARNESS_TEST_KILL_CASE"
@@ -42,7 +43,16 @@ ALLOWED_FAILURES = 1
 #: costs only the chunk it was running.
 WORKER_SATURATION = 1.0
 #: the model loaded in this worker process, by how it was loaded
-_STATES = {}
+_STATES: dict[tuple[str, str, str], Any] = {}
+#: a case as a chunk's task sends it back: (index, value, error, kind), ``Outcome``'s fields
+Flown = tuple[int, Any, str | None, str]
+
+
+@dataclass(frozen=True)
+class LoadFailed:
+    """A chunk's answer where its worker could not load the model: the loader's message."""
+
+    message: str
 
 
 def _state(load: Callable[..., Any], load_args: tuple[Any, ...]) -> Any:
@@ -53,14 +63,14 @@ def _state(load: Callable[..., Any], load_args: tuple[Any, ...]) -> Any:
 
 
 def run_chunk(load: Callable[..., Any], load_args: tuple[Any, ...], case_fn: Callable[[Any, Any], Any],
-              items: Iterable[tuple[int, Any]]) -> list[tuple[Any, ...]]:
-    """A Dask task: the chunk's cases on this worker's model; (index, value, error, kind) each."""
+              items: Iterable[tuple[int, Any]]) -> list[Flown] | LoadFailed:
+    """A Dask task: the chunk's cases on this worker's model (``Flown`` each), or ``LoadFailed``."""
     try:
         state = _state(load, load_args)
     except (ValueError, RuntimeError) as exc:
-        return [("load-error", str(exc))]
+        return LoadFailed(str(exc))
     kill = os.environ.get(KILL_HOOK)
-    out = []
+    out: list[Flown] = []
     for index, payload in items:
         if kill is not None and int(kill) == index:
             os.kill(os.getpid(), signal.SIGKILL)
@@ -113,47 +123,57 @@ class DaskExecutor:
         return Client(cluster), cluster
 
     def map(self, payloads: Iterable[Any], progress: Callable[[int], object] | None = None,
-            done: Callable[[Outcome], object] | None = None) -> list[Outcome] | None:
-        """``LocalExecutor.map``: the outcomes in order, or each handed to ``done`` as it lands."""
-        from distributed import as_completed
+            done: Callable[[Outcome], object] | None = None) -> list[Outcome]:
+        """``LocalExecutor.map``: the outcomes in order, or each handed to ``done`` as it lands (and an empty
+        list returned)."""
         payloads = list(payloads)
-        outcomes = [None] * len(payloads)
         if not payloads:
-            return [] if done is None else None
+            return []
+        kept: list[Outcome | None] = [None] * len(payloads) if done is None else []
 
         def land(outcome: Outcome) -> None:
             if done is None:
-                outcomes[outcome.index] = outcome
+                kept[outcome.index] = outcome
             else:
                 done(outcome)
         client, cluster = self._client()
         try:
-            workers = max(1, len(client.scheduler_info()["workers"]))
-            size = chunk_size(len(payloads), workers)
-            items = list(enumerate(payloads))
-            chunks = [items[i:i + size] for i in range(0, len(items), size)]
-            futures = {client.submit(run_chunk, self.load, self.load_args, self.case_fn, chunk, pure=False): chunk
-                       for chunk in chunks}
-            for future in as_completed(futures):
-                chunk = futures[future]
-                try:
-                    flown = future.result()
-                except Exception as exc:      # KilledWorker: its worker died twice with this chunk
-                    for index, _ in chunk:
-                        land(Outcome(index, error=f"worker died: the Dask worker was lost running this case "
-                                                  f"({type(exc).__name__}; {self.what})", kind="worker"))
-                else:
-                    if flown and flown[0][0] == "load-error":
-                        raise ModelLoadError(flown[0][1])
-                    for index, value, error, kind in flown:
-                        land(Outcome(index, value, error, kind))
-                if progress:
-                    progress(len(chunk))
+            self._fly(client, payloads, land, progress)
         finally:
             client.close()
             if cluster is not None:
                 cluster.close()
-        return outcomes if done is None else None
+        return all_landed(kept)
+
+    def _fly(self, client: Any, payloads: list[Any], land: Callable[[Outcome], None],
+             progress: Callable[[int], object] | None) -> None:
+        """The payloads in chunks on ``client``'s cluster, each case's ``Outcome`` to ``land`` as its chunk ends."""
+        from distributed import as_completed
+        workers = max(1, len(client.scheduler_info()["workers"]))
+        size = chunk_size(len(payloads), workers)
+        items = list(enumerate(payloads))
+        chunks = [items[i:i + size] for i in range(0, len(items), size)]
+        futures = {client.submit(run_chunk, self.load, self.load_args, self.case_fn, chunk, pure=False): chunk
+                   for chunk in chunks}
+        for future in as_completed(futures):
+            chunk = futures[future]
+            for outcome in self._chunk_outcomes(future, chunk):
+                land(outcome)
+            if progress:
+                progress(len(chunk))
+
+    def _chunk_outcomes(self, future: Any, chunk: list[tuple[int, Any]]) -> list[Outcome]:
+        """A finished chunk's outcomes: its cases', or each lost with its worker; ``ModelLoadError`` where the
+        model did not load."""
+        try:
+            flown = future.result()
+        except Exception as exc:      # KilledWorker: its worker died twice with this chunk
+            return [Outcome(index, error=f"worker died: the Dask worker was lost running this case "
+                                         f"({type(exc).__name__}; {self.what})", kind="worker")
+                    for index, _ in chunk]
+        if isinstance(flown, LoadFailed):
+            raise ModelLoadError(flown.message)
+        return [Outcome(index, value, error, kind) for index, value, error, kind in flown]
 
     def close(self) -> None:
         """Nothing to release: each ``map`` closes the client (and the local cluster) it opened."""

@@ -31,11 +31,13 @@ import os
 import signal
 import threading
 import time
-from collections.abc import Callable, Iterable
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
 from multiprocessing.connection import Connection, wait
-from multiprocessing.context import BaseContext
-from typing import Any, Protocol
+from typing import TYPE_CHECKING, Any, Protocol
+
+if TYPE_CHECKING:
+    from multiprocessing.context import ForkContext, SpawnContext
 
 #: default wall-clock limit of one case [s]: a few times the slowest take-off on a loaded machine
 CASE_TIMEOUT_S = 60.0
@@ -113,7 +115,7 @@ class Executor(Protocol):
     """What ``batch.executor_for`` gives: ``LocalExecutor``, ``DaskExecutor`` or a flight plan's."""
 
     def map(self, payloads: Iterable[Any], progress: Callable[[int], object] | None = None,
-            done: Callable[[Outcome], object] | None = None) -> list[Outcome] | None: ...
+            done: Callable[[Outcome], object] | None = None) -> list[Outcome]: ...
     def close(self) -> None: ...
 
 
@@ -198,14 +200,31 @@ def _worker(conn: Connection, load: Callable[..., Any], load_args: tuple[Any, ..
             close()
 
 
+def _start_context() -> ForkContext | SpawnContext:
+    """Fork where the platform can (a worker starts at once, the model's modules already imported), else spawn."""
+    if "fork" in mp.get_all_start_methods():
+        return mp.get_context("fork")
+    return mp.get_context("spawn")
+
+
+def all_landed(outcomes: list[Outcome | None]) -> list[Outcome]:
+    """The outcomes of a ``map`` once every case has landed; RuntimeError naming a case that did not."""
+    out: list[Outcome] = []
+    for index, outcome in enumerate(outcomes):
+        if outcome is None:
+            raise RuntimeError(f"case {index}: no outcome came back for it")
+        out.append(outcome)
+    return out
+
+
 class _Worker:
-    def __init__(self, ctx: BaseContext, load: Callable[..., Any], load_args: tuple[Any, ...],
+    def __init__(self, ctx: ForkContext | SpawnContext, load: Callable[..., Any], load_args: tuple[Any, ...],
                  case_fn: Callable[[Any, Any], Any]) -> None:
         self.conn, child = ctx.Pipe()
         self.process = ctx.Process(target=_worker, args=(child, load, load_args, case_fn, os.getpid()), daemon=True)
         self.process.start()
         child.close()
-        self.task = None          # (index, started)
+        self.task: tuple[int, float] | None = None          # (index, started [s, monotonic])
 
     def wait_ready(self, what: str) -> None:
         """Block until the worker has loaded the model; ModelLoadError if it could not."""
@@ -254,8 +273,8 @@ class LocalExecutor:
         self.load, self.load_args, self.case_fn, self.what = load, load_args, case_fn, what
         self.processes = max(1, int(processes))
         self.case_timeout_s = float(case_timeout_s)
-        self.ctx = mp.get_context("fork" if "fork" in mp.get_all_start_methods() else "spawn")
-        self.workers = []
+        self.ctx = _start_context()
+        self.workers: list[_Worker] = []
 
     @property
     def worker_pids(self) -> list[int | None]:
@@ -284,25 +303,25 @@ class LocalExecutor:
         self.workers += started
 
     def map(self, payloads: Iterable[Any], progress: Callable[[int], object] | None = None,
-            done: Callable[[Outcome], object] | None = None) -> list[Outcome] | None:
+            done: Callable[[Outcome], object] | None = None) -> list[Outcome]:
         """One ``Outcome`` per payload, in order; ``progress(n)`` is called as n more cases finish.
 
-        ``done(outcome)``: each outcome handed over as it lands, and not kept (``map`` returns None), so
-        that a caller reducing them as they come holds no more than it needs (a what-if of 100 000 cases).
+        ``done(outcome)``: each outcome handed over as it lands, and not kept (``map`` returns an empty list),
+        so that a caller reducing them as they come holds no more than it needs (a what-if of 100 000 cases).
         """
         payloads = list(payloads)
-        outcomes = [None] * len(payloads) if done is None else None
+        kept: list[Outcome | None] = [None] * len(payloads) if done is None else []
 
         def landed(outcome: Outcome) -> None:
             if done is None:
-                outcomes[outcome.index] = outcome
+                kept[outcome.index] = outcome
             else:
                 done(outcome)
             if progress:
                 progress(1)
         if payloads:
             self.serve(ListFeed(payloads), landed)
-        return outcomes
+        return all_landed(kept)
 
     def serve(self, feed: Feed, done: Callable[[Outcome], object]) -> None:
         """Fly what ``feed`` hands out until it is closed and empty; ``done(outcome)`` as each case finishes.
@@ -314,59 +333,93 @@ class LocalExecutor:
             if not self.workers:
                 self._start()    # the first worker loads the model before anything fans out
             to_start = self.processes - len(self.workers)
-            while not feed.aborted and (feed.pending() or feed.open or any(w.task for w in self.workers)):
+            while not feed.aborted and (feed.pending() or feed.open or self._busy()):
                 raise_if_interrupted()
-                for w in self.workers:
-                    if w.task is None:
-                        item = feed.take()
-                        if item is None:
-                            break
-                        w.conn.send(item)
-                        w.task = (item[0], time.monotonic())
+                self._hand_out(feed)
                 if to_start > 0 and feed.pending():
                     # the others load while the first already flies; only at start-up: a worker lost
                     # later is replaced below, where a replacement that does not load is survived
                     to_start -= 1
                     self._start()
                     continue
-                busy = [w for w in self.workers if w.task]
+                busy = self._busy()
                 if not busy:
                     feed.idle(0.2)         # an open feed: wait for more
                     continue
                 ready = wait([w.conn for w in busy] + [w.process.sentinel for w in busy], timeout=0.2)
-                for w in list(busy):
-                    index, started = w.task
-                    if w.conn in ready:
-                        try:
-                            _, done_index, value, error, kind = w.conn.recv()
-                        except (EOFError, OSError):
-                            pass
-                        else:
-                            w.task = None
-                            done(Outcome(done_index, value, error, kind))
-                            continue
-                    if not w.process.is_alive() or w.process.sentinel in ready:
-                        w.process.join()
-                        lost = Outcome(index, error=f"worker died: {_signal_name(w.process.exitcode)} ({self.what})",
-                                       kind="worker")
-                    elif time.monotonic() - started > self.case_timeout_s:
-                        lost = Outcome(index, error=f"timed out after {self.case_timeout_s:g} s "
-                                                    f"(the worker was stopped; {self.what})", kind="worker")
-                    else:
-                        continue
-                    w.kill()
-                    self.workers.remove(w)
-                    done(lost)
-                    if feed.pending() or feed.open:
-                        try:
-                            self._start()
-                        except ModelLoadError as exc:
-                            if not self.workers:     # nothing left to fly the rest: each says why
-                                for i in feed.drain():
-                                    done(Outcome(i, error=f"no worker: {exc}", kind="worker"))
-                                return
+                for w in busy:
+                    if not self._collect(w, ready, feed, done):
+                        return
         finally:
             self.close()
+
+    def _busy(self) -> list[_Worker]:
+        return [w for w in self.workers if w.task]
+
+    def _hand_out(self, feed: Feed) -> None:
+        """The next cases of ``feed`` to the idle workers, one each, while it has any."""
+        for w in self.workers:
+            if w.task is None:
+                item = feed.take()
+                if item is None:
+                    break
+                w.conn.send(item)
+                w.task = (item[0], time.monotonic())
+
+    def _collect(self, w: _Worker, ready: Sequence[object], feed: Feed, done: Callable[[Outcome], object]) -> bool:
+        """A busy worker's case: its outcome if it sent one, else the case lost if the worker died or hung (the
+        worker replaced). False where no worker is left to fly the rest (each of them then says why)."""
+        received = self._received(w, ready)
+        if received is not None:
+            done(received)
+            return True
+        lost = self._lost(w, ready)
+        if lost is None:
+            return True                    # still flying
+        w.kill()
+        self.workers.remove(w)
+        done(lost)
+        return self._replace(feed, done)
+
+    @staticmethod
+    def _received(w: _Worker, ready: Sequence[object]) -> Outcome | None:
+        """The outcome the worker sent back, if it sent one (its task is done then)."""
+        if w.conn not in ready:
+            return None
+        try:
+            _, done_index, value, error, kind = w.conn.recv()
+        except (EOFError, OSError):
+            return None
+        w.task = None
+        return Outcome(done_index, value, error, kind)
+
+    def _lost(self, w: _Worker, ready: Sequence[object]) -> Outcome | None:
+        """The worker's case as lost where the worker died or ran past ``case_timeout_s``; None while it flies."""
+        if w.task is None:
+            raise RuntimeError("a busy worker has no task")
+        index, started = w.task
+        if not w.process.is_alive() or w.process.sentinel in ready:
+            w.process.join()
+            return Outcome(index, error=f"worker died: {_signal_name(w.process.exitcode)} ({self.what})",
+                           kind="worker")
+        if time.monotonic() - started > self.case_timeout_s:
+            return Outcome(index, error=f"timed out after {self.case_timeout_s:g} s "
+                                        f"(the worker was stopped; {self.what})", kind="worker")
+        return None
+
+    def _replace(self, feed: Feed, done: Callable[[Outcome], object]) -> bool:
+        """A fresh worker for a lost one while cases remain; False where it does not load and none is left, the
+        cases still queued each handed over as lost."""
+        if not (feed.pending() or feed.open):
+            return True
+        try:
+            self._start()
+        except ModelLoadError as exc:
+            if not self.workers:     # nothing left to fly the rest: each says why
+                for i in feed.drain():
+                    done(Outcome(i, error=f"no worker: {exc}", kind="worker"))
+                return False
+        return True
 
     def close(self) -> None:
         """Idle workers are asked to leave (and clean up); busy or stuck ones are killed."""

@@ -36,7 +36,7 @@ class FlightCache:
 
     def __init__(self, folder: str | Path | None = None) -> None:
         self.folder = Path(folder) if folder is not None else cache.cache_dir() / "flights"
-        self._contexts = {}
+        self._contexts: dict[Spec, dict[str, Any] | None] = {}
         self.read = 0
 
     def _context(self, spec: Spec) -> dict[str, Any] | None:

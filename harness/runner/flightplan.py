@@ -35,6 +35,10 @@ from harness.runner.worker import CaseFn, Flight, Spec, flight_key, load_session
 if TYPE_CHECKING:
     from harness.runner.executor import Executor
     from harness.runner.flightcache import FlightCache
+    from harness.sim.flight.session import Session
+
+#: a flight's identity (``worker.flight_key``): its spec, its case function and its payload's pickle
+FlightKey = tuple[Spec, CaseFn, bytes]
 
 #: how the plan's pool signs a worker's death or time-out, until the batch names its model instead
 POOL_WHAT = "the flight plan's pool"
@@ -53,7 +57,7 @@ class _Sessions:
     """A plan worker's state: a loaded ``Session`` per spec of the plan."""
 
     def __init__(self, specs: Iterable[Spec]) -> None:
-        self.sessions = {}
+        self.sessions: dict[Spec, Session] = {}
         try:
             for spec in specs:
                 self.sessions[spec] = load_session(spec.aircraft, spec.rate_hz, spec.root, spec.aircraft_root,
@@ -79,7 +83,7 @@ class _Feed:
 
     def __init__(self, lock: threading.Condition) -> None:
         self._lock = lock
-        self._queue = deque()
+        self._queue: deque[tuple[int, Any]] = deque()
         self.open = True
         self.aborted = False
 
@@ -122,22 +126,22 @@ class FlightPlan:
                  flight_cache: FlightCache | None = None) -> None:
         flights = list(flights)
         self.flight_cache = flight_cache   # a ``flightcache.FlightCache``: kept flights land at once
-        self._cache_keys = []          # the cache key of each flight, by the pool's index
+        self._cache_keys: list[str | None] = []     # the cache key of each flight, by the pool's index
         self.unsettled = False         # an outcome was a worker's death or time-out (not what the case gives)
-        self.flown = Counter()         # outcomes that came from the pool, by aircraft
+        self.flown: Counter[str] = Counter()        # outcomes that came from the pool, by aircraft
         self.load = load or _Sessions     # specs -> a worker's state with ``sessions[spec]``
         self.specs = tuple(dict.fromkeys(f.spec for f in flights))
         self.processes = max(1, int(processes or os.cpu_count() or 1))
         self.case_timeout_s = case_timeout_s
         self._lock = threading.Condition()
         self._feed = _Feed(self._lock)
-        self._flights = []             # (flight, key) by the pool's index
-        self._index = {}               # key -> pool index
-        self._wanted = {}              # key -> reads still to come
-        self._landed = {}              # key -> Outcome
+        self._flights: list[tuple[Flight, FlightKey]] = []   # (flight, key) by the pool's index
+        self._index: dict[FlightKey, int] = {}               # key -> pool index
+        self._wanted: dict[FlightKey, int] = {}              # key -> reads still to come
+        self._landed: dict[FlightKey, Outcome] = {}          # key -> Outcome
         self._over = False             # the pool has stopped
-        self.broken = None             # why the pool stopped before its end, if it did
-        self._thread = None
+        self.broken: str | None = None                       # why the pool stopped before its end, if it did
+        self._thread: threading.Thread | None = None
         with self._lock:
             self._queue(flights)
 
@@ -155,9 +159,12 @@ class FlightPlan:
             index = len(self._flights)
             self._index[key] = index
             self._flights.append((f, key))
-            cache_key = self.flight_cache.key(f.spec, f.case_fn, f.payload) if self.flight_cache else None
+            cache_key: str | None = None
+            kept: tuple[Any, str | None, str] | None = None
+            if self.flight_cache is not None:
+                cache_key = self.flight_cache.key(f.spec, f.case_fn, f.payload)
+                kept = self.flight_cache.load(cache_key)     # None where it cannot be kept (no key) or is not
             self._cache_keys.append(cache_key)
-            kept = self.flight_cache.load(cache_key) if cache_key is not None else None
             if kept is None:
                 self._feed.put(index, (f.spec, f.case_fn, f.payload))
             else:                      # flown before with the same files, case and code: it lands now
@@ -213,7 +220,7 @@ class FlightPlan:
         return self
 
     def __exit__(self, kind: type[BaseException] | None, value: BaseException | None,
-                 traceback: TracebackType | None) -> bool:
+                 traceback: TracebackType | None) -> None:
         _CURRENT.reset(self._token)
         with self._lock:
             # what is still queued, nobody reads (a section skipped): the workers stop now
@@ -222,7 +229,6 @@ class FlightPlan:
             self._lock.notify_all()
         if self._thread is not None:
             self._thread.join()
-        return False
 
     # -- the sections' side -----------------------------------------------------------
     def serves(self, spec: Spec) -> bool:
@@ -239,8 +245,9 @@ class FlightPlan:
         keys = [flight_key(spec, case_fn, p) for p in payloads]
         with self._lock:
             if not self._over and self._feed.open:
-                self._queue([Flight(spec, case_fn, p) for k, p in zip(keys, payloads) if k not in self._index])
-        out = []
+                self._queue([Flight(spec, case_fn, p) for k, p in zip(keys, payloads, strict=True)
+                             if k not in self._index])
+        out: list[Outcome | None] = []
         for i, key in enumerate(keys):
             with self._lock:
                 while key in self._index and key not in self._landed and not self._over:
@@ -274,21 +281,27 @@ class _PlanExecutor:
         self.plan, self.spec, self.case_fn, self.what, self.fallback = plan, spec, case_fn, what, fallback
 
     def map(self, payloads: Iterable[Any], progress: Callable[[int], object] | None = None,
-            done: Callable[[Outcome], object] | None = None) -> list[Outcome] | None:
+            done: Callable[[Outcome], object] | None = None) -> list[Outcome]:
+        """``LocalExecutor.map``: the outcomes in order, or each handed to ``done`` (and an empty list returned)."""
         payloads = list(payloads)
-        outcomes = [o if o is None or o.kind != "worker" else
-                    Outcome(o.index, o.value, o.error.replace(POOL_WHAT, self.what), o.kind)
-                    for o in self.plan.fetch(self.spec, self.case_fn, payloads, progress)]
-        missing = [i for i, o in enumerate(outcomes) if o is None]
+        fetched = [self._named(o) for o in self.plan.fetch(self.spec, self.case_fn, payloads, progress)]
+        missing = [i for i, o in enumerate(fetched) if o is None]
+        flown: dict[int, Outcome] = {}
         if missing:
-            flown = self.fallback().map([payloads[i] for i in missing], progress)
-            for i, o in zip(missing, flown):
-                outcomes[i] = Outcome(i, o.value, o.error, o.kind)
+            flown = dict(zip(missing, self.fallback().map([payloads[i] for i in missing], progress), strict=True))
+        outcomes = [o if o is not None else Outcome(i, flown[i].value, flown[i].error, flown[i].kind)
+                    for i, o in enumerate(fetched)]
         if done is None:
             return outcomes
         for o in outcomes:             # a plan's batches are a report section's: small, handed over at once
             done(o)
-        return None
+        return []
+
+    def _named(self, outcome: Outcome | None) -> Outcome | None:
+        """A worker's death or time-out in the pool, named by this batch's model instead of the pool."""
+        if outcome is None or outcome.kind != "worker" or outcome.error is None:
+            return outcome
+        return Outcome(outcome.index, outcome.value, outcome.error.replace(POOL_WHAT, self.what), outcome.kind)
 
     def close(self) -> None:
         pass

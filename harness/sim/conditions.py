@@ -63,15 +63,9 @@ def default_mass_kg(model: ModelParameters) -> float:
     return model.mass_kg
 
 
-def resolve_conditions(keys: dict[str, Any], model: ModelParameters, regulatory_wind: bool = False,
-                       technique: Technique | None = None) -> RunConditions:
-    """Case keys -> ``RunConditions``; the model's own figures where a key is not given.
-
-    With a ``technique`` (``harness.sim.model.technique.Technique``) the speeds follow the mass: the
-    climb-out speed is the manual's speed at 50 ft at this mass; the rotation speed, where the model
-    carries one (a calibration, flown at the model's own mass), keeps its fraction of the manual's lift-off speed,
-    and where it carries none it is the manual's lift-off speed (the document's v_LOF ~ v_R).
-    """
+def _checked_values(keys: dict[str, Any]) -> dict[str, float]:
+    """The case's keys checked as a run takes them, as floats (every key but the surface): the keys known
+    and a run's, one number each, with the hand methods' checks and messages."""
     from analytic.inputs import KEYS, unknown_keys_message
     unknown = sorted(set(keys) - set(KEYS))
     if unknown:                     # a typo: the keys a run takes, the closest named
@@ -89,7 +83,45 @@ def resolve_conditions(keys: dict[str, Any], model: ModelParameters, regulatory_
         raise ValueError(f"surface: must be a name (string), got {keys['surface']!r}")
     # the same checks, and messages, as the hand methods' inputs
     check = {"mass_kg": require_positive, "v_lof_mps": require_positive, "mu": require_non_negative}
-    values = {k: float(check.get(k, require_finite)(k, keys[k])) for k in keys if k != "surface"}
+    return {k: float(check.get(k, require_finite)(k, keys[k])) for k in keys if k != "surface"}
+
+
+def _speeds(model: ModelParameters, technique: Technique | None, mass_kg: float) -> tuple[float, float | None]:
+    """(rotation speed v_R, climb-out speed or None: the model's own) [m/s CAS] at ``mass_kg`` [kg]."""
+    if technique is None:
+        return model.v_rotate_cas_mps or V_ROTATE_DOCUMENT_MPS, None
+    v_screen = technique.screen_at(mass_kg)
+    v_r = (technique.rotation_at(mass_kg, model.v_rotate_cas_mps, model.mass_kg) if model.v_rotate_cas_mps
+           else technique.liftoff_at(mass_kg))
+    return v_r, v_screen
+
+
+def _check_flyable(used_mps: float, v_lof_mps: float, mass_kg: float, model: ModelParameters) -> None:
+    """What only a JSBSim model refuses: a wind at or beyond the lift-off speed, a mass below the empty aircraft
+    with a pilot or far above its maximum take-off mass."""
+    if used_mps >= v_lof_mps:
+        raise ValueError(f"headwind_mps: a headwind of {used_mps:.2f} m/s is at or above v_LOF = {v_lof_mps:.2f} m/s")
+    if -used_mps >= v_lof_mps:
+        raise ValueError(f"headwind_mps: a tailwind of {-used_mps:.2f} m/s is at or beyond v_LOF = "
+                         f"{v_lof_mps:.2f} m/s: the aircraft would be airborne standing still")
+    if mass_kg < model.min_mass_kg:
+        raise ValueError(f"mass_kg: {mass_kg:g} kg is below the empty aircraft with a pilot "
+                         f"({model.min_mass_kg:.1f} kg)")
+    if model.max_mass_kg is not None and mass_kg > MASS_MARGIN * model.max_mass_kg:
+        raise ValueError(f"mass_kg: {mass_kg:g} kg is far above the maximum take-off mass of "
+                         f"{model.max_mass_kg:.1f} kg (more than {MASS_MARGIN:g} x)")
+
+
+def resolve_conditions(keys: dict[str, Any], model: ModelParameters, regulatory_wind: bool = False,
+                       technique: Technique | None = None) -> RunConditions:
+    """Case keys -> ``RunConditions``; the model's own figures where a key is not given.
+
+    With a ``technique`` (``harness.sim.model.technique.Technique``) the speeds follow the mass: the
+    climb-out speed is the manual's speed at 50 ft at this mass; the rotation speed, where the model
+    carries one (a calibration, flown at the model's own mass), keeps its fraction of the manual's lift-off speed,
+    and where it carries none it is the manual's lift-off speed (the document's v_LOF ~ v_R).
+    """
+    values = _checked_values(keys)
     surface = keys.get("surface", "concrete" if "mu" not in keys else "custom")
     mu = values["mu"] if "mu" in values else surface_mu(surface)     # values holds every key but the surface
     pa = values.get("pressure_altitude_m", 0.0)
@@ -97,24 +129,8 @@ def resolve_conditions(keys: dict[str, Any], model: ModelParameters, regulatory_
     wind = values.get("headwind_mps", 0.0)
     used = float(regulatory_wind_mps(wind)) if regulatory_wind else wind
     mass = values.get("mass_kg", default_mass_kg(model))
-    v_screen = None
-    if technique is None:
-        v_r = model.v_rotate_cas_mps or V_ROTATE_DOCUMENT_MPS
-    else:
-        v_screen = technique.screen_at(mass)
-        v_r = (technique.rotation_at(mass, model.v_rotate_cas_mps, model.mass_kg) if model.v_rotate_cas_mps
-               else technique.liftoff_at(mass))
+    v_r, v_screen = _speeds(model, technique, mass)
     v_lof = values.get("v_lof_mps", v_r)
-    if used >= v_lof:
-        raise ValueError(f"headwind_mps: a headwind of {used:.2f} m/s is at or above v_LOF = {v_lof:.2f} m/s")
-    if -used >= v_lof:
-        raise ValueError(f"headwind_mps: a tailwind of {-used:.2f} m/s is at or beyond v_LOF = {v_lof:.2f} m/s: "
-                         "the aircraft would be airborne standing still")
-    if mass < model.min_mass_kg:
-        raise ValueError(f"mass_kg: {mass:g} kg is below the empty aircraft with a pilot "
-                         f"({model.min_mass_kg:.1f} kg)")
-    if model.max_mass_kg is not None and mass > MASS_MARGIN * model.max_mass_kg:
-        raise ValueError(f"mass_kg: {mass:g} kg is far above the maximum take-off mass of "
-                         f"{model.max_mass_kg:.1f} kg (more than {MASS_MARGIN:g} x)")
+    _check_flyable(used, v_lof, mass, model)
     return RunConditions(mass, mu, surface, used, pa, oat,
                          float(np.radians(values.get("slope_deg", 0.0))), v_lof, bool(regulatory_wind), v_screen)

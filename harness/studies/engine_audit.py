@@ -106,7 +106,9 @@ def correct_lapse(name: str, aircraft_root: str | Path, calibration: Calibration
         return replace(calibration, power_lapse=()), audit
     altitudes = tuple(float(h) for h in base["pressure_altitude_m"])
     factors = power_lapse.next_factors([1.0] * len(altitudes), base["torque_ratio"], base["law"])
-    for passes in range(1, MAX_PASSES + 1):
+    passes = 0
+    while passes < MAX_PASSES:
+        passes += 1
         trial = replace(calibration, power_lapse=tuple(zip(altitudes, factors, strict=True)))
         table = lapse_table(name, aircraft_root, trial, lean_above_m=-np.inf)
         if float(table["departure"].abs().max()) <= CONVERGED:
@@ -238,7 +240,7 @@ def audit_lines(rec: dict[str, Any]) -> list[str]:
     if technique:
         lines.append(f"| technique by weight | the pilot flies the manual's speeds by weight | {'; '.join(technique)} "
                      "| the manual's speeds by weight (the row's technique) |")
-    return lines + [""]
+    return [*lines, ""]
 
 
 def _columns(df: pd.DataFrame) -> dict[str, list[float]]:

@@ -18,7 +18,7 @@ from analytic.inputs import PHYSICAL_RANGES
 from analytic.surfaces import SURFACES
 from harness.sim.conditions import RUN_KEYS
 
-GRID_KEYS = RUN_KEYS + ("density_altitude_m",)
+GRID_KEYS = (*RUN_KEYS, "density_altitude_m")
 #: one case of a grid: ``(given, run_keys)``, the values as the user gave them and what a run takes
 GridCase = tuple[dict[str, Any], dict[str, Any]]
 _Parsed = TypeVar("_Parsed")
@@ -31,9 +31,14 @@ MAX_CASES = 100_000
 INPUT_RANGES = {"mu": (0.0, 1.0), "pressure_altitude_m": (-500.0, 4500.0), **PHYSICAL_RANGES}
 
 
-def parse_spec(key: str, spec: str) -> list[float] | list[str]:
-    """The values of one axis; ValueError naming the axis for a bad spec. An axis in a manual's unit
-    (``headwind_kt``, ``pressure_altitude_ft``, ...: ``harness.io.case_units.ALIASES``) gives its values in SI."""
+#: one axis as a user gives it: ``--grid``'s text (``"0:2000:500"``, ``"concrete,grass"``) or the values
+AxisSpec = str | Sequence[float] | Sequence[str]
+
+
+def parse_spec(key: str, spec: AxisSpec) -> list[float] | list[str]:
+    """The values of one axis, from its text or as values; ValueError naming the axis for a bad one. An axis in a
+    manual's unit (``headwind_kt``, ``pressure_altitude_ft``, ...: ``harness.io.case_units.ALIASES``) gives its
+    values in SI. Values are checked as the text's are: numbers, finite, each once, within the input range."""
     from harness.io.case_units import ALIASES
     where = f"--grid {key}"
     if key in ALIASES:
@@ -46,61 +51,99 @@ def parse_spec(key: str, spec: str) -> list[float] | list[str]:
     return parse_spec_si(key, spec, where, None)
 
 
-def parse_spec_si(key: str, spec: str, where: str,
+def parse_spec_si(key: str, spec: AxisSpec, where: str,
                   convert: Callable[[float], float] | None) -> list[float] | list[str]:
     """``parse_spec`` of the SI axis ``key``, its values as given converted by ``convert`` (None: SI already)."""
-    spec = spec.strip()
-    if not spec:
-        raise ValueError(f"{where}: no values (give v1,v2,... or start:stop:step)")
-    if key == "surface":
-        values = [v.strip() for v in spec.split(",")]
-        unknown = [v for v in values if v not in SURFACES]
-        if unknown:
-            raise ValueError(f"{where}: unknown surface(s) {', '.join(unknown)}; known: {', '.join(SURFACES)}")
-        twice = sorted({v for v in values if values.count(v) > 1})
-        if twice:
-            raise ValueError(f"{where}: {twice[0]} is given twice (a grid has each value once)")
-        return values
-    if ":" in spec:
-        parts = spec.split(":")
-        if len(parts) != 3:
-            raise ValueError(f"{where}: a range is start:stop:step, got {spec!r}")
-        try:
-            start, stop, step = (float(p) for p in parts)
-        except ValueError:
-            raise ValueError(f"{where}: start:stop:step must be numbers, got {spec!r}") from None
-        if not np.isfinite([start, stop, step]).all() or step <= 0.0 or stop < start:
-            raise ValueError(f"{where}: need start <= stop and step > 0, got {spec!r}")
-        n = int(np.floor((stop - start) / step + 1e-9)) + 1
-        if n > MAX_CASES:
-            raise ValueError(f"{where}: {n} values; at most {MAX_CASES}")
-        values = [float(round(start + i * step, 12)) for i in range(n)]
+    if not isinstance(spec, str):
+        if not len(spec):
+            raise ValueError(f"{where}: no values")
+        if key == "surface":
+            return _checked_surfaces([str(v) for v in spec], where)
+        given = _numbers(spec, where)
     else:
-        try:
-            values = [float(v) for v in spec.split(",")]
-        except ValueError:
-            raise ValueError(f"{where}: values must be numbers, got {spec!r}") from None
-        if not np.isfinite(values).all():
-            raise ValueError(f"{where}: values must be finite, got {spec!r}")
-    twice = sorted({v for v in values if values.count(v) > 1})
+        spec = spec.strip()
+        if not spec:
+            raise ValueError(f"{where}: no values (give v1,v2,... or start:stop:step)")
+        if key == "surface":
+            return _surfaces(spec, where)
+        given = _range_values(spec, where) if ":" in spec else _listed_values(spec, where)
+    twice = sorted({v for v in given if given.count(v) > 1})
     if twice:
         raise ValueError(f"{where}: {twice[0]:g} is given twice (a grid has each value once)")
-    given = list(values)
-    if convert is not None:
-        values = [convert(v) for v in values]
+    values = list(given) if convert is None else [convert(v) for v in given]
+    _check_within_range(key, given, values, where, converted=convert is not None)
+    return values
+
+
+def _surfaces(spec: str, where: str) -> list[str]:
+    """The surfaces of a ``surface`` axis, each known and given once (ValueError otherwise)."""
+    return _checked_surfaces([v.strip() for v in spec.split(",")], where)
+
+
+def _checked_surfaces(values: list[str], where: str) -> list[str]:
+    """``values``, each a known surface given once (ValueError otherwise)."""
+    unknown = [v for v in values if v not in SURFACES]
+    if unknown:
+        raise ValueError(f"{where}: unknown surface(s) {', '.join(unknown)}; known: {', '.join(SURFACES)}")
+    twice = sorted({v for v in values if values.count(v) > 1})
+    if twice:
+        raise ValueError(f"{where}: {twice[0]} is given twice (a grid has each value once)")
+    return values
+
+
+def _range_values(spec: str, where: str) -> list[float]:
+    """The values of ``start:stop:step``, stop included when it falls on the grid (at most ``MAX_CASES``)."""
+    parts = spec.split(":")
+    if len(parts) != 3:
+        raise ValueError(f"{where}: a range is start:stop:step, got {spec!r}")
+    try:
+        start, stop, step = (float(p) for p in parts)
+    except ValueError:
+        raise ValueError(f"{where}: start:stop:step must be numbers, got {spec!r}") from None
+    if not np.isfinite([start, stop, step]).all() or step <= 0.0 or stop < start:
+        raise ValueError(f"{where}: need start <= stop and step > 0, got {spec!r}")
+    n = int(np.floor((stop - start) / step + 1e-9)) + 1
+    if n > MAX_CASES:
+        raise ValueError(f"{where}: {n} values; at most {MAX_CASES}")
+    return [float(round(start + i * step, 12)) for i in range(n)]
+
+
+def _listed_values(spec: str, where: str) -> list[float]:
+    """The values of ``v1,v2,...``, finite numbers (ValueError otherwise)."""
+    try:
+        values = [float(v) for v in spec.split(",")]
+    except ValueError:
+        raise ValueError(f"{where}: values must be numbers, got {spec!r}") from None
+    if not np.isfinite(values).all():
+        raise ValueError(f"{where}: values must be finite, got {spec!r}")
+    return values
+
+
+def _numbers(values: Sequence[object], where: str) -> list[float]:
+    """Values given as values, each a finite number (ValueError otherwise; a bool is no number)."""
+    if any(isinstance(v, (bool, str)) or not isinstance(v, (int, float, np.integer, np.floating)) for v in values):
+        raise ValueError(f"{where}: values must be numbers, got {list(values)!r}")
+    numbers = [float(v) for v in values if isinstance(v, (int, float, np.integer, np.floating))]
+    if not np.isfinite(numbers).all():
+        raise ValueError(f"{where}: values must be finite, got {list(values)!r}")
+    return numbers
+
+
+def _check_within_range(key: str, given: Sequence[float], values: Sequence[float], where: str,
+                        converted: bool) -> None:
+    """ValueError naming the first value, as given and (``converted``) in SI, outside ``key``'s input range."""
     low, high = INPUT_RANGES.get(key, (-np.inf, np.inf))
     outside = [i for i, v in enumerate(values) if not low <= v <= high]
     if outside:
-        shown = "" if convert is None else f" ({key} {values[outside[0]]:g})"
+        shown = f" ({key} {values[outside[0]]:g})" if converted else ""
         raise ValueError(f"{where}: {given[outside[0]]:g}{shown} lies outside the physical range {low:g}..{high:g}"
-                         + ("" if convert is None else f" of {key}"))
-    return values
+                         + (f" of {key}" if converted else ""))
 
 
 def parse_keyed(items: Iterable[str], option: str, form: str,
                 parse: Callable[[str, str], _Parsed]) -> dict[str, _Parsed]:
     """``["KEY=TEXT", ...]`` of a repeatable option -> ``{key: parse(key, text)}`` in the order given."""
-    out = {}
+    out: dict[str, _Parsed] = {}
     for item in items:
         key, sep, text = item.partition("=")
         key = key.strip()
@@ -123,10 +166,24 @@ def check_size(n_cases: int, what: str, large: bool = False, limit: int | None =
 def parse_grid(items: Iterable[str], large: bool = False) -> dict[str, list[float] | list[str]]:
     """``["KEY=SPEC", ...]`` -> ``{key: [values]}`` in the order given; more than ``MAX_CASES`` cases only
     ``large``."""
-    from harness.io.case_units import si_key
     given = parse_keyed(items, "--grid", "KEY=SPEC", parse_spec)
     if not given:
         raise ValueError("--grid: give at least one axis, KEY=SPEC")
+    return _axes(given, large)
+
+
+def grid_axes(grid: Mapping[str, AxisSpec], large: bool = False) -> dict[str, list[float] | list[str]]:
+    """``{key: text or values}`` (``{"oat_c": [0, 20, 40], "surface": "concrete,grass"}``) -> ``{key: [values]}``
+    in SI, each axis checked as ``parse_grid`` checks the command's; more than ``MAX_CASES`` cases only
+    ``large``."""
+    if not grid:
+        raise ValueError("--grid: give at least one axis")
+    return _axes({key: parse_spec(key, spec) for key, spec in grid.items()}, large)
+
+
+def _axes(given: Mapping[str, list[float] | list[str]], large: bool) -> dict[str, list[float] | list[str]]:
+    """Parsed axes as SI axes (an axis in a manual's unit is its SI axis), each once, within ``MAX_CASES``."""
+    from harness.io.case_units import si_key
     axes: dict[str, list[float] | list[str]] = {}
     for key, values in given.items():      # an axis in a manual's unit is its SI axis
         if si_key(key) in axes:
@@ -149,9 +206,9 @@ def grid_cases(axes: Mapping[str, Sequence[Any]], fixed: Mapping[str, Any]) -> l
     clash = sorted(set(axes) & set(fixed))
     if clash:
         raise ValueError(f"--grid {clash[0]}: also given by --set or the case file")
-    out = []
+    out: list[GridCase] = []
     for combo in itertools.product(*axes.values()):
-        given = dict(zip(axes, combo))
+        given = dict(zip(axes, combo, strict=True))
         keys = dict(fixed)
         keys.update({k: v for k, v in given.items() if k != "density_altitude_m"})
         if "density_altitude_m" in given:

@@ -38,14 +38,22 @@ class Dist:
     kind: str
     params: tuple[float, ...] | tuple[str, ...]      # a choice of surfaces: their names
 
+    def _numbers(self) -> tuple[float, ...]:
+        """The parameters of a numeric distribution (ValueError for a choice of surfaces)."""
+        numbers = tuple(p for p in self.params if not isinstance(p, str))
+        if len(numbers) != len(self.params):
+            raise ValueError(f"{self.kind}{self.params}: the parameters are not numbers")
+        return numbers
+
     def ppf(self, u: NDArray[np.float64]) -> NDArray[Any]:
         if self.kind == "normal":
-            return stats.norm.ppf(u, loc=self.params[0], scale=self.params[1])
+            mean, sd = self._numbers()
+            return stats.norm.ppf(u, loc=mean, scale=sd)
         if self.kind == "uniform":
-            lo, hi = self.params
+            lo, hi = self._numbers()
             return lo + u * (hi - lo)
         if self.kind == "triangular":
-            lo, mode, hi = self.params
+            lo, mode, hi = self._numbers()
             return stats.triang.ppf(u, (mode - lo) / (hi - lo), loc=lo, scale=hi - lo)
         k = np.minimum((np.asarray(u) * len(self.params)).astype(int), len(self.params) - 1)
         return np.asarray(self.params, dtype=object)[k]
@@ -53,13 +61,19 @@ class Dist:
     def cdf(self, x: ArrayLike) -> NDArray[np.float64]:
         """The distribution's CDF (numeric kinds), for the tests' Kolmogorov-Smirnov check."""
         if self.kind == "normal":
-            return stats.norm.cdf(x, loc=self.params[0], scale=self.params[1])
+            mean, sd = self._numbers()
+            return stats.norm.cdf(x, loc=mean, scale=sd)
         if self.kind == "uniform":
-            return stats.uniform.cdf(x, loc=self.params[0], scale=self.params[1] - self.params[0])
+            lo, hi = self._numbers()
+            return stats.uniform.cdf(x, loc=lo, scale=hi - lo)
         if self.kind == "triangular":
-            lo, mode, hi = self.params
+            lo, mode, hi = self._numbers()
             return stats.triang.cdf(x, (mode - lo) / (hi - lo), loc=lo, scale=hi - lo)
         raise ValueError("choice has no continuous CDF")
+
+
+#: how many parameters each kind of distribution takes (a choice: one or more)
+_N_PARAMS = {"normal": 2, "uniform": 2, "triangular": 3}
 
 
 def parse_dist(key: str, text: str) -> Dist:
@@ -73,19 +87,30 @@ def parse_dist(key: str, text: str) -> Dist:
                          "or choice(a,b,...)")
     kind, inner = m.group(1), [p.strip() for p in m.group(2).split(",")]
     if key == "surface":
-        if kind != "choice":
-            raise ValueError(f"{where}: a surface is sampled with choice(a,b,...)")
-        unknown = [p for p in inner if p not in SURFACES]
-        if unknown:
-            raise ValueError(f"{where}: unknown surface(s) {', '.join(unknown)}; known: {', '.join(SURFACES)}")
-        return Dist(kind, tuple(inner))
+        return _surface_choice(where, kind, inner)
     try:
         values = tuple(float(p) for p in inner)
     except ValueError:
         raise ValueError(f"{where}: {text!r}: the parameters must be numbers") from None
     if not all(np.isfinite(values)):
         raise ValueError(f"{where}: {text!r}: the parameters must be finite")
-    need = {"normal": 2, "uniform": 2, "triangular": 3}.get(kind)
+    _check_params(where, kind, values)
+    return Dist(kind, values)
+
+
+def _surface_choice(where: str, kind: str, names: list[str]) -> Dist:
+    """A surface's distribution: a choice of known surfaces (ValueError otherwise)."""
+    if kind != "choice":
+        raise ValueError(f"{where}: a surface is sampled with choice(a,b,...)")
+    unknown = [p for p in names if p not in SURFACES]
+    if unknown:
+        raise ValueError(f"{where}: unknown surface(s) {', '.join(unknown)}; known: {', '.join(SURFACES)}")
+    return Dist(kind, tuple(names))
+
+
+def _check_params(where: str, kind: str, values: tuple[float, ...]) -> None:
+    """ValueError where the parameters do not make a distribution of ``kind``."""
+    need = _N_PARAMS.get(kind)
     if need is not None and len(values) != need:
         raise ValueError(f"{where}: {kind} takes {need} parameters, got {len(values)}")
     if kind == "normal" and values[1] <= 0:
@@ -96,7 +121,6 @@ def parse_dist(key: str, text: str) -> Dist:
         raise ValueError(f"{where}: triangular(lo,mode,hi) needs lo <= mode <= hi, lo < hi")
     if kind == "choice" and not values:
         raise ValueError(f"{where}: choice() needs one or more values")
-    return Dist(kind, values)
 
 
 def parse_samples(items: Iterable[str]) -> dict[str, Dist]:
@@ -113,7 +137,7 @@ def unit_samples(d: int, n: int, seed: int, sampler: str = "lhs") -> NDArray[np.
     if sampler == "random":
         return np.random.default_rng(seed).random((n, d))
     if sampler == "saltelli":
-        from SALib.sample import sobol
+        from SALib.sample import sobol  # type: ignore[import-untyped]  # SALib ships no annotations (no py.typed)
         problem = {"num_vars": d, "names": [f"x{i}" for i in range(d)], "bounds": [[0.0, 1.0]] * d}
         u = sobol.sample(problem, n, calc_second_order=False, seed=seed)
         return np.clip(u, 0.0, np.nextafter(1.0, 0.0))
@@ -153,7 +177,7 @@ def sample_cases(dists: Mapping[str, Dist], samples: Mapping[str, NDArray[Any]],
                  cells: Iterable[GridCase]) -> list[GridCase]:
     """Every grid cell with every sample: (given, run_keys) with the sample's index and values."""
     n = len(next(iter(samples.values())))
-    out = []
+    out: list[GridCase] = []
     for cell_given, cell_keys in cells:
         for i in range(n):
             values = {k: (v[i] if k == "surface" else float(v[i])) for k, v in samples.items()}

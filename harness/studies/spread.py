@@ -6,6 +6,7 @@ Saltelli design); none of it is code of our own beyond arranging the columns.
 from __future__ import annotations
 
 from collections.abc import Iterable, Sequence
+from typing import Any
 
 import numpy as np
 import pandas as pd
@@ -31,7 +32,7 @@ def quantities(frame: pd.DataFrame) -> list[tuple[str, str]]:
     ok = frame[frame.status == "ok"]
     pairs = [p for p in JSBSIM if ((ok.method == p[0]) & (ok.thrust_model == p[1])).any()]
     hand = ok[~ok.method.str.startswith("jsbsim") & (ok.thrust_model != "")]
-    pairs += sorted(set(zip(hand.method, hand.thrust_model)))
+    pairs += sorted(set(zip(hand.method, hand.thrust_model, strict=True)))
     return pairs
 
 
@@ -79,7 +80,7 @@ def conservative_share(frame: pd.DataFrame) -> pd.DataFrame:
         if method.startswith("jsbsim"):
             continue
         s = distances(frame, method, tm)
-        row = {"method": method, "thrust_model": tm}
+        row: dict[str, Any] = {"method": method, "thrust_model": tm}
         for name, ref in refs.items():
             both = s.index.intersection(ref.index)
             row[f"n ({name})"] = len(both)
@@ -110,7 +111,7 @@ def sobol_indices(frame: pd.DataFrame, keys: Sequence[str], n_base: int,
 
     Needs every sample's distance: a failed sample leaves no index.
     """
-    from SALib.analyze import sobol
+    from SALib.analyze import sobol  # type: ignore[import-untyped]  # SALib ships no annotations (no py.typed)
     s = distances(frame, *target)
     total = n_base * (len(keys) + 2)
     if len(s) != total:

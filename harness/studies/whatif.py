@@ -22,15 +22,15 @@ from typing import TYPE_CHECKING, Any, NamedTuple
 import numpy as np
 import pandas as pd
 from pandas.api.types import union_categoricals
-from tqdm import tqdm
+from tqdm import tqdm  # type: ignore[import-untyped]  # tqdm ships no annotations (types-tqdm not installed)
 
 from analytic import atmosphere, build_case, registry
 from analytic.sweep import run_many, stack_cases
 from analytic.thrust import TabulatedThrust, TabulatedThrusts
 from harness.io import cache, output
-from harness.reconcile.compare import MatchedInputs, document_inputs, matched_case, matched_inputs
+from harness.reconcile.cases import MatchedInputs, document_inputs, matched_case, matched_inputs
 from harness.runner.batch import executor_for
-from harness.runner.executor import CASE_TIMEOUT_S
+from harness.runner.executor import CASE_TIMEOUT_S, Outcome
 from harness.runner.worker import Flight, Spec
 from harness.sim.conditions import V_ROTATE_DOCUMENT_MPS
 from harness.sim.model.aircraft import JSBSIM_ROOT, get_profile
@@ -55,8 +55,8 @@ def _resolved(result: RunResult | None, keys: Mapping[str, Any]) -> dict[str, An
         pa, oat, mass = c.pressure_altitude_m, c.oat_c, c.mass_kg
     else:     # a case that did not fly: what it asked for, where it can be said
         pa = float(keys.get("pressure_altitude_m", 0.0))
-        oat = keys.get("oat_c")
-        oat = float(atmosphere.isa_temperature_c(pa)) if oat is None else float(oat)
+        given_oat = keys.get("oat_c")
+        oat = float(atmosphere.isa_temperature_c(pa)) if given_oat is None else float(given_oat)
         mass = keys.get("mass_kg", np.nan)
     try:
         # to the millimetre: the round trip through the density leaves 1e-4 m of noise at sea level
@@ -86,9 +86,9 @@ class HandInputs:
     ----------
     document : dict of str to float, or None
         The ``build_case`` keys of case (a), the document's aircraft under the run's conditions
-        (``compare.document_inputs``); None for a jet, which has no propeller for the m-file's thrust.
+        (``cases.document_inputs``); None for a jet, which has no propeller for the m-file's thrust.
     jsbsim : MatchedInputs
-        Case (b), the run's own thrust, aerodynamics and friction (``compare.matched_inputs``).
+        Case (b), the run's own thrust, aerodynamics and friction (``cases.matched_inputs``).
     """
 
     document: dict[str, float] | None
@@ -244,40 +244,60 @@ def reconcile(flown_cases: Sequence[FlownCase]) -> list[list[dict[str, Any]]]:
     as ``compare`` would fail for it alone.
     """
     out = [_jsbsim_rows(p) for p in flown_cases]
-    with_inputs = []
+    inputs: dict[int, HandInputs] = {}
     for i, p in enumerate(flown_cases):
         if p.comparison_error:
             out[i].append(dict(p.base, method="compare", thrust_model="", s_m=np.nan, t_s=np.nan,
                                status=p.comparison_error))
         elif p.inputs is not None:
-            with_inputs.append(i)
-    if not with_inputs:
+            inputs[i] = p.inputs
+    if not inputs:
         return out
-    inputs = {i: flown_cases[i].inputs for i in with_inputs}
     try:
-        ready, (document, matched) = with_inputs, _sweeps([inputs[i] for i in with_inputs])
+        ready, (document, matched) = list(inputs), _sweeps(list(inputs.values()))
     except ValueError:
-        ready, built = [], []
-        for i in with_inputs:      # one by one: each case that does not build says why, the others go on
-            try:
-                built.append((build_case(**inputs[i].document).case if inputs[i].document is not None else None,
-                              matched_case(inputs[i].jsbsim)))
-                ready.append(i)
-            except ValueError as exc:
-                out[i].append(dict(flown_cases[i].base, method="compare", thrust_model="", s_m=np.nan, t_s=np.nan,
-                                   status=f"comparison failed: {exc}"))
-        if not ready:
+        built = _sweeps_one_by_one(flown_cases, inputs, out)
+        if built is None:
             return out
-        documents = [c[0] for c in built if c[0] is not None]
-        document = stack_cases(documents) if documents else None
-        matched = stack_cases([c[1] for c in built])
+        ready, document, matched = built
     with_document = [i for i in ready if inputs[i].document is not None]
-    for model, sweep, mine in (("document", document, with_document), ("jsbsim", matched, ready)):
-        if mine:
-            rows = _method_rows([flown_cases[i] for i in mine], model, sweep)
-            for j, i in enumerate(mine):
-                out[i] += rows[j]
+    if with_document:
+        if document is None:
+            raise RuntimeError("reconcile: cases with the document's inputs but no (a) sweep of them")
+        _add_method_rows(out, flown_cases, with_document, "document", document)
+    if ready:
+        _add_method_rows(out, flown_cases, ready, "jsbsim", matched)
     return out
+
+
+def _sweeps_one_by_one(flown_cases: Sequence[FlownCase], inputs: Mapping[int, HandInputs],
+                       out: list[list[dict[str, Any]]]) -> tuple[list[int], Takeoff | None, Takeoff] | None:
+    """``_sweeps`` a case at a time, each case that does not build saying why in ``out``: ``(the cases built,
+    their (a) sweep where they have one, their (b) sweep)``, None where no case built."""
+    ready: list[int] = []
+    built: list[tuple[Takeoff | None, Takeoff]] = []
+    for i, hand in inputs.items():
+        try:
+            document = (None if hand.document is None     # the run's wind as flown, as cases.document_case
+                        else build_case(regulatory_wind=False, **hand.document).case)
+            built.append((document, matched_case(hand.jsbsim)))
+            ready.append(i)
+        except ValueError as exc:
+            out[i].append(dict(flown_cases[i].base, method="compare", thrust_model="", s_m=np.nan, t_s=np.nan,
+                               status=f"comparison failed: {exc}"))
+    if not ready:
+        return None
+    documents = [c[0] for c in built if c[0] is not None]
+    document = stack_cases(documents) if documents else None
+    return ready, document, stack_cases([c[1] for c in built])
+
+
+def _add_method_rows(out: list[list[dict[str, Any]]], flown_cases: Sequence[FlownCase], mine: Sequence[int],
+                     thrust_model: str, sweep: Takeoff) -> None:
+    """Each hand method's rows on the sweep of the cases ``mine``, added to theirs in ``out``."""
+    rows = _method_rows([flown_cases[i] for i in mine], thrust_model, sweep)
+    for j, i in enumerate(mine):
+        out[i] += rows[j]
 
 
 def fly_and_reconcile(session: Session, payload: tuple[Any, ...]) -> FlownCase:
@@ -360,7 +380,7 @@ def run_cases(aircraft: str, cases: Sequence[GridCase], regulatory_wind: bool = 
     keep = Path(keep_timehistories) if keep_timehistories else None
     if script is not None:
         use_cache = False         # a user's script is not in the cache's model hash
-    keys_of = [None] * len(cases)
+    keys_of: list[str | None] = [None] * len(cases)
     todo = list(range(len(cases)))
     if use_cache and keep is None:
         context = {"aircraft": aircraft, "rate_hz": 120.0, "regulatory_wind": bool(regulatory_wind),
@@ -378,12 +398,16 @@ def run_cases(aircraft: str, cases: Sequence[GridCase], regulatory_wind: bool = 
                   disable=not sys.stderr.isatty(), file=sys.stderr) as bar:
             runner.map([_payload(*cases[i], regulatory_wind, keep / f"case{i:05d}" if keep else None,
                                  keys_of[i], cache_folder) for i in todo], progress=bar.update,
-                       done=lambda outcome: rows.land(todo[outcome.index], outcome.value if outcome.ok
-                                                      else FlownCase.failed(outcome.error)))
+                       done=lambda outcome: rows.land(todo[outcome.index], _landed(outcome)))
     frame = rows.frame()
     frame.attrs.update(axes=sorted({k for given, _ in cases for k in given}), n_cases=len(cases),
                        n_flown=len(todo))
     return frame
+
+
+def _landed(outcome: Outcome) -> FlownCase:
+    """A worker's outcome as the case it flew, or the case failed with the worker's error."""
+    return outcome.value if outcome.error is None else FlownCase.failed(outcome.error)
 
 
 def _cached(key: str | None, folder: str | Path | None) -> bool:
@@ -430,7 +454,10 @@ class _ChunkedRows:
     def _flown(self, i: int) -> FlownCase:
         if i in self.landed:
             return self.landed[i]
-        kept = cache.load(self.keys_of[i], self.cache_folder)
+        key = self.keys_of[i]
+        if key is None:
+            raise RuntimeError(f"what-if case {i}: neither landed nor in the cache (no cache key)")
+        kept = cache.load(key, self.cache_folder)
         try:
             return FlownCase.from_json(kept)
         except (KeyError, TypeError, ValueError, IndexError, AttributeError):   # lost or damaged after the check
@@ -440,7 +467,7 @@ class _ChunkedRows:
         """The chunk's rows as columns (name -> Series), which ``frame`` joins a column at a time."""
         flown_of = {i: self._flown(i) for i in chunk}
         ok = [i for i in chunk if flown_of[i].flew]
-        rows_of = dict(zip(ok, reconcile([flown_of[i] for i in ok])))
+        rows_of = dict(zip(ok, reconcile([flown_of[i] for i in ok]), strict=True))
         rows = pd.DataFrame([row for i in chunk for row in
                              (rows_of[i] if i in rows_of else failed_rows(*self.cases[i], flown_of[i].failure))])
         # a word per row (the method, its thrust model, the surface, the status) is a Python string of some
@@ -465,7 +492,7 @@ class _ChunkedRows:
             words = any(isinstance(c[name].dtype, pd.CategoricalDtype) for c in chunks if name in c)
             parts = [c.pop(name) if name in c else
                      pd.Series(pd.Categorical([None] * n) if words else np.full(n, np.nan))
-                     for c, n in zip(chunks, lengths)]
+                     for c, n in zip(chunks, lengths, strict=True)]
             columns[name] = (pd.Series(union_categoricals(parts, ignore_order=True)) if words
                              else pd.concat(parts, ignore_index=True))
             del parts

@@ -10,8 +10,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
-from analytic import builtin_case
-from harness.presentation.figures import euler_convergence_figure, ground_roll_bars_figure
+from analytic import builtin_case, euler, ode_reference
+from harness.presentation.figures.methods import euler_convergence_figure, ground_roll_bars_figure
 from harness.report.document_example import EULER_STEPS_S
 
 
@@ -39,7 +39,9 @@ def labels_outside_the_axes(ax):
 
 
 def test_euler_convergence_tick_labels_do_not_run_into_each_other():
-    fig, _ = euler_convergence_figure(builtin_case(), EULER_STEPS_S)
+    case = builtin_case()
+    rolls = [euler(case, dt_s=dt) for dt in EULER_STEPS_S]
+    fig, _ = euler_convergence_figure(EULER_STEPS_S, rolls, ode_reference(case))
     assert overlapping_tick_labels(fig.axes[0]) == []
     plt.close(fig)
 

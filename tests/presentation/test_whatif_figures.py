@@ -21,7 +21,8 @@ from analytic import (
     LABELS,
     atmosphere,
 )
-from harness.presentation import figures
+from harness.presentation import canvas
+from harness.presentation.figures import whatif as figures
 
 SERIES = [(m, tm) for m, tm, _ in figures.WHATIF_SERIES] + [("jsbsim_screen_50ft", "jsbsim")]
 
@@ -98,7 +99,7 @@ def test_a_band_spans_the_distance_over_the_axes_held():
 def test_the_legend_check_sees_the_old_legend_over_the_panels():
     # the figure as before: a line per combination of the other axes, the legend inside the first panel
     frame = grid_frame(ISSUE_GRID)
-    fig, panels = plt.subplots(2, 3, figsize=(figures.MAX_WIDTH_IN, 7.0), sharex=True, sharey=True)
+    fig, panels = plt.subplots(2, 3, figsize=(canvas.MAX_WIDTH_IN, 7.0), sharex=True, sharey=True)
     ok = frame[frame.method == "jsbsim_liftoff"]
     for k, (combination, part) in enumerate(ok.groupby(["mass_kg", "surface", "headwind_mps"])):
         panels[0, 0].plot(part["density_altitude_m"], part["s_m"], "o-", color=f"C{k % 10}", label=str(combination))
@@ -117,7 +118,7 @@ def test_a_2000_or_10000_case_grid_lays_out_without_a_warning(n_masses):
     with warnings.catch_warnings():
         warnings.simplefilter("error")             # "Tight layout not applied" and its kind fail here
         fig = figures.whatif_distance_lines_figure(frame, list(axes), LABELS)
-        png = figures._png(fig)
+        png = canvas.png(fig)
     assert png[:8] == b"\x89PNG\r\n\x1a\n"
     fig = figures.whatif_distance_lines_figure(frame, list(axes), LABELS)
     assert fig.legends[0].get_title().get_text() == f"mass_kg ({figures.MOST_LINES} of its {n_masses} values)"

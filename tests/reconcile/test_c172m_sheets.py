@@ -131,7 +131,7 @@ def test_total_over_50ft_is_shorter_than_the_climb_tables_energy_estimate(sectio
 @pytest.mark.xfail(strict=True, reason="measured: 10 of 39 cells miss, the 3000 ft row (full rich; +6.5 .. +6.7 % "
                                        "from the chart, +3.7 .. +3.9 % from the climb table's total in ground "
                                        "effect) and 7000-8000 ft (+9 .. +11.5 % and +3.6 .. +4.6 %)")
-def test_total_over_50ft_meets_issue_16s_target_in_every_cell(section):
+def test_total_over_50ft_meets_its_target_in_every_cell(section):
     # within 5 % of the chart, or, where the chart's air distance asks for more excess
     # power than the climb table gives, within 3 % of the total the climb table gives, carried to the
     # chart's speeds by c172m's own polar (in ground effect, along its air segment) and propeller

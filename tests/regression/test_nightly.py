@@ -405,9 +405,9 @@ def test_the_trend_axis_counts_whole_runs_and_shows_their_dates():
 
     import matplotlib.image
 
-    from harness.presentation import figures
+    from harness.presentation.figures import nightly
     captured = {}
-    real = figures._png
+    real = nightly.png
 
     def keep(fig):
         ax = fig.axes[-1]
@@ -417,11 +417,11 @@ def test_the_trend_axis_counts_whole_runs_and_shows_their_dates():
 
     one = pd.DataFrame({"run_id": [7], "time_utc": ["2026-12-16T03:00:00+00:00"], "figure": ["s_m"],
                         "case_id": ["c172m"], "value": [250.0]})
-    figures._png, png = keep, None
+    nightly.png, png = keep, None
     try:
-        png = figures.nightly_trends(one, "one run")
+        png = nightly.nightly_trends(one, "one run")
     finally:
-        figures._png = real
+        nightly.png = real
     assert captured["ticks"] == [7] and captured["labels"] == ["7\n2026-12-16"]
     assert matplotlib.image.imread(io.BytesIO(png)).std() > 0.01
 

@@ -268,7 +268,7 @@ def test_html_renders_in_headless_chromium_without_broken_images(built, tmp_path
 
 def test_every_figure_reads_at_the_size_shown(built):
     # no figure wider than the page's text column, no text below 9 pt as the page shows it
-    from harness.presentation.figures import SHOWN_WIDTH_PX, png_text_size
+    from harness.presentation.canvas import SHOWN_WIDTH_PX, png_text_size
     for name, (_, png) in built[0].figures.items():
         width, smallest, shown_pt = png_text_size(png)
         assert width <= SHOWN_WIDTH_PX and shown_pt >= 9.0, (name, width, smallest, shown_pt)
@@ -562,7 +562,8 @@ def test_the_reports_figures_in_us_units(built):
     assert bars["us"].axes[0].get_ylabel() == "ground roll s_G [ft]"
     heights = {s: [p.get_height() for p in bars[s].axes[0].patches] for s in bars}
     assert heights["us"] == pytest.approx([h / 0.3048 for h in heights["si"]], rel=1e-12)
-    fig, errors = figures.euler_convergence_figure(builtin.document, [0.1, 0.05], "us")
+    rolls = [analytic.euler(builtin.document, dt_s=dt) for dt in (0.1, 0.05)]
+    fig, errors = figures.euler_convergence_figure([0.1, 0.05], rolls, analytic.ode_reference(builtin.document), "us")
     assert fig.axes[0].get_ylabel() == "|s_G(Euler) - s_G(ODE)| [ft]"
     assert list(fig.axes[0].get_lines()[0].get_ydata()) == pytest.approx(list(errors / 0.3048), rel=1e-12)
     planned = report_flights(CASES, True, aircraft_classes.CLASS_AIRCRAFT, None)

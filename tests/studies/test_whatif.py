@@ -132,7 +132,7 @@ def test_trends_and_flight_manual_tables(tmp_path):
     assert "<table>" in page and page.count("<img") == 3 and "http" not in page
     import matplotlib.image as mpimg
 
-    from harness.presentation.figures import SHOWN_WIDTH_PX, png_text_size
+    from harness.presentation.canvas import SHOWN_WIDTH_PX, png_text_size
     # the distance against density altitude (small multiples), the flight-manual chart, the error maps:
     # each drawn, and its smallest text at least 9 pt as the page shows it
     for i in (0, 1, 2):

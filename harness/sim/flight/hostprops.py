@@ -153,7 +153,7 @@ def model_reads(aircraft_file: str | Path, jsbsim_root: str | Path) -> Reads:
 def _exists(pm: jsbsim.FGPropertyManager, name: str) -> bool:
     try:
         return bool(pm.hasNode(name))
-    except Exception:   # noqa: BLE001 - a name JSBSim cannot parse is not one it holds
+    except Exception:   # any error: a name JSBSim cannot parse is not one it holds
         return False
 
 

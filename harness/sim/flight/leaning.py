@@ -14,7 +14,7 @@ steps, and compares the torque (power over rpm); it stops once the torque has fa
 ``STOP_DROP`` below the best seen (past the peak, long before the engine could stall),
 takes the best (the richest of equals), and then lets the rpm settle before the brakes
 are released. Comparing torque, not the lagging rpm, is what makes a fine sweep cheap and
-unbiased; ``tests/test_leaning.py`` checks that a slow, fully settled sweep finds no
+unbiased; ``tests/aircraft/test_engine.py`` checks that a slow, fully settled sweep finds no
 higher rpm.
 
 Where the field is so high that full rich would drown the engine, the sweep starts from the
@@ -26,7 +26,7 @@ engine stops before the search could begin (the take-off then "levels off at 1.3
 """
 from __future__ import annotations
 
-from collections.abc import Iterator
+from collections.abc import Generator, Iterator
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -67,6 +67,37 @@ def needs_leaning(pressure_altitude_m: float) -> bool:
     return pressure_altitude_m > LEAN_ABOVE_M
 
 
+def _sweep_mixtures(fdm: jsbsim.FGFDMExec, levers: list[str],
+                    richest: float) -> Generator[int, None, tuple[float, int]]:
+    """The sweep from ``richest`` towards lean, two steps a mixture, stopped once the torque has fallen
+    ``STOP_DROP`` below the best: returns (the best mixture, the mixtures tried)."""
+    best_torque, best_mixture, tried = -np.inf, richest, 0
+    for mixture in np.arange(richest, 0.3, -MIXTURE_STEP):
+        for lever in levers:
+            fdm[lever] = float(mixture)
+        yield 2
+        tried += 1
+        torque = fdm["propulsion/engine/power-hp"] / max(fdm["propulsion/engine/engine-rpm"], 1.0)
+        if torque > best_torque * (1.0 + 1e-9):
+            best_torque, best_mixture = torque, float(mixture)
+        elif torque < best_torque * (1.0 - STOP_DROP):
+            break
+    return best_mixture, tried
+
+
+def _settle_rpm(fdm: jsbsim.FGFDMExec, rate_hz: float) -> Generator[int, None, float]:
+    """Wait ``SETTLE_CHECK_S`` at a time, at most ``SETTLE_LIMIT_S``, until the rpm moves less than
+    ``SETTLED_RPM``: returns the rpm."""
+    wait = max(1, round(SETTLE_CHECK_S * rate_hz))
+    rpm = fdm["propulsion/engine/engine-rpm"]
+    for _ in range(int(SETTLE_LIMIT_S / SETTLE_CHECK_S)):
+        yield wait
+        rpm, before = fdm["propulsion/engine/engine-rpm"], rpm
+        if abs(rpm - before) < SETTLED_RPM:
+            break
+    return float(rpm)
+
+
 def lean_for_max_rpm(fdm: jsbsim.FGFDMExec, rate_hz: float, outcome: dict[str, Any],
                      n_engines: int = 1) -> Iterator[int]:
     """A generator the run loop drives: each ``next`` does one stage and yields the steps to wait.
@@ -82,26 +113,10 @@ def lean_for_max_rpm(fdm: jsbsim.FGFDMExec, rate_hz: float, outcome: dict[str, A
             for lever in levers:
                 fdm[lever] = richest
         yield 1
-    yield max(1, int(round(FULL_THROTTLE_SETTLE_S * rate_hz)))
-    best_torque, best_mixture, tried = -np.inf, richest, 0
-    for mixture in np.arange(richest, 0.3, -MIXTURE_STEP):
-        for lever in levers:
-            fdm[lever] = float(mixture)
-        yield 2
-        tried += 1
-        torque = fdm["propulsion/engine/power-hp"] / max(fdm["propulsion/engine/engine-rpm"], 1.0)
-        if torque > best_torque * (1.0 + 1e-9):
-            best_torque, best_mixture = torque, float(mixture)
-        elif torque < best_torque * (1.0 - STOP_DROP):
-            break
+    yield max(1, round(FULL_THROTTLE_SETTLE_S * rate_hz))
+    best_mixture, tried = yield from _sweep_mixtures(fdm, levers, richest)
     for lever in levers:
         fdm[lever] = best_mixture
-    wait = max(1, int(round(SETTLE_CHECK_S * rate_hz)))
-    rpm = fdm["propulsion/engine/engine-rpm"]
-    for _ in range(int(SETTLE_LIMIT_S / SETTLE_CHECK_S)):
-        yield wait
-        rpm, before = fdm["propulsion/engine/engine-rpm"], rpm
-        if abs(rpm - before) < SETTLED_RPM:
-            break
-    outcome.update(mixture=best_mixture, rpm=float(rpm), mixtures_tried=tried)
+    rpm = yield from _settle_rpm(fdm, rate_hz)
+    outcome.update(mixture=best_mixture, rpm=rpm, mixtures_tried=tried)
     fdm["takeoff/release-at-sec"] = fdm["simulation/sim-time-sec"]

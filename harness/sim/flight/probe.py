@@ -106,7 +106,7 @@ def wheels_at_rest(paths: ModelPaths, name: str, units_index: Sequence[int]) -> 
     """The BOGEY contacts that carry weight with the aircraft at rest: its wheels, not its skids and tips."""
     fdm, _ = _on_runway(paths, name, units_index, 0.0)
     with quiet_stdout():
-        for _ in range(int(round(SETTLE_S / fdm.get_delta_t()))):
+        for _ in range(round(SETTLE_S / fdm.get_delta_t())):
             fdm.run()
     return [i for i in units_index if fdm[f"gear/unit[{i}]/WOW"] > 0.5]
 
@@ -121,7 +121,7 @@ def probe_senses(paths: ModelPaths, name: str, units_index: Sequence[int]) -> di
                          ("takeoff/steer-sense", "fcs/steer-cmd-norm")):
         fdm, host = _on_runway(paths, name, units_index, PROBE_KT[key], (control,))
         with quiet_stdout():
-            steps = int(round(1.0 / fdm.get_delta_t()))
+            steps = round(1.0 / fdm.get_delta_t())
             for _ in range(steps):
                 fdm.run()
             r0 = fdm["velocities/r-rad_sec"]

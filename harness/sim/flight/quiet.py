@@ -42,7 +42,7 @@ class _FileLogger(jsbsim.FGLogger):
     def message(self, message: str) -> None:
         self.parts.append(message)
 
-    def format(self, format: jsbsim.LogFormat) -> None:   # noqa: A002 - JSBSim's name
+    def format(self, format: jsbsim.LogFormat) -> None:   # the argument's name is JSBSim's
         pass                                               # colours and emphasis: not in a file
 
     def flush(self) -> None:
@@ -75,7 +75,7 @@ def _redirected(fds: tuple[int, ...], path: str | Path, log: str | Path | None) 
     finally:
         jsbsim.set_logger(previous)
         _flush_all()
-        for fd, copy in zip(fds, saved):
+        for fd, copy in zip(fds, saved, strict=True):
             os.dup2(copy, fd)
             os.close(copy)
 

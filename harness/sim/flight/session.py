@@ -1,8 +1,9 @@
 """One loaded JSBSim aircraft that flies ``scripts/takeoff.xml`` case after case.
 
 A ``Session`` loads the model once (``load_fdm``): the XML prepared in its sandbox
-(``harness.sim.flight.xmlprep``), and what the profile does not type measured on the model
-(``harness.sim.flight.probe``). Each ``run`` resets it to the initial conditions, puts the case in
+(``harness.sim.flight.xmlprep``) with the folders it loads from (``harness.sim.flight.folders``), and what
+the profile does not type measured on the model (``harness.sim.flight.probe``), the script's pilot among it
+(``harness.sim.flight.pilot``). Each ``run`` resets it to the initial conditions, puts the case in
 (``harness.sim.flight.apply_case``: the mass through the stations of ``harness.sim.flight.stations``, the
 surface, wind, runway elevation and temperature, slope, rotation speed), flies it
 (``harness.sim.flight.recorder``) and returns the time history in SI with the take-off events
@@ -16,7 +17,6 @@ from __future__ import annotations
 
 import tempfile
 from dataclasses import replace
-from functools import lru_cache
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -24,25 +24,16 @@ import jsbsim
 import numpy as np
 
 from harness.sim import units
-from harness.sim.conditions import CLIMB_LIMIT_S, V_ROTATE_DOCUMENT_MPS, RunConditions, resolve_conditions
-from harness.sim.flight import hostprops
+from harness.sim.conditions import CLIMB_LIMIT_S, RunConditions, resolve_conditions
+from harness.sim.flight import folders, hostprops, pilot
 from harness.sim.flight.apply_case import apply_case, check_applied, set_atmosphere
 from harness.sim.flight.hostprops import HostProperty
 from harness.sim.flight.leaning import LEAN_ABOVE_M, lean_for_max_rpm, richest_running_mixture
 from harness.sim.flight.probe import (
-    GENERIC_PILOT,
-    NO_EFFECT_DEGPS,
-    PITCH_GAIN_KEYS,
-    PROBE_INPUT,
-    PROBE_KT,
     SETTLE_S,
     ModelPaths,
-    engine_bsfc,
     lift_curve,
     measure_cl_max,
-    pitch_capacity,
-    probe_senses,
-    scaled_pitch_gains,
     start_height_ft,
     wheels_at_rest,
 )
@@ -50,59 +41,17 @@ from harness.sim.flight.quiet import console_to, quiet_stdout, take_log
 from harness.sim.flight.recorder import Recorder
 from harness.sim.flight.stations import MassStations
 from harness.sim.flight.userscript import AIRBORNE_START_M
-from harness.sim.flight.xmlprep import (
-    add_system,
-    calibrated_engine_dir,
-    has_system,
-    set_names,
-    takeoff_script,
-    without_output,
-)
+from harness.sim.flight.xmlprep import set_names, takeoff_script
 from harness.sim.model import power_lapse
 from harness.sim.model.aircraft import JSBSIM_ROOT, PACKAGE_ROOT, get_profile, runway_ic_path, script_path
 from harness.sim.model.aircraft_xml import ModelParameters, read_xml
 from harness.sim.model.airframe import keel_only
-from harness.sim.model.calibration import RATE_PROPERTY, THETA_PROPERTY, Calibration
-from harness.sim.model.gear import THETA_TAIL_UP_DEG, tail_dragger
+from harness.sim.model.calibration import THETA_PROPERTY, Calibration
 from harness.sim.model.technique import TECHNIQUES, StallRatios, Technique
 from harness.sim.record.timehistory import HELD_SPEED_MPS, LATCHED, Flown, RunResult, to_timehistory
 
 if TYPE_CHECKING:
     from harness.sim.flight.userscript import UserScript
-
-#: the tail-dragger technique (scripts/takeoff.xml, "Tail up"): the stick on the brakes and early in the
-#: roll (fully back: elevator -1 is nose up), and the speed from which the pilot raises the tail, as a
-#: fraction of v_R (the script computes it at brake release from the case's v_R)
-TAIL_DOWN_ELEVATOR = -1.0
-TAIL_UP_OF_VR = 0.5
-
-
-@lru_cache(maxsize=1)
-def _c172p_pitch_reference() -> tuple[float, dict[str, float]]:
-    """c172p's pitch capacity at its rotation and the gains its profile gives (the generic gains' origin)."""
-    profile = get_profile("c172p")
-    if not isinstance(profile.technique, str):
-        raise ValueError(f"{profile.profile_file}: [technique] manual: c172p's profile must name its manual's "
-                         f"technique (the generic pitch gains' origin), got {profile.technique!r}")
-    with quiet_stdout():
-        fdm = jsbsim.FGFDMExec(str(PACKAGE_ROOT))
-        fdm.set_debug_level(0)
-        fdm.load_model("c172p")
-        fdm.disable_output()
-        fdm["ic/h-agl-ft"] = 20.0
-        fdm.run_ic()
-    mass_kg = fdm["inertia/mass-slugs"] * units.SLUG_KG
-    v_r_kcas = TECHNIQUES[profile.technique]().liftoff_at(mass_kg) / units.KT_MPS
-    return pitch_capacity(fdm, v_r_kcas), {k: profile.script_parameters[k] for k in PITCH_GAIN_KEYS}
-
-
-#: the generic pilot's integral time (a profile's [pilot] pitch_integral_time_s) and the gain it sets in the script
-PITCH_INTEGRAL_TIME = "takeoff/pitch-integral-time-s"
-PITCH_KI = "takeoff/pitch-ki-per-deg-s"
-
-#: the project's temperature correction of a Lycoming's power and the property of its standard-day BSFC
-TEMPERATURE_SYSTEM = "o320_temperature.xml"
-TEMPERATURE_BSFC = "propulsion/o320/bsfc-std-lbs_hphr"
 
 
 class Session:
@@ -160,19 +109,16 @@ class Session:
         package_engines = None if self.profile.from_package else PACKAGE_ROOT / "engine"
         self.xml = read_xml(self.profile.model_file, PACKAGE_ROOT if self.profile.from_package else self.root)
         self._sandbox = tempfile.TemporaryDirectory(prefix=f"takeoff-{self.profile.name}-")
-        # the aircraft folder found (a user's own aircraft: engines, systems and scripts from the root)
-        aircraft_dir = self.profile.aircraft_dir
-        if self.profile.from_package or self.profile.base or self.calibration is not None:
-            engine_dir = (self.profile.aircraft_dir.parents[1] if self.profile.from_package else self.root) / "engine"
-            aircraft_dir = without_output(aircraft_dir, self.profile.name, self.sandbox, self._outputs_to(),
-                                          model=self.profile.base, calibration=self.calibration,
-                                          engine_dir=engine_dir)
+        aircraft_dir = folders.prepared_aircraft_dir(self.profile, self.root, self.sandbox, self._outputs_to(),
+                                                     self.calibration)
         #: a user's copy of a package model whose engines only the package has: JSBSim is given one engine folder
         #: that holds the root's and the package's (the root's first), as the harness found them
-        self._engine_mirror = self._mirror_engines(package_engines) if package_engines is not None else None
+        self._engine_mirror = (folders.mirror_engines(self.profile, self.root, self.sandbox, package_engines,
+                                                      self.measured) if package_engines is not None else None)
         # absolute: JSBSim takes a relative aircraft path from its root, not from the working directory
         self._load_from = (self.root, aircraft_dir.absolute())
-        self._engine_corrections(aircraft_dir)
+        folders.engine_corrections(aircraft_dir, self.profile, self.calibration, self.root, self.sandbox,
+                                   self.model_paths(), self.measured)
         #: the host properties the model reads and nothing defines, as the last load defined them
         self.host_properties: dict[str, HostProperty] = {}
         #: control -> the host properties whose component computes it (the script sets them too)
@@ -185,43 +131,6 @@ class Session:
         with console_to(self._log):
             self.fdm = self.load_fdm()
         self._first = True
-
-    def _engine_corrections(self, aircraft_dir: Path) -> None:
-        """The base engine's power-lapse correction (a calibration's), then Lycoming's temperature correction
-        (the profile's), added to the sandbox copy of the base's file in that order: both act through the
-        engine's ISFC, the lapse's output being the temperature correction's standard-day value."""
-        lapse = self.calibration.power_lapse if self.calibration is not None else ()
-        gain = self.calibration.leaned_gain if self.calibration is not None else 0.0
-        if gain and not lapse:
-            lapse = power_lapse.NO_LAPSE
-        temperature = self.profile.temperature_correction
-        if not (lapse or temperature):
-            return
-        if temperature and not (self.profile.from_package or self.profile.base):
-            raise ValueError(f"{self.profile.profile_file}: [aircraft] temperature_correction: for a base model "
-                             "(a package aircraft or [aircraft] base); a model of your own includes the system")
-        main = aircraft_dir / f"{self.profile.name}.xml"
-        # a base of the project's own (c172m) carries the temperature correction in its file: the lapse then
-        # writes that system's standard-day BSFC (the value it declares) and runs before it
-        own = has_system(main, TEMPERATURE_SYSTEM.removesuffix(".xml"))
-        bsfc = engine_bsfc(self.model_paths(), self.profile.name, TEMPERATURE_BSFC if own else power_lapse.ENGINE_BSFC)
-        if lapse:
-            system = power_lapse.write_system(self.sandbox / "power_lapse.xml", [h for h, _ in lapse],
-                                              [k for _, k in lapse],
-                                              TEMPERATURE_BSFC if temperature or own else power_lapse.ENGINE_BSFC,
-                                              leaned_gain=bool(gain))
-            declared = {power_lapse.BASE_BSFC: bsfc}
-            if gain:
-                declared |= {power_lapse.LEANED_GAIN: gain, power_lapse.LEANED: 0.0}
-                self.measured["leaned_gain"] = (gain, "the calibration's: the power leaning for maximum rpm gains "
-                                                      "over full rich, fitted on the manual's climb table")
-            add_system(main, system, declared, before=TEMPERATURE_SYSTEM.removesuffix(".xml") if own else None)
-            self.measured["power_lapse"] = (lapse, "the calibration's: the base engine's full-throttle power "
-                                                   "corrected to Gagg-Ferrar (harness.sim.model.power_lapse)")
-        if temperature:
-            add_system(main, self.root / "systems" / TEMPERATURE_SYSTEM, {TEMPERATURE_BSFC: bsfc})
-            self.measured["bsfc_std"] = (bsfc, "measured: the base engine's BSFC as loaded, Lycoming's temperature "
-                                               f"correction on top ({TEMPERATURE_SYSTEM})")
 
     @property
     def sandbox(self) -> Path:
@@ -288,32 +197,7 @@ class Session:
     def model_paths(self) -> ModelPaths:
         """(JSBSim root, aircraft folder, engine folder, systems folder) the session loads its model from, for
         a probe of the model alone (``harness.sim.flight.probe``): a package aircraft's own engines and systems."""
-        root, aircraft_dir = self._load_from
-        engine_path, systems_path = root / "engine", root / "systems"
-        if self.profile.from_package:
-            engine_path = self.profile.aircraft_dir.parents[1] / "engine"
-            systems_path = self.profile.aircraft_dir.parents[1] / "systems"
-        if self._engine_mirror is not None:
-            engine_path = self._engine_mirror
-        if self.calibration is not None:
-            engine_path = calibrated_engine_dir(self.sandbox)
-        return (root, aircraft_dir.parent, engine_path, systems_path)
-
-    def _mirror_engines(self, package_engines: Path) -> Path | None:
-        """The sandbox's engine folder for a model whose engines or propellers only the package has (a package
-        model copied into a folder of one's own), None where the root's hold every one."""
-        from harness.sim.model.aircraft_xml import engine_files
-        if not any(path.parent == package_engines for path in engine_files(self.profile.model_file, self.root)):
-            return None
-        mirror = self.sandbox / "engine-mirror"
-        mirror.mkdir()
-        for folder in (package_engines, self.root / "engine"):     # the root's replace the package's of a name
-            for entry in folder.iterdir() if folder.is_dir() else ():
-                (mirror / entry.name).unlink(missing_ok=True)
-                (mirror / entry.name).symlink_to(entry.absolute())
-        self.measured["engines"] = (str(package_engines), "found: engines or propellers the model names that only "
-                                                          "the jsbsim package has, flown from there")
-        return mirror
+        return folders.model_paths(self.profile, self._load_from, self._engine_mirror, self.calibration, self.sandbox)
 
     def _fresh_fdm(self) -> tuple[jsbsim.FGFDMExec, ModelPaths]:
         """A new FDM with the session's script loaded and the host properties its model reads defined."""
@@ -376,17 +260,12 @@ class Session:
         self._release_at_s = fdm["takeoff/release-at-sec"]          # the run-up time
 
     def _set_up_pilot(self, fdm: jsbsim.FGFDMExec, paths: ModelPaths, wheels: list[int]) -> None:
-        """The runway IC, the technique and the script's pilot for this model: typed or measured."""
+        """The runway IC, the technique and the script's pilot for this model: typed or measured
+        (``harness.sim.flight.pilot``)."""
         if not self.profile.initialize:
-            # the runway IC: the wheels just touch at a level attitude (the CG is placed by a first run_ic)
-            with quiet_stdout():
-                hostprops.run_ic(fdm, self.host_properties)
-            height = start_height_ft(fdm, wheels)
-            self.measured["start_height_ft"] = (height, "measured: the loaded CG over the lowest wheel's contact "
-                                                        "point (inertia/cg-z-in, gear/unit[i]/z-position)")
-            fdm["ic/h-agl-ft"] = height
+            self._place_on_runway(fdm, wheels)
         if isinstance(self.technique, StallRatios):
-            self.technique = self._stall_technique(fdm, paths, self.technique)
+            self.technique = pilot.stall_technique(fdm, paths, self.profile, self.technique, self.measured)
         if self._loaded_once:           # as the first load set them, the calibration's among them
             for name, value in self.pilot_parameters.items():
                 fdm[name] = value
@@ -395,112 +274,22 @@ class Session:
             return
         self.pilot_parameters = dict(self.profile.script_parameters)
         if self.profile.pilot == "generic":
-            self.pilot_parameters = self._generic_pilot(fdm, paths, wheels)
+            self.pilot_parameters = pilot.generic_pilot(fdm, paths, wheels, self.profile, self._flown_technique(),
+                                                        self.xml.contacts, self.measured)
         for name, value in self.pilot_parameters.items():
             fdm[name] = value
         if self.calibration is not None:
-            # with the pilot's parameters, which every run sets again: a reset puts the script's own
-            # <property> values back (takeoff/rotate-rate-degps to 0), and a second run must fly as the first
-            of = str(self.calibration.record) if self.calibration.record else "a fit's trial"
-            self.pilot_parameters[RATE_PROPERTY[self.profile.pilot]] = self.calibration.rotate_rate_degps
-            fdm[RATE_PROPERTY[self.profile.pilot]] = self.calibration.rotate_rate_degps
-            self.measured[RATE_PROPERTY[self.profile.pilot]] = (self.calibration.rotate_rate_degps,
-                                                                f"calibrated: q_R of {of}")
-            if self.calibration.theta_rotate_deg is not None:
-                if self.profile.pilot != "generic":
-                    raise ValueError(f"{self.profile.name}: calibration theta_rotate_deg: only the generic pilot "
-                                     f"flies a commanded rotation attitude (this one's is {self.profile.pilot!r})")
-                fdm[THETA_PROPERTY] = self.calibration.theta_rotate_deg
-                self.pilot_parameters[THETA_PROPERTY] = self.calibration.theta_rotate_deg
-                self.measured[THETA_PROPERTY] = (self.calibration.theta_rotate_deg, f"calibrated: theta_R of {of}")
-        pm = fdm.get_property_manager()
-        for name, value in self.profile.model_settings.items():
-            if not pm.hasNode(name):
-                raise ValueError(f"{self.profile.profile_file}: [set] {name}: {self.profile.name} has no such property")
-            fdm[name] = value
+            pilot.calibrated_pilot(fdm, self.profile, self.calibration, self.pilot_parameters, self.measured)
+        pilot.set_model_settings(fdm, self.profile)
 
-    def _stall_technique(self, fdm: jsbsim.FGFDMExec, paths: ModelPaths, ratios: StallRatios) -> Technique | None:
-        """The profile's stall ratios as a technique, with the model's C_L,max measured at its take-off flaps.
-
-        The harness's default ratios (``StallRatios.default``) on a model whose C_L,max cannot be measured give
-        None, the document's v_R, said in ``measured``; ratios a profile asks for raise ValueError instead.
-        """
-        try:
-            cl_max, alpha_deg, flaps_deg = measure_cl_max(paths, self.profile.name, self.profile.flap_cmd_norm,
-                                                          self.profile.model_settings)
-        except ValueError as exc:
-            if not ratios.default:
-                raise
-            self.measured["cl_max"] = (float("nan"), f"not measured ({exc}): v_R is the document's "
-                                                     f"{V_ROTATE_DOCUMENT_MPS / units.KT_MPS:.1f} kt CAS")
-            return None
-        wing_area_m2 = fdm["metrics/Sw-sqft"] * units.SQFT_M2
-        mass_kg = fdm["inertia/mass-slugs"] * units.SLUG_KG
-        how = (f"C_L,max {cl_max:.3f} at alpha {alpha_deg:g} deg, flaps {flaps_deg:g} deg, measured in the air "
-               "(harness.sim.flight.probe.measure_cl_max)")
-        self.measured["cl_max"] = (cl_max, "measured: " + how)
-        return ratios.technique(cl_max, wing_area_m2, flaps_deg, mass_kg, how)
-
-    def _generic_pilot(self, fdm: jsbsim.FGFDMExec, paths: ModelPaths, wheels: list[int]) -> dict[str, float]:
-        """The script's generic pilot for this model: the file's gains, the rest measured or scaled."""
-        params = dict(self.profile.script_parameters)
-        missing = [k for k in ("takeoff/rudder-sense", "takeoff/steer-sense") if k not in params]
-        if missing:
-            senses = probe_senses(paths, self.profile.name, wheels)
-            for k in missing:
-                sense, rate = senses[k]
-                params[k] = sense
-                effect = ("no effect, so +1" if abs(rate) < NO_EFFECT_DEGPS else
-                          f"so {sense:+.0f}")
-                self.measured[k] = (sense, f"measured: {PROBE_INPUT:+g} of its control at {PROBE_KT[k]:g} kt on the "
-                                           f"runway gives {rate:+.2f} deg/s of yaw rate, {effect}")
-        if not all(k in params for k in PITCH_GAIN_KEYS):
-            mass_kg = fdm["inertia/mass-slugs"] * units.SLUG_KG
-            technique = self._flown_technique()
-            v_r_kcas = (technique.liftoff_at(mass_kg) if technique else V_ROTATE_DOCUMENT_MPS) / units.KT_MPS
-            reference, reference_gains = _c172p_pitch_reference()
-            gains, ratio = scaled_pitch_gains(pitch_capacity(fdm, v_r_kcas), reference, reference_gains)
-            for k in PITCH_GAIN_KEYS:
-                if k not in params:
-                    params[k] = gains[k]
-                    self.measured[k] = (gains[k], f"scaled: c172p's x {ratio:.3f}, Iyy / (v_R^2 S c) over c172p's "
-                                                  f"(v_R {v_r_kcas:.1f} kt CAS)")
-        integral_s = params.pop(PITCH_INTEGRAL_TIME, None)
-        if integral_s is not None:
-            if not (np.isfinite(integral_s) and integral_s > 0.0):
-                raise ValueError(f"{self.profile.profile_file}: [pilot] pitch_integral_time_s: must be > 0 s, "
-                                 f"got {integral_s}")
-            params[PITCH_KI] = params["takeoff/pitch-kp-per-deg"] / integral_s
-            self.measured[PITCH_KI] = (params[PITCH_KI], f"the proportional gain over the profile's integral time "
-                                                         f"T_i {integral_s:g} s")
-        for k, v in GENERIC_PILOT.items():
-            if k not in params:
-                params[k] = v
-                self.measured[k] = (v, "default: the generic pilot's (c172p's gains)")
-        params.update(self._tail_dragger_technique(fdm, params))
-        return params
-
-    def _tail_dragger_technique(self, fdm: jsbsim.FGFDMExec, params: dict[str, float]) -> dict[str, float]:
-        """The script's tail-dragger technique where the gear is a tail-dragger's (``sim.model.gear``); else {}."""
-        gear = tail_dragger(self.xml.contacts, fdm["inertia/cg-x-in"])
-        self.measured["gear"] = ("tail-dragger" if gear else "not a tail-dragger",
-                                 "model files: " + (gear.describe() if gear else
-                                                    "no pair of main wheels ahead of the CG with one wheel aft"))
-        if gear is None:
-            return {}
-        out = {"takeoff/tail-dragger": 1.0, "takeoff/runup-elevator-norm": TAIL_DOWN_ELEVATOR,
-               "takeoff/theta-tail-up-deg": THETA_TAIL_UP_DEG, "takeoff/tail-up-of-vr": TAIL_UP_OF_VR}
-        how = {"takeoff/tail-dragger": "model files: " + gear.describe(),
-               "takeoff/runup-elevator-norm": "default: stick fully back on the brakes and early in the roll, "
-                                              "the tail held down against a nose-over",
-               "takeoff/theta-tail-up-deg": "default: the tail raised to the fuselage datum level "
-                                            "(harness.sim.model.gear.THETA_TAIL_UP_DEG)",
-               "takeoff/tail-up-of-vr": "default: the tail comes up from this fraction of the case's v_R, a "
-                                        "quarter of the dynamic pressure at the rotation: where the elevator has "
-                                        "the authority to raise it (J3Cub's tail rose within 2 s)"}
-        for k, v in out.items():
-            self.measured[k] = (v, how[k])
-        return {k: v for k, v in out.items() if k not in params}
+    def _place_on_runway(self, fdm: jsbsim.FGFDMExec, wheels: list[int]) -> None:
+        """The runway IC: the wheels just touch at a level attitude (the CG is placed by a first run_ic)."""
+        with quiet_stdout():
+            hostprops.run_ic(fdm, self.host_properties)
+        height = start_height_ft(fdm, wheels)
+        self.measured["start_height_ft"] = (height, "measured: the loaded CG over the lowest wheel's contact "
+                                                    "point (inertia/cg-z-in, gear/unit[i]/z-position)")
+        fdm["ic/h-agl-ft"] = height
 
     def _flown_technique(self) -> Technique | None:
         """The technique the runs fly: once the model is loaded, never the profile's stall ratios."""

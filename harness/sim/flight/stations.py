@@ -56,7 +56,7 @@ class MassStations:
     @property
     def room_lbs(self) -> float:
         """What the stations take on top of the loaded model [lb] (inf with a point mass among them)."""
-        return float(sum(c - w for c, w in zip(self.capacity_lbs, self.loaded_lbs)))
+        return float(sum(c - w for c, w in zip(self.capacity_lbs, self.loaded_lbs, strict=True)))
 
     def weights_lbs(self, mass_kg: float, loaded_mass_kg: float) -> list[float]:
         """The stations' weights [lb] that make the model of ``loaded_mass_kg`` [kg] weigh ``mass_kg`` [kg]."""
@@ -91,7 +91,7 @@ class MassStations:
 
     def apply(self, fdm: jsbsim.FGFDMExec, mass_kg: float, loaded_mass_kg: float) -> None:
         """Set the stations of ``fdm`` so that the model weighs ``mass_kg`` [kg]."""
-        for prop, weight in zip(self.props, self.weights_lbs(mass_kg, loaded_mass_kg)):
+        for prop, weight in zip(self.props, self.weights_lbs(mass_kg, loaded_mass_kg), strict=True):
             fdm[prop] = weight
 
 

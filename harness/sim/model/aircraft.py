@@ -114,7 +114,7 @@ def aircraft_folders(aircraft_root: str | Path | None = None, root: str | Path |
     if aircraft_root is not None and not Path(aircraft_root).is_dir():
         raise ValueError(f"--aircraft-root: {aircraft_root} is not a folder (expected NAME/NAME.xml in it)")
     out = [Path(aircraft_root)] if aircraft_root is not None else []
-    return out + [Path(root or JSBSIM_ROOT) / "aircraft", PACKAGE_ROOT / "aircraft"]
+    return [*out, Path(root or JSBSIM_ROOT) / "aircraft", PACKAGE_ROOT / "aircraft"]
 
 
 def _could_take_off(main_file: Path) -> bool:
@@ -217,6 +217,62 @@ def _check_kind(aircraft_dir: Path, name: str, jsbsim_root: Path) -> None:
         raise ValueError(f"aircraft {name} {reason}")
 
 
+def _declared_technique(t: dict[str, Any], a: dict[str, Any], path: Path | None, sources: dict[str, str | None],
+                        src: str | None) -> str | Technique | StallRatios | None:
+    """The technique a profile declares in its [technique] table: a manual's name, the file's own speeds
+    (``_file_technique``) or stall ratios (``_stall_ratios``), the last given winning; None where it declares
+    none. ``sources["manual"]`` says where it came from."""
+    technique: str | Technique | StallRatios | None = t.get("manual")
+    sources["manual"] = src if "manual" in t else "default"
+    if technique is not None and technique not in TECHNIQUES:
+        raise ProfileError(f"{path}: [technique] manual: unknown technique {technique!r}; "
+                           f"known: {', '.join(TECHNIQUES)}")
+    # (a [technique] table comes from a profile file: without one, ``t`` is empty)
+    if "liftoff" in t and path is not None:
+        technique = _file_technique(t, a, path)
+        sources["manual"] = src
+    if "stall_ratios" in t and path is not None:
+        technique = _stall_ratios(t, path)
+        sources["manual"] = src
+    return technique
+
+
+def _file_technique(t: dict[str, Any], a: dict[str, Any], path: Path) -> Technique:
+    """The file's own speeds: one weight, the stall speed's sqrt(W) beyond it (``analytic.technique``); KIAS
+    through the manual's airspeed calibration where ``reference/`` has it."""
+    kias = t.get("liftoff:unit") == "kias" or t.get("at_50ft:unit") == "kias"
+    at = t["at_mass"] if "at_mass" in t else a["mtow"]     # read_profile refuses a file with neither
+    flaps_deg = float(t.get("flaps_deg", 0.0))
+    manual = t.get("airspeed_calibration")
+
+    def by_weight(v: float | tuple[float, ...], key: str) -> tuple[float, ...]:
+        values = tuple(v) if isinstance(v, tuple) else (float(v),)
+        if manual is None or t.get(f"{key}:unit") != "kias":
+            return values
+        try:
+            kcas = np.atleast_1d(kias_to_kcas(np.array(values) / units.KT_MPS, manual, flaps_deg))
+        except ValueError as exc:
+            raise ProfileError(f"{path}: [technique] {key}_kias: {exc}") from None
+        return tuple(float(k) * units.KT_MPS for k in kcas)
+    how = (f"; KIAS through the {manual} manual's airspeed calibration, flaps {flaps_deg:g} deg "
+           "(reference/airspeed_calibration.csv))" if manual else
+           "; KIAS taken as KCAS: no airspeed calibration of this manual in reference/)")
+    # the manual of the airspeed calibration names the technique, as "172M" does c172m's (Technique.manual)
+    return Technique(manual or "file", flaps_deg, by_weight(at, "at_mass"), by_weight(t["liftoff"], "liftoff"),
+                     by_weight(t["at_50ft"], "at_50ft"),
+                     f"{t.get('source', 'the profile')} ({path.name}" + (how if kias else ")"))
+
+
+def _stall_ratios(t: dict[str, Any], path: Path) -> StallRatios:
+    """The profile's multiples of the stall speed: its own pair, or the document's ("document")."""
+    ratios = t["stall_ratios"]
+    if ratios == "document":
+        liftoff, screen, how = document_stall_ratios()
+    else:
+        (liftoff, screen), how = ratios, f"{t.get('source', 'the profile')} ({path.name})"
+    return StallRatios(liftoff, screen, how)
+
+
 def get_profile(name: str, aircraft_root: str | Path | None = None, root: str | Path | None = None) -> AircraftProfile:
     """The resolved profile of aircraft ``name`` (ValueError naming what is wrong)."""
     folder = find_aircraft(name, aircraft_root, root)
@@ -239,43 +295,7 @@ def get_profile(name: str, aircraft_root: str | Path | None = None, root: str | 
         return default
 
     pilot = take(a, "pilot", "generic", "default: the take-off script's generic pilot")
-    technique: str | Technique | StallRatios | None = take(t, "manual", None)
-    if technique is not None and technique not in TECHNIQUES:
-        raise ProfileError(f"{path}: [technique] manual: unknown technique {technique!r}; "
-                           f"known: {', '.join(TECHNIQUES)}")
-    # (a [technique] table comes from a profile file: without one, ``t`` is empty)
-    if "liftoff" in t and path is not None:
-        # the file's own speeds: one weight, the stall speed's sqrt(W) beyond it (analytic.technique)
-        kias = t.get("liftoff:unit") == "kias" or t.get("at_50ft:unit") == "kias"
-        at = t["at_mass"] if "at_mass" in t else a["mtow"]     # read_profile refuses a file with neither
-        flaps_deg = float(t.get("flaps_deg", 0.0))
-        manual = t.get("airspeed_calibration")
-
-        def by_weight(v: float | tuple[float, ...], key: str) -> tuple[float, ...]:
-            values = tuple(v) if isinstance(v, tuple) else (float(v),)
-            if manual is None or t.get(f"{key}:unit") != "kias":
-                return values
-            try:
-                kcas = np.atleast_1d(kias_to_kcas(np.array(values) / units.KT_MPS, manual, flaps_deg))
-            except ValueError as exc:
-                raise ProfileError(f"{path}: [technique] {key}_kias: {exc}") from None
-            return tuple(float(k) * units.KT_MPS for k in kcas)
-        how = (f"; KIAS through the {manual} manual's airspeed calibration, flaps {flaps_deg:g} deg "
-               "(reference/airspeed_calibration.csv))" if manual else
-               "; KIAS taken as KCAS: no airspeed calibration of this manual in reference/)")
-        # the manual of the airspeed calibration names the technique, as "172M" does c172m's (Technique.manual)
-        technique = Technique(manual or "file", flaps_deg, by_weight(at, "at_mass"), by_weight(t["liftoff"], "liftoff"),
-                              by_weight(t["at_50ft"], "at_50ft"),
-                              f"{t.get('source', 'the profile')} ({path.name}" + (how if kias else ")"))
-        sources["manual"] = src
-    if "stall_ratios" in t and path is not None:
-        ratios = t["stall_ratios"]
-        if ratios == "document":
-            liftoff, screen, how = document_stall_ratios()
-        else:
-            (liftoff, screen), how = ratios, f"{t.get('source', 'the profile')} ({path.name})"
-        technique = StallRatios(liftoff, screen, how)
-        sources["manual"] = src
+    technique = _declared_technique(t, a, path, sources, src)
     document_aero = _document_aero(aircraft_dir, base or name)
     if technique is None and not document_aero:
         # no manual's speeds: the document's multiples of the model's own stall speed, not the document's

@@ -223,7 +223,7 @@ class ModelParameters:
         ``mu`` is the rolling friction most of the wheels have: the main wheels' of a tricycle or a tail-dragger
         (two mains and one nose or tail wheel), the one the case's surface scales. Where the wheels differ (a
         tail skid, skids for mains), ``mixed_friction`` lists their coefficients and case (b) takes the friction
-        the roll had (``harness.reconcile.compare.matched_inputs``).
+        the roll had (``harness.reconcile.cases.matched_inputs``).
         """
         wheel_mus = [round(fdm[f"gear/unit[{w.unit}]/rolling_friction_coeff"], 12) for w in wheels]
         if not wheel_mus:
@@ -253,5 +253,5 @@ class ModelParameters:
             cl_max=fdm["aero/polar/clmax"],
             incidence_rad=fdm["aero/polar/incidence-deg"] * units.DEG_RAD,
             v_rotate_cas_mps=fdm["ap/pilot/vr-kcas"] * units.KT_MPS,
-            ground_effect=GROUND_EFFECT_LAW_OF[int(round(fdm["aero/polar/ground-effect-law"]))],
+            ground_effect=GROUND_EFFECT_LAW_OF[round(fdm["aero/polar/ground-effect-law"])],
         )

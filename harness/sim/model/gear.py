@@ -13,6 +13,7 @@ tenths of a degree on the jsbsim package's J3Cub, 12.1 deg from its file, 11.7 d
 """
 from __future__ import annotations
 
+import itertools
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -86,7 +87,7 @@ def resting_contacts(contacts: Sequence[Contact], tolerance_in: float = 0.5) -> 
         hull.append(p)
 
     def below_or_on(c: Contact) -> bool:
-        for (x0, z0), (x1, z1) in zip(hull, hull[1:]):
+        for (x0, z0), (x1, z1) in itertools.pairwise(hull):
             if x0 <= c.x_in <= x1:
                 z_line = z0 + (z1 - z0) * ((c.x_in - x0) / (x1 - x0) if x1 > x0 else 0.0)
                 return c.z_in <= z_line + tolerance_in

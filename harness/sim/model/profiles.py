@@ -16,6 +16,7 @@ or a wrong unit is a ``ProfileError`` naming the key and the file. The parsed va
 each with its source: the file, or "default".
 """
 import tomllib
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -137,53 +138,78 @@ def _split_unit(section: str, key: str, spec: dict[str, KeySpec],
     return None, None
 
 
+def _number(where: str, options: Units | tuple[str, ...] | None, value: object) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise ProfileError(f"{where}: expected a number, got {value!r}")
+    return float(value)
+
+
+def _fraction(where: str, options: Units | tuple[str, ...] | None, value: object) -> float:
+    number = _number(where, options, value)
+    if not 0.0 <= number <= 1.0:
+        raise ProfileError(f"{where}: must lie in [0, 1], got {value!r}")
+    return number
+
+
+def _name(where: str, options: Units | tuple[str, ...] | None, value: object) -> str:
+    if not isinstance(value, str) or not value:
+        raise ProfileError(f"{where}: expected a name, got {value!r}")
+    return value
+
+
+def _bool(where: str, options: Units | tuple[str, ...] | None, value: object) -> bool:
+    if not isinstance(value, bool):
+        raise ProfileError(f"{where}: expected true or false, got {value!r}")
+    return value
+
+
+def _int_list(where: str, options: Units | tuple[str, ...] | None, value: object) -> tuple[int, ...]:
+    if not isinstance(value, list) or not value or not all(isinstance(i, int) and not isinstance(i, bool)
+                                                          and i >= 0 for i in value):
+        raise ProfileError(f"{where}: expected a list of point-mass indices (integers >= 0), got {value!r}")
+    return tuple(value)
+
+
+def _choice(where: str, options: Units | tuple[str, ...] | None, value: object) -> str:
+    choices = options if isinstance(options, tuple) else ()
+    if not isinstance(value, str) or value not in choices:
+        raise ProfileError(f"{where}: expected one of {', '.join(choices)}, got {value!r}")
+    return value
+
+
+def _ratios(where: str, options: Units | tuple[str, ...] | None, value: object) -> str | tuple[float, float]:
+    if value == "document":
+        return "document"
+    if (not isinstance(value, list) or len(value) != 2
+            or not all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in value)
+            or not 1.0 <= value[0] <= value[1]):
+        raise ProfileError(f'{where}: expected "document" or [lift-off, 50 ft] with 1 <= lift-off <= 50 ft, '
+                           f"got {value!r}")
+    return (float(value[0]), float(value[1]))
+
+
+def _sense(where: str, options: Units | tuple[str, ...] | None, value: object) -> float:
+    if value not in (1, -1, 1.0, -1.0) or isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise ProfileError(f"{where}: expected +1 or -1, got {value!r}")
+    return float(value)
+
+
+#: a key's kind -> its check, ``(where, options, value) -> the value as the profile keeps it``
+_KINDS: dict[str, Callable[[str, Units | tuple[str, ...] | None, object], Any]] = {
+    "number": _number, "fraction": _fraction, "str": _name, "bool": _bool, "int_list": _int_list,
+    "choice": _choice, "ratios": _ratios, "sense": _sense}
+
+
 def _value(section: str, key: str, kind: str, options: Units | tuple[str, ...] | None, value: object,
            path: Path) -> Any:
     """``value`` checked as a key of ``kind`` (``options``: its choices), as the profile keeps it; else ProfileError."""
-    where = f"{path}: [{section}] {key}"
-    if kind in ("number", "fraction"):
-        if isinstance(value, bool) or not isinstance(value, (int, float)):
-            raise ProfileError(f"{where}: expected a number, got {value!r}")
-        if kind == "fraction" and not 0.0 <= value <= 1.0:
-            raise ProfileError(f"{where}: must lie in [0, 1], got {value!r}")
-        return float(value)
-    if kind == "str":
-        if not isinstance(value, str) or not value:
-            raise ProfileError(f"{where}: expected a name, got {value!r}")
-        return value
-    if kind == "bool":
-        if not isinstance(value, bool):
-            raise ProfileError(f"{where}: expected true or false, got {value!r}")
-        return value
-    if kind == "int_list":
-        if not isinstance(value, list) or not value or not all(isinstance(i, int) and not isinstance(i, bool)
-                                                              and i >= 0 for i in value):
-            raise ProfileError(f"{where}: expected a list of point-mass indices (integers >= 0), got {value!r}")
-        return tuple(value)
-    if kind == "choice":
-        choices = options if isinstance(options, tuple) else ()
-        if value not in choices:
-            raise ProfileError(f"{where}: expected one of {', '.join(choices)}, got {value!r}")
-        return value
-    if kind == "ratios":
-        if value == "document":
-            return value
-        if (not isinstance(value, list) or len(value) != 2
-                or not all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in value)
-                or not 1.0 <= value[0] <= value[1]):
-            raise ProfileError(f'{where}: expected "document" or [lift-off, 50 ft] with 1 <= lift-off <= 50 ft, '
-                               f"got {value!r}")
-        return (float(value[0]), float(value[1]))
-    if kind == "sense":
-        if value not in (1, -1, 1.0, -1.0) or isinstance(value, bool):
-            raise ProfileError(f"{where}: expected +1 or -1, got {value!r}")
-        return float(value)
-    raise AssertionError(kind)
+    if kind not in _KINDS:
+        raise AssertionError(kind)
+    return _KINDS[kind](f"{path}: [{section}] {key}", options, value)
 
 
-def read_profile(path: str | Path) -> dict[str, dict[str, Any]]:
-    """The profile file at ``path`` as ``{section: {key: SI value}}``; ProfileError if it cannot be used."""
-    path = Path(path)
+def _load(path: Path) -> dict[str, Any]:
+    """The file's TOML, its sections known; else ProfileError."""
     try:
         raw = tomllib.loads(path.read_text())
     except tomllib.TOMLDecodeError as exc:
@@ -194,31 +220,36 @@ def read_profile(path: str | Path) -> dict[str, dict[str, Any]]:
     if unknown:
         raise ProfileError(f"{path}: unknown section(s) [{'], ['.join(unknown)}]; known: "
                            f"[{'], ['.join(tuple(SECTIONS) + FREE_SECTIONS)}]")
-    out: dict[str, dict[str, Any]] = {}
-    for section, spec in SECTIONS.items():
-        table = raw.get(section, {})
-        if not isinstance(table, dict):
-            raise ProfileError(f"{path}: {section} must be a [{section}] table")
-        values: dict[str, Any] = {}
-        for key, value in table.items():
-            base, factor = _split_unit(section, key, spec, path)
-            if base is not None and section == "technique" and base in BY_WEIGHT and isinstance(value, list):
-                # a manual's speeds at several weights: one number per weight, in the same order
-                if not value:
-                    raise ProfileError(f"{path}: [{section}] {key}: an empty list")
-                values[base] = tuple(_value(section, key, "number", None, v, path) * factor for v in value)
-                values[base + ":unit"] = key[len(base) + 1:]
-                continue
-            if base is not None:
-                values[base] = _value(section, key, "number", None, value, path) * factor
-                values[base + ":unit"] = key[len(base) + 1:]
-                continue
+    return raw
+
+
+def _section(section: str, spec: dict[str, KeySpec], table: object, path: Path) -> dict[str, Any]:
+    """One section's keys checked and in SI (a key with a unit as its base and ``base:unit``)."""
+    if not isinstance(table, dict):
+        raise ProfileError(f"{path}: {section} must be a [{section}] table")
+    values: dict[str, Any] = {}
+    for key, value in table.items():
+        base, factor = _split_unit(section, key, spec, path)
+        if base is None:
             if key not in spec:
                 raise ProfileError(f"{path}: [{section}] {key}: unknown key; known: "
                                    + ", ".join(_written(k, s) for k, s in spec.items()))
             kind, options, _ = spec[key]
             values[key] = _value(section, key, kind, options, value, path)
-        out[section] = values
+            continue
+        if section == "technique" and base in BY_WEIGHT and isinstance(value, list):
+            # a manual's speeds at several weights: one number per weight, in the same order
+            if not value:
+                raise ProfileError(f"{path}: [{section}] {key}: an empty list")
+            values[base] = tuple(_value(section, key, "number", None, v, path) * factor for v in value)
+        else:
+            values[base] = _value(section, key, "number", None, value, path) * factor
+        values[base + ":unit"] = key[len(base) + 1:]
+    return values
+
+
+def _settings(raw: dict[str, Any], path: Path) -> dict[str, float]:
+    """The [set] table: model properties (not the script's ``takeoff/*``) and their numbers."""
     settings = raw.get("set", {})
     if not isinstance(settings, dict):
         raise ProfileError(f"{path}: set must be a [set] table of \"property/name\" = number")
@@ -227,24 +258,36 @@ def read_profile(path: str | Path) -> dict[str, dict[str, Any]]:
             raise ProfileError(f"{path}: [set] {name}: not a model property (\"fcs/...\", \"ap/...\"; the "
                                "script's takeoff/* are [pilot]'s)")
         _value("set", name, "number", None, value, path)
-    out["set"] = {k: float(v) for k, v in settings.items()}
+    return {k: float(v) for k, v in settings.items()}
+
+
+def _check_aircraft(out: dict[str, dict[str, Any]], path: Path) -> None:
+    """The keys a profile must give, a signed ballast's point mass, an empty mass below the MTOW."""
     for section, key in REQUIRED:
         if key not in out[section]:
             choices = SECTIONS[section][key][1] or ()
             raise ProfileError(f"{path}: [{section}] {key}: missing (one of {', '.join(choices)})")
-    if out["aircraft"].get("signed_ballast") and not out["aircraft"].get("mass_pointmasses"):
+    a = out["aircraft"]
+    if a.get("signed_ballast") and not a.get("mass_pointmasses"):
         raise ProfileError(f"{path}: [aircraft] signed_ballast: needs mass_pointmasses "
                            "(which point mass is the ballast)")
-    if "mtow" in out["aircraft"] and "empty_mass" in out["aircraft"] and \
-            not out["aircraft"]["empty_mass"] < out["aircraft"]["mtow"]:
+    if "mtow" in a and "empty_mass" in a and not a["empty_mass"] < a["mtow"]:
         raise ProfileError(f"{path}: [aircraft] empty_mass: must be below mtow")
-    t = out["technique"]
-    if "liftoff_of_50ft" in t:
-        if "liftoff" in t:
-            raise ProfileError(f"{path}: [technique] liftoff_of_50ft: give either liftoff or liftoff_of_50ft")
-        if "at_50ft" in t:
-            f = t["liftoff_of_50ft"]
-            t["liftoff"] = tuple(v * f for v in t["at_50ft"]) if isinstance(t["at_50ft"], tuple) else t["at_50ft"] * f
+
+
+def _derive_liftoff(t: dict[str, Any], path: Path) -> None:
+    """``liftoff_of_50ft``: the lift-off speed (each weight's) as that fraction of the speed at 50 ft, in ``t``."""
+    if "liftoff_of_50ft" not in t:
+        return
+    if "liftoff" in t:
+        raise ProfileError(f"{path}: [technique] liftoff_of_50ft: give either liftoff or liftoff_of_50ft")
+    if "at_50ft" in t:
+        f = t["liftoff_of_50ft"]
+        t["liftoff"] = tuple(v * f for v in t["at_50ft"]) if isinstance(t["at_50ft"], tuple) else t["at_50ft"] * f
+
+
+def _check_technique(t: dict[str, Any], aircraft: dict[str, Any], path: Path) -> None:
+    """One of a manual, the speeds (a pair, at a mass) or stall ratios; the speeds by weight of one length."""
     if ("liftoff" in t) != ("at_50ft" in t):
         raise ProfileError(f"{path}: [technique] {'at_50ft' if 'liftoff' in t else 'liftoff'}: missing "
                            "(a technique's speeds come as a pair: liftoff, or liftoff_of_50ft, and at_50ft)")
@@ -252,16 +295,27 @@ def read_profile(path: str | Path) -> dict[str, dict[str, Any]]:
         raise ProfileError(f"{path}: [technique] stall_ratios: give one of manual, the speeds, or stall_ratios")
     if "liftoff" in t and "manual" in t:
         raise ProfileError(f"{path}: [technique] liftoff: give either manual or the speeds, not both")
-    if "liftoff" in t and "at_mass" not in t and "mtow" not in out["aircraft"]:
+    if "liftoff" in t and "at_mass" not in t and "mtow" not in aircraft:
         raise ProfileError(f"{path}: [technique] at_mass: missing (the speeds' mass; or give [aircraft] mtow)")
-    lists = [k for k in BY_WEIGHT if isinstance(t.get(k), tuple)]
-    if lists:
-        if "at_mass" not in lists or len({len(t[k]) for k in BY_WEIGHT if k in t}) != 1:
-            raise ProfileError(f"{path}: [technique] {', '.join(k for k in BY_WEIGHT if k in t)}: speeds by weight "
-                               "need at_mass as a list of the same length as liftoff and at_50ft")
+    given = [k for k in BY_WEIGHT if k in t]
+    lengths = {len(t[k]) if isinstance(t[k], tuple) else 1 for k in given}
+    if any(isinstance(t[k], tuple) for k in given) and (not isinstance(t.get("at_mass"), tuple) or len(lengths) != 1):
+        raise ProfileError(f"{path}: [technique] {', '.join(given)}: speeds by weight "
+                           "need at_mass as a list of the same length as liftoff and at_50ft")
     if "liftoff" in t and not all(0.0 < lo <= hi for lo, hi in zip(np.atleast_1d(t["liftoff"]),
-                                                                    np.atleast_1d(t["at_50ft"]))):
+                                                                    np.atleast_1d(t["at_50ft"]), strict=True)):
         raise ProfileError(f"{path}: [technique] at_50ft: must be at or above the lift-off speed, and both > 0")
+
+
+def read_profile(path: str | Path) -> dict[str, dict[str, Any]]:
+    """The profile file at ``path`` as ``{section: {key: SI value}}``; ProfileError if it cannot be used."""
+    path = Path(path)
+    raw = _load(path)
+    out = {section: _section(section, spec, raw.get(section, {}), path) for section, spec in SECTIONS.items()}
+    out["set"] = _settings(raw, path)
+    _check_aircraft(out, path)
+    _derive_liftoff(out["technique"], path)
+    _check_technique(out["technique"], out["aircraft"], path)
     for key in ("mtow", "empty_mass"):
         if key in out["aircraft"] and not out["aircraft"][key] > 0.0:
             raise ProfileError(f"{path}: [aircraft] {key}: must be > 0")

@@ -8,6 +8,7 @@ the gear's normal force is minus its down component.
 """
 from __future__ import annotations
 
+import itertools
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
 
@@ -116,7 +117,7 @@ class RunResult:
         if self.events.get("liftoff"):
             return "ok"
         top, v_r = self.checks.get("max_vcas_mps", np.nan), self.conditions.v_lof_cas_mps
-        thrust = self.timehistory["thrust_n"] if "thrust_n" in self.timehistory else None
+        thrust = self.timehistory.get("thrust_n", None)
         if thrust is not None and len(thrust) and float(thrust.max()) <= 0.0:
             moved = (f" (it reached {top / units.KT_MPS:.1f} kt CAS by forces other than its engines')"
                      if top > HELD_SPEED_MPS else "")
@@ -251,16 +252,9 @@ def _sank_through(df: pd.DataFrame) -> str | None:
             f"{-float(np.nanmin(h)):.0f} m below it by the end of the run (the landing gear carried no weight)")
 
 
-def run_checks(df: pd.DataFrame, events: Events, climb: dict[str, Any] | None = None) -> dict[str, Any]:
-    """Does this run describe a take-off? The measures, and a list of what broke (empty: valid).
-
-    From brake release to lift-off: the largest centre-line deviation, the largest heading
-    change, the lowest ground speed along the runway; after lift-off up to the 50 ft screen:
-    whether a wheel touched again, and whether it got there at all; and the order of the events
-    in time and distance. Where it touched again or never reached the screen height, the
-    message gives the figure that decides whether it could have climbed (``climb``:
-    ``harness.sim.record.climb.climb_figure``).
-    """
+def _roll_measures(df: pd.DataFrame, events: Events) -> dict[str, Any]:
+    """From brake release to the first lift-off (the record's end without one): the largest centre-line
+    deviation and heading change, the lowest ground speed and the highest airspeed."""
     t = df["t_s"].to_numpy()
     liftoff = events.get("liftoff")
     # the runway part ends when it first leaves the ground (a hop's last lift-off comes later)
@@ -268,26 +262,24 @@ def run_checks(df: pd.DataFrame, events: Events, climb: dict[str, Any] | None = 
     roll = (t >= 0.0) & (t <= t_end)
     heading = np.degrees(np.unwrap(df["psi_rad"].to_numpy()))
     heading0 = heading[int(np.searchsorted(t, 0.0))] if roll.any() else 0.0
-    out: dict[str, Any] = {
+    return {
         "max_lateral_m": float(np.max(np.abs(df["lateral_m"].to_numpy()[roll]), initial=0.0)),
         "max_heading_change_deg": float(np.max(np.abs(heading[roll] - heading0), initial=0.0)),
         "min_ground_speed_mps": float(np.min(df["vg_mps"].to_numpy()[roll], initial=0.0)),
         "max_vcas_mps": float(np.max(df["vcas_mps"].to_numpy()[roll], initial=0.0)),
-        "touched_again": False,
-        "broken": [],
     }
-    broken = out["broken"]
-    sank = _sank_through(df)
-    if sank:
-        # below the runway nothing of the record is a take-off: no other check's numbers would mean anything
-        broken.append(sank)
-        return out
+
+
+def _roll_broken(df: pd.DataFrame, out: dict[str, Any]) -> list[str]:
+    """What broke on the runway: off the runway's width, a heading turned away, the brakes not holding on the
+    run-up (its speed at release kept in ``out``), the ground speed reversed."""
+    broken = []
     if out["max_lateral_m"] > RUNWAY_HALF_WIDTH_M:
         broken.append(f"{out['max_lateral_m']:.1f} m off the centre line before lift-off "
                       f"(the runway's half width is {RUNWAY_HALF_WIDTH_M:g} m)")
     if out["max_heading_change_deg"] > MAX_HEADING_CHANGE_DEG:
         broken.append(f"the heading changed by {out['max_heading_change_deg']:.0f} deg before lift-off")
-    before = t <= 0.0
+    before = df["t_s"].to_numpy() <= 0.0
     if before.any() and "s_m" in df:
         crept = float(df["s_m"].to_numpy()[before][-1] - df["s_m"].to_numpy()[before][0])
         v_release = float(df["vg_mps"].to_numpy()[before][-1])
@@ -299,40 +291,74 @@ def run_checks(df: pd.DataFrame, events: Events, climb: dict[str, Any] | None = 
                           "before brake release")
     if out["min_ground_speed_mps"] < REVERSE_SPEED_MPS:
         broken.append(f"the ground speed along the runway reversed ({out['min_ground_speed_mps']:.1f} m/s)")
-    if liftoff:
-        screen = events.get("screen_50ft")
-        first = events.get("first_liftoff") or liftoff
-        after = (t > first["t_s"]) & (t <= (screen["t_s"] if screen else t[-1]))
-        wow = df["wow"].to_numpy()
-        wow_after = wow[after] > 0.5
-        out["touched_again"] = bool(np.any(wow_after))
-        if out["touched_again"]:
-            # how high it got before it came back for the last time: a hop within the gear's stroke,
-            # or a climb lost
-            h = df["h_agl_m"].to_numpy()[after]
-            last_touch = len(wow_after) - 1 - int(np.argmax(wow_after[::-1]))
-            h_release = float(np.interp(0.0, t, df["h_agl_m"].to_numpy()))
-            risen = float(np.max(h[:last_touch + 1], initial=h_release)) - h_release
-            out["height_before_touching_again_m"] = risen
-            out["bounced"] = bool(risen < BOUNCE_M and screen and liftoff["t_s"] > first["t_s"])
-            if out["bounced"]:
-                out["touched_again"] = False
-            else:
-                alpha = float(np.max(df["alpha_deg"].to_numpy()[after][:last_touch + 1]))
-                broken.append(f"a wheel touched the runway again after lift-off (it rose {risen:.2f} m, "
-                              f"then settled back, its angle of attack up to {alpha:.1f} deg; {describe(climb)})")
-        elif not screen:
-            broken.append(f"no climb to the screen height: "
-                          f"{float(df['h_agl_m'].max() - np.interp(0.0, t, df['h_agl_m'])):.1f} m "
-                          f"above the runway {t[-1] - liftoff['t_s']:.0f} s after lift-off; {describe(climb)}")
+    return broken
+
+
+def _climb_broken(df: pd.DataFrame, events: Events, climb: dict[str, Any] | None, out: dict[str, Any]) -> list[str]:
+    """After lift-off up to the screen: a wheel that touched again (a bounce within the gear's stroke is not
+    one, said in ``out``), or no climb to the screen height at all."""
+    liftoff = events.get("liftoff")
+    if not liftoff:
+        return []
+    t = df["t_s"].to_numpy()
+    screen = events.get("screen_50ft")
+    first = events.get("first_liftoff") or liftoff
+    after = (t > first["t_s"]) & (t <= (screen["t_s"] if screen else t[-1]))
+    wow_after = df["wow"].to_numpy()[after] > 0.5
+    out["touched_again"] = bool(np.any(wow_after))
+    if not out["touched_again"]:
+        if screen:
+            return []
+        return [f"no climb to the screen height: "
+                f"{float(df['h_agl_m'].max() - np.interp(0.0, t, df['h_agl_m'])):.1f} m "
+                f"above the runway {t[-1] - liftoff['t_s']:.0f} s after lift-off; {describe(climb)}"]
+    # how high it got before it came back for the last time: a hop within the gear's stroke, or a climb lost
+    h = df["h_agl_m"].to_numpy()[after]
+    last_touch = len(wow_after) - 1 - int(np.argmax(wow_after[::-1]))
+    h_release = float(np.interp(0.0, t, df["h_agl_m"].to_numpy()))
+    risen = float(np.max(h[:last_touch + 1], initial=h_release)) - h_release
+    out["height_before_touching_again_m"] = risen
+    out["bounced"] = bool(risen < BOUNCE_M and screen and liftoff["t_s"] > first["t_s"])
+    if out["bounced"]:
+        out["touched_again"] = False
+        return []
+    alpha = float(np.max(df["alpha_deg"].to_numpy()[after][:last_touch + 1]))
+    return [f"a wheel touched the runway again after lift-off (it rose {risen:.2f} m, "
+            f"then settled back, its angle of attack up to {alpha:.1f} deg; {describe(climb)})"]
+
+
+def _order_broken(df: pd.DataFrame, events: Events) -> list[str]:
+    """Events out of order in time or distance, beyond what the record's step allows."""
     order = [(n, e) for n in ("brake_release", "v_lof_crossing", "liftoff", "screen_50ft") if (e := events.get(n))]
     # events found in the 30 Hz record may fall a record step from those latched every step
     tol_t = 1.0 / RECORD_HZ
     tol_s = tol_t * float(np.nanmax(np.abs(df["vg_mps"].to_numpy()), initial=0.0))
-    for (a, ea), (b, eb) in zip(order, order[1:]):
-        if eb["t_s"] < ea["t_s"] - tol_t or eb["s_m"] < ea["s_m"] - tol_s:
-            broken.append(f"events out of order: {b} (t = {eb['t_s']:.2f} s, s = {eb['s_m']:.1f} m) "
-                          f"before {a} (t = {ea['t_s']:.2f} s, s = {ea['s_m']:.1f} m)")
+    return [f"events out of order: {b} (t = {eb['t_s']:.2f} s, s = {eb['s_m']:.1f} m) "
+            f"before {a} (t = {ea['t_s']:.2f} s, s = {ea['s_m']:.1f} m)"
+            for (a, ea), (b, eb) in itertools.pairwise(order)
+            if eb["t_s"] < ea["t_s"] - tol_t or eb["s_m"] < ea["s_m"] - tol_s]
+
+
+def run_checks(df: pd.DataFrame, events: Events, climb: dict[str, Any] | None = None) -> dict[str, Any]:
+    """Does this run describe a take-off? The measures, and a list of what broke (empty: valid).
+
+    From brake release to lift-off: the largest centre-line deviation, the largest heading
+    change, the lowest ground speed along the runway; after lift-off up to the 50 ft screen:
+    whether a wheel touched again, and whether it got there at all; and the order of the events
+    in time and distance. Where it touched again or never reached the screen height, the
+    message gives the figure that decides whether it could have climbed (``climb``:
+    ``harness.sim.record.climb.climb_figure``).
+    """
+    out: dict[str, Any] = {**_roll_measures(df, events), "touched_again": False, "broken": []}
+    broken = out["broken"]
+    sank = _sank_through(df)
+    if sank:
+        # below the runway nothing of the record is a take-off: no other check's numbers would mean anything
+        broken.append(sank)
+        return out
+    broken += _roll_broken(df, out)
+    broken += _climb_broken(df, events, climb, out)
+    broken += _order_broken(df, events)
     if climb is not None:
         out["climb_gradient"] = climb["gradient"]
         out["excess_power_at_climb_speed_mps"] = climb["excess_power_mps"]

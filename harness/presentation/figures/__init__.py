@@ -1,0 +1,59 @@
+"""The pages' figures (matplotlib, without pyplot, but for ``run_figure``), each returned as PNG bytes.
+
+Every figure takes the numbers the analytic and harness APIs returned; none computes a result of its
+own beyond what it plots. By what they show:
+
+- ``run``: one JSBSim run, its time histories against the hand methods', its forces and thrust;
+- ``methods``: the hand methods side by side: ground roll bars, Euler convergence, class and answer bands,
+  a manual chart's error maps;
+- ``whatif``: a what-if frame: distance against density altitude, small multiples, the flight-manual style
+  chart, error maps, a sample's histograms and CDFs;
+- ``nightly``: the nightly's trends.
+
+The canvas and PNG encoding they share is ``harness.presentation.canvas``. Every figure is importable from
+here too (``figures.ground_roll_bars``).
+"""
+from harness.presentation.canvas import DPI, MAX_WIDTH_IN, MIN_FONT_PT, SHOWN_WIDTH_PX, TEXT_KEY, png_text_size
+from harness.presentation.figures.methods import (
+    answer_bands,
+    chart_error_maps,
+    class_bands,
+    euler_convergence,
+    euler_convergence_figure,
+    ground_roll_bars,
+    ground_roll_bars_figure,
+)
+from harness.presentation.figures.nightly import MAX_RUN_TICKS, nightly_trends
+from harness.presentation.figures.run import (
+    EVENT_STYLE,
+    HandHistory,
+    forces_against_speed,
+    run_figure,
+    thrust_curves,
+    time_histories,
+)
+from harness.presentation.figures.whatif import (
+    ALONG,
+    MOST_LINES,
+    MOST_PANELS,
+    WHATIF_FIGURE_COLUMNS,
+    WHATIF_SERIES,
+    distance_vs_density_altitude,
+    sample_ecdfs,
+    sample_histograms,
+    whatif_distance_lines,
+    whatif_distance_lines_figure,
+    whatif_error_map,
+    whatif_manual_chart,
+    whatif_manual_chart_figure,
+)
+
+__all__ = [
+    "ALONG", "DPI", "EVENT_STYLE", "MAX_RUN_TICKS", "MAX_WIDTH_IN", "MIN_FONT_PT", "MOST_LINES", "MOST_PANELS",
+    "SHOWN_WIDTH_PX", "TEXT_KEY", "WHATIF_FIGURE_COLUMNS", "WHATIF_SERIES", "HandHistory", "answer_bands",
+    "chart_error_maps", "class_bands", "distance_vs_density_altitude", "euler_convergence",
+    "euler_convergence_figure", "forces_against_speed", "ground_roll_bars", "ground_roll_bars_figure",
+    "nightly_trends", "png_text_size", "run_figure", "sample_ecdfs", "sample_histograms", "thrust_curves",
+    "time_histories", "whatif_distance_lines", "whatif_distance_lines_figure", "whatif_error_map",
+    "whatif_manual_chart", "whatif_manual_chart_figure",
+]
