@@ -155,4 +155,4 @@ def test_a_part_of_harness_imports_without_the_api():
     code = "import sys, harness.sim.units; print('harness.api' in sys.modules, 'pandas' in sys.modules)"
     got = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert got.stdout.split() == ["False", "False"]
-    assert harness.fly.__module__ == "harness.api"          # and loads it when asked
+    assert harness.fly.__module__ == "harness.api.takeoff"  # and loads it when asked

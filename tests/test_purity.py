@@ -47,8 +47,8 @@ def test_the_rule_catches_a_violation(tmp_path):
 # in and out; runner: flying many cases; reconcile: one run against the hand methods and a manual;
 # studies: what-ifs, samples, the runway limit (each reconciles its cases); regression: the nightly
 # suite (its cases are a what-if's); survey: every package aircraft through compare, no baseline;
-# presentation: figures and tables as they are shown; report: the sections; api: the public functions
-# (harness/api.py, one module: import harness); commands: the CLI's subcommands, thin layers over the api
+# presentation: figures and tables as they are shown; report: the sections; api: the public functions, a
+# module per family (import harness); commands: the CLI's subcommands, thin layers over the api
 HARNESS = Path(__file__).resolve().parents[1] / "harness"
 FLOORS = ["sim", "io", "runner", "reconcile", "studies", "regression", "survey", "presentation", "report", "api",
           "commands"]
@@ -148,9 +148,8 @@ def test_benchmarks_import(path):
 
 def test_every_harness_folder_is_a_floor():
     folders = {p.name for p in HARNESS.iterdir() if p.is_dir() and (p / "__init__.py").is_file()}
-    single = {f for f in FLOORS if (HARNESS / f"{f}.py").is_file()}      # a floor of one module: api
-    assert single == {"api"}
-    assert folders - {"jsbsim_root"} == set(FLOORS) - single
+    assert not [f for f in FLOORS if (HARNESS / f"{f}.py").is_file()]     # every floor a folder
+    assert folders - {"jsbsim_root"} == set(FLOORS)
 
 
 def _module_graph(package_root):
@@ -240,7 +239,7 @@ def test_no_file_of_the_project_names_an_issue_number():
     import subprocess
     root = HARNESS.parent
     files = subprocess.run(["git", "ls-files"], cwd=root, capture_output=True, text=True, check=True).stdout.split()
-    pattern = re.compile(r"\bissues? #?\d", re.IGNORECASE)
+    pattern = re.compile(r"(\b|_)issues?[ _]#?\d", re.IGNORECASE)     # "issue", then a number: spaced, "#" or in a name
     named = [f"{name}:{n}" for name in files if name != "CHANGELOG.md" and (root / name).is_file()
              for n, line in enumerate((root / name).read_text(errors="ignore").splitlines(), 1)
              if pattern.search(line)]
@@ -254,6 +253,37 @@ def test_the_tests_are_laid_out_like_the_code():
     tests = Path(__file__).resolve().parent
     folders = {p.name for p in tests.iterdir() if p.is_dir() and any(p.glob("test_*.py"))}
     floors = {f for f in FLOORS if (HARNESS / f).is_dir()}
-    assert folders == (floors - {"commands"}) | {"analytic", "aircraft"}
+    assert folders == (floors - {"api", "commands"}) | {"analytic", "aircraft"}
     top = {p.name for p in tests.glob("test_*.py")}
     assert "test_api.py" in top and "test_cli_hand.py" in top
+
+
+def _runtime_imports(path):
+    """The top-level modules ``path`` imports when it runs (an import under ``if TYPE_CHECKING:`` is not)."""
+    tree = ast.parse(path.read_text(), filename=str(path))
+    checking = {id(n) for node in ast.walk(tree) if isinstance(node, ast.If)
+                and isinstance(node.test, ast.Name) and node.test.id == "TYPE_CHECKING"
+                for n in ast.walk(node)}
+    for node in ast.walk(tree):
+        if id(node) in checking:
+            continue
+        if isinstance(node, ast.Import):
+            yield from (a.name.split(".")[0] for a in node.names)
+        elif isinstance(node, ast.ImportFrom) and node.module and not node.level:
+            yield node.module.split(".")[0]
+
+
+def test_matplotlib_draws_in_the_presentation_floor_only():
+    drawing = sorted(str(p.relative_to(HARNESS)) for p in HARNESS.rglob("*.py")
+                     if "matplotlib" in set(_runtime_imports(p)))
+    assert drawing and all(p.startswith("presentation/") for p in drawing), drawing
+
+
+def test_no_two_modules_open_with_the_same_docstring():
+    # each module's docstring says what it holds: two that open alike hold the same thing, or say too little
+    firsts = {}
+    for path in sorted(HARNESS.rglob("*.py")):
+        doc = ast.get_docstring(ast.parse(path.read_text()))
+        assert doc, f"{path.relative_to(HARNESS)} has no docstring"
+        firsts.setdefault(doc.split("\n")[0], []).append(str(path.relative_to(HARNESS)))
+    assert {line: paths for line, paths in firsts.items() if len(paths) > 1} == {}

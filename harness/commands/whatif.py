@@ -21,6 +21,7 @@ from harness.report.whatif import answer_section, render
 from harness.sim.conditions import RUN_KEYS
 from harness.sim.model.aircraft import DEFAULT_AIRCRAFT
 from harness.studies.grid import parse_grid
+from harness.studies.sampling import parse_samples
 
 EXIT_SOME_FAILED = 1
 
@@ -36,9 +37,10 @@ def main(args: argparse.Namespace) -> int:
     fixed = gather(args.case, args.set, RUN_KEYS)
     axes = parse_grid(args.grid, args.large) if args.grid else {}
     out = Path(args.out)
-    got = whatif({k: [str(v) for v in values] for k, values in axes.items()} if axes else None, args.aircraft,
-                 sample=args.sample or None, samples=args.samples, sampler=args.sampler, seed=args.seed,
-                 units=args.units, regulatory_wind=args.regulatory_wind, processes=args.processes,
+    # the grid and the sample go on as values, parsed here once
+    got = whatif(axes or None, args.aircraft, sample=parse_samples(args.sample) if args.sample else None,
+                 samples=args.samples, sampler=args.sampler, seed=args.seed, units=args.units,
+                 regulatory_wind=args.regulatory_wind, processes=args.processes,
                  case_timeout_s=args.case_timeout_s, aircraft_root=args.aircraft_root,
                  keep_timehistories=out / "runs" if args.keep_timehistories else None,
                  use_cache=not args.no_cache, executor=args.executor, scheduler=args.scheduler, script=args.script,
