@@ -27,7 +27,7 @@ def _private_cache(tmp_path_factory):
 #: test files that read the same flights: one xdist group, so that one worker flies them once for both
 #: (``make test`` runs ``--dist loadgroup``; every other file is a group of its own, as ``--dist loadfile``)
 SHARED_FLIGHTS = {"test_c172m_sheets.py": "sheets", "test_validate.py": "sheets",
-                  "test_report.py": "report", "test_install.py": "report",
+                  "test_report.py": "report", "test_report_page.py": "report", "test_install.py": "report",
                   "test_nightly.py": "nightly", "test_workflow.py": "nightly"}
 
 

@@ -133,3 +133,22 @@ def test_the_sources_page_names_every_reference_file_with_its_count_and_its_tran
         for repo in {m for r in rows for m in re.findall(r"github\.com/[\w.-]+/[\w.-]+", r.get("source", ""))}:
             assert repo in line
     assert "shared/" not in page and "Anderson" in page and "Berechnung der Rollstrecke" in page
+
+
+def test_every_test_the_docs_cite_exists():
+    # the docs cite tests as evidence (docs/faults.md, docs/accuracy.md, ...): a test renamed or moved must not
+    # leave a citation that leads nowhere
+    import ast
+    root = Path(__file__).resolve().parents[1]
+    pages = [root / "README.md", *sorted((root / "docs").rglob("*.md")), *sorted((root / "aircraft").rglob("*.md"))]
+    cited = {(m.group(1), m.group(2)) for page in pages
+             for m in re.finditer(r"(tests/[\w/]+\.py)::(\w+)", page.read_text())}
+    assert cited
+    missing = []
+    for path, name in sorted(cited):
+        file = root / path
+        defined = ({n.name for n in ast.walk(ast.parse(file.read_text())) if isinstance(n, ast.FunctionDef)}
+                   if file.is_file() else set())
+        if name not in defined:
+            missing.append(f"{path}::{name}")
+    assert missing == []
