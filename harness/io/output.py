@@ -165,7 +165,7 @@ def write_run(result: RunResult, out_dir: str | Path, units: str = "si") -> None
         "rate_hz": result.rate_hz,
         "flown_mass_kg": result.flown_mass_kg,
         "conditions": result.conditions.as_dict(),
-        "model": dict(result.model.__dict__),
+        "model": result.model.as_dict(),
         "gear": list(result.gear_names),
         "engine": result.engine,
         "checks": result.checks,

@@ -26,7 +26,7 @@ from analytic.thrust import TabulatedThrust
 
 if TYPE_CHECKING:
     from harness.sim.conditions import RunConditions
-    from harness.sim.model.aircraft_xml import ModelParameters
+    from harness.sim.model.aircraft_xml import ModelParameters, Polar
     from harness.sim.record.timehistory import Event, RunResult
 
 #: samples (1/30 s each) the thrust table reaches past the lift-off speed
@@ -150,49 +150,6 @@ def airspeed_departure(window: pd.DataFrame, headwind_mps: float, v_lof_tas_mps:
     return offset, residual
 
 
-@dataclass(frozen=True)
-class ModelPolar:
-    """The polar of a model written in the document's form (``aircraft/c172_roll/polar.xml``), as case (b)
-    takes it.
-
-    Parameters
-    ----------
-    cl0 : float
-        Lift coefficient at zero wing incidence [-].
-    cla_per_rad : float
-        Lift-curve slope [1/rad].
-    cd0 : float
-        Zero-lift drag coefficient [-].
-    oswald_e : float
-        Oswald efficiency [-].
-    cl_max : float
-        Maximum lift coefficient [-].
-    ground_effect : str
-        The law of phi(h/b) (``analytic.aero.GROUND_EFFECT_LAWS``).
-    """
-
-    cl0: float
-    cla_per_rad: float
-    cd0: float
-    oswald_e: float
-    cl_max: float
-    ground_effect: str
-
-
-def model_polar(model: ModelParameters) -> ModelPolar | None:
-    """The document-form polar of ``model``; None for a stock model (no ``cl0``), whose polar (b) reads from the
-    roll. RuntimeError naming the figures missing where ``cl0`` is given without the rest of the polar."""
-    cla, cd0, e, cl_max, law = model.cla_per_rad, model.cd0, model.oswald_e, model.cl_max, model.ground_effect
-    if model.cl0 is None:
-        return None
-    if cla is None or cd0 is None or e is None or cl_max is None or law is None:
-        missing = [name for name, value in (("cla_per_rad", cla), ("cd0", cd0), ("oswald_e", e), ("cl_max", cl_max),
-                                            ("ground_effect", law)) if value is None]
-        raise RuntimeError(f"model parameters: cl0 is given without {', '.join(missing)}: a document-form polar "
-                           "needs every figure of it")
-    return ModelPolar(model.cl0, cla, cd0, e, cl_max, law)
-
-
 @dataclass(frozen=True, eq=False)      # eq=False: == on arrays has no single truth value
 class MatchedInputs:
     """What case (b) is made of, as plain numbers (``matched_inputs``); ``matched_case`` turns it into the case.
@@ -269,7 +226,7 @@ def _roll_friction(segment: pd.DataFrame, c: RunConditions, model: ModelParamete
                 "force along the runway over its normal force")
 
 
-def _own_polar_keys(polar: ModelPolar, segment: pd.DataFrame, weight: NDArray[np.float64]) -> dict[str, float]:
+def _own_polar_keys(polar: Polar, segment: pd.DataFrame, weight: NDArray[np.float64]) -> dict[str, float]:
     """A document-form model's own polar at the attitude and wing height it rolled at (dynamic-pressure mean
     over the segment, ``weight`` summing to 1)."""
     alpha_wing_deg = float(np.sum(weight * segment["alpha_wing_deg"]))
@@ -339,7 +296,7 @@ def matched_inputs(result: RunResult, v_lof_cas_mps: float | None = None) -> Mat
                 slope_deg=float(np.degrees(c.slope_rad)), headwind_mps=headwind,
                 rho_kgm3=rho, v_lof_mps=v_lof,
                 thrust_n=1.0)   # a placeholder: the tabulated thrust of this run replaces it
-    polar = model_polar(model)
+    polar = model.polar
     if polar is not None:
         keys.update(_own_polar_keys(polar, w, q / q.sum()))
         law = polar.ground_effect

@@ -106,7 +106,7 @@ def test_each_model_flies_its_law_on_the_runway_and_in_the_climb(aircraft, law):
     from harness.sim.flight.session import Session
     session = Session(aircraft)
     df = session.run({}).timehistory
-    assert session.model.ground_effect == law
+    assert session.model.polar.ground_effect == law
     expected = aero.ground_effect(law, df["h_wing_m"].to_numpy(), session.model.span_m)
     assert np.max(np.abs(df["phi_ground"].to_numpy() - expected)) < 1.0e-3
     assert df["h_wing_m"].max() / session.model.span_m > 1.0      # the record reaches beyond ground effect

@@ -25,7 +25,7 @@ def test_model_figures_are_the_documents(base_run):
     assert m.wing_area_m2 == pytest.approx(16.3, rel=1e-6)   # m-file: S = 16.3
     assert m.span_m == pytest.approx(10.97, rel=1e-6)        # m-file: b = 10.97
     assert m.mu == 0.02                                      # Table 2 / m-file: concrete 0.02
-    assert (m.cl0, m.cd0, m.oswald_e) == (0.2, 0.1, 0.74)    # m-file: CL0, CD0, e
+    assert (m.polar.cl0, m.polar.cd0, m.polar.oswald_e) == (0.2, 0.1, 0.74)    # m-file: CL0, CD0, e
 
 
 def test_standing_on_the_gear_the_wheels_carry_the_weight(base_run):
@@ -63,9 +63,9 @@ def test_roll_lift_and_drag_are_the_model_polar(base_run):
     roll = _roll(base_run.timehistory)
     roll = roll[roll["qbar_pa"] > 50.0]
     qs = roll["qbar_pa"] * m.wing_area_m2
-    cl = m.cl0 + 2 * np.pi * np.radians(roll["alpha_wing_deg"])
+    cl = m.polar.cl0 + 2 * np.pi * np.radians(roll["alpha_wing_deg"])
     x = (16 * roll["h_wing_m"] / m.span_m) ** 2
-    cd = m.cd0 + x / (1 + x) * cl ** 2 / (np.pi * m.oswald_e * m.span_m ** 2 / m.wing_area_m2)
+    cd = m.polar.cd0 + x / (1 + x) * cl ** 2 / (np.pi * m.polar.oswald_e * m.span_m ** 2 / m.wing_area_m2)
     np.testing.assert_allclose(roll["lift_n"] / qs, cl, rtol=0.01)
     np.testing.assert_allclose(roll["drag_n"] / qs, cd, rtol=0.01)
 
@@ -165,5 +165,6 @@ def test_the_model_carries_the_documents_aircraft(base_run):
     from analytic.inputs import KEYS
     m = base_run.model
     for key, value in (("mass_kg", m.mass_kg), ("wing_area_m2", m.wing_area_m2), ("span_m", m.span_m),
-                       ("cd0", m.cd0), ("cl0", m.cl0), ("oswald_e", m.oswald_e), ("v_lof_mps", m.v_rotate_cas_mps)):
+                       ("cd0", m.polar.cd0), ("cl0", m.polar.cl0), ("oswald_e", m.polar.oswald_e),
+                       ("v_lof_mps", m.v_rotate_cas_mps)):
         assert value == pytest.approx(KEYS[key].default, rel=1e-5), key

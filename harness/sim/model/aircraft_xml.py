@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import xml.etree.ElementTree as ET
 from collections.abc import Iterable, Sequence
-from dataclasses import dataclass
+from dataclasses import asdict, dataclass, fields
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -190,30 +190,61 @@ GROUND_EFFECT_LAW_OF = {0: "eq10", 1: "lifting-line"}
 
 
 @dataclass(frozen=True)
+class Polar:
+    """The polar of a model written in the document's form (``aircraft/c172_roll/polar.xml``: c172_roll and
+    c172m), as its ``aero/polar/*`` properties give it; a stock model has none.
+
+    Parameters
+    ----------
+    cl0 : float
+        Lift coefficient at zero wing incidence [-].
+    cla_per_rad : float
+        Lift-curve slope [1/rad].
+    cd0 : float
+        Zero-lift drag coefficient [-].
+    oswald_e : float
+        Oswald efficiency [-].
+    cl_max : float
+        Maximum lift coefficient [-].
+    ground_effect : str
+        The law of phi(h/b) (``analytic.aero.GROUND_EFFECT_LAWS``).
+    """
+
+    cl0: float
+    cla_per_rad: float
+    cd0: float
+    oswald_e: float
+    cl_max: float
+    ground_effect: str
+
+
+@dataclass(frozen=True)
 class ModelParameters:
     """The loaded model's figures the hand methods take, SI [kg, m^2, m, -].
 
-    ``cl0``, ``cd0``, ``oswald_e``, ``incidence_rad`` and ``v_rotate_cas_mps`` exist
-    only for models written in the document's form (``aircraft/c172_roll/polar.xml``:
-    c172_roll and c172m); else None.
+    ``polar`` and ``incidence_rad`` exist only for models written in the document's form
+    (``aircraft/c172_roll/polar.xml``: c172_roll and c172m), ``v_rotate_cas_mps`` for those and for
+    a calibrated aircraft; else None.
     """
 
     mass_kg: float
     wing_area_m2: float
     span_m: float
     mu: float
-    cl0: float | None = None
-    cla_per_rad: float | None = None
-    cd0: float | None = None
-    oswald_e: float | None = None
-    cl_max: float | None = None
+    polar: Polar | None = None
     incidence_rad: float | None = None
     v_rotate_cas_mps: float | None = None
-    ground_effect: str | None = None  # the law of phi (analytic.aero.GROUND_EFFECT_LAWS)
     propeller_driven: bool = True     # every engine drives a propeller: the document's thrust model (a) applies
     min_mass_kg: float = 0.0          # the empty aircraft with one pilot
     max_mass_kg: float | None = None  # the maximum take-off mass, where the profile knows it
     mixed_friction: tuple[float, ...] = ()   # the wheels' rolling friction where they differ (``from_fdm``)
+
+    def as_dict(self) -> dict[str, Any]:
+        """The figures as one flat record (``run.json``'s ``model``): the polar's among the others, None for a
+        stock model's."""
+        polar = {f.name: None for f in fields(Polar)} if self.polar is None else asdict(self.polar)
+        flat = {f.name: getattr(self, f.name) for f in fields(self) if f.name != "polar"}
+        return {**polar, **flat}
 
     @classmethod
     def from_fdm(cls, fdm: jsbsim.FGFDMExec, document_aero: bool, wheels: Iterable[Contact],
@@ -246,12 +277,10 @@ class ModelParameters:
             return cls(**common)
         return cls(
             **common,
-            cl0=fdm["aero/polar/cl0"],
-            cla_per_rad=fdm["aero/polar/cla-per-rad"],
-            cd0=fdm["aero/polar/cd0"],
-            oswald_e=fdm["aero/polar/oswald-e"],
-            cl_max=fdm["aero/polar/clmax"],
+            polar=Polar(cl0=fdm["aero/polar/cl0"], cla_per_rad=fdm["aero/polar/cla-per-rad"],
+                        cd0=fdm["aero/polar/cd0"], oswald_e=fdm["aero/polar/oswald-e"],
+                        cl_max=fdm["aero/polar/clmax"],
+                        ground_effect=GROUND_EFFECT_LAW_OF[round(fdm["aero/polar/ground-effect-law"])]),
             incidence_rad=fdm["aero/polar/incidence-deg"] * units.DEG_RAD,
             v_rotate_cas_mps=fdm["ap/pilot/vr-kcas"] * units.KT_MPS,
-            ground_effect=GROUND_EFFECT_LAW_OF[round(fdm["aero/polar/ground-effect-law"])],
         )

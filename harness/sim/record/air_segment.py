@@ -27,7 +27,7 @@ the candidates are then the parts of it that a different physics would change:
 A share in metres of energy height converts to air distance at first order: an energy that
 must be gained elsewhere takes the segment's mean excess power, so it lengthens the air
 distance by the same fraction of the energy height gained (``share_of_air``).
-Only document-form models (``ModelParameters.cd0``): the counterfactual drags need the polar.
+Only document-form models (``ModelParameters.polar``): the counterfactual drags need the polar.
 """
 from __future__ import annotations
 
@@ -72,7 +72,8 @@ def air_budget(result: RunResult, chart_air_m: float | None = None, n_speeds: in
     """
     model, ev, df = result.model, result.events, result.timehistory
     liftoff, screen = ev.get("liftoff"), ev.get("screen_50ft")
-    if model.cd0 is None or model.oswald_e is None or not liftoff or not screen:
+    polar = model.polar
+    if polar is None or not liftoff or not screen:
         return None
     t_all = df["t_s"].to_numpy()
     t1, t2 = liftoff["t_s"], screen["t_s"]
@@ -83,14 +84,14 @@ def air_budget(result: RunResult, chart_air_m: float | None = None, n_speeds: in
     t, v = seg["t_s"].to_numpy(), seg["vtas_mps"].to_numpy()
     q, mass = seg["qbar_pa"].to_numpy(), result.flown_mass_kg
     weight = mass * G0
-    area, k = model.wing_area_m2, 1.0 / (np.pi * model.oswald_e * aspect_ratio(model.span_m, model.wing_area_m2))
+    area, k = model.wing_area_m2, 1.0 / (np.pi * polar.oswald_e * aspect_ratio(model.span_m, model.wing_area_m2))
     cl = seg["lift_n"].to_numpy() / (q * area)
     drag_run = seg["drag_n"].to_numpy()
-    drag_free = q * area * (model.cd0 + k * cl ** 2)
-    drag_steady = q * area * (model.cd0 + k * (weight / (q * area)) ** 2)
+    drag_free = q * area * (polar.cd0 + k * cl ** 2)
+    drag_steady = q * area * (polar.cd0 + k * (weight / (q * area)) ** 2)
     h_wing = seg["h_wing_m"].to_numpy()
-    other = "eq10" if model.ground_effect == "lifting-line" else "lifting-line"
-    drag_other = q * area * (model.cd0 + ground_effect(other, h_wing, model.span_m) * k * cl ** 2)
+    other = "eq10" if polar.ground_effect == "lifting-line" else "lifting-line"
+    drag_other = q * area * (polar.cd0 + ground_effect(other, h_wing, model.span_m) * k * cl ** 2)
     thrust = _along_path(seg)
 
     def work(force: np.ndarray) -> float:

@@ -6,7 +6,7 @@ specific excess power (T - D) v / W at the climb-out speed, out of ground effect
 is the run's own (its propeller at that airspeed, interpolated in the record; the highest
 airspeed the run reached where it never got there, which overstates the thrust, since it
 falls with speed). The drag is the model's polar at lift = weight where the model is in the
-document's form (``ModelParameters.cd0``); for a stock model, the drag the run recorded in
+document's form (``ModelParameters.polar``); for a stock model, the drag the run recorded in
 the air at that speed.
 """
 from __future__ import annotations
@@ -41,9 +41,9 @@ def _along_path(df: pd.DataFrame) -> np.ndarray:
 
 def _polar_drag(model: ModelParameters, mass_kg: float, tas_mps: float, rho_kgm3: float) -> float:
     """A document-form model's drag out of ground effect at lift = weight [N] (``analytic.energy.polar_drag_n``)."""
-    if model.cd0 is None or model.oswald_e is None:
+    if model.polar is None:
         raise ValueError("the polar's drag: the model is not in the document's form (no aero/polar/cd0, oswald-e)")
-    return float(polar_drag_n(mass_kg, tas_mps, rho_kgm3, model.wing_area_m2, model.cd0, model.oswald_e,
+    return float(polar_drag_n(mass_kg, tas_mps, rho_kgm3, model.wing_area_m2, model.polar.cd0, model.polar.oswald_e,
                               aspect_ratio(model.span_m, model.wing_area_m2)))
 
 
@@ -74,7 +74,7 @@ def climb_figure(df: pd.DataFrame, model: ModelParameters, mass_kg: float,
         return None
     rho = float(finite[-1])      # a run that ends in a crash may end in NaN
     tas = float(tas_from_cas_mps(v_target, rho))
-    if model.cd0 is not None:
+    if model.polar is not None:
         drag = _polar_drag(model, mass_kg, tas, rho)
         drag_from = "the model's polar, lift = weight, out of ground effect"
     else:
@@ -236,7 +236,7 @@ def _steady_climb(session: ClimbSession, result: _ClimbRun, h: np.ndarray, low_m
     rho = float(df["rho_kgm3"].to_numpy()[sel].mean())
     model, mass = session.model, result.flown_mass_kg
     ps = None
-    if model.cd0 is not None:
+    if model.polar is not None:
         ps = float(specific_excess_power_mps(thrust, _polar_drag(model, mass, tas, rho), tas, mass))
     return {"roc_mps": roc, "h_mean_m": float(h[sel].mean()), "tas_mps": tas, "thrust_n": thrust, "rho_kgm3": rho,
             "excess_power_mps": ps, "theta_deg": float(df["theta_deg"].to_numpy()[sel].mean()),
