@@ -17,15 +17,20 @@ pytestmark = pytest.mark.jsbsim
 GRID = ["--grid", "mass_kg=950,1043", "--grid", "oat_c=0,30", "--grid", "surface=concrete,grass"]
 
 
-def test_a_case_flies_the_same_bits_first_and_after_another():
-    a = {"mass_kg": 1000.0, "oat_c": 15.0, "pressure_altitude_m": 0.0}
+@pytest.mark.parametrize("a", [
+    {"mass_kg": 1000.0, "oat_c": 15.0, "pressure_altitude_m": 0.0},
+    # above 3000 ft: leaned on the brakes, which holds the brake release until the rpm has settled
+    {"mass_kg": 1000.0, "oat_c": 25.0, "pressure_altitude_m": 1800.0},
+], ids=["full rich", "leaned"])
+def test_a_case_flies_the_same_bits_first_and_after_another(a):
     b = {"mass_kg": 900.0, "oat_c": 35.0, "pressure_altitude_m": 1500.0, "surface": "grass"}
     with Session("c172m") as session:
-        first = session.run(a).timehistory
+        first = session.run(a)
     with Session("c172m") as session:
         session.run(b)
-        after = session.run(a).timehistory
-    pd.testing.assert_frame_equal(first, after, check_exact=True)
+        after = session.run(a)
+    pd.testing.assert_frame_equal(first.timehistory, after.timehistory, check_exact=True)
+    assert first.engine == after.engine
 
 
 def _run(args, env):

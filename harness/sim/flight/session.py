@@ -386,8 +386,8 @@ class Session:
 
     def _run_takeoff(self, c: RunConditions, runup_throttle: float) -> RunResult:
         """One flight of the take-off script with the run-up on the brakes at ``runup_throttle``."""
-        fdm = self.fdm
         fdm_mass_kg = self.prepare(c, runup_throttle)
+        fdm = self.fdm        # after prepare, which loads a fresh FDM for every run but the first
         for name in LATCHED:
             fdm[name] = -1.0
         if self.air_start is not None:
