@@ -22,8 +22,8 @@ $(STAMP): pyproject.toml setup.py
 test: $(STAMP) lint browser
 	$(PYTEST) --durations=15
 
-# ruff (pycodestyle, pyflakes, import order) on the whole tree, and mypy on the packages that
-# [tool.mypy] lists (files = ...), both configured in pyproject.toml
+# ruff (pycodestyle, pyflakes, import order, bugbear, simplify, RUF, complexity) and mypy (strict on analytic/
+# and harness/), both on the whole tree and configured in pyproject.toml
 lint: $(STAMP)
 	$(BIN)/ruff check .
 	$(BIN)/mypy

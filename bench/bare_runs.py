@@ -71,7 +71,7 @@ def _recorded_runs(folder):
     return [json.loads(line) for path in sorted(Path(folder).glob("*.jsonl")) for line in path.read_text().splitlines()]
 
 
-_sessions = {}
+_sessions: dict[tuple, Session] = {}
 
 
 def _session(record):

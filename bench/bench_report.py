@@ -4,8 +4,8 @@ A bare take-off is the bare JSBSim step loop of c172_roll's take-off on scripts/
 120 Hz (``bench_harness_run.bare_loop``), measured in this same run just before the report; the
 report is ``harness report`` as ``make report`` runs it (the default matrix and every section, the
 files written), in this process, on the cores given, first on a fresh cache and then again on the
-same cache and an unchanged tree. Printed: each run's wall time, the same in bare take-offs (issue
-26: the first <= 150, the second <= 30), and each section's share of the first, timed by wrapping
+same cache and an unchanged tree. Printed: each run's wall time, the same in bare take-offs (the
+goals: the first <= 150, the second <= 30), and each section's share of the first, timed by wrapping
 the section modules' entry points.
 
 Also the floor its flights set: every run the report's workers fly (the matrix, the sections' cases,

@@ -35,5 +35,5 @@ def anderson(case: Takeoff) -> GroundRoll:
 
 
 anderson.label = "Anderson Eq. (6.95)"          # type: ignore[attr-defined]
-anderson.source = ("Anderson, Aircraft Performance and Design (1999), sec. 6.7.1, Eq. (6.95): forces at "
-                   "0.7 V_LO, V_LO = 1.2 V_stall, still air")   # type: ignore[attr-defined]
+anderson.source = ("Anderson, Aircraft Performance and Design (1999), sec. 6.7.1, "  # type: ignore[attr-defined]
+                   "Eq. (6.95): forces at 0.7 V_LO, V_LO = 1.2 V_stall, still air")

@@ -48,13 +48,21 @@ MODEL = REPO / "aircraft" / "c172m" / "c172m.xml"
 NAMES = cal.NAMES_BY_PILOT["own"]
 
 
-def current() -> np.ndarray:
+def _number(pattern: str, text: str, where: Path) -> float:
+    """The number ``pattern`` captures in ``text`` (ValueError naming the file where it does not)."""
+    found = re.search(pattern, text)
+    if found is None:
+        raise ValueError(f"{where}: no {pattern!r} in it")
+    return float(found.group(1))
+
+
+def current() -> tuple[float, float, float]:
     """The constants as the model files hold them now: k_T, v_R [kt CAS], q_R [deg/s]."""
-    k_t = float(re.search(r"<ct_factor>\s*([0-9.]+)\s*</ct_factor>", PROP.read_text()).group(1))
+    k_t = _number(r"<ct_factor>\s*([0-9.]+)\s*</ct_factor>", PROP.read_text(), PROP)
     model = MODEL.read_text()
-    v_r = float(re.search(r'<property value="([0-9.]+)">\s*ap/pilot/vr-kcas ', model).group(1))
-    rate = float(re.search(r'<property value="([0-9.]+)">\s*ap/pilot/rotate-rate-degps ', model).group(1))
-    return np.array([k_t, v_r, rate])
+    v_r = _number(r'<property value="([0-9.]+)">\s*ap/pilot/vr-kcas ', model, MODEL)
+    rate = _number(r'<property value="([0-9.]+)">\s*ap/pilot/rotate-rate-degps ', model, MODEL)
+    return k_t, v_r, rate
 
 
 def row_fit() -> cal.Fit:
@@ -86,7 +94,7 @@ def main() -> None:
     args = parser.parse_args()
     with tempfile.TemporaryDirectory(prefix="c172m-cal-") as tmp:
         record, _ = calibrate("c172m", ROW_FILE, "c172m_fit", out=tmp, airspeed_calibration="172M",
-                              start=tuple(float(v) for v in current()), say=print)
+                              start=current(), say=print)
     c = record["constants"]
     x = (c["ct_factor"], c["v_rotate_cas_mps"] / units.KT_MPS, c["rotate_rate_degps"])
     print(", ".join(f"{name} = {value:.4g}" for name, value in zip(NAMES, x, strict=True))

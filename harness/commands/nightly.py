@@ -13,32 +13,32 @@ import argparse
 import sys
 import time
 from collections.abc import Sequence
-from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
 
 import pandas as pd
 
 from harness.io import history, output
-from harness.io.history import ResultRow, UpdateRow
+from harness.io.history import UpdateRow
 from harness.io.junit import write_junit
-from harness.regression.baseline import DEFAULT_BASELINE, load_baseline, run_provenance, write_baseline
+from harness.regression.baseline import (
+    DEFAULT_BASELINE,
+    changed_figures,
+    held_baseline,
+    run_provenance,
+    write_baseline,
+)
 from harness.regression.nightly import (
     Check,
     baseline_checks,
-    figure_names,
     figures_and_status,
     fly_suite,
+    history_rows,
     invariant_checks,
     what_changed,
 )
 from harness.regression.suite import (
     DEFAULT_SUITE,
-    Group,
-    SuiteError,
-    Tolerance,
     load_suite,
-    tolerance_for,
 )
 from harness.report import nightly_page
 from harness.report.nightly_page import EXIT_MOVED
@@ -46,15 +46,6 @@ from harness.sim.paths import CHECKOUT
 
 DEFAULT_HISTORY = Path("results") / "history.sqlite"
 DEFAULT_OUT = Path("results") / "nightly"
-
-
-@dataclass(frozen=True)
-class _Baseline:
-    """The baseline a nightly is held to: its figures, their tolerances, and the provenance of the run it was."""
-
-    figures: pd.DataFrame
-    tolerances: list[Tolerance]
-    provenance: dict[str, Any]
 
 
 def _check_update(args: argparse.Namespace) -> None:
@@ -66,39 +57,10 @@ def _check_update(args: argparse.Namespace) -> None:
                          "run it in a checkout or give --baseline DIR")
 
 
-def _baseline(baseline_dir: Path, groups: Sequence[Group]) -> _Baseline:
-    """The baseline, with a tolerance for every figure a run can give, checked before flying."""
-    figures, tolerances, provenance = load_baseline(baseline_dir)
-    for group in groups:
-        for figure in figure_names():
-            tolerance_for(tolerances, group.name, figure, baseline_dir / "tolerances.toml")
-    return _Baseline(figures, tolerances, provenance)
-
-
-def _result_rows(checks: Sequence[Check], figures: pd.DataFrame, base: _Baseline | None) -> list[ResultRow]:
-    """The history's results: each figure against the baseline, or, for an update, this run's figures."""
-    if base is None:        # an update: this run's figures are the results
-        return [(r.group, r.case, r.figure, r.value, float("nan"), float("nan"), "baseline")
-                for r in figures.itertuples()]
-    return [(c.group, c.case, c.name, c.now, c.baseline, c.tolerance,
-             "ok" if c.ok else ("known" if c.skipped else "failed")) for c in checks if c.kind == "baseline"]
-
-
 def _updates(baseline_dir: Path, figures: pd.DataFrame) -> list[UpdateRow]:
-    """The figures an update changes against the old baseline, at the precision the baseline keeps."""
-    try:
-        old = load_baseline(baseline_dir)[0]
-    except SuiteError as exc:     # none yet, or one this nightly cannot read: every figure is new
-        print(f"harness nightly: the old baseline is not compared ({exc})", file=sys.stderr)
-        old = figures.iloc[0:0]
-    merged = figures.merge(old[["group", "case", "figure", "value"]], on=["group", "case", "figure"],
-                           how="outer", suffixes=("", "_old"))
-    updates = []
-    for r in merged.itertuples():
-        # at the precision the baseline keeps (cases.csv: 12 significant digits)
-        new, was = (float(f"{x:.12g}") for x in (r.value, r.value_old))
-        if not (new == was or (new != new and was != was)):
-            updates.append((r.group, r.case, r.figure, r.value_old, r.value))
+    updates, why_not = changed_figures(baseline_dir, figures)
+    if why_not:
+        print(f"harness nightly: the old baseline is not compared ({why_not})", file=sys.stderr)
     return updates
 
 
@@ -134,7 +96,7 @@ def main(args: argparse.Namespace) -> int:
     out = Path(args.out) if args.out else DEFAULT_OUT
     _check_update(args)
     groups = load_suite(suite_path)
-    base = None if args.update_baseline else _baseline(baseline_dir, groups)
+    base = None if args.update_baseline else held_baseline(baseline_dir, groups)
     started = time.perf_counter()
     flown = fly_suite(groups, processes=args.processes, case_timeout_s=args.case_timeout_s,
                       aircraft_root=args.aircraft_root)
@@ -147,7 +109,7 @@ def main(args: argparse.Namespace) -> int:
     exit_code = EXIT_MOVED if failed else 0
     changes = (what_changed(base.provenance if base is not None else {}, prov)
                if any(c.kind == "baseline" for c in failed) else [])
-    results = _result_rows(checks, figures, base)
+    results = history_rows(checks, figures, against_baseline=base is not None)
     updates = _updates(baseline_dir, figures) if args.update_baseline else []
     # the history holds what happened: the run is recorded last, with the exit code the command gives and a
     # baseline update only where the baseline was written (a refused one is kind "baseline-refused")

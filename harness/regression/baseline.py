@@ -9,14 +9,17 @@ import datetime as dt
 import json
 import os
 import shutil
-from collections.abc import Iterable, Mapping
+from collections.abc import Iterable, Mapping, Sequence
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 import pandas as pd
 
 from harness.io import output, provenance
-from harness.regression.suite import Group, SuiteError, Tolerance, load_tolerances
+from harness.io.history import UpdateRow
+from harness.regression.nightly import figure_names
+from harness.regression.suite import Group, SuiteError, Tolerance, load_tolerances, tolerance_for
 from harness.sim.model.aircraft import JSBSIM_ROOT, get_profile
 
 #: the committed baseline
@@ -46,6 +49,44 @@ def load_baseline(folder: str | Path) -> tuple[pd.DataFrame, list[Tolerance], di
         raise SuiteError(f"{prov_path}: malformed: {exc}") from None
     return base, tolerances, before
 
+
+
+@dataclass(frozen=True)
+class Baseline:
+    """The baseline a nightly is held to: its figures, their tolerances, and the provenance of the run it was."""
+
+    figures: pd.DataFrame
+    tolerances: list[Tolerance]
+    provenance: dict[str, Any]
+
+
+def held_baseline(folder: str | Path, groups: Sequence[Group]) -> Baseline:
+    """The baseline in ``folder``, with a tolerance for every figure the suite's runs can give: checked before
+    anything flies (``SuiteError`` naming the tolerance file otherwise)."""
+    figures, tolerances, prov = load_baseline(folder)
+    for group in groups:
+        for figure in figure_names():
+            tolerance_for(tolerances, group.name, figure, Path(folder) / "tolerances.toml")
+    return Baseline(figures, tolerances, prov)
+
+
+def changed_figures(folder: str | Path, figures: pd.DataFrame) -> tuple[list[UpdateRow], str | None]:
+    """The figures an update to ``figures`` changes against the baseline in ``folder``, at the precision the
+    baseline keeps (cases.csv: 12 significant digits), and why the old one was not compared (None where it was:
+    where there is none yet, or one this nightly cannot read, every figure is new)."""
+    try:
+        old = load_baseline(folder)[0]
+        why_not = None
+    except SuiteError as exc:
+        old, why_not = figures.iloc[0:0], str(exc)
+    merged = figures.merge(old[["group", "case", "figure", "value"]], on=["group", "case", "figure"],
+                           how="outer", suffixes=("", "_old"))
+    updates = []
+    for r in merged.itertuples():
+        new, was = (float(f"{x:.12g}") for x in (r.value, r.value_old))
+        if not (new == was or (new != new and was != was)):
+            updates.append((r.group, r.case, r.figure, r.value_old, r.value))
+    return updates, why_not
 
 
 def run_provenance(suite_path: str | Path, groups: Iterable[Group], aircraft_root: str | Path | None) -> dict[str, Any]:

@@ -29,6 +29,7 @@ import numpy as np
 import pandas as pd
 
 from analytic import registry
+from harness.io.history import ResultRow
 from harness.io.reference import poh_c172m_sea_level
 from harness.regression.suite import Band, Group, Tolerance, tolerance_for
 from harness.runner.executor import CASE_TIMEOUT_S
@@ -233,3 +234,13 @@ def what_changed(before: Mapping[str, Any], now: Mapping[str, Any]) -> list[str]
             change = "new" if k not in bh else "removed" if k not in nh else f"{bh[k]} -> {nh[k]}"
             lines.append(f"file {k} changed ({change})")
     return lines
+
+
+def history_rows(checks: Sequence[Check], figures: pd.DataFrame, against_baseline: bool) -> list[ResultRow]:
+    """The history's results of a run: each figure against the baseline, or (``against_baseline`` False, an
+    update) this run's figures, marked "baseline"."""
+    if not against_baseline:
+        return [(r.group, r.case, r.figure, r.value, float("nan"), float("nan"), "baseline")
+                for r in figures.itertuples()]
+    return [(c.group, c.case, c.name, c.now, c.baseline, c.tolerance,
+             "ok" if c.ok else ("known" if c.skipped else "failed")) for c in checks if c.kind == "baseline"]

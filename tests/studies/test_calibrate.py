@@ -37,11 +37,14 @@ C172S = REPO / "aircraft" / "c172s"
 
 def c172m_constants() -> tuple[float, float, float]:
     """c172m's three constants as its files hold them (aircraft/c172m/README.md's calibration)."""
-    k_t = float(re.search(r"<ct_factor>\s*([0-9.]+)\s*</ct_factor>",
-                          (REPO / "engine" / "prop_DTM7553.xml").read_text()).group(1))
+    def number(pattern, text):
+        found = re.search(pattern, text)
+        assert found is not None, pattern
+        return float(found.group(1))
+    k_t = number(r"<ct_factor>\s*([0-9.]+)\s*</ct_factor>", (REPO / "engine" / "prop_DTM7553.xml").read_text())
     model = (REPO / "aircraft" / "c172m" / "c172m.xml").read_text()
-    v_r = float(re.search(r'<property value="([0-9.]+)">\s*ap/pilot/vr-kcas ', model).group(1))
-    q_r = float(re.search(r'<property value="([0-9.]+)">\s*ap/pilot/rotate-rate-degps ', model).group(1))
+    v_r = number(r'<property value="([0-9.]+)">\s*ap/pilot/vr-kcas ', model)
+    q_r = number(r'<property value="([0-9.]+)">\s*ap/pilot/rotate-rate-degps ', model)
     return k_t, v_r, q_r
 
 
