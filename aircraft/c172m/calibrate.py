@@ -56,13 +56,19 @@ def _number(pattern: str, text: str, where: Path) -> float:
     return float(found.group(1))
 
 
-def current() -> tuple[float, float, float]:
+def _start(x: np.ndarray) -> tuple[float, float, float]:
+    """The fit's start, (k_T, v_R [kt CAS], q_R [deg/s]), from the constants as the files hold them."""
+    k_t, v_r, rate = (float(v) for v in x)
+    return k_t, v_r, rate
+
+
+def current() -> np.ndarray:
     """The constants as the model files hold them now: k_T, v_R [kt CAS], q_R [deg/s]."""
     k_t = _number(r"<ct_factor>\s*([0-9.]+)\s*</ct_factor>", PROP.read_text(), PROP)
     model = MODEL.read_text()
     v_r = _number(r'<property value="([0-9.]+)">\s*ap/pilot/vr-kcas ', model, MODEL)
     rate = _number(r'<property value="([0-9.]+)">\s*ap/pilot/rotate-rate-degps ', model, MODEL)
-    return k_t, v_r, rate
+    return np.array([k_t, v_r, rate])
 
 
 def row_fit() -> cal.Fit:
@@ -94,7 +100,7 @@ def main() -> None:
     args = parser.parse_args()
     with tempfile.TemporaryDirectory(prefix="c172m-cal-") as tmp:
         record, _ = calibrate("c172m", ROW_FILE, "c172m_fit", out=tmp, airspeed_calibration="172M",
-                              start=current(), say=print)
+                              start=_start(current()), say=print)
     c = record["constants"]
     x = (c["ct_factor"], c["v_rotate_cas_mps"] / units.KT_MPS, c["rotate_rate_degps"])
     print(", ".join(f"{name} = {value:.4g}" for name, value in zip(NAMES, x, strict=True))
