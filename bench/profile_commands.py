@@ -33,16 +33,17 @@ DOCS = Path(__file__).resolve().parents[1] / "docs" / "benchmarks.md"
 BEGIN, END = "<!-- profile: begin -->", "<!-- profile: end -->"
 #: (area, what a file's path holds), the first that matches: what the parent's time is spent on
 AREAS = [
-    ("waiting for the workers", re.compile(r"\{method 'acquire'|\{method 'poll'|\{built-in method select|"
-                                           r"selectors\.py|\{method 'recv|connection\.py|"
-                                           r"\{built-in method time\.sleep")),
-    ("figures (matplotlib)", re.compile(r"matplotlib|PIL|harness/presentation/figures|presentation/canvas|"
-                                        r"presentation/chart_page")),
+    ("waiting for the workers", re.compile(r"[<{]method 'acquire'|[<{]method 'poll'|[<{]built-in method select|"
+                                           r"selectors\.py|[<{]method 'recv|connection\.py|"
+                                           r"[<{]built-in method time\.sleep")),
+    ("figures (matplotlib)", re.compile(r"matplotlib|PIL|ImagingEncoder|ft2font|harness/presentation/figures|"
+                                        r"presentation/canvas|presentation/chart_page")),
     ("hand methods (analytic/, scipy)", re.compile(r"/analytic/|scipy")),
     ("tables (pandas)", re.compile(r"pandas")),
     ("numpy", re.compile(r"numpy")),
-    ("pickle, JSON, files", re.compile(r"pickle|json|\{built-in method (io|posix)|\{method 'write'|"
-                                       r"\{method 'read'|hashlib|_io\.")),
+    ("pickle, JSON, files", re.compile(r"pickle|json|[<{]built-in method (io|posix)|[<{]method 'write'|"
+                                       r"[<{]method 'read'|hashlib|_io\.|ElementTree")),
+    ("imports", re.compile(r"<frozen importlib|marshal\.loads|[<{]built-in method builtins\.exec")),
 ]
 FLOOR = re.compile(r"/harness/(\w+)/")
 

@@ -11,9 +11,12 @@ import struct
 import zlib
 from typing import Any, Literal
 
+import matplotlib
+import matplotlib.cbook
 import matplotlib.text
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
+from matplotlib.transforms import Bbox
 
 DPI = 110
 #: the pages' text column (1200 px less its padding): a wider figure is shown scaled down to it [px]
@@ -66,10 +69,28 @@ def png_text_size(png: bytes) -> tuple[int, float, float]:
     return width, smallest, shown_px * 0.75
 
 
+def _tight_bbox(fig: Figure) -> Bbox | Literal["tight"]:
+    """What ``bbox_inches="tight"`` cuts the figure to, measured without drawing it where it can be.
+
+    For "tight", savefig draws the figure once without rendering to place its artists and again to render it.
+    A figure without a layout engine (laid out by ``tight_layout`` when it was made) has its artists placed
+    already, so its extent is measured on a renderer at ``DPI`` alone and handed to savefig, which then draws
+    once; with a layout engine savefig's first draw is the layout, and "tight" is kept.
+    """
+    if fig.get_layout_engine() is not None:
+        return "tight"
+    canvas = fig.canvas
+    assert isinstance(canvas, FigureCanvasAgg), "a figure of subplots(), on its own Agg canvas"
+    with matplotlib.cbook._setattr_cm(fig, dpi=DPI):
+        extent = fig.get_tightbbox(canvas.get_renderer())
+    pad = matplotlib.rcParams["savefig.pad_inches"]
+    return extent.padded(pad, pad)
+
+
 def png(fig: Figure) -> bytes:
     """The figure as the pages show it: PNG at ``DPI``, cut to what it draws, its smallest text size noted."""
     buf = io.BytesIO()
     # no Software tag: the report must not carry any URL, not even inside an image
-    fig.savefig(buf, format="png", dpi=DPI, bbox_inches="tight", metadata={"Software": None})
+    fig.savefig(buf, format="png", dpi=DPI, bbox_inches=_tight_bbox(fig), metadata={"Software": None})
     smallest = _smallest_text_pt(fig)          # after the drawing: the tick labels exist now
     return _with_text_chunk(buf.getvalue(), TEXT_KEY, f"{smallest:.2f}")

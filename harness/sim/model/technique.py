@@ -28,22 +28,32 @@ def _calibration() -> pd.DataFrame:
     return pd.read_csv(FOLDER / "airspeed_calibration.csv")
 
 
+@lru_cache(maxsize=None)
+def _table(manual: str, flaps_deg: float) -> tuple[np.ndarray, np.ndarray]:
+    """One manual's calibration at one flap setting: (KIAS, KCAS), by KIAS; read once (a chart asks per cell)."""
+    df = _calibration()
+    rows = df[(df["manual"] == manual) & (df["flaps_deg"] == flaps_deg)].sort_values("kias")
+    if rows.empty:
+        raise ValueError(f"airspeed calibration: the {manual} manual's table for flaps {flaps_deg:g} deg "
+                         "is not in reference/airspeed_calibration.csv")
+    kias, kcas = rows["kias"].to_numpy(float), rows["kcas"].to_numpy(float)
+    kias.setflags(write=False)      # shared by every caller: read-only
+    kcas.setflags(write=False)
+    return kias, kcas
+
+
 def kias_to_kcas(kias: ArrayLike, manual: str = "172M", flaps_deg: float = 0.0) -> float | np.ndarray:
     """A manual's airspeed calibration (normal static source), linear between its rows [kt].
 
     Raises a ValueError naming the speed where it lies outside the rows the manual prints.
     """
-    df = _calibration()
-    rows = df[(df["manual"] == manual) & (df["flaps_deg"] == float(flaps_deg))].sort_values("kias")
-    if rows.empty:
-        raise ValueError(f"airspeed calibration: the {manual} manual's table for flaps {flaps_deg:g} deg "
-                         "is not in reference/airspeed_calibration.csv")
+    table_kias, table_kcas = _table(manual, float(flaps_deg))
     kias = np.asarray(kias, dtype=float)
-    lo, hi = rows["kias"].iloc[0], rows["kias"].iloc[-1]
+    lo, hi = table_kias[0], table_kias[-1]
     if np.any((kias < lo) | (kias > hi)):
         raise ValueError(f"airspeed calibration: {kias} KIAS lies outside the {manual} manual's rows, "
                          f"flaps {flaps_deg:g} deg ({lo:g}-{hi:g} KIAS)")
-    out = np.interp(kias, rows["kias"].to_numpy(float), rows["kcas"].to_numpy(float))
+    out = np.interp(kias, table_kias, table_kcas)
     return float(out) if out.ndim == 0 else out
 
 
