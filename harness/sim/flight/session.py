@@ -123,6 +123,9 @@ class Session:
         self.host_properties: dict[str, HostProperty] = {}
         #: control -> the host properties whose component computes it (the script sets them too)
         self._carried: dict[str, list[str]] = {}
+        #: the take-off script last written into the sandbox, what it was written for, and its <set> names: a
+        #: case loads a fresh FDM, but the script only changes with the climb's limit or the carried controls
+        self._written: tuple[tuple[Any, ...], Path, list[str]] | None = None
         #: what JSBSim prints on its console goes here, and with each run's result (``RunResult.jsbsim_log``)
         self._log = self.sandbox / "jsbsim.log"
         self._loaded_once = False
@@ -232,6 +235,8 @@ class Session:
 
     def _controls(self, script: Path) -> list[str]:
         """The properties the harness sets on the model: its take-off script's ``<set>`` names."""
+        if self._written is not None and self._written[1] == script:
+            return self._written[2]
         return set_names(script)
 
     def _script_file(self) -> Path:
@@ -251,9 +256,16 @@ class Session:
 
     def _script_to_load(self, fdm: jsbsim.FGFDMExec) -> tuple[Path, str]:
         """The script file to load and its IC file ("": the script's own)."""
-        script = takeoff_script(self.script, self.profile.name, self.profile.initialize, self.xml.engines,
-                                self.climb_limit_s, self.sandbox, self._carried)
-        return script, "" if self.profile.initialize else str(runway_ic_path(self.root))
+        return self._takeoff_script(), "" if self.profile.initialize else str(runway_ic_path(self.root))
+
+    def _takeoff_script(self) -> Path:
+        """The sandbox's take-off script, written again only where what it is written for changed."""
+        written_for = (self.climb_limit_s, tuple((k, tuple(v)) for k, v in sorted(self._carried.items())))
+        if self._written is None or self._written[0] != written_for or not self._written[1].is_file():
+            script = takeoff_script(self.script, self.profile.name, self.profile.initialize, self.xml.engines,
+                                    self.climb_limit_s, self.sandbox, self._carried)
+            self._written = (written_for, script, set_names(script))
+        return self._written[1]
 
     def _loaded(self, fdm: jsbsim.FGFDMExec) -> None:
         fdm.disable_output()   # a run writes only what the harness writes (stock <output> removed above)
