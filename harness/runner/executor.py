@@ -371,6 +371,9 @@ class LocalExecutor:
         worker replaced). False where no worker is left to fly the rest (each of them then says why)."""
         received = self._received(w, ready)
         if received is not None:
+            # the worker's next case first: what the parent does with this one (a what-if reconciles a chunk)
+            # then overlaps with the worker's flying instead of keeping it idle
+            self._hand_out(feed)
             done(received)
             return True
         lost = self._lost(w, ready)
