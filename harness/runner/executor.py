@@ -372,9 +372,15 @@ class LocalExecutor:
         received = self._received(w, ready)
         if received is not None:
             # the worker's next case first: what the parent does with this one (a what-if reconciles a chunk)
-            # then overlaps with the worker's flying instead of keeping it idle
+            # then overlaps with the worker's flying instead of keeping it idle; a case's time-out counts from
+            # when done() returned, so that the parent's own work is never charged to it
+            handed = time.monotonic()
             self._hand_out(feed)
             done(received)
+            now = time.monotonic()
+            for other in self.workers:
+                if other.task is not None and other.task[1] >= handed:
+                    other.task = (other.task[0], now)
             return True
         lost = self._lost(w, ready)
         if lost is None:
