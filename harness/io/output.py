@@ -120,9 +120,12 @@ def csv_text(df: pd.DataFrame, float_format: str = CSV_FLOAT_FORMAT, header: boo
     names = io.StringIO()
     if header:
         csv.writer(names, lineterminator="\n").writerow(df.columns)
-    body = "".join(row % values for values in df.itertuples(index=False, name=None))
-    # pandas writes a missing value as nothing (its na_rep); % writes "nan", only ever as a whole field
-    return names.getvalue() + _NAN_FIELD.sub("", body)
+    # the columns as Python lists, zipped into rows: faster than itertuples, the same values
+    body = "".join(map(row.__mod__, zip(*(df[name].tolist() for name in df.columns), strict=True)))
+    # pandas writes a missing value as nothing (its na_rep); % writes "nan", only ever as a whole field; a frame
+    # without one (most time histories) skips the search through its text
+    has_nan = bool(df.isna().to_numpy().any())
+    return names.getvalue() + (_NAN_FIELD.sub("", body) if has_nan else body)
 
 
 _NAN_FIELD = re.compile(r"(?<![^,\n])nan(?![^,\n])")
