@@ -23,7 +23,6 @@ from typing import TYPE_CHECKING, Any, NamedTuple, NoReturn, SupportsFloat, Supp
 
 import numpy as np
 from numpy.typing import ArrayLike
-from scipy.integrate import quad, solve_ivp
 
 from analytic import aero
 from analytic._types import FloatArray, FloatOrArray
@@ -311,6 +310,9 @@ def integrate_to_speed(acceleration: Callable[[float], FloatOrArray], v_ground_e
     lift_off.terminal = True      # type: ignore[attr-defined]  # the event attributes solve_ivp reads
     lift_off.direction = 1.0      # type: ignore[attr-defined]
 
+    # imported here: scipy.integrate costs 0.45 s a process, and most processes that import the hand methods
+    # (every JSBSim worker, a command that only flies) never integrate one
+    from scipy.integrate import solve_ivp
     sol = solve_ivp(rhs, (0.0, T_MAX_S), [0.0, 0.0], method=method, rtol=rtol, atol=atol,
                     events=lift_off, dense_output=dense)
     if sol.status != 1 or len(sol.t_events[0]) == 0:
@@ -416,6 +418,7 @@ def eq4_quadrature(case: Takeoff) -> GroundRoll:
     Uses the full force model of the case (the same as ``ode``), but a different
     numerical route, so the two check each other.
     """
+    from scipy.integrate import quad  # loaded where it is used, as solve_ivp is
     check_reaches_lift_off(case, "eq4_quadrature")
     s = np.empty(case.shape)
     t = np.empty(case.shape)
