@@ -16,7 +16,7 @@ pilot's rotation speed sampled), without the cache, on 2 local worker processes,
   of its runs, drawn at random, through ``Session.run``'s set-up with ``fdm.run()`` alone, just
   after it, on both cores at once as the run used them), scaled by the drift the default
   take-off saw between the run and then;
-- the parent's peak resident memory (goal under 1 GB, the what-if issue's bound).
+- the parent's peak resident memory (goal under 1 GB, the what-if's memory requirement).
 
 ``--dask`` adds the largest size on a 2-worker local Dask cluster (at least 0.9 of
 local). Printed, not asserted: this machine is shared and noisy. ``--record``: the throughputs, the cost ratio,

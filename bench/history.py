@@ -2,7 +2,7 @@
 
 ``bench/history.csv`` holds a row per figure measured: ``date`` (UTC) and ``commit`` (the checkout the bench
 started at, ``+changes`` where files differed from it, as ``git describe --dirty`` says), ``bench``,
-``measure`` (what the figure is), ``value`` and ``unit``, ``goal`` (the issue's, where one was set) and
+``measure`` (what the figure is), ``value`` and ``unit``, ``goal`` (the requirement's, where one was set) and
 ``source`` (the command that recorded it). The docs' benchmarks page renders it (``docs/hooks.py``); nothing
 is typed into a page. A bench run without ``--record`` changes nothing: this machine is shared and its speed
 drifts, so a measurement is kept only when asked for.

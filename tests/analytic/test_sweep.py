@@ -3,8 +3,7 @@
 Sources: the scalar methods themselves (``analytic.methods.ode``, scipy's RK23, and
 ``ode_reference``, DOP853 at rtol 1e-11), numpy's ``interp`` for each table, and
 the scalar methods on ``harness.reconcile.cases``' cases for what a grid row must say about a
-flown case. The issue asks
-the vectorised ODE to give the scalar answers to 1e-6.
+flown case. The bounds: docs/accuracy.md (the vectorised RK23 to 1e-9, the reference ODE to 1e-6).
 """
 from dataclasses import replace
 

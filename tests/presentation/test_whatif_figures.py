@@ -1,6 +1,6 @@
 """A what-if grid of any size draws figures a person reads.
 
-The four-axis grid of the issue (mass 900:1040:35, OAT 0:40:10, concrete and grass, headwind 0/3/6: 150
+A four-axis grid (mass 900:1040:35, OAT 0:40:10, concrete and grass, headwind 0/3/6: 150
 cases) drew six panels under a 30-entry legend that covered them, with 10 colours over 30 lines, and a
 2000-case grid warned "Tight layout not applied". The frames here are what ``run_cases`` returns, with
 distances from Eq. (5)'s proportionality s ~ m^2 / (rho (T - D)) (section 8): the figures' layout, not

@@ -3,7 +3,8 @@
 The script is the project's own, written for this test (``tests/data/own_takeoff_c172x.xml``: the
 jsbsim package's c172x, its own initial condition, engine start, brakes, pitch and heading holds
 and an output file). Sources: the run checks, the code-to-code bound (docs/accuracy.md), and the
-issue's rules (keys the script decides are refused by name; nothing written outside --out).
+rules of --script (docs/commands/run.md, "Your own take-off script": keys the script decides are refused by
+name; nothing written outside --out).
 """
 import shutil
 from pathlib import Path
