@@ -232,6 +232,13 @@ def test_the_list_rule_catches_a_typed_list(tmp_path):
     assert list(_method_lists(bad, ("eq15", "eq5", "eq23", "euler", "ode23", "ode"))) == ["bad.py:1", "bad.py:2"]
 
 
+def _tracked(*patterns):
+    """The project's files git tracks (those matching ``patterns``), relative to the root."""
+    import subprocess
+    return subprocess.run(["git", "ls-files", *patterns], cwd=HARNESS.parent, capture_output=True, text=True,
+                          check=True).stdout.split()
+
+
 def _with_next(text):
     lines = text.splitlines()
     return list(zip(lines, [*lines[1:], ""], strict=True))
@@ -241,9 +248,8 @@ def test_no_file_of_the_project_names_an_issue_number():
     # a reader of the repository has no tracker to follow a ticket number to: a bound cites the page, manual or bench
     # it rests on (docs/accuracy.md); the history is the changelog's
     import re
-    import subprocess
     root = HARNESS.parent
-    files = subprocess.run(["git", "ls-files"], cwd=root, capture_output=True, text=True, check=True).stdout.split()
+    files = _tracked()
     pattern = re.compile(r"(\b|_)issues?[ _]#?\d", re.IGNORECASE)     # "issue", then a number: spaced, "#" or in a name
     # line by line, and each line with the next (a reference wrapped across two)
     named = [f"{name}:{n}" for name in files if name != "CHANGELOG.md" and (root / name).is_file()
@@ -297,9 +303,7 @@ def test_no_two_modules_open_with_the_same_docstring():
 
 def test_no_python_file_is_over_500_lines():
     # past that a module holds more than one thing: it is split by what it holds
-    import subprocess
     root = HARNESS.parent
-    files = subprocess.run(["git", "ls-files", "*.py"], cwd=root, capture_output=True, text=True, check=True)
-    long = {name: n for name in files.stdout.split() if (root / name).is_file()
+    long = {name: n for name in _tracked("*.py") if (root / name).is_file()
             and (n := len((root / name).read_text().splitlines())) > 500}
     assert long == {}

@@ -12,7 +12,6 @@ import zlib
 from typing import Any, Literal
 
 import matplotlib
-import matplotlib.cbook
 import matplotlib.text
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
@@ -81,8 +80,11 @@ def _tight_bbox(fig: Figure) -> Bbox | Literal["tight"]:
         return "tight"
     canvas = fig.canvas
     assert isinstance(canvas, FigureCanvasAgg), "a figure of subplots(), on its own Agg canvas"
-    with matplotlib.cbook._setattr_cm(fig, dpi=DPI):
+    dpi, fig.dpi = fig.dpi, DPI           # measured at the DPI it is saved at, as savefig measures it
+    try:
         extent = fig.get_tightbbox(canvas.get_renderer())
+    finally:
+        fig.dpi = dpi
     pad = matplotlib.rcParams["savefig.pad_inches"]
     return extent.padded(pad, pad)
 

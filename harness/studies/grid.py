@@ -58,14 +58,14 @@ def parse_spec_si(key: str, spec: AxisSpec, where: str,
         if not len(spec):
             raise ValueError(f"{where}: no values")
         if key == "surface":
-            return _checked_surfaces([str(v) for v in spec], where)
+            return _surfaces([str(v) for v in spec], where)
         given = _numbers(spec, where)
     else:
         spec = spec.strip()
         if not spec:
             raise ValueError(f"{where}: no values (give v1,v2,... or start:stop:step)")
         if key == "surface":
-            return _surfaces(spec, where)
+            return _surfaces([v.strip() for v in spec.split(",")], where)
         given = _range_values(spec, where) if ":" in spec else _listed_values(spec, where)
     twice = sorted({v for v in given if given.count(v) > 1})
     if twice:
@@ -75,13 +75,8 @@ def parse_spec_si(key: str, spec: AxisSpec, where: str,
     return values
 
 
-def _surfaces(spec: str, where: str) -> list[str]:
+def _surfaces(values: list[str], where: str) -> list[str]:
     """The surfaces of a ``surface`` axis, each known and given once (ValueError otherwise)."""
-    return _checked_surfaces([v.strip() for v in spec.split(",")], where)
-
-
-def _checked_surfaces(values: list[str], where: str) -> list[str]:
-    """``values``, each a known surface given once (ValueError otherwise)."""
     unknown = [v for v in values if v not in SURFACES]
     if unknown:
         raise ValueError(f"{where}: unknown surface(s) {', '.join(unknown)}; known: {', '.join(SURFACES)}")
@@ -121,9 +116,11 @@ def _listed_values(spec: str, where: str) -> list[float]:
 
 def _numbers(values: Sequence[object], where: str) -> list[float]:
     """Values given as values, each a finite number (ValueError otherwise; a bool is no number)."""
-    if any(isinstance(v, (bool, str)) or not isinstance(v, (int, float, np.integer, np.floating)) for v in values):
-        raise ValueError(f"{where}: values must be numbers, got {list(values)!r}")
-    numbers = [float(v) for v in values if isinstance(v, (int, float, np.integer, np.floating))]
+    numbers = []
+    for v in values:
+        if isinstance(v, bool) or not isinstance(v, (int, float, np.integer, np.floating)):
+            raise ValueError(f"{where}: values must be numbers, got {list(values)!r}")
+        numbers.append(float(v))
     if not np.isfinite(numbers).all():
         raise ValueError(f"{where}: values must be finite, got {list(values)!r}")
     return numbers

@@ -128,10 +128,17 @@ def parse_samples(items: Iterable[str]) -> dict[str, Dist]:
     return parse_keyed(items, "--sample", "KEY=DIST", parse_dist)
 
 
+def check_sampler(sampler: str) -> None:
+    """ValueError naming ``--sampler`` where ``sampler`` is none of ``SAMPLERS``."""
+    if sampler not in SAMPLERS:
+        raise ValueError(f"--sampler: {sampler!r}; choose one of {', '.join(SAMPLERS)}")
+
+
 def unit_samples(d: int, n: int, seed: int, sampler: str = "lhs") -> NDArray[np.float64]:
     """n points in [0, 1)^d: the sampler's design, reproducible from the seed."""
     if n < 1:
         raise ValueError(f"--samples: must be >= 1, got {n}")
+    check_sampler(sampler)
     if sampler == "lhs":
         return qmc.LatinHypercube(d=d, rng=np.random.default_rng(seed)).random(n)
     if sampler == "random":
@@ -141,7 +148,7 @@ def unit_samples(d: int, n: int, seed: int, sampler: str = "lhs") -> NDArray[np.
         problem = {"num_vars": d, "names": [f"x{i}" for i in range(d)], "bounds": [[0.0, 1.0]] * d}
         u = sobol.sample(problem, n, calc_second_order=False, seed=seed)
         return np.clip(u, 0.0, np.nextafter(1.0, 0.0))
-    raise ValueError(f"--sampler: {sampler!r}; choose one of {', '.join(SAMPLERS)}")
+    raise RuntimeError(f"--sampler {sampler!r}: in SAMPLERS but drawn by no branch here")
 
 
 def draw(dists: Mapping[str, Dist], n: int, seed: int = 0, sampler: str = "lhs") -> dict[str, NDArray[Any]]:

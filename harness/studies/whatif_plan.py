@@ -9,6 +9,7 @@ that is hours of flying.
 """
 from __future__ import annotations
 
+import functools
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
@@ -17,7 +18,7 @@ import numpy as np
 import pandas as pd
 
 from harness.studies.grid import GridCase, check_size, grid_cases
-from harness.studies.sampling import SAMPLERS, Dist, check_ranges, draw, sample_cases
+from harness.studies.sampling import Dist, check_ranges, check_sampler, draw, sample_cases
 
 #: the keys whose range is the aircraft's own (its masses, the wind within its rotation speed, the rotation
 #: speed): checked against ``harness.studies.whatif.aircraft_limits``, asked of the model once
@@ -62,7 +63,7 @@ def plan_whatif(axes: Mapping[str, list[float] | list[str]], fixed: Mapping[str,
     """
     if not axes and not dists:
         raise ValueError("--grid or --sample: give at least one axis or one sampled key")
-    bounds = _BoundsOnce(limits)
+    bounds = functools.cache(limits)      # asked of the model once, where first needed
     _check_bounded(axes, fixed, bounds)
     if not dists:
         return WhatIfPlan(dict(axes), grid_cases(axes, fixed), list(axes))
@@ -73,20 +74,8 @@ def plan_whatif(axes: Mapping[str, list[float] | list[str]], fixed: Mapping[str,
     return WhatIfPlan(dict(axes), sample_cases(dists, drawn, cells), [*axes, "sample", *dists], dict(dists), n)
 
 
-class _BoundsOnce:
-    """The aircraft's bounds, asked of ``limits`` the first time they are needed and kept."""
-
-    def __init__(self, limits: Callable[[], Limits]) -> None:
-        self._limits = limits
-        self._got: Limits | None = None
-
-    def __call__(self) -> Limits:
-        if self._got is None:
-            self._got = self._limits()
-        return self._got
-
-
-def _check_bounded(axes: Mapping[str, Sequence[Any]], fixed: Mapping[str, Any], bounds: _BoundsOnce) -> None:
+def _check_bounded(axes: Mapping[str, Sequence[Any]], fixed: Mapping[str, Any],
+                   bounds: Callable[[], Limits]) -> None:
     """A mass, a wind or a rotation speed the aircraft cannot fly: refused before anything flies, as a sample's
     is, rather than flown and failed case by case."""
     if not BOUNDED_KEYS & (set(axes) | set(fixed)):
@@ -111,8 +100,7 @@ def _checked_samples(samples: int | None, dists: Mapping[str, Dist], axes: Mappi
         raise ValueError("--sample mu: mu and surface both given (sampled, on the grid or set); give one")
     if isinstance(samples, bool) or not isinstance(samples, int) or samples < 1:
         raise ValueError(f"--samples: a whole number of at least 1, got {samples!r}")
-    if sampler not in SAMPLERS:
-        raise ValueError(f"--sampler: {sampler!r}; choose one of {', '.join(SAMPLERS)}")
+    check_sampler(sampler)
     # before anything is drawn: a million samples are hours of flying and a gigabyte of cases
     drawn_n = samples * (len(dists) + 2 if sampler == "saltelli" else 1)
     cells = int(np.prod([len(v) for v in axes.values()])) if axes else 1

@@ -174,16 +174,8 @@ def test_a_baseline_value_moved_by_5_percent_exits_1_and_names_that_case(small, 
 
 @pytest.mark.jsbsim
 def test_a_changed_aircraft_file_exits_1_and_names_exactly_the_figures_that_moved(small, tmp_path):
-    import shutil
-
-    from harness.sim.model.aircraft import JSBSIM_ROOT
-    copy = tmp_path / "aircraft"
-    shutil.copytree(JSBSIM_ROOT / "aircraft", copy)
-    xml = copy / "c172m" / "c172m.xml"
-    text = xml.read_text()
-    assert '<property value="0.031">   aero/polar/cd0' in text
-    xml.write_text(text.replace('<property value="0.031">   aero/polar/cd0',
-                                '<property value="0.045">   aero/polar/cd0'))
+    from aircraft_copy import with_c172m_cd0
+    copy = with_c172m_cd0(tmp_path / "aircraft", 0.045)
     got = nightly(small, "--aircraft-root", str(copy), "--junit", str(tmp_path / "j.xml"),
                   "--out", str(tmp_path / "out"))
     assert got.returncode == 1

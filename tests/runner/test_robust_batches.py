@@ -15,6 +15,7 @@ import time
 from pathlib import Path
 
 import pytest
+from aircraft_copy import with_c172m_cd0
 
 from harness.runner.batch import run_batch
 from harness.runner.executor import HANG_HOOK, LocalExecutor, ModelLoadError
@@ -207,13 +208,7 @@ def test_a_malformed_script_ends_the_command_at_once(tmp_path):
 
 def test_aircraft_root_flies_a_users_modified_copy(tmp_path):
     # a user's own copy of the aircraft folders with c172m's C_D0 raised: the same checks, a longer roll
-    aircraft = tmp_path / "aircraft"
-    shutil.copytree(REPO_ROOT / "aircraft", aircraft)
-    xml = aircraft / "c172m" / "c172m.xml"
-    text = xml.read_text()
-    assert '<property value="0.031">   aero/polar/cd0 </property>' in text
-    xml.write_text(text.replace('<property value="0.031">   aero/polar/cd0 </property>',
-                                '<property value="0.062">   aero/polar/cd0 </property>'))
+    aircraft = with_c172m_cd0(tmp_path / "aircraft", 0.062)
     import json
     for name, extra in (("stock", []), ("mine", ["--aircraft-root", str(aircraft)])):
         got = subprocess.run([*CLI, "run", "--aircraft", "c172m", "--out", str(tmp_path / name), *extra],
