@@ -105,37 +105,60 @@ def built(small_report, own_method):
 
 
 @pytest.fixture(scope="module")
-def one_worker(tmp_path_factory):
-    """Every flight of the small report flown again on one worker, none read from a cache, and kept in a cache of
-    their own; then the report built from those kept flights alone (that cache holds no report) and written.
+def kept_flights_report(tmp_path_factory, report_cache, small_report):
+    """The small report built again from its kept flights alone: the flights ``small_report`` kept, copied into a
+    cache of their own that holds no report, so that every table, case and figure is computed again from them.
 
-    The two tests that compare it with ``built`` share it, as one report answers both: one flown on one worker, and
-    one computed again from nothing but kept flights. A report for each would build the whole report a third time.
+    Returns (the report, the folder it was written to).
+    """
+    import shutil
 
-    Returns (the one worker's flight plan, the report, the folder it was written to).
+    from small_report import CASES
+
+    from harness.report.build import build_report
+    from harness.report.render import write_report
+    folder = tmp_path_factory.mktemp("kept-flights-cache")
+    shutil.copytree(report_cache / "flights", folder / "flights")
+    rep = build_report(CASES, processes=1, use_cache=True, cache_folder=folder)
+    out = tmp_path_factory.mktemp("kept-flights-report")
+    write_report(rep, out)
+    return rep, out
+
+
+#: every how-many-th of the small report's flights ``one_worker`` flies again: a fifth of them, each after another
+#: predecessor than on two workers, every aircraft and section among them (``test_report.py`` checks that)
+ONE_WORKER_STRIDE = 5
+
+
+@pytest.fixture(scope="module")
+def one_worker(tmp_path_factory, small_report):
+    """A fifth of the small report's flights (every ``ONE_WORKER_STRIDE``-th, in the order its sections read them)
+    flown again on one worker, none read from a cache, and kept in a cache of their own.
+
+    All of them again on one worker took a sixth of the suite's time; a flight is flown on a freshly loaded FDM
+    whichever case it follows (``tests/sim/test_bit_identical.py``), so a fifth, each after a predecessor it did
+    not follow on two workers, shows the same as all of them would.
+
+    Returns (the flights flown, those queued included, the one worker's flight plan, the folder of its cache).
     """
     from collections import deque
 
     from small_report import CASES
 
     from harness.report import aircraft_classes
-    from harness.report.build import build_report
     from harness.report.build import flights as report_flights
-    from harness.report.render import write_report
     from harness.runner.flightcache import FlightCache
     from harness.runner.flightplan import FlightPlan
     folder = tmp_path_factory.mktemp("one-worker-cache")
-    planned = report_flights(CASES, True, aircraft_classes.CLASS_AIRCRAFT, None)      # build_report's defaults
+    planned = report_flights(CASES, True, aircraft_classes.CLASS_AIRCRAFT, None)[::ONE_WORKER_STRIDE]
     with FlightPlan(planned, processes=1, flight_cache=FlightCache(folder / "flights")) as plan:
         # read as the report's sections read them: each flight, and those its outcome queues (a class aircraft's
-        # take-offs at the mass its description gives)
-        todo = deque(planned)
+        # take-off at the mass its description gives)
+        todo, fetched = deque(planned), []
         while todo:
             flight = todo.popleft()
             [outcome] = plan.fetch(flight.spec, flight.case_fn, [flight.payload])
+            fetched.append(flight)
             if flight.then is not None:
                 todo.extend(flight.then(outcome))
-    rep = build_report(CASES, processes=1, use_cache=True, cache_folder=folder)
-    out = tmp_path_factory.mktemp("one-worker-report")
-    write_report(rep, out)
-    return plan, rep, out
+    return fetched, plan, folder

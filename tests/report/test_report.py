@@ -21,6 +21,7 @@ from harness.report.build import build_report
 from harness.report.build import flights as report_flights
 from harness.report.render import write_report
 from harness.runner.flightcache import FlightCache
+from harness.sim.flight.leaning import LEAN_ABOVE_M
 from harness.sim.flight.session import Session
 
 pytestmark = [pytest.mark.jsbsim, pytest.mark.usefixtures("own_method")]
@@ -110,14 +111,11 @@ def test_a_second_report_on_an_unchanged_tree_flies_nothing_and_says_the_same(bu
     assert _numbers(tmp_path) == _numbers(out)
 
 
-def test_a_report_rebuilt_from_its_kept_flights_gives_the_same_files(built, one_worker):
+def test_a_report_rebuilt_from_its_kept_flights_gives_the_same_files(built, kept_flights_report):
     # the flights alone read back (no whole report's entry among them): every table, case and figure is
-    # computed again from them, and agrees with the report that flew them to the byte. They are the flights
-    # of ``one_worker``, flown again on one worker: the same bytes as ``built``'s own (the test of one and two
-    # workers below), so that one build of the report from kept flights serves both tests
+    # computed again from them, and agrees with the report that flew them to the byte
     rep, out = built
-    plan, again, again_out = one_worker
-    assert plan.flight_cache.read == 0 and plan.flown == rep.flown         # kept by a flight plan that flew them all
+    again, again_out = kept_flights_report
     assert (again.flown, again.read, again.from_cache) == ({}, sum(rep.flown.values()), False)
     assert _numbers(again_out) == _numbers(out)
     for png in (out / "figures").glob("*.png"):
@@ -331,16 +329,30 @@ def test_the_sections_tables_are_keyed_by_machine_names_and_printed_under_their_
     assert "| method | document [m] | this project, m-file model (a) [m] |" in md
 
 
-def test_a_report_flown_on_one_worker_is_the_same_bytes_as_on_two(built, one_worker):
-    """Every flight of the report flown again on one worker, none read from a cache: cases.csv and report.md (but
-    for the lines that say when and how it was made) to the byte, as the report on two workers that filled the
-    cache (each case is flown on a freshly loaded FDM, whichever worker flies it after whichever case).
-    ``one_worker`` flew them on a flight plan of one worker and built the report from what it flew alone."""
-    rep, out = built
-    plan, alone, alone_out = one_worker
-    assert plan.processes == 1 and plan.flight_cache.read == 0 and plan.flown == rep.flown
-    assert alone.flown == {} and alone.read == sum(plan.flown.values())        # nothing but what the one worker flew
-    assert _numbers(alone_out) == _numbers(out)
+def _kind(flight):
+    return f"{flight.case_fn.__module__}.{flight.case_fn.__qualname__}"
+
+
+def test_a_report_flown_on_one_worker_is_the_same_bytes_as_on_two(built, report_cache, one_worker):
+    """Flights of the report flown again on one worker, none read from a cache, each after another case than on the
+    two workers that filled the report's cache: each one's kept outcome the same bytes as the two workers' (each case
+    is flown on a freshly loaded FDM, whichever worker flies it after whichever case). The report computed from the
+    kept flights alone is the same bytes as the report (the test above), so one built from these is too."""
+    rep, _ = built
+    planned, plan, folder = one_worker
+    assert plan.processes == 1 and plan.flight_cache.read == 0 and sum(plan.flown.values()) == len(planned)
+    # every aircraft the report flies, and cases of every kind (the class aircraft's descriptions, the matrix's
+    # take-offs, the manual's rows, the climbs, density altitude's leaned cases)
+    assert set(plan.flown) == set(rep.flown)
+    every = report_flights(CASES, True, aircraft_classes.CLASS_AIRCRAFT, None)
+    assert {_kind(f) for f in planned} == {_kind(f) for f in every}
+    # a case above 3000 ft, which the pilot leans on the brakes before the roll
+    assert any(isinstance(p, dict) and p.get("pressure_altitude_m", 0) > LEAN_ABOVE_M
+               for f in planned for p in (f.payload if isinstance(f.payload, tuple) else ()))
+    kept = sorted((folder / "flights").glob("*.pickle"))
+    assert {f"{plan.flight_cache.key(f.spec, f.case_fn, f.payload)}.pickle" for f in planned} == {k.name for k in kept}
+    for one in kept:
+        assert one.read_bytes() == (report_cache / "flights" / one.name).read_bytes(), one.name
 
 
 def test_what_explains_the_differences_is_a_table_a_line_a_step(built):
