@@ -5,6 +5,12 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 
+# Bytecode, kept inside the venv: Python compiles each module it imports, and where the environment says
+# PYTHONDONTWRITEBYTECODE (as some CI images do) it compiled pandas, numpy and matplotlib again in every
+# process the suite starts, 1.6 s each; with the prefix the checkout itself gets no __pycache__
+unexport PYTHONDONTWRITEBYTECODE
+export PYTHONPYCACHEPREFIX := $(CURDIR)/$(VENV)/pycache
+
 # the suite on every core, a test file to a worker (files that share flights together, tests/conftest.py):
 # a module's fixtures (its flights) are built once
 PYTEST := $(BIN)/pytest -q -n auto --dist loadgroup
