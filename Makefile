@@ -45,8 +45,10 @@ browser: $(STAMP)
 report: $(STAMP)
 	$(BIN)/harness report --out results
 
-# the benchmarks, each printing its ratios; BENCH_FLAGS=--record appends their headline figures to
-# bench/history.csv, the history the docs' benchmarks page renders
+# the benchmarks, each printing its ratios (medians of three rounds, each against the bare take-off flown in
+# the same run) and appending its headline figures to bench/history.csv, the history the docs' benchmarks
+# page renders; BENCH_FLAGS= prints them and records nothing
+BENCH_FLAGS ?= --record
 bench: $(STAMP)
 	$(BIN)/python bench/bench_hand_methods.py $(BENCH_FLAGS)
 	$(BIN)/python bench/bench_harness_run.py $(BENCH_FLAGS)

@@ -18,31 +18,16 @@ import sys
 import time
 from pathlib import Path
 
-import jsbsim
-
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from history import record
+from yardstick import bare_loop
 
 from harness.runner.batch import executor_for
-from harness.sim.flight.quiet import quiet_stdout
 from harness.sim.flight.session import Session
-from harness.sim.model.aircraft import JSBSIM_ROOT, script_path
 
 REPEATS = 7
 BATCH = 9          # cases per batch repeat: 8 intervals between returns
 BATCH_REPEATS = 5
-
-
-def bare_loop(n_steps):
-    with quiet_stdout():
-        fdm = jsbsim.FGFDMExec(str(JSBSIM_ROOT))
-        fdm.set_debug_level(0)
-        fdm.load_script(str(script_path()))
-        fdm.run_ic()
-    start = time.perf_counter()
-    for _ in range(n_steps):
-        fdm.run()
-    return time.perf_counter() - start
 
 
 def harness_run(session):

@@ -1,7 +1,7 @@
 """Wall time of ``harness report`` in bare take-offs, and where it goes.
 
 A bare take-off is the bare JSBSim step loop of c172_roll's take-off on scripts/takeoff.xml at
-120 Hz (``bench_harness_run.bare_loop``), measured in this same run just before the report; the
+120 Hz (``yardstick.bare_loop``), measured in this same run just before the report; the
 report is ``harness report`` as ``make report`` runs it (the default matrix and every section, the
 files written), in this process, on the cores given, first on a fresh cache and then again on the
 same cache and an unchanged tree. Printed: each run's wall time, the same in bare take-offs (the
@@ -19,7 +19,8 @@ unit take-off's step cost on one core would put the floor elsewhere. The floor i
 the processes: the report cannot be faster on these
 cores without flying less. The workers' CPU over it is what the harness adds to each flight
 (its step loop, the records, the time history and its way back to the parent); the report's wall
-time over it also holds the parent's hand methods, tables and figures. And the CPU time of the
+time over it also holds the parent's hand methods, tables and figures. The simpler floor, a bare take-off
+a flight over the cores (goal: the first report within 2 times it), is printed beside it. And the CPU time of the
 parent and of the workers: the report flies all its sections in one flight plan
 (``harness.runner.flightplan``) while the parent reconciles and draws, so its wall time is
 bounded below by their sum over the cores. Each section's time is then mostly its wait for its
@@ -41,11 +42,10 @@ sys.path.insert(0, str(Path(__file__).parent))
 
 import numpy as np
 from bare_runs import bare_cpu_s, recording
-from bench_harness_run import bare_loop
 from history import record
+from yardstick import bare_loop
 
 from harness.cli import main as harness
-from harness.commands import report as report_command
 from harness.report import (
     aircraft_classes,
     all_cases,
@@ -54,6 +54,7 @@ from harness.report import (
     document_example,
     flight_manual,
 )
+from harness.report import build as report_build
 from harness.sim.flight.session import Session
 
 PROCESSES = 2
@@ -89,12 +90,12 @@ def measure(n_steps, say):
     os.environ["TAKEOFF_HARNESS_CACHE"] = cache_folder     # a fresh cache: the first report flies everything
     out = tempfile.mkdtemp(prefix="bench_report_out_")
     built = []
-    real_build = report_command.build_report
+    real_build = report_build.build_report
 
     def build_report(**options):
         built.append(real_build(**options))
         return built[-1]
-    report_command.build_report = build_report
+    report_build.build_report = build_report      # as harness.write_report calls it
     try:
         start = time.perf_counter()
         cpu0 = _cpu_s()
@@ -108,7 +109,7 @@ def measure(n_steps, say):
             code_again = harness(["report", "--out", out, "--processes", str(PROCESSES)])
         wall_again = time.perf_counter() - start
     finally:
-        report_command.build_report = real_build
+        report_build.build_report = real_build
         shutil.rmtree(cache_folder, ignore_errors=True)
         shutil.rmtree(out, ignore_errors=True)
     rep, again = built
@@ -136,6 +137,10 @@ def measure(n_steps, say):
         f"{bare / n_steps * 1e6:.1f}); over {PROCESSES} processes {floor:.1f} s = {floor / bare:.0f} bare take-offs "
         "(the floor)")
     say(f"report over its floor               {wall / floor:8.2f}     (<= 1.25)")
+    # the floor in the unit take-off: a bare take-off a flight, over the cores
+    unit_floor = len(records) * bare / PROCESSES
+    say(f"its {len(records)} flights x the bare take-off / {PROCESSES} cores = {unit_floor:.1f} s; the report over "
+        f"that {wall / unit_floor:8.2f}     (<= 2)")
     say(f"the workers' CPU over the bare runs' {workers_cpu / bare_all:8.2f}")
     say(f"CPU: the workers {workers_cpu:.1f} s, the parent {parent_cpu:.1f} s: on {PROCESSES} cores at least "
         f"{(workers_cpu + parent_cpu) / PROCESSES:.1f} s; the report took "
@@ -145,7 +150,8 @@ def measure(n_steps, say):
     for name, seconds in spent.items():
         say(f"  {name:<32}  {seconds:8.1f} s")
     return {"ok": code == 0 and code_again == 0, "first": wall / bare, "second": wall_again / bare,
-            "floor": wall / floor, "cpu_bound": (workers_cpu + parent_cpu) / PROCESSES / floor}
+            "floor": wall / floor, "cpu_bound": (workers_cpu + parent_cpu) / PROCESSES / floor,
+            "unit_floor": wall / unit_floor, "second_s": wall_again}
 
 
 def main(argv=()):
@@ -174,10 +180,13 @@ def main(argv=()):
         for line in printed:
             say(line)
         got.append(json.loads(summary))
-    median = {key: float(np.median([g[key] for g in got])) for key in ("first", "second", "floor", "cpu_bound")}
+    median = {key: float(np.median([g[key] for g in got]))
+              for key in ("first", "second", "floor", "cpu_bound", "unit_floor", "second_s")}
     say(f"-- medians of {repeat}: the first report {median['first']:.0f} bare take-offs (<= 150), the "
         f"second {median['second']:.1f} (<= 30), the first over its floor {median['floor']:.2f} (<= 1.25); the "
         f"parent's and the workers' CPU over the cores alone is {median['cpu_bound']:.2f} floors")
+    say(f"   the first over its flights x the bare take-off / cores {median['unit_floor']:.2f} (<= 2); the second "
+        f"{median['second_s']:.2f} s (<= 1 s)")
     if keep and all(g["ok"] for g in got):
         record("bench_report", [
             (f"first report on a fresh cache, in bare take-offs (median of {repeat})", f"{median['first']:.0f}", "",
@@ -186,7 +195,11 @@ def main(argv=()):
              "", "<= 30"),
             (f"first report over its floor (median of {repeat})", f"{median['floor']:.2f}", "", "<= 1.25"),
             (f"the parent's and the workers' CPU over the {PROCESSES} cores, in floors (median of {repeat})",
-             f"{median['cpu_bound']:.2f}", "", "")])
+             f"{median['cpu_bound']:.2f}", "", ""),
+            (f"first report over its flights x the bare take-off / {PROCESSES} cores (median of {repeat})",
+             f"{median['unit_floor']:.2f}", "", "<= 2"),
+            (f"second report on the same cache, wall time (median of {repeat})", f"{median['second_s']:.2f}", "s",
+             "<= 1 s")])
     return 0
 
 

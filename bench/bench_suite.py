@@ -18,8 +18,8 @@ import time
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from bench_harness_run import bare_loop
 from history import record
+from yardstick import bare_loop
 
 from harness.sim.flight.session import Session
 

@@ -1,47 +1,42 @@
-"""What a what-if grid costs: time per case on 1 and 2 workers, and the parent's memory.
+"""What a what-if grid costs, in bare take-offs measured in the same run.
 
-First, end to end: ``harness whatif`` on a 200-case c172m grid (mass x OAT x surface x
-wind), without the cache, on 1 and on 2 processes; the efficiency t1 / (2 t2) (goal >= 0.85) and
-the serial part it implies, 2 t2 - t1 (start-up, the parent's reconciliation, tables, figures).
+``harness whatif`` on a 200-case c172m grid (mass x OAT x surface x wind), without the cache, end to end
+in this process as a user runs it (start-up, flights, hand methods, tables, figures, files), on 1 and on
+2 processes. The yardstick is the bare take-off (``yardstick``: c172_roll on scripts/takeoff.xml, 6000
+steps, no harness code), flown before each round. Three rounds; printed for each and as their medians:
 
-Prints, in one run: the wall time per case of a c172m grid (fly, lean where needed, compare
-with every hand method in the worker) on 1 and on 2 worker processes, the parallel efficiency
-(t1 / (2 t2), goal >= 0.85 on 2 cores), a cached re-run against its first run
-(goal < 0.1), and the parent's peak resident memory with the
-bytes per case the results cost there, extrapolated to 10 000 cases (goal < 1 GB). Printed, not
-asserted: this machine is shared and noisy. ``--record``: the ratios into the benchmarks' history
-(``bench/history.py``).
+- the wall time a case on one process, in bare take-offs (goal <= 1.0);
+- the two-process efficiency c1 / (2 c2) (goal >= 0.9) and the serial part it implies, 2 c2 - c1.
+
+Then, once, what the grid's own flights cost JSBSim: every run of the one-process what-if recorded
+(``bare_runs``) and flown again bare, their CPU time a case in bare take-offs. A c172m take-off is
+not the yardstick's: it stands on its brakes for the run-up, climbs to 50 ft, and its model steps
+dearer; this is the least a case can cost without flying less. And a cached re-run of a 120-case grid
+against its first run (goal < 0.1).
+
+Printed, not asserted: this machine is shared and noisy. ``--record``: the medians into the
+benchmarks' history (``bench/history.py``).
 """
 import contextlib
 import io
-import resource
 import sys
 import tempfile
 import time
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
+from bare_runs import bare_cpu_s, recording
 from history import record
+from yardstick import ROUNDS, bare_takeoff_s, median
 
 from harness.cli import main as harness
 from harness.studies.whatif import run_grid
 
-N_MASSES = 60   # x 2 surfaces = 120 cases
-
-
-def grid():
-    return {"mass_kg": [900.0 + 3.0 * i for i in range(N_MASSES)], "surface": ["concrete", "grass"]}
-
-
-def timed(processes):
-    start = time.perf_counter()
-    frame = run_grid("c172m", grid(), {}, processes=processes)
-    return time.perf_counter() - start, frame
-
-
-#: a grid of 200 cases end to end, as a user runs it (start-up, tables and figures included)
+#: a grid of 200 cases end to end, as a user runs it
 COMMAND_GRID = ["--grid", "mass_kg=900:1035:15", "--grid", "oat_c=0,10,20,30,40", "--grid", "surface=concrete,grass",
                 "--grid", "headwind_mps=0,5"]
+N_CASES = 200
+N_MASSES = 60   # x 2 surfaces = 120 cases: the cached re-run
 
 
 def command(processes):
@@ -57,40 +52,62 @@ def command(processes):
     return wall
 
 
-def main(argv=()):
+def one_round(k, say):
+    """The bare take-off, the what-if on 1 and 2 processes: (bare [s], c1 [s], c2 [s])."""
+    bare = bare_takeoff_s()
     c1, c2 = command(1), command(2)
-    print(f"harness whatif, 200-case grid  1 process {c1:6.1f} s, 2 processes {c2:6.1f} s")
-    print(f"end-to-end efficiency c1/(2 c2) {c1 / (2 * c2):8.2f}   (goal >= 0.85); "
-          f"serial part (Amdahl) {max(0.0, 2 * c2 - c1):.1f} s")
-    before_kb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
-    t1, frame = timed(1)
-    t2, _ = timed(2)
+    say(f"round {k}: bare take-off {1e3 * bare:6.1f} ms; whatif 1 process {c1:6.1f} s "
+        f"({c1 / N_CASES / bare:.2f} bare a case), 2 processes {c2:6.1f} s (efficiency {c1 / (2 * c2):.2f})")
+    return bare, c1, c2
+
+
+def own_floor(say):
+    """The one-process what-if's flights flown bare: their CPU a case in bare take-offs, and the steps a case."""
+    with recording() as runs:
+        command(1)
+    bare = bare_takeoff_s()
+    cpu = bare_cpu_s(runs, 1)
+    steps = sum(r["n_steps"] for r in runs) / len(runs)
+    say(f"its flights flown bare: {1e3 * cpu / len(runs):.1f} ms a case ({steps:.0f} steps) = "
+        f"{cpu / len(runs) / bare:.2f} bare take-offs (bare {1e3 * bare:.1f} ms)")
+    return cpu / len(runs) / bare, steps
+
+
+def cached_rerun():
+    """A 120-case grid on 2 workers into a fresh cache, then again from it: the second's time over the first's."""
+    grid = {"mass_kg": [900.0 + 3.0 * i for i in range(N_MASSES)], "surface": ["concrete", "grass"]}
     with tempfile.TemporaryDirectory() as folder:
-        start = time.perf_counter()
-        run_grid("c172m", grid(), {}, processes=2, use_cache=True, cache_folder=folder)
-        t_fill = time.perf_counter() - start
-        start = time.perf_counter()
-        run_grid("c172m", grid(), {}, processes=2, use_cache=True, cache_folder=folder)
-        t_hit = time.perf_counter() - start
-    n = frame.attrs["n_cases"]
-    peak_kb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
-    per_case = frame.memory_usage(deep=True).sum() / n
-    print(f"cases                          {n}")
-    print(f"1 worker                       {1e3 * t1 / n:8.1f} ms per case")
-    print(f"2 workers                      {1e3 * t2 / n:8.1f} ms per case")
-    print(f"parallel efficiency t1/(2 t2)  {t1 / (2 * t2):8.2f}   (goal >= 0.85)")
-    print(f"cached re-run / first          {t_hit / t_fill:8.3f}   (goal < 0.1)")
-    print(f"parent peak RSS                {peak_kb / 1024:8.1f} MB (before the grids {before_kb / 1024:.1f} MB)")
-    print(f"results in the parent          {per_case:8.0f} bytes per case -> "
-          f"{per_case * 10_000 / 2**20:.0f} MB for 10 000 cases (goal: peak < 1 GB)")
+        times = []
+        for _ in range(2):
+            start = time.perf_counter()
+            run_grid("c172m", grid, {}, processes=2, use_cache=True, cache_folder=folder)
+            times.append(time.perf_counter() - start)
+    return times[1] / times[0]
+
+
+def main(argv=()):
+    def say(line):
+        print(line, flush=True)
+
+    rounds = [one_round(k + 1, say) for k in range(ROUNDS)]
+    per_case = median(c1 / N_CASES / bare for bare, c1, _ in rounds)
+    efficiency = median(c1 / (2 * c2) for _, c1, c2 in rounds)
+    serial = median(max(0.0, 2 * c2 - c1) for _, c1, c2 in rounds)
+    floor, steps = own_floor(say)
+    hit = cached_rerun()
+    say(f"medians of {ROUNDS}: a case on 1 process {per_case:.2f} bare take-offs (goal <= 1.0), "
+        f"efficiency on 2 {efficiency:.2f} (goal >= 0.9), serial part {serial:.1f} s")
+    say(f"a case over its own flight flown bare: {per_case / floor:.2f}")
+    say(f"cached re-run / first {hit:.3f} (goal < 0.1)")
     if "--record" in argv:
         record("bench_whatif", [
-            ("harness whatif, 200-case c172m grid, no cache, 1 / 2 processes", f"{c1:.1f} / {c2:.1f}", "s", ""),
-            ("the same, end-to-end efficiency c1 / (2 c2)", f"{c1 / (2 * c2):.2f}", "", ">= 0.85"),
-            (f"run_grid alone, {n} cases, per case on 1 / 2 workers", f"{1e3 * t1 / n:.0f} / {1e3 * t2 / n:.0f}", "ms",
-             ""),
-            ("run_grid alone, parallel efficiency t1 / (2 t2)", f"{t1 / (2 * t2):.2f}", "", ">= 0.85"),
-            ("cached re-run over the first", f"{t_hit / t_fill:.3f}", "", "< 0.1")])
+            (f"harness whatif, {N_CASES}-case c172m grid, 1 process: a case in bare take-offs (median of {ROUNDS})",
+             f"{per_case:.2f}", "", "<= 1.0"),
+            (f"the same on 2 processes, efficiency c1 / (2 c2) (median of {ROUNDS})", f"{efficiency:.2f}", "",
+             ">= 0.9"),
+            (f"the grid's own flights flown bare, a case in bare take-offs ({steps:.0f} steps a case)",
+             f"{floor:.2f}", "", ""),
+            ("cached re-run over the first", f"{hit:.3f}", "", "< 0.1")])
     return 0
 
 

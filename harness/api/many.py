@@ -2,6 +2,7 @@
 (``harness.whatif``, ``harness.limit``): a ``WhatIf`` and a ``Limit``."""
 from __future__ import annotations
 
+import os
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -104,10 +105,12 @@ def whatif(grid: Mapping[str, str | Sequence[float] | Sequence[str]] | None = No
     frame.attrs.update(axes=list(plan.axes))
     failed = failed_cases(frame, plan.label_keys)
     if plan.dists is None:
-        return WhatIf(frame, sections.manual_tables(frame, units), sections.method_errors(frame),
-                      sections.whatif_figures(frame, units), failed, [], None, plan.label_keys)
+        # the figures drawn on the cores the flights used, while the tables are made
+        drawing = sections.start_whatif_figures(frame, units, processes or os.cpu_count() or 1)
+        tables, errors = sections.manual_tables(frame, units), sections.method_errors(frame)
+        return WhatIf(frame, tables, errors, sections.whatif_figures(drawing), failed, [], None, plan.label_keys)
     tables, notes, pngs = sections.sampled_sections(frame, plan.dists, list(plan.axes), sampler, plan.samples, seed,
-                                                    units)
+                                                    units, processes or os.cpu_count() or 1)
     return WhatIf(frame, tables, pd.DataFrame(), pngs, failed, notes, dict(plan.dists), plan.label_keys)
 
 

@@ -108,31 +108,72 @@ CSV_FLOAT_FORMAT = "%.12g"
 
 def csv_text(df: pd.DataFrame, float_format: str = CSV_FLOAT_FORMAT, header: bool = True) -> str:
     """``df.to_csv(index=False, float_format=float_format)``, character for character, formatted a row at a
-    time where every column holds numbers: a run's time history (30 columns, a thousand rows or more) then
-    takes a fraction of the time pandas' formatter takes, value by value."""
-    # pandas' own formatter for anything else: a single column (it quotes a missing value, "", so that
-    # its line is not blank), nullable or sparse columns, names that are not plain strings
-    plain = all(isinstance(dtype, np.dtype) and dtype.kind in "fiu" for dtype in df.dtypes)
-    if (len(df.columns) < 2 or not plain or isinstance(df.columns, pd.MultiIndex)
-            or not all(isinstance(name, str) for name in df.columns)):
+    time where every column holds numbers or words as categories: a run's time history (30 columns, a thousand
+    rows or more) and a what-if's rows (a word a row is a category) then take a fraction of the time pandas'
+    formatter takes, value by value."""
+    columns = _csv_columns(df, float_format)
+    if columns is None:
         return df.to_csv(index=False, float_format=float_format, header=header)
-    row = ",".join(float_format if dtype.kind == "f" else "%d" for dtype in df.dtypes) + "\n"
+    row = ",".join(piece for piece, _ in columns) + "\n"
     names = io.StringIO()
     if header:
         csv.writer(names, lineterminator="\n").writerow(df.columns)
     # the columns as Python lists, zipped into rows: faster than itertuples, the same values
-    body = "".join(map(row.__mod__, zip(*(df[name].tolist() for name in df.columns), strict=True)))
-    # pandas writes a missing value as nothing (its na_rep); % writes "nan", only ever as a whole field; a frame
-    # without one (most time histories) skips the search through its text
-    has_nan = bool(df.isna().to_numpy().any())
+    body = "".join(map(row.__mod__, zip(*(values for _, values in columns), strict=True)))
+    # pandas writes a missing number as nothing (its na_rep); % writes "nan", only ever as a whole field; a frame
+    # with no missing number (most time histories) skips the search through its text, and one with words has
+    # its missing numbers written as nothing beforehand (a word may read "nan")
+    has_nan = any(piece != "%s" and values and bool(np.isnan(np.asarray(values, dtype=float)).any())
+                  for piece, values in columns if piece != "%d")
     return names.getvalue() + (_NAN_FIELD.sub("", body) if has_nan else body)
+
+
+def _csv_columns(df: pd.DataFrame, float_format: str) -> list[tuple[str, list[Any]]] | None:
+    """Each column as its piece of the row's format and its values, or None where pandas must write the frame: a
+    single column (it quotes a missing value, "", so that its line is not blank), nullable, sparse or object
+    columns, categories that are not words, names that are not plain strings."""
+    if len(df.columns) < 2 or isinstance(df.columns, pd.MultiIndex) or not all(isinstance(n, str) for n in df.columns):
+        return None
+    words = [isinstance(d, pd.CategoricalDtype) for d in df.dtypes]
+    plain = all(w or (isinstance(d, np.dtype) and d.kind in "fiu") for d, w in zip(df.dtypes, words, strict=True))
+    if not plain:
+        return None
+    out: list[tuple[str, list[Any]]] = []
+    for name, word in zip(df.columns, words, strict=True):
+        column = df[name]
+        if word:
+            cells = _quoted_categories(column.cat)
+            if cells is None:
+                return None
+            out.append(("%s", [cells[k] for k in column.cat.codes.tolist()]))
+        elif column.dtype.kind == "f" and any(words) and column.isna().any():
+            # written as pandas writes them here, since the search for "nan" fields would find words too
+            out.append(("%s", ["" if v != v else float_format % v for v in column.tolist()]))
+        else:
+            out.append((float_format if column.dtype.kind == "f" else "%d", column.tolist()))
+    return out
+
+
+def _quoted_categories(cat: Any) -> dict[int, str] | None:
+    """A categorical column's cells by code as the csv module pandas writes through writes them (quoted where a
+    word holds a comma, a quote or a line break), a missing one (code -1) as nothing; None for categories that
+    are not strings."""
+    if not all(isinstance(c, str) for c in cat.categories):
+        return None
+    cells = {-1: ""}
+    for code, word in enumerate(cat.categories):
+        buf = io.StringIO()
+        # a second field: alone, an empty word would be written as "" (so that its line is not blank)
+        csv.writer(buf, lineterminator="\n").writerow([word, ""])
+        cells[code] = buf.getvalue()[:-2]
+    return cells
 
 
 _NAN_FIELD = re.compile(r"(?<![^,\n])nan(?![^,\n])")
 
 
 #: rows formatted at once by ``write_csv``: the text of a block, not of the whole frame, is in memory
-CSV_BLOCK_ROWS = 20_000
+CSV_BLOCK_ROWS = 5_000
 
 
 def write_csv(path: str | Path, df: pd.DataFrame) -> None:

@@ -21,6 +21,7 @@ from harness.io.output_units import axis_unit
 from harness.presentation import figures
 from harness.presentation.tables import CSS, html_table, markdown_table
 from harness.report import answer
+from harness.runner.forked import Forked
 from harness.sim import units
 from harness.studies import spread
 
@@ -127,6 +128,29 @@ def _rule_of_thumb(axis: str, frame: pd.DataFrame) -> str:
     return ""
 
 
+def _mean_slope(rows: pd.DataFrame, axis: str, others: Sequence[str]) -> float:
+    """The least-squares slope of ln s against ``axis`` in each group of the ``others`` held, over the groups
+    where ``axis`` takes two values or more, averaged; NaN where there is none.
+
+    Each group's slope is ``sum(dx dy) / sum(dx^2)`` about its own means, the straight line ``np.polyfit`` fits,
+    for all groups at once: a fit per group cost most of a second on a 200-case grid.
+    """
+    if rows.empty:
+        return float("nan")
+    x = rows[axis].to_numpy(dtype=float)
+    y = np.log(rows["s_m"].to_numpy(dtype=float))
+    if others:
+        grouped = rows.groupby(list(others), sort=False, observed=True)
+        ids, varied = grouped.ngroup().to_numpy(), grouped[axis].nunique().to_numpy() >= 2
+    else:
+        ids, varied = np.zeros(len(rows), dtype=int), np.array([rows[axis].nunique() >= 2])
+    n = np.bincount(ids)
+    dx = x - (np.bincount(ids, x) / n)[ids]
+    dy = y - (np.bincount(ids, y) / n)[ids]
+    sxx, sxy = np.bincount(ids, dx * dx), np.bincount(ids, dx * dy)
+    return float(np.mean(sxy[varied] / sxx[varied])) if varied.any() else float("nan")
+
+
 def sensitivities(frame: pd.DataFrame) -> pd.DataFrame:
     """How much JSBSim's lift-off distance and the methods' s_G change per unit of each numeric axis.
 
@@ -150,32 +174,42 @@ def sensitivities(frame: pd.DataFrame) -> pd.DataFrame:
         # a method of one's own: beside the document's, (b) with the run's own thrust
         series += [(m.id, "jsbsim", f"{m.label} (b) [%]") for m in registry.added()]
         for method, tm, name in series:
-            rows_m = ok[(ok.method == method) & (ok.thrust_model == tm)]
-            slopes = []
-            for _, g in (rows_m.groupby(others, sort=False, observed=True) if others else [((), rows_m)]):
-                if g[axis].nunique() >= 2:
-                    slopes.append(np.polyfit(g[axis].astype(float), np.log(g["s_m"].astype(float)), 1)[0])
-            line[name] = 100.0 * (np.exp(np.mean(slopes) * unit) - 1.0) if slopes else np.nan
+            slope = _mean_slope(ok[(ok.method == method) & (ok.thrust_model == tm)], axis, others)
+            line[name] = 100.0 * (np.exp(slope * unit) - 1.0)
         line["rule of thumb"] = _rule_of_thumb(axis, frame)
         rows.append(line)
     return pd.DataFrame(rows)
 
 
-def whatif_figures(frame: pd.DataFrame, unit: str = "si") -> dict[str, bytes]:
+#: the what-if's figures by caption, in the page's order
+DISTANCE_LINES = ("distance against density altitude: a panel per series, a line per combination of the other "
+                  "axes")
+MANUAL_CHART = ("flight-manual style: JSBSim's ground roll and total over 50 ft against OAT, a line per pressure "
+                "altitude, a panel per mass")
+ERROR_MAP = "each method's error against JSBSim's distance to v_R over the grid"
+
+
+def start_whatif_figures(frame: pd.DataFrame, unit: str = "si", processes: int = 1) -> Forked:
     """The distance against density altitude (small multiples), the flight-manual style chart, and each
-    method's error map over the grid: PNG bytes by caption; ``unit`` "us": their distance axes in ft."""
+    method's error map over the grid, drawn on up to ``processes`` forked children while the caller goes on
+    (``harness.runner.forked``); ``whatif_figures`` takes the started drawing's PNGs. ``unit`` "us": their
+    distance axes in ft."""
     axes = list(frame.attrs.get("axes", ()))
     if (frame["status"] == "ok").sum() == 0:
-        return {}
-    out = {"distance against density altitude: a panel per series, a line per combination of the other axes":
-           figures.whatif_distance_lines(frame, axes, LABELS, unit)}
-    chart = figures.whatif_manual_chart(frame, axes, unit)
-    if chart is not None:
-        out["flight-manual style: JSBSim's ground roll and total over 50 ft against OAT, a line per pressure "
-            "altitude, a panel per mass"] = chart
-    out["each method's error against JSBSim's distance to v_R over the grid"] = figures.whatif_error_map(
-        frame, axes, LABELS)
-    return out
+        return Forked([], processes)
+    return Forked([lambda: figures.whatif_distance_lines(frame, axes, LABELS, unit),
+                   lambda: figures.whatif_manual_chart(frame, axes, unit),
+                   lambda: figures.whatif_error_map(frame, axes, LABELS)], processes)
+
+
+def whatif_figures(drawing: Forked | pd.DataFrame, unit: str = "si") -> dict[str, bytes]:
+    """PNG bytes by caption of the figures ``start_whatif_figures`` started (or of a frame, drawn here): those
+    drawn, the flight-manual chart only where the grid has pressure altitude and OAT axes."""
+    if isinstance(drawing, pd.DataFrame):
+        drawing = start_whatif_figures(drawing, unit)
+    drawn = drawing.results()
+    return {caption: png for caption, png in zip((DISTANCE_LINES, MANUAL_CHART, ERROR_MAP), drawn, strict=False)
+            if png is not None}
 
 
 def _over(frame: pd.DataFrame, dists: Mapping[str, Dist] | None, args: argparse.Namespace | None) -> str:
@@ -255,12 +289,14 @@ def render(frame: pd.DataFrame, tables: Mapping[str, pd.DataFrame], errors: pd.D
 
 
 def sampled_sections(frame: pd.DataFrame, dists: Mapping[str, Dist], grid_axes: Sequence[str], sampler: str,
-                     n_base: int, seed: int, unit: str = "si"
+                     n_base: int, seed: int, unit: str = "si", processes: int = 1
                      ) -> tuple[dict[str, pd.DataFrame], list[str], dict[str, bytes]]:
     """The spread of a sampled what-if: {title: DataFrame}, warnings, figures.
 
-    With grid axes, every statistic is per grid cell.
+    With grid axes, every statistic is per grid cell. The figures are drawn on up to ``processes`` forked
+    children while the tables are made (``harness.runner.forked``).
     """
+    drawing = _sample_figures(frame, unit, processes)
     sections, warnings = {}, []
     cells = frame.groupby(grid_axes, sort=False, observed=True) if grid_axes else [((), frame)]
     numeric = [k for k in dists if k != "surface"] + (["surface"] if "surface" in dists else [])
@@ -284,11 +320,19 @@ def sampled_sections(frame: pd.DataFrame, dists: Mapping[str, Dist], grid_axes: 
                 f"{half:.1f} m from the first half ({100 * change:.2f} %)")
         warnings.append(text + (f": converged (under 0.5 %); it needed about {needed} samples." if ok and needed
                                 else ": NOT converged (0.5 % needed); take more samples."))
-    pngs = {}
-    if (frame["status"] == "ok").any():
-        pairs = [p for p in spread.quantities(frame)
-                 if p[0].startswith("jsbsim") or p[0] in ("ode", "eq23", "eq5")]
-        pngs = {"histograms of the distances over the samples: JSBSim and the hand methods":
-                figures.sample_histograms(frame, pairs, LABELS, unit),
-                "empirical CDFs of the same distances": figures.sample_ecdfs(frame, pairs, LABELS, unit)}
-    return sections, warnings, pngs
+    return sections, warnings, dict(zip(SAMPLE_FIGURES, drawing.results(), strict=False))
+
+
+#: a sample's figures by caption, in the page's order
+SAMPLE_FIGURES = ("histograms of the distances over the samples: JSBSim and the hand methods",
+                  "empirical CDFs of the same distances")
+
+
+def _sample_figures(frame: pd.DataFrame, unit: str, processes: int) -> Forked:
+    """``SAMPLE_FIGURES`` of JSBSim's distances and the document's three methods', started; none without a valid
+    run."""
+    if not (frame["status"] == "ok").any():
+        return Forked([], processes)
+    pairs = [p for p in spread.quantities(frame) if p[0].startswith("jsbsim") or p[0] in ("ode", "eq23", "eq5")]
+    return Forked([lambda: figures.sample_histograms(frame, pairs, LABELS, unit),
+                   lambda: figures.sample_ecdfs(frame, pairs, LABELS, unit)], processes)

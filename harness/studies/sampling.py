@@ -17,8 +17,6 @@ from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy import stats
-from scipy.stats import qmc
 
 from analytic.surfaces import SURFACES
 from harness.sim.conditions import RUN_KEYS
@@ -29,6 +27,13 @@ SAMPLERS = ("lhs", "random", "saltelli")
 #: its rotation speed, which bound the mass and the wind): the input ranges of the project
 STATIC_RANGES = INPUT_RANGES
 _FORM = re.compile(r"^\s*(normal|uniform|triangular|choice)\s*\((.*)\)\s*$")
+
+
+def _stats() -> Any:
+    """``scipy.stats``, imported where a distribution is evaluated: a grid's what-if imports this module and
+    never draws, and the import cost it most of a second before its first case flew."""
+    from scipy import stats
+    return stats
 
 
 @dataclass(frozen=True)
@@ -48,13 +53,13 @@ class Dist:
     def ppf(self, u: NDArray[np.float64]) -> NDArray[Any]:
         if self.kind == "normal":
             mean, sd = self._numbers()
-            return stats.norm.ppf(u, loc=mean, scale=sd)
+            return _stats().norm.ppf(u, loc=mean, scale=sd)
         if self.kind == "uniform":
             lo, hi = self._numbers()
             return lo + u * (hi - lo)
         if self.kind == "triangular":
             lo, mode, hi = self._numbers()
-            return stats.triang.ppf(u, (mode - lo) / (hi - lo), loc=lo, scale=hi - lo)
+            return _stats().triang.ppf(u, (mode - lo) / (hi - lo), loc=lo, scale=hi - lo)
         k = np.minimum((np.asarray(u) * len(self.params)).astype(int), len(self.params) - 1)
         return np.asarray(self.params, dtype=object)[k]
 
@@ -62,13 +67,13 @@ class Dist:
         """The distribution's CDF (numeric kinds), for the tests' Kolmogorov-Smirnov check."""
         if self.kind == "normal":
             mean, sd = self._numbers()
-            return stats.norm.cdf(x, loc=mean, scale=sd)
+            return _stats().norm.cdf(x, loc=mean, scale=sd)
         if self.kind == "uniform":
             lo, hi = self._numbers()
-            return stats.uniform.cdf(x, loc=lo, scale=hi - lo)
+            return _stats().uniform.cdf(x, loc=lo, scale=hi - lo)
         if self.kind == "triangular":
             lo, mode, hi = self._numbers()
-            return stats.triang.cdf(x, (mode - lo) / (hi - lo), loc=lo, scale=hi - lo)
+            return _stats().triang.cdf(x, (mode - lo) / (hi - lo), loc=lo, scale=hi - lo)
         raise ValueError("choice has no continuous CDF")
 
 
@@ -140,6 +145,7 @@ def unit_samples(d: int, n: int, seed: int, sampler: str = "lhs") -> NDArray[np.
         raise ValueError(f"--samples: must be >= 1, got {n}")
     check_sampler(sampler)
     if sampler == "lhs":
+        from scipy.stats import qmc
         return qmc.LatinHypercube(d=d, rng=np.random.default_rng(seed)).random(n)
     if sampler == "random":
         return np.random.default_rng(seed).random((n, d))

@@ -11,14 +11,14 @@ from typing import Any
 import numpy as np
 import pandas as pd
 from numpy.typing import NDArray
-from scipy import stats
 
 PERCENTILES = (5, 50, 95, 99)
 BOOTSTRAP_RESAMPLES = 1000
 #: resamples drawn at once: all 1000 of 10 000 samples are 80 MB of indices and as much of values, 16 kB a
-#: sample (the parent's memory per case, bench/bench_whatif_memory.py); a hundred at a time, the same draws,
-#: a tenth of it
-BOOTSTRAP_BATCH = 100
+#: sample (the parent's memory per case, bench/bench_whatif_memory.py); 25 at a time, the same draws and the
+#: same intervals (scipy draws the resamples one batch after another from the one generator), 0.4 kB a sample,
+#: and no slower than 100 at a time
+BOOTSTRAP_BATCH = 25
 CONFIDENCE = 0.95
 #: the P95 is converged when dropping the last half of the samples moves it by less than this (the rule
 #: docs/commands/whatif.md states)
@@ -27,18 +27,27 @@ CONVERGED_P95 = 0.005
 JSBSIM = (("jsbsim_liftoff", "jsbsim"), ("jsbsim_screen_50ft", "jsbsim"))
 
 
+def _stats() -> Any:
+    """``scipy.stats``, imported where a sample is summarised: a grid's what-if never needs it, and its import
+    cost every ``harness whatif`` most of a second before the first case flew."""
+    from scipy import stats
+    return stats
+
+
 def quantities(frame: pd.DataFrame) -> list[tuple[str, str]]:
     """(method, thrust_model) pairs present in a sampled frame, JSBSim's first."""
-    ok = frame[frame.status == "ok"]
-    pairs = [p for p in JSBSIM if ((ok.method == p[0]) & (ok.thrust_model == p[1])).any()]
-    hand = ok[~ok.method.str.startswith("jsbsim") & (ok.thrust_model != "")]
-    pairs += sorted(set(zip(hand.method, hand.thrust_model, strict=True)))
+    # the two columns of the valid rows, once each (a copy of every column of them was 2 kB a case)
+    present = set(frame.loc[frame.status == "ok", ["method", "thrust_model"]].drop_duplicates()
+                  .itertuples(index=False, name=None))
+    pairs = [p for p in JSBSIM if p in present]
+    pairs += sorted((m, tm) for m, tm in present if not str(m).startswith("jsbsim") and tm != "")
     return pairs
 
 
 def distances(frame: pd.DataFrame, method: str, thrust_model: str) -> pd.Series:
     """s [m] per sample (index: sample), the valid ones."""
-    rows = frame[(frame.method == method) & (frame.thrust_model == thrust_model) & (frame.status == "ok")]
+    rows = frame.loc[(frame.method == method) & (frame.thrust_model == thrust_model) & (frame.status == "ok"),
+                     ["sample", "s_m"]]
     return rows.set_index("sample")["s_m"].dropna()
 
 
@@ -56,7 +65,7 @@ def percentile_table(frame: pd.DataFrame, seed: int = 0) -> pd.DataFrame:
                "sd_m": np.std(s, ddof=1) if len(s) > 1 else np.nan}
         ci = None
         if len(s) >= 10:
-            ci = stats.bootstrap((s,), lambda x, axis: np.percentile(x, PERCENTILES, axis=axis),
+            ci = _stats().bootstrap((s,), lambda x, axis: np.percentile(x, PERCENTILES, axis=axis),
                                  vectorized=True, n_resamples=BOOTSTRAP_RESAMPLES, batch=BOOTSTRAP_BATCH,
                                  confidence_level=CONFIDENCE,
                                  method="percentile", rng=rng).confidence_interval
@@ -100,7 +109,7 @@ def rank_correlations(frame: pd.DataFrame, keys: Iterable[str],
         x = per_sample.loc[s.index, key]
         if x.dtype == object:
             x = x.astype("category").cat.codes
-        rho, p = stats.spearmanr(x.to_numpy(dtype=float), s.to_numpy()) if x.nunique() > 1 else (np.nan, np.nan)
+        rho, p = _stats().spearmanr(x.to_numpy(dtype=float), s.to_numpy()) if x.nunique() > 1 else (np.nan, np.nan)
         rows.append({"key": key, "rank correlation": rho, "p-value": p})
     return pd.DataFrame(rows)
 

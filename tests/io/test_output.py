@@ -39,6 +39,28 @@ def test_csv_text_quotes_names_and_keeps_what_it_cannot_format_to_pandas():
     assert csv_text(text) == _pandas(text)
 
 
+_WORDS = st.one_of(st.none(), st.sampled_from(["ok", "", "nan", "a,b", 'say "x"', "line\nbreak", "x\ry", " sp ",
+                                                 "failed: mass_kg = 1000.0, mu = 0.4: not reached"]),
+                   st.text(max_size=6))
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.lists(st.tuples(_WORDS, st.floats(allow_nan=True, allow_infinity=True, width=64), _WORDS),
+                min_size=0, max_size=12))
+def test_csv_text_is_pandas_to_csv_for_words_as_categories_beside_numbers(rows):
+    # a what-if's rows: its words (method, status, surface) are categories, quoted as the csv module quotes them,
+    # a missing one written as nothing, and a missing number as nothing though a word may read "nan"
+    df = pd.DataFrame({"method": pd.Categorical([r[0] for r in rows]), "s_m": np.array([r[1] for r in rows]),
+                       "status": pd.Categorical([r[2] for r in rows]), "n": np.arange(len(rows))})
+    assert csv_text(df) == _pandas(df)
+    assert csv_text(df, header=False) == df.to_csv(index=False, float_format=CSV_FLOAT_FORMAT, header=False)
+
+
+def test_csv_text_leaves_categories_of_numbers_to_pandas():
+    df = pd.DataFrame({"surface": pd.Categorical([1.5, 2.5, None]), "s_m": [1.0, np.nan, 3.0]})
+    assert csv_text(df) == _pandas(df)
+
+
 def test_csv_text_leaves_nullable_sparse_and_odd_names_to_pandas():
     nullable = pd.DataFrame({"a": pd.array([1, None, 3], dtype="Int64"), "b": [0.5, np.nan, 2.0]})
     sparse = pd.DataFrame({"a": pd.arrays.SparseArray([0.0, 1.0, 0.0]), "b": [1.0, 2.0, 3.0]})

@@ -176,21 +176,38 @@ def test_a_grid_that_cannot_all_fly_writes_every_case(tmp_path):
     assert "1 more" in lines[0]
 
 
+@pytest.fixture(scope="module")
+def density_grid():
+    """A 12-case c172m grid: density altitude x mass x headwind, the frame ``run_grid`` gives."""
+    from harness.studies.whatif import run_grid
+    return run_grid("c172m", {"density_altitude_m": [0.0, 1200.0, 2400.0], "mass_kg": [950.0, 1043.0],
+                              "headwind_mps": [0.0, 2.57]}, {}, processes=2)
+
+
 @pytest.mark.jsbsim
-def test_sensitivities_beside_the_rules_of_thumb(tmp_path):
+def test_sensitivities_beside_the_rules_of_thumb(density_grid):
     # fitted over the grid: the distance grows with density altitude and mass, falls with headwind;
     # the matched ODE (b) follows JSBSim's distance to v_R within a tenth of each sensitivity
     from harness.report.whatif import sensitivities
-    from harness.studies.whatif import run_grid
-    frame = run_grid("c172m", {"density_altitude_m": [0.0, 1200.0, 2400.0], "mass_kg": [950.0, 1043.0],
-                               "headwind_mps": [0.0, 2.57]}, {}, processes=2)
-    s = sensitivities(frame).set_index("axis")
+    s = sensitivities(density_grid).set_index("axis")
     assert s.loc["per 1000 ft of density altitude", "JSBSim lift-off [%]"] > 0
     assert s.loc["per 100 kg", "JSBSim lift-off [%]"] > 0 and s.loc["per kt of headwind", "JSBSim lift-off [%]"] < 0
     for axis in s.index:
         jsb, ode = s.loc[axis, "JSBSim to v_R [%]"], s.loc[axis, "ODE (b) [%]"]
         assert abs(ode - jsb) < 0.1 * abs(jsb), axis
     assert "s ~ m^2, section 8" in s.loc["per 100 kg", "rule of thumb"]
+
+
+@pytest.mark.jsbsim
+def test_the_figures_drawn_in_forked_children_are_the_figures_drawn_here(density_grid):
+    # the page's figures drawn while the tables are made: the same PNG bytes as drawn one after another in
+    # this process, in the same order (no flight-manual chart: the grid has no pressure altitude and OAT axes)
+    from harness.report import whatif as sections
+    here = sections.whatif_figures(sections.start_whatif_figures(density_grid, processes=1))
+    apart = sections.whatif_figures(sections.start_whatif_figures(density_grid, processes=2))
+    assert list(here) == [sections.DISTANCE_LINES, sections.ERROR_MAP]
+    assert list(apart) == list(here) and all(apart[c] == here[c] for c in here)
+    assert sections.whatif_figures(density_grid) == here          # a frame given: drawn in this process
 
 
 @pytest.mark.jsbsim

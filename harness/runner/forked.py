@@ -1,0 +1,64 @@
+"""Work on what the parent already holds, done in forked children while the parent goes on: a what-if's
+figures, each drawn from the frame the parent has (the children read it copy-on-write, nothing is pickled
+to them), while the parent makes its tables.
+
+Only where the platform forks and more than one process is allowed and useful; else each job runs in the
+parent, when its result is asked for. A job's exception is raised in the parent as it would have been there;
+a child that dies (killed, out of memory) costs nothing but time: its job runs again in the parent.
+"""
+from __future__ import annotations
+
+import gc
+import multiprocessing as mp
+from collections.abc import Callable, Sequence
+from concurrent.futures import Future, ProcessPoolExecutor
+from concurrent.futures.process import BrokenProcessPool
+from typing import Any
+
+#: the jobs of the pool being forked: a child finds its job here by index (a closure does not pickle)
+_JOBS: list[Callable[[], Any]] = []
+
+
+def _run(index: int) -> Any:
+    return _JOBS[index]()
+
+
+class Forked:
+    """``jobs`` started in up to ``processes`` forked children; ``results()`` waits for them, in order.
+
+    Parameters
+    ----------
+    jobs : functions of no argument, each returning something that pickles (a figure's PNG bytes)
+    processes : children at most; 1 or fewer, or one job, or no ``fork`` on this platform: in the parent
+    """
+
+    def __init__(self, jobs: Sequence[Callable[[], Any]], processes: int) -> None:
+        self.jobs = list(jobs)
+        self._pool: ProcessPoolExecutor | None = None
+        self._futures: list[Future[Any]] = []
+        if processes > 1 and len(self.jobs) > 1 and "fork" in mp.get_all_start_methods():
+            global _JOBS
+            _JOBS = self.jobs
+            self._pool = ProcessPoolExecutor(min(processes, len(self.jobs)), mp_context=mp.get_context("fork"))
+            self._futures = [self._pool.submit(_run, i) for i in range(len(self.jobs))]
+
+    def results(self) -> list[Any]:
+        """Each job's result, in the order given."""
+        if self._pool is None:
+            drawn = [job() for job in self.jobs]
+            if drawn:
+                # a figure's artists hold its data in reference cycles: let them go now, not at the
+                # collector's next turn, when more may be on top of them (a sample's figures: 2 kB a case)
+                gc.collect()
+            return drawn
+        out = []
+        try:
+            for job, future in zip(self.jobs, self._futures, strict=True):
+                try:
+                    out.append(future.result())
+                except BrokenProcessPool:
+                    out.append(job())
+        finally:
+            self._pool.shutdown(wait=True, cancel_futures=True)
+            self._pool = None
+        return out
