@@ -38,15 +38,15 @@ def recording():
     what it flew; on leaving, ``Session.run`` is itself again and ``runs`` holds the records, as dicts."""
     runs = []
     with tempfile.TemporaryDirectory(prefix="bare_runs_") as folder:
-        unrecorded = _record_runs(folder)
+        unrecorded = record_runs(folder)
         try:
             yield runs
         finally:
             Session.run = unrecorded
-            runs.extend(_recorded_runs(folder))
+            runs.extend(recorded_runs(folder))
 
 
-def _record_runs(folder):
+def record_runs(folder):
     """From now on every ``Session.run`` appends what it flew to ``folder``; returns the unrecorded ``run``."""
     run = Session.run
 
@@ -66,8 +66,8 @@ def _record_runs(folder):
     return run
 
 
-def _recorded_runs(folder):
-    """The runs ``_record_runs`` wrote to ``folder``, as dicts."""
+def recorded_runs(folder):
+    """The runs ``record_runs`` wrote to ``folder``, as dicts."""
     return [json.loads(line) for path in sorted(Path(folder).glob("*.jsonl")) for line in path.read_text().splitlines()]
 
 

@@ -3,10 +3,17 @@ from the loaded script, nothing read or set. It is JSBSim's own cost of a take-o
 
 This machine's speed drifts by a third within minutes, so a bench measures the yardstick in the same run as what
 it sets against it, next to it in time, and states its figures as ratios: the median of three rounds, each round a
-measurement and the yardstick flown next to it.
+measurement and the yardstick flown next to it. The yardstick is flown in a fresh process (``fresh_bare_takeoff_s``):
+in a process that has run a what-if or a report, the same loop was measured at up to twice its time (its model
+then lies scattered through a worn heap), while the commands themselves ran at their usual speed.
+
+    python bench/yardstick.py      # prints the bare take-off's median of three [s], flown in this fresh process
 """
 import statistics
+import subprocess
+import sys
 import time
+from pathlib import Path
 
 import jsbsim
 
@@ -37,5 +44,16 @@ def bare_takeoff_s(repeats=ROUNDS):
     return statistics.median(bare_loop() for _ in range(repeats))
 
 
+def fresh_bare_takeoff_s(repeats=ROUNDS):
+    """``bare_takeoff_s`` flown in a fresh process [s]."""
+    got = subprocess.run([sys.executable, str(Path(__file__).resolve()), str(repeats)], capture_output=True,
+                         text=True, check=True)
+    return float(got.stdout.strip().splitlines()[-1])
+
+
 def median(values):
     return statistics.median(values)
+
+
+if __name__ == "__main__":
+    print(repr(bare_takeoff_s(int(sys.argv[1]) if len(sys.argv) > 1 else ROUNDS)))

@@ -12,7 +12,6 @@ import sys
 from typing import Any
 
 from harness.runner.executor import LocalExecutor
-from harness.studies.calibration_record import RECORD_NAME
 
 #: how long a calibration may take in its worker [s]: a fit of a few hundred row flights takes minutes
 CALIBRATION_TIMEOUT_S = 24 * 3600.0
@@ -66,6 +65,8 @@ def main(args: argparse.Namespace) -> int:
     if not rec["fit"]["within_tolerances"]:
         print(f"  the fit misses a tolerance (worst {rec['fit']['worst']:.3f} > 1): written as measured, the record "
               "says so (fit.within_tolerances)")
+    # here: its module is the recipe's (scipy, pandas), which the parser of every command would import
+    from harness.studies.calibration_record import RECORD_NAME
     print(f"written: {target}/ (takeoff.toml, {RECORD_NAME}, README.md)")
     return 0
 

@@ -7,16 +7,17 @@ from __future__ import annotations
 
 import argparse
 
-import pandas as pd
-
-from harness.io.manual_chart import BUNDLED, ChartError, read_chart, read_climb_table
 from harness.sim import units
-from harness.studies.recipe import SPEED_COLUMNS
 
 
 def catalogue() -> list[dict[str, object]]:
     """One entry per bundled input file: ``name``, ``kind``, ``rows``, ``what`` (its weights and altitudes) and
     ``source`` (its first row's)."""
+    # here, not at the top: every command's parser imports this module, and these bring pandas and scipy
+    import pandas as pd
+
+    from harness.io.manual_chart import BUNDLED, ChartError, read_chart, read_climb_table
+    from harness.studies.recipe import SPEED_COLUMNS
     out: list[dict[str, object]] = []
     for path in sorted(BUNDLED.glob("*.csv")):
         entry: dict[str, object] | None = None

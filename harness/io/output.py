@@ -13,7 +13,7 @@ import math
 import os
 import re
 import tempfile
-from collections.abc import Iterator
+from collections.abc import Iterator, Mapping
 from pathlib import Path
 from typing import IO, TYPE_CHECKING, Any
 
@@ -196,31 +196,44 @@ def written_line(result: RunResult, out_dir: str | Path, more: tuple[str, ...] =
                if result.script_outputs else ""))
 
 
-def write_run(result: RunResult, out_dir: str | Path, units: str = "si") -> None:
-    """DIR/timehistory.csv, DIR/events.json and DIR/run.json of one JSBSim take-off; ``units``: the time history's
-    columns in SI or in US units (``harness.io.output_units``)."""
+def run_files(result: RunResult, units: str = "si") -> dict[str, bytes]:
+    """The files ``write_run`` writes for one JSBSim take-off, by their path inside its folder: timehistory.csv,
+    events.json, run.json, JSBSim's console output where it printed any, a user's script's own outputs."""
     from harness.io.output_units import in_units
-    out = Path(out_dir)
-    write_csv(out / "timehistory.csv", in_units(result.timehistory, units))
-    write_json(out / "events.json", result.events)
-    write_json(out / "run.json", {
-        "aircraft": result.aircraft,
-        "status": result.status,
-        "rate_hz": result.rate_hz,
-        "flown_mass_kg": result.flown_mass_kg,
-        "conditions": result.conditions.as_dict(),
-        "model": result.model.as_dict(),
-        "gear": list(result.gear_names),
-        "engine": result.engine,
-        "checks": result.checks,
-        "host_properties": result.host_properties,
-    })
+    run = {"aircraft": result.aircraft, "status": result.status, "rate_hz": result.rate_hz,
+           "flown_mass_kg": result.flown_mass_kg, "conditions": result.conditions.as_dict(),
+           "model": result.model.as_dict(), "gear": list(result.gear_names), "engine": result.engine,
+           "checks": result.checks, "host_properties": result.host_properties}
+    files = {"timehistory.csv": csv_text(in_units(result.timehistory, units)).encode("utf-8"),
+             "events.json": (to_json(result.events) + "\n").encode("utf-8"),
+             "run.json": (to_json(run) + "\n").encode("utf-8")}
     if result.jsbsim_log:
         # JSBSim's own console output (a script's event notices), kept out of the terminal
-        atomic_write_text(out / JSBSIM_LOG, result.jsbsim_log)
+        files[JSBSIM_LOG] = result.jsbsim_log.encode("utf-8")
     for name, data in getattr(result, "script_outputs", {}).items():
         # what a user's script asked JSBSim to write (harness.sim.flight.userscript), kept inside --out
-        atomic_write_bytes(out / "script-output" / name, data)
+        files[f"script-output/{name}"] = data
+    return files
+
+
+def write_run(result: RunResult, out_dir: str | Path, units: str = "si") -> None:
+    """DIR/timehistory.csv, DIR/events.json and DIR/run.json of one JSBSim take-off (``run_files``); ``units``:
+    the time history's columns in SI or in US units (``harness.io.output_units``)."""
+    write_files(out_dir, run_files(result, units))
+
+
+def write_files(out_dir: str | Path, files: Mapping[str, bytes]) -> None:
+    """Each of ``files`` (path inside ``out_dir`` -> bytes) written atomically, but where the file already holds
+    those bytes: a report written again over itself then rewrites only what changed (its provenance)."""
+    out = Path(out_dir)
+    for name, data in files.items():
+        path = out / name
+        try:
+            same = path.stat().st_size == len(data) and path.read_bytes() == data
+        except OSError:
+            same = False
+        if not same:
+            atomic_write_bytes(path, data)
 
 
 def check_target(path: str | Path, field: str, folder: bool = True) -> Path:

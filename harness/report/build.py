@@ -66,7 +66,7 @@ def build_report(cases: Sequence[Case] | None = None, processes: int | None = No
     if kept is not None:
         kept.provenance.update(_when(started, t0), flights=f"0 flown; the report and its {kept.read} flights read "
                                f"from the cache ({folder})")
-        kept.flown, kept.from_cache = {}, True
+        kept.flown, kept.from_cache, kept.cache_slot = {}, True, (key, str(folder))
         return kept
     plan = FlightPlan(planned, processes, case_timeout_s, flight_cache=flight_cache)
     with plan:
@@ -85,6 +85,7 @@ def build_report(cases: Sequence[Case] | None = None, processes: int | None = No
             kept = copy.copy(rep)
             kept.read = flown + rep.read      # what a report read from the cache read in all
             cache.store_pickle(key, kept, folder / "reports")
+            rep.cache_slot = (key, str(folder))
     return rep
 
 

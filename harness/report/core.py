@@ -44,6 +44,9 @@ class Report:
     flown: dict[str, int] = field(default_factory=dict)       # flights flown for this report, by aircraft
     read: int = 0                                   # flights read from the cache (harness.runner.flightcache)
     from_cache: bool = False                        # the whole report was read from the cache
+    #: (key, cache folder) of the report's entry in the cache, where it has one: its rendered files are kept
+    #: beside it (``harness.report.render.rendered``)
+    cache_slot: tuple[str, str] | None = None
 
 
 def find_case(results: Iterable[CaseResult], aircraft: str, surface: str, headwind_kt: float) -> CaseResult | None:

@@ -4,9 +4,9 @@ from __future__ import annotations
 import base64
 import html
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
-from harness.io import output
+from harness.io import cache, output
 from harness.io.output_units import page_table
 from harness.presentation.tables import CSS, html_table, markdown_table, with_headers
 from harness.report.all_cases import EXPLANATION_HEADERS
@@ -41,6 +41,12 @@ def _tables(rep: Report, system: str) -> list[tuple[str, str, pd.DataFrame]]:
 
 
 def render_markdown(rep: Report, system: str = "si") -> str:
+    """report.md: the report in ``system``'s units."""
+    return _filled(_markdown_template(rep, system), _provenance_markdown(rep))
+
+
+def _markdown_template(rep: Report, system: str) -> str:
+    """report.md with ``PROVENANCE`` where its provenance goes (the one part a report read again changes)."""
     lines = ["# Take-off ground roll: hand methods against JSBSim", "",
              "Reconciliation of the reference document's hand methods with JSBSim take-offs of a Cessna 172 "
              "(docs/commands/report.md says how to read it).", ""]
@@ -52,8 +58,7 @@ def render_markdown(rep: Report, system: str = "si") -> str:
             lines += [f"![{rep.figures[FIGURE][0]}](figures/{FIGURE}.png)", ""]
         lines += [markdown_table(shown(rep.answer)), ""] + [f"- {p}" for p in rep.answer_sentences]
         lines += ["", rep.notes.get(TITLE, ""), ""]
-    lines += ["## Provenance", ""]
-    lines += [f"- {k}: {v}" for k, v in rep.provenance.items()]
+    lines += ["## Provenance", "", PROVENANCE]
     lines += ["", "## What explains the differences", ""]
     if rep.explanation_steps is not None:
         lines += [markdown_table(with_headers(*page_table(rep.explanation_steps, EXPLANATION_HEADERS, system))), ""]
@@ -72,6 +77,12 @@ def render_markdown(rep: Report, system: str = "si") -> str:
 
 
 def render_html(rep: Report, system: str = "si") -> str:
+    """report.html: the report in ``system``'s units, its figures inlined."""
+    return _filled(_html_template(rep, system), _provenance_html(rep))
+
+
+def _html_template(rep: Report, system: str) -> str:
+    """report.html with ``PROVENANCE`` where its provenance goes."""
     e = html.escape
     parts = [f"<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'><title>Take-off ground roll report</title>"
              f"<style>{CSS}</style></head><body>",
@@ -88,8 +99,7 @@ def render_html(rep: Report, system: str = "si") -> str:
         parts += [f"<h2>{e(TITLE)}</h2>" + top + html_table(shown(rep.answer)),
                   "<ul>" + "".join(f"<li>{e(p)}</li>" for p in rep.answer_sentences) + "</ul>",
                   f"<p>{e(rep.notes.get(TITLE, ''))}</p>"]
-    parts += ["<h2>Provenance</h2><ul>" + "".join(f"<li>{e(k)}: {e(str(v))}</li>" for k, v in rep.provenance.items())
-              + "</ul>",
+    parts += ["<h2>Provenance</h2><ul>" + PROVENANCE + "</ul>",
               "<h2>What explains the differences</h2>"
               + (html_table(with_headers(*page_table(rep.explanation_steps, EXPLANATION_HEADERS, system)))
                  if rep.explanation_steps is not None else "")
@@ -113,20 +123,59 @@ def render_html(rep: Report, system: str = "si") -> str:
     return "\n".join(parts)
 
 
-def write_report(rep: Report, out_dir: str | Path, units: str | None = None) -> None:
-    """Everything is computed before the first byte is written; each file lands atomically. ``units``: the
-    tables of report.md and report.html and the CSV files (``cases.csv``, each run's time history) in SI or US
-    units (``harness.io.output_units``); by default the units the report's figures were drawn in (``Report.units``)."""
-    units = units or rep.units
-    from harness.io.output_units import check_units, in_units
-    check_units(units)          # an unknown system refused before anything is written
-    out = Path(out_dir)
-    md, page = render_markdown(rep, units), render_html(rep, units)
+#: where a page's provenance goes in its template: the date, the commit, the run time and what was flown are
+#: this writing's, the rest is the report's own
+PROVENANCE = "\0provenance\0"
+
+
+def _provenance_markdown(rep: Report) -> str:
+    return "\n".join(f"- {k}: {v}" for k, v in rep.provenance.items())
+
+
+def _provenance_html(rep: Report) -> str:
+    return "".join(f"<li>{html.escape(k)}: {html.escape(str(v))}</li>" for k, v in rep.provenance.items())
+
+
+def _filled(template: str, provenance: str) -> str:
+    # no provenance: no line for it either (the markdown's lines are joined by newlines)
+    return template.replace(PROVENANCE, provenance) if provenance else template.replace(PROVENANCE + "\n", "")
+
+
+def rendered(rep: Report, units: str) -> dict[str, Any]:
+    """The report's files in ``units`` but for its provenance: ``{"files": {path in the report's folder: bytes},
+    "md": report.md's template, "html": report.html's}`` (``PROVENANCE`` in each where it goes).
+
+    A report kept in the cache (``Report.cache_slot``) keeps them beside it, once for each system of units: a
+    second report of an unchanged tree writes them as they were, formatting nothing but its provenance.
+    """
+    slot = rep.cache_slot
+    name, folder = (f"{slot[0]}-{units}", Path(slot[1]) / "rendered") if slot is not None else (None, None)
+    if name is not None and folder is not None:
+        kept = cache.load_pickle(name, folder)
+        if isinstance(kept, dict) and kept.keys() == {"files", "md", "html"}:
+            return kept
+    from harness.io.output_units import in_units
+    files: dict[str, bytes] = {}
     for r in rep.results:
         if r.run is not None:
-            output.write_run(r.run, out / "runs" / r.case.label, units)
-    for name, (_, png) in rep.figures.items():
-        output.atomic_write_bytes(out / "figures" / f"{name}.png", png)
-    output.write_csv(out / "cases.csv", in_units(rep.cases, units))
-    output.atomic_write_text(out / "report.md", md)
-    output.atomic_write_text(out / "report.html", page)
+            files.update({f"runs/{r.case.label}/{k}": v for k, v in output.run_files(r.run, units).items()})
+    for fig, (_, png) in rep.figures.items():
+        files[f"figures/{fig}.png"] = png
+    files["cases.csv"] = output.csv_text(in_units(rep.cases, units)).encode("utf-8")
+    got = {"files": files, "md": _markdown_template(rep, units), "html": _html_template(rep, units)}
+    if name is not None and folder is not None:
+        cache.store_pickle(name, got, folder)
+    return got
+
+
+def write_report(rep: Report, out_dir: str | Path, units: str | None = None) -> None:
+    """Everything is computed before the first byte is written; each file lands atomically, and a file that
+    already holds what it would be given is left as it is (``output.write_files``). ``units``: the tables of
+    report.md and report.html and the CSV files (``cases.csv``, each run's time history) in SI or US units
+    (``harness.io.output_units``); by default the units the report's figures were drawn in (``Report.units``)."""
+    units = units or rep.units
+    from harness.io.output_units import check_units
+    check_units(units)          # an unknown system refused before anything is written
+    got = rendered(rep, units)
+    md, page = _filled(got["md"], _provenance_markdown(rep)), _filled(got["html"], _provenance_html(rep))
+    output.write_files(out_dir, {**got["files"], "report.md": md.encode("utf-8"), "report.html": page.encode("utf-8")})

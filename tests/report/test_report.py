@@ -109,6 +109,29 @@ def test_a_second_report_on_an_unchanged_tree_flies_nothing_and_says_the_same(bu
     assert again.provenance["date (UTC)"] >= rep.provenance["date (UTC)"]     # its own provenance
     write_report(again, tmp_path)
     assert _numbers(tmp_path) == _numbers(out)
+    # its files as the first report rendered them, kept beside it in the cache (render.rendered): the same bytes,
+    # its own provenance in report.md and report.html
+    assert again.cache_slot is not None and (report_cache / "rendered" / f"{again.cache_slot[0]}-si.pickle").is_file()
+    for first in out.rglob("*"):
+        if first.is_file() and first.name not in ("report.md", "report.html"):
+            assert (tmp_path / first.relative_to(out)).read_bytes() == first.read_bytes(), first
+    assert f"- flights: {again.provenance['flights']}" in (tmp_path / "report.md").read_text()
+
+
+def test_a_report_written_again_over_itself_rewrites_only_what_changed(built, tmp_path):
+    # the same report over its own folder: no file is replaced (each keeps its inode); in US units every file
+    # whose bytes change is replaced, and a figure, the same picture in either system's tables, is not
+    rep, _ = built
+    write_report(rep, tmp_path)
+    inodes = {p: p.stat().st_ino for p in tmp_path.rglob("*") if p.is_file()}
+    write_report(rep, tmp_path)
+    assert {p: p.stat().st_ino for p in tmp_path.rglob("*") if p.is_file()} == inodes
+    write_report(rep, tmp_path, units="us")
+    after = {p: p.stat().st_ino for p in tmp_path.rglob("*") if p.is_file()}
+    assert after.keys() == inodes.keys()
+    assert after[tmp_path / "cases.csv"] != inodes[tmp_path / "cases.csv"]
+    assert after[tmp_path / "report.md"] != inodes[tmp_path / "report.md"]
+    assert all(after[p] == inodes[p] for p in inodes if p.suffix == ".png")
 
 
 def test_a_report_rebuilt_from_its_kept_flights_gives_the_same_files(built, kept_flights_report):
@@ -148,7 +171,7 @@ def test_an_interrupted_write_leaves_the_previous_report(built, tmp_path, monkey
 
     monkeypatch.setattr(output, "atomic_write_bytes", dies_halfway)
     with pytest.raises(KeyboardInterrupt):
-        write_report(rep, tmp_path)
+        write_report(rep, tmp_path, units="us")      # every file but the figures to be written again
     after = {p: p.read_bytes() for p in tmp_path.rglob("*") if p.is_file()}
     assert set(after) == set(before)                    # no stray temporary files
     assert after[tmp_path / "report.html"] == before[tmp_path / "report.html"]

@@ -6,12 +6,15 @@ manual's airspeed calibration (``reference/airspeed_calibration.csv``) and speed
 through the fixed-lift-coefficient law of ``analytic.technique``. The figures are read from
 ``reference/`` (one file per table, a source per number), never typed here.
 """
+from __future__ import annotations
+
 from collections.abc import Callable
 from dataclasses import dataclass
 from functools import lru_cache
+from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
-import pandas as pd
 from numpy.typing import ArrayLike
 
 from analytic.aero import stall_speed_mps
@@ -20,12 +23,22 @@ from analytic.technique import scaled_speed, speeds_for_weight
 from harness.sim import units
 from harness.sim.paths import JSBSIM_ROOT
 
+if TYPE_CHECKING:
+    import pandas as pd
+
 FOLDER = JSBSIM_ROOT / "reference"
+
+
+def _read_csv(path: Path) -> pd.DataFrame:
+    # pandas imported where a table is first read: every command's start-up imports this module (through
+    # harness.sim.model.aircraft), and most never read one
+    import pandas as pd
+    return pd.read_csv(path)
 
 
 @lru_cache(maxsize=None)
 def _calibration() -> pd.DataFrame:
-    return pd.read_csv(FOLDER / "airspeed_calibration.csv")
+    return _read_csv(FOLDER / "airspeed_calibration.csv")
 
 
 @lru_cache(maxsize=None)
@@ -97,7 +110,7 @@ def _kcas_mps(kias: ArrayLike, manual: str, flaps_deg: float) -> tuple[float, ..
 @lru_cache(maxsize=None)
 def c172m() -> Technique:
     """The 172M manual's short-field technique: flaps up, speeds at 2300, 2100, 1900 lb."""
-    df = pd.read_csv(FOLDER / "poh_c172m_speeds_by_weight.csv")
+    df = _read_csv(FOLDER / "poh_c172m_speeds_by_weight.csv")
     return Technique("172M", 0.0, tuple(df["weight_lb"] * units.LB_KG),
                      _kcas_mps(df["liftoff_kias"].to_numpy(float), "172M", 0.0),
                      _kcas_mps(df["speed_50ft_kias"].to_numpy(float), "172M", 0.0),
@@ -107,7 +120,7 @@ def c172m() -> Technique:
 @lru_cache(maxsize=None)
 def c172p() -> Technique:
     """The 172P manual's short-field technique: flaps 10 deg, its speeds at 2400 lb."""
-    f = dict(pd.read_csv(FOLDER / "poh_c172p_figures.csv")[["name", "value"]].itertuples(index=False))
+    f = dict(_read_csv(FOLDER / "poh_c172p_figures.csv")[["name", "value"]].itertuples(index=False))
     flaps = float(f["flaps_deg"])
     return Technique("172P", flaps, (float(f["weight_lb"]) * units.LB_KG,),
                      _kcas_mps(float(f["liftoff_kias"]), "172P", flaps),
@@ -122,7 +135,7 @@ def document_stall_ratios() -> tuple[float, float, str]:
     The appendix m-file's input comments print them (1.12 and 1.23, from v_R = 28.6, v_2 = 31.3,
     v_S = 25.5 m/s CAS); 14 CFR 23.51 asks for v_R >= v_S1 and 1.2 v_S1 at 50 ft.
     """
-    df = pd.read_csv(JSBSIM_ROOT / "reference" / "document_figures.csv").set_index("name")
+    df = _read_csv(JSBSIM_ROOT / "reference" / "document_figures.csv").set_index("name")
     return (float(df.loc["speed_over_stall_liftoff", "value"]), float(df.loc["speed_over_stall_50ft", "value"]),
             "the document's v_LOF = 1.12 v_S, v_2 = 1.23 v_S (appendix m-file; reference/document_figures.csv)")
 
