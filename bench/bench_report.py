@@ -1,12 +1,12 @@
 """Wall time of ``harness report`` in bare take-offs, and where it goes.
 
-A bare take-off is the bare JSBSim step loop of c172_roll's take-off on scripts/takeoff.xml at
-120 Hz (``yardstick.bare_loop``), measured in this same run just before the report; the
+A bare take-off is the yardstick (``yardstick``: c172_roll on scripts/takeoff.xml, 6000 steps at
+120 Hz, no harness code), measured in this same run just before the report and after it; the
 report is ``harness report`` as ``make report`` runs it (the default matrix and every section, the
 files written), in this process, on the cores given, first on a fresh cache and then again on the
-same cache and an unchanged tree. Printed: each run's wall time, the same in bare take-offs (the
-goals: the first <= 150, the second <= 30), and each section's share of the first, timed by wrapping
-the section modules' entry points.
+same cache and an unchanged tree, in a fresh process as a user runs it (goal: within 1 s). Printed:
+each run's wall time, the same in bare take-offs (the goals: the first <= 150, the second <= 30),
+and each section's share of the first, timed by wrapping the section modules' entry points.
 
 Also the floor its flights set: every run the report's workers fly (the matrix, the sections' cases,
 the climbs) is recorded with its aircraft, case, settings and JSBSim steps, and after the report the
@@ -43,7 +43,7 @@ sys.path.insert(0, str(Path(__file__).parent))
 import numpy as np
 from bare_runs import bare_cpu_s, recording
 from history import record
-from yardstick import bare_loop
+from yardstick import BARE_STEPS, bare_loop
 
 from harness.cli import main as harness
 from harness.report import (
@@ -55,7 +55,6 @@ from harness.report import (
     flight_manual,
 )
 from harness.report import build as report_build
-from harness.sim.flight.session import Session
 
 PROCESSES = 2
 
@@ -103,16 +102,20 @@ def measure(n_steps, say):
             code = harness(["report", "--out", out, "--processes", str(PROCESSES)])
         wall = time.perf_counter() - start
         parent_cpu, workers_cpu = (now - before for now, before in zip(_cpu_s(), cpu0, strict=True))
-        # the same command again on the same cache and an unchanged tree
+        # the same command again on the same cache and an unchanged tree, in a fresh process as a user runs it
         start = time.perf_counter()
-        with contextlib.redirect_stdout(io.StringIO()):
-            code_again = harness(["report", "--out", out, "--processes", str(PROCESSES)])
+        second = subprocess.run([sys.executable, "-c", "import sys\nfrom harness.cli import main\n"
+                                 "sys.exit(main(sys.argv[1:]))", "report", "--out", out, "--processes",
+                                 str(PROCESSES)], capture_output=True, text=True)
         wall_again = time.perf_counter() - start
+        code_again = second.returncode
     finally:
         report_build.build_report = real_build
         shutil.rmtree(cache_folder, ignore_errors=True)
         shutil.rmtree(out, ignore_errors=True)
-    rep, again = built
+    [rep] = built
+    again_flights = next((line.split("flights: ", 1)[1].rstrip(")") for line in second.stdout.splitlines()
+                          if line.startswith("report: ") and "flights: " in line), second.stderr[-300:])
     # the machine's speed drifts: the bare take-off before and after the report, and their mean
     after = min(bare_loop(n_steps) for _ in range(5))
     say(f"bare take-off before {bare * 1e3:.1f} ms, after {after * 1e3:.1f} ms")
@@ -121,8 +124,8 @@ def measure(n_steps, say):
     say(f"harness report, {PROCESSES} processes          {wall:8.1f} s   (exit {code}; "
         f"{rep.provenance['cases']} matrix cases, {len(rep.failed)} failed; flights: {rep.provenance['flights']})")
     say(f"report in bare take-offs            {wall / bare:8.0f}     (<= 150 on a fresh cache)")
-    say(f"harness report again, same cache    {wall_again:8.2f} s   (exit {code_again}; flights: "
-        f"{again.provenance['flights']})")
+    say(f"harness report again, same cache    {wall_again:8.2f} s   (a fresh process; exit {code_again}; "
+        f"flights: {again_flights})")
     say(f"the second in bare take-offs        {wall_again / bare:8.1f}     (<= 30)")
     n_all = sum(r["n_steps"] for r in records)
     say(f"its flights: {len(records)} runs, {n_all} JSBSim steps; at the unit take-off's step cost, over "
@@ -160,7 +163,7 @@ def main(argv=()):
     the benchmarks' history (``bench/history.py``)."""
     argv = list(argv)
     if "--child" in argv:
-        got = measure(Session("c172_roll").run({}).n_steps, print)
+        got = measure(BARE_STEPS, print)
         print(json.dumps(got))
         return 0
     keep = "--record" in argv

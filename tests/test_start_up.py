@@ -1,10 +1,11 @@
 """What a process imports before its first case flies: nothing it does not use.
 
-scipy's import costs a process most of a second here. The hand methods load ``scipy.integrate`` where they
-integrate (``analytic.methods``), a sample's distributions and spread load ``scipy.stats`` where they draw and
-summarise (``harness.studies.sampling``, ``harness.studies.spread``), so a JSBSim worker, which only flies, and a
-grid's what-if, which draws no sample, start without it. The figures' families, and matplotlib with them, are
-imported when a figure is first asked for (``harness.presentation.figures``).
+scipy's import costs a process most of a second here, and matplotlib's is not free. The hand methods load
+``scipy.integrate`` where they integrate (``analytic.methods``), a sample's distributions and spread load
+``scipy.stats`` where they draw and summarise (``harness.studies.sampling``, ``harness.studies.spread``), so a
+JSBSim worker, which only flies, and a grid's what-if, which draws no sample, start without it. The figures'
+families, and matplotlib with them, are imported when a figure is first asked for
+(``harness.presentation.figures``): a report read whole from the cache draws nothing.
 """
 import subprocess
 import sys
@@ -13,27 +14,35 @@ import pytest
 
 from harness.sim.model.aircraft import REPO_ROOT
 
+#: the child's lines: scipy's modules after the imports, whether matplotlib is there, the same after a figure is
+#: asked for and a sample drawn
+CHILD = """import sys
+import harness.cli, harness.runner.worker, harness.studies.whatif, harness.commands.whatif, harness.report.whatif
+import harness.report.build, harness.report.render, harness.api, analytic
+print(sorted(m for m in sys.modules if m.split('.')[0] == 'scipy'))
+print('matplotlib' in sys.modules)
+from harness.presentation import figures
+figures.ground_roll_bars
+from harness.studies.sampling import draw, parse_dist
+draw({'oat_c': parse_dist('oat_c', 'normal(15,5)')}, 4, seed=1)
+print('matplotlib' in sys.modules, 'scipy.stats' in sys.modules)
+"""
 
-def _scipy_modules_after(*modules):
-    code = ("import sys\n" + "".join(f"import {m}\n" for m in modules)
-            + "print(sorted(m for m in sys.modules if m.split('.')[0] == 'scipy'))")
-    got = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=REPO_ROOT, timeout=120)
+
+@pytest.fixture(scope="module")
+def child_lines():
+    got = subprocess.run([sys.executable, "-c", CHILD], capture_output=True, text=True, cwd=REPO_ROOT, timeout=120)
     assert got.returncode == 0, got.stderr
-    return got.stdout.strip()
+    return got.stdout.splitlines()
 
 
-def test_a_worker_and_a_grids_whatif_start_without_scipy():
-    assert _scipy_modules_after("harness.runner.worker", "harness.studies.whatif", "harness.commands.whatif",
-                                "harness.report.whatif", "analytic") == "[]"
+def test_a_worker_a_grids_whatif_and_a_kept_report_start_without_scipy_or_matplotlib(child_lines):
+    assert child_lines[:2] == ["[]", "False"]
 
 
-def test_the_figures_package_imports_matplotlib_when_a_figure_is_asked_for():
-    # a report read whole from the cache draws nothing: its sections import the figures package, not matplotlib
-    code = ("import sys\nimport harness.report.build, harness.report.render, harness.api\n"
-            "from harness.presentation import figures\n"
-            "print('matplotlib' in sys.modules)\nfigures.ground_roll_bars\nprint('matplotlib' in sys.modules)")
-    got = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=REPO_ROOT, timeout=120)
-    assert got.returncode == 0 and got.stdout.split() == ["False", "True"], got.stderr
+def test_a_figure_asked_for_and_a_sample_drawn_bring_them(child_lines):
+    # the same process afterwards: the checks above could fail
+    assert child_lines[2] == "True True"
 
 
 def test_every_name_of_the_figures_package_is_its_familys():
@@ -45,12 +54,3 @@ def test_every_name_of_the_figures_package_is_its_familys():
         assert getattr(figures, name) is getattr(importlib.import_module(figures._MODULE_OF[name]), name), name
     with pytest.raises(AttributeError, match="no attribute 'no_such_figure'"):
         figures.no_such_figure  # noqa: B018
-
-
-def test_a_sample_loads_scipy_stats_where_it_draws():
-    # the same modules, and a Latin hypercube drawn: now scipy.stats is there (the check above can fail)
-    code = ("import sys\nfrom harness.studies.sampling import draw, parse_dist\n"
-            "draw({'oat_c': parse_dist('oat_c', 'normal(15,5)')}, 4, seed=1)\n"
-            "print('scipy.stats' in sys.modules)")
-    got = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=REPO_ROOT, timeout=120)
-    assert got.returncode == 0 and got.stdout.strip() == "True", got.stderr

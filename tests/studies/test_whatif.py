@@ -203,11 +203,10 @@ def test_the_figures_drawn_in_forked_children_are_the_figures_drawn_here(density
     # the page's figures drawn while the tables are made: the same PNG bytes as drawn one after another in
     # this process, in the same order (no flight-manual chart: the grid has no pressure altitude and OAT axes)
     from harness.report import whatif as sections
-    here = sections.whatif_figures(sections.start_whatif_figures(density_grid, processes=1))
+    here = sections.whatif_figures(density_grid)          # a frame given: drawn in this process
     apart = sections.whatif_figures(sections.start_whatif_figures(density_grid, processes=2))
     assert list(here) == [sections.DISTANCE_LINES, sections.ERROR_MAP]
     assert list(apart) == list(here) and all(apart[c] == here[c] for c in here)
-    assert sections.whatif_figures(density_grid) == here          # a frame given: drawn in this process
 
 
 @pytest.mark.jsbsim
