@@ -57,6 +57,9 @@ from harness.report import (
 from harness.report import build as report_build
 
 PROCESSES = 2
+#: the report's sections, timed by wrapping these entry points
+SECTIONS = ((flight_manual, "add"), (density_altitude, "add"), (aircraft_classes, "add"),
+            (all_cases, "add_analysis"), (document_example, "add_builtin_notes"), (builtin_figures, "figures_of"))
 
 
 def _timed(module, name, spent):
@@ -81,9 +84,7 @@ def measure(n_steps, say):
     """One measurement: the report on a fresh cache, again on the same cache, the floor; its ratios."""
     bare = min(bare_loop(n_steps) for _ in range(5))
     spent = {}
-    for module, name in ((flight_manual, "add"), (density_altitude, "add"), (aircraft_classes, "add"),
-                         (all_cases, "add_analysis"), (document_example, "add_builtin_notes"),
-                         (builtin_figures, "figures_of")):
+    for module, name in SECTIONS:
         _timed(module, name, spent)
     cache_folder = tempfile.mkdtemp(prefix="bench_report_cache_")
     os.environ["TAKEOFF_HARNESS_CACHE"] = cache_folder     # a fresh cache: the first report flies everything

@@ -1,0 +1,53 @@
+"""The benches still find what they measure: each module under ``bench/`` imports, what ``bench_report`` wraps and
+patches is where it looks for it (a function that moved made the bench fail only when run), and the yardstick
+flown in a fresh process gives a time."""
+import importlib
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+BENCH = Path(__file__).resolve().parents[1] / "bench"
+
+
+@pytest.fixture(scope="module")
+def benches():
+    sys.path.insert(0, str(BENCH))
+    try:
+        yield {path.stem: importlib.import_module(path.stem) for path in sorted(BENCH.glob("*.py"))}
+    finally:
+        sys.path.remove(str(BENCH))
+
+
+def test_every_bench_imports_and_has_a_main(benches):
+    assert {"bench_whatif", "bench_report", "bench_whatif_memory", "yardstick", "bare_runs"} <= set(benches)
+    for name, module in benches.items():
+        if name.startswith("bench_"):
+            assert callable(getattr(module, "main", None)), name
+
+
+def test_what_bench_report_wraps_and_patches_is_there(benches):
+    bench_report = benches["bench_report"]
+    for module, name in bench_report.SECTIONS:
+        assert callable(getattr(module, name, None)), f"{module.__name__}.{name}"
+    # harness.write_report builds through this module's function, looked up when called: the bench replaces it
+    assert callable(bench_report.report_build.build_report)
+    import inspect
+
+    from harness.api import reporting
+    assert "from harness.report.build import build_report" in inspect.getsource(reporting.write_report)
+
+
+def test_the_whatif_bench_records_through_bare_runs(benches):
+    bare_runs = benches["bare_runs"]
+    assert callable(bare_runs.record_runs) and callable(bare_runs.recorded_runs)
+    assert "bare_runs.record_runs(" in benches["bench_whatif"].RECORDING_CHILD
+
+
+@pytest.mark.jsbsim
+def test_the_yardstick_in_a_fresh_process_gives_a_time():
+    got = subprocess.run([sys.executable, str(BENCH / "yardstick.py"), "1"], capture_output=True, text=True,
+                         timeout=120)
+    assert got.returncode == 0, got.stderr
+    assert 0.0 < float(got.stdout.strip()) < 60.0      # 6000 steps: a few hundredths of a second here
