@@ -49,5 +49,5 @@ def write_report(out: str | Path, *, aircraft: Iterable[str] | None = None, proc
         get_profile(a, aircraft_root)
     rep = build_report(processes=processes, case_timeout_s=case_timeout_s, aircraft_root=aircraft_root,
                        class_aircraft=names, use_cache=use_cache, units=units)
-    write_report(rep, out, units)
+    write_report(rep, out, units, keep_rendered=True)      # written as built: its rendered files may be kept
     return rep

@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import base64
+import contextlib
 import html
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
@@ -137,19 +138,23 @@ def _provenance_html(rep: Report) -> str:
 
 
 def _filled(template: str, provenance: str) -> str:
-    # no provenance: no line for it either (the markdown's lines are joined by newlines)
-    return template.replace(PROVENANCE, provenance) if provenance else template.replace(PROVENANCE + "\n", "")
+    if provenance:
+        return template.replace(PROVENANCE, provenance)
+    # none: no line for it either in the markdown (its lines are joined by newlines), an empty list in the page
+    return template.replace(PROVENANCE + "\n", "").replace(PROVENANCE, "")
 
 
-def rendered(rep: Report, units: str) -> dict[str, Any]:
+def rendered(rep: Report, units: str, keep: bool = False) -> dict[str, Any]:
     """The report's files in ``units`` but for its provenance: ``{"files": {path in the report's folder: bytes},
     "md": report.md's template, "html": report.html's}`` (``PROVENANCE`` in each where it goes).
 
-    A report kept in the cache (``Report.cache_slot``) keeps them beside it, once for each system of units: a
-    second report of an unchanged tree writes them as they were, formatting nothing but its provenance.
+    ``keep``: a report kept in the cache (``Report.cache_slot``) keeps them beside it, once for each system of
+    units and set of added hand methods (the answer table lists those registered when it is written): a second
+    report of an unchanged tree writes them as they were, formatting nothing but its provenance. Only for a
+    report written as it was built (``harness.write_report``, ``harness report``): one changed in between would
+    find the files of the report as built.
     """
-    slot = rep.cache_slot
-    name, folder = (f"{slot[0]}-{units}", Path(slot[1]) / "rendered") if slot is not None else (None, None)
+    name, folder = _rendered_entry(rep, units) if keep else (None, None)
     if name is not None and folder is not None:
         kept = cache.load_pickle(name, folder)
         if isinstance(kept, dict) and kept.keys() == {"files", "md", "html"}:
@@ -164,18 +169,31 @@ def rendered(rep: Report, units: str) -> dict[str, Any]:
     files["cases.csv"] = output.csv_text(in_units(rep.cases, units)).encode("utf-8")
     got = {"files": files, "md": _markdown_template(rep, units), "html": _html_template(rep, units)}
     if name is not None and folder is not None:
-        cache.store_pickle(name, got, folder)
+        # a cache that cannot be written (full, read-only) costs the next report its formatting, nothing more
+        with contextlib.suppress(OSError):
+            cache.store_pickle(name, got, folder)
     return got
 
 
-def write_report(rep: Report, out_dir: str | Path, units: str | None = None) -> None:
+def _rendered_entry(rep: Report, units: str) -> tuple[str | None, Path | None]:
+    """The name and folder of the report's rendered files in the cache, or (None, None) where none is kept."""
+    from harness.reconcile import added_methods
+    methods = added_methods.fingerprint()
+    if rep.cache_slot is None or methods is None:
+        return None, None
+    key, folder = rep.cache_slot
+    return cache.case_key({"report": key, "units": units}, methods), Path(folder) / "rendered"
+
+
+def write_report(rep: Report, out_dir: str | Path, units: str | None = None, keep_rendered: bool = False) -> None:
     """Everything is computed before the first byte is written; each file lands atomically, and a file that
-    already holds what it would be given is left as it is (``output.write_files``). ``units``: the tables of
-    report.md and report.html and the CSV files (``cases.csv``, each run's time history) in SI or US units
-    (``harness.io.output_units``); by default the units the report's figures were drawn in (``Report.units``)."""
+    already holds what it would be given is left as it is (``output.write_files``: its time and mode stay too).
+    ``units``: the tables of report.md and report.html and the CSV files (``cases.csv``, each run's time history)
+    in SI or US units (``harness.io.output_units``); by default the units the report's figures were drawn in
+    (``Report.units``). ``keep_rendered``: the rendered files kept in, and read from, the cache (``rendered``)."""
     units = units or rep.units
     from harness.io.output_units import check_units
     check_units(units)          # an unknown system refused before anything is written
-    got = rendered(rep, units)
+    got = rendered(rep, units, keep_rendered)
     md, page = _filled(got["md"], _provenance_markdown(rep)), _filled(got["html"], _provenance_html(rep))
     output.write_files(out_dir, {**got["files"], "report.md": md.encode("utf-8"), "report.html": page.encode("utf-8")})

@@ -141,7 +141,11 @@ def _mean_slope(rows: pd.DataFrame, axis: str, others: Sequence[str]) -> float:
     y = np.log(rows["s_m"].to_numpy(dtype=float))
     if others:
         grouped = rows.groupby(list(others), sort=False, observed=True)
-        ids, varied = grouped.ngroup().to_numpy(), grouped[axis].nunique().to_numpy() >= 2
+        # a row whose held keys are missing is in no group (-1 or NaN here), as groupby leaves it out
+        group = grouped.ngroup().to_numpy(dtype=float)
+        kept = np.isfinite(group) & (group >= 0)
+        x, y, ids = x[kept], y[kept], group[kept].astype(int)
+        varied = grouped[axis].nunique().to_numpy() >= 2
     else:
         ids, varied = np.zeros(len(rows), dtype=int), np.array([rows[axis].nunique() >= 2])
     n = np.bincount(ids)

@@ -152,7 +152,7 @@ def _leave(signum: int, frame: object) -> None:
 PR_SET_PDEATHSIG = 1
 
 
-def _die_with_parent(parent: int) -> None:
+def die_with_parent(parent: int) -> None:
     """SIGTERM to this worker when its parent dies, however it dies (kill -9 too), on Linux; elsewhere a dead
     parent is seen only when the worker next reads its pipe. Leaves at once where the parent is already gone."""
     try:
@@ -168,7 +168,7 @@ def _worker(conn: Connection, load: Callable[..., Any], load_args: tuple[Any, ..
             case_fn: Callable[[Any, Any], Any], parent: int) -> None:
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     signal.signal(signal.SIGTERM, _leave)
-    _die_with_parent(parent)
+    die_with_parent(parent)
     try:
         state = load(*load_args)
     except (ValueError, RuntimeError) as exc:

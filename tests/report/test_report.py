@@ -16,7 +16,7 @@ import harness
 from analytic import LABELS
 from harness.io import output
 from harness.reconcile.compare import compare
-from harness.report import aircraft_classes, bands, density_altitude, flight_manual
+from harness.report import aircraft_classes, bands, density_altitude, flight_manual, render
 from harness.report.build import build_report
 from harness.report.build import flights as report_flights
 from harness.report.render import write_report
@@ -107,15 +107,37 @@ def test_a_second_report_on_an_unchanged_tree_flies_nothing_and_says_the_same(bu
     assert (again.flown, again.from_cache) == ({}, True)
     assert again.provenance["flights"].startswith(f"0 flown; the report and its {flown} flights read")
     assert again.provenance["date (UTC)"] >= rep.provenance["date (UTC)"]     # its own provenance
-    write_report(again, tmp_path)
-    assert _numbers(tmp_path) == _numbers(out)
-    # its files as the first report rendered them, kept beside it in the cache (render.rendered): the same bytes,
-    # its own provenance in report.md and report.html
-    assert again.cache_slot is not None and (report_cache / "rendered" / f"{again.cache_slot[0]}-si.pickle").is_file()
+    # rendered again from the report read back: every file the first report's, but for its provenance
+    write_report(again, tmp_path / "fresh")
+    assert _numbers(tmp_path / "fresh") == _numbers(out)
     for first in out.rglob("*"):
         if first.is_file() and first.name not in ("report.md", "report.html"):
-            assert (tmp_path / first.relative_to(out)).read_bytes() == first.read_bytes(), first
-    assert f"- flights: {again.provenance['flights']}" in (tmp_path / "report.md").read_text()
+            assert (tmp_path / "fresh" / first.relative_to(out)).read_bytes() == first.read_bytes(), first
+    # as harness.write_report writes it: the rendered files kept beside the report in the cache the first time,
+    # then read from there (render.rendered), its own provenance filled in; the same bytes as rendered afresh
+    name, folder = render._rendered_entry(again, "si")
+    assert name is not None and folder == report_cache / "rendered"
+    write_report(again, tmp_path / "kept", keep_rendered=True)
+    assert (folder / f"{name}.pickle").is_file()
+    third = build_report(CASES, processes=2, use_cache=True, cache_folder=report_cache)
+    write_report(third, tmp_path / "read", keep_rendered=True)
+    for fresh in (tmp_path / "fresh").rglob("*"):
+        if fresh.is_file() and fresh.name not in ("report.md", "report.html"):
+            assert (tmp_path / "read" / fresh.relative_to(tmp_path / "fresh")).read_bytes() == fresh.read_bytes()
+    assert (tmp_path / "kept" / "report.html").read_bytes() == (tmp_path / "fresh" / "report.html").read_bytes()
+    assert _numbers(tmp_path / "read") == _numbers(out)
+    assert f"- date (UTC): {third.provenance['date (UTC)']}" in (tmp_path / "read" / "report.md").read_text()
+
+
+def test_a_report_without_provenance_renders_none_and_no_marker(built):
+    # the pages are rendered as templates with a marker where the provenance goes: none given, none shown
+    import copy
+    bare = copy.copy(built[0])
+    bare.provenance = {}
+    md, page = render.render_markdown(bare), render.render_html(bare)
+    assert "\0" not in md and "\0" not in page
+    assert "## Provenance\n\n\n## What explains the differences" in md
+    assert "<h2>Provenance</h2><ul></ul>" in page
 
 
 def test_a_report_written_again_over_itself_rewrites_only_what_changed(built, tmp_path):
@@ -356,7 +378,7 @@ def _kind(flight):
     return f"{flight.case_fn.__module__}.{flight.case_fn.__qualname__}"
 
 
-def test_a_report_flown_on_one_worker_is_the_same_bytes_as_on_two(built, report_cache, one_worker):
+def test_flights_flown_on_one_worker_are_the_same_bytes_as_on_two(built, report_cache, one_worker):
     """Flights of the report flown again on one worker, none read from a cache, each after another case than on the
     two workers that filled the report's cache: each one's kept outcome the same bytes as the two workers' (each case
     is flown on a freshly loaded FDM, whichever worker flies it after whichever case). The report computed from the

@@ -44,6 +44,15 @@ def test_a_group_where_the_axis_takes_one_value_is_left_out():
     assert _mean_slope(both, "mass_kg", others) == pytest.approx(_polyfit_mean(rows, "mass_kg", others), rel=1e-12)
 
 
+def test_a_row_whose_held_key_is_missing_is_in_no_group():
+    rows = _frame()
+    odd = pd.DataFrame([dict(mass_kg=m, oat_c=np.nan, surface="grass", s_m=100.0 + m) for m in (900.0, 1000.0)])
+    both = pd.concat([rows, odd], ignore_index=True)
+    others = ["oat_c", "surface"]
+    assert _mean_slope(both, "mass_kg", others) == pytest.approx(_polyfit_mean(both, "mass_kg", others), rel=1e-12)
+    assert _mean_slope(both, "mass_kg", others) == pytest.approx(_mean_slope(rows, "mass_kg", others), rel=1e-12)
+
+
 def test_one_axis_alone_and_no_rows():
     rows = _frame()
     one = rows[(rows.oat_c == 15.0) & (rows.surface == "grass")]

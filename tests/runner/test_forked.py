@@ -1,6 +1,7 @@
 """Jobs on what the parent holds, in forked children (``harness.runner.forked``): each job's result in order,
 from a child where more than one process is allowed, from the parent otherwise; a job's error raised in the
-parent; a child that dies costs only time, its job run again in the parent."""
+parent; a child that dies, or a pool that cannot be made, costs only time, its job run in the parent; a child
+ignores Ctrl-C."""
 import os
 import signal
 
@@ -41,3 +42,25 @@ def test_a_child_that_dies_costs_its_job_nothing_but_time():
         return (os.getpid(), "drawn")
     got = Forked([dies_in_a_child, dies_in_a_child], processes=2).results()
     assert got == [(PARENT, "drawn"), (PARENT, "drawn")]
+
+
+def test_a_pool_that_cannot_be_made_runs_the_jobs_in_the_parent(monkeypatch):
+    from harness.runner import forked
+
+    def no_semaphores(*args, **kwargs):
+        raise OSError(38, "Function not implemented")       # sem_open without /dev/shm
+    monkeypatch.setattr(forked, "ProcessPoolExecutor", no_semaphores)
+    assert Forked([_pid_and(0), _pid_and(1)], processes=2).results() == [(PARENT, 0), (PARENT, 1)]
+
+
+def test_a_child_ignores_ctrl_c_and_the_parent_keeps_nothing_of_its_jobs():
+    # Ctrl-C reaches the whole process group: a child goes on (the parent says what was interrupted); the jobs,
+    # and what they hold (a what-if's frame), are not kept in the parent once the children are forked
+    from harness.runner import forked
+
+    def interrupted():
+        os.kill(os.getpid(), signal.SIGINT)
+        return os.getpid()
+    drawing = Forked([interrupted, interrupted], processes=2)
+    assert forked._JOBS == []
+    assert all(pid != PARENT for pid in drawing.results())
