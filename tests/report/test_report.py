@@ -97,7 +97,8 @@ def _numbers(out):
     return md, (out / "cases.csv").read_bytes()
 
 
-def test_a_second_report_on_an_unchanged_tree_flies_nothing_and_says_the_same(built, report_cache, tmp_path):
+def test_a_second_report_on_an_unchanged_tree_flies_nothing_and_says_the_same(built, report_cache, tmp_path,
+                                                                             monkeypatch):
     # the same cases, files and code: every flight and the report built from them are read
     rep, out = built
     flown = sum(rep.flown.values())
@@ -107,26 +108,24 @@ def test_a_second_report_on_an_unchanged_tree_flies_nothing_and_says_the_same(bu
     assert (again.flown, again.from_cache) == ({}, True)
     assert again.provenance["flights"].startswith(f"0 flown; the report and its {flown} flights read")
     assert again.provenance["date (UTC)"] >= rep.provenance["date (UTC)"]     # its own provenance
-    # rendered again from the report read back: every file the first report's, but for its provenance
-    write_report(again, tmp_path / "fresh")
-    assert _numbers(tmp_path / "fresh") == _numbers(out)
-    for first in out.rglob("*"):
-        if first.is_file() and first.name not in ("report.md", "report.html"):
-            assert (tmp_path / "fresh" / first.relative_to(out)).read_bytes() == first.read_bytes(), first
-    # as harness.write_report writes it: the rendered files kept beside the report in the cache the first time,
-    # then read from there (render.rendered), its own provenance filled in; the same bytes as rendered afresh
+    # as harness.write_report writes it: rendered from the report read back, every file the first report's but
+    # for its provenance, and kept beside the report in the cache; then read from there (render.rendered) by the
+    # next report, its own provenance filled in
     name, folder = render._rendered_entry(again, "si")
     assert name is not None and folder == report_cache / "rendered"
-    write_report(again, tmp_path / "kept", keep_rendered=True)
-    assert (folder / f"{name}.pickle").is_file()
     third = build_report(CASES, processes=2, use_cache=True, cache_folder=report_cache)
-    write_report(third, tmp_path / "read", keep_rendered=True)
-    for fresh in (tmp_path / "fresh").rglob("*"):
-        if fresh.is_file() and fresh.name not in ("report.md", "report.html"):
-            assert (tmp_path / "read" / fresh.relative_to(tmp_path / "fresh")).read_bytes() == fresh.read_bytes()
-    assert (tmp_path / "kept" / "report.html").read_bytes() == (tmp_path / "fresh" / "report.html").read_bytes()
-    assert _numbers(tmp_path / "read") == _numbers(out)
-    assert f"- date (UTC): {third.provenance['date (UTC)']}" in (tmp_path / "read" / "report.md").read_text()
+    for rep_now, where in ((again, tmp_path / "kept"), (third, tmp_path / "read")):
+        if rep_now is third:        # read, not formatted: a run's files are not made again
+            monkeypatch.setattr(output, "run_files", lambda *a, **k: pytest.fail("formatted again"))
+        write_report(rep_now, where, keep_rendered=True)
+        assert (folder / f"{name}.pickle").is_file()
+        assert _numbers(where) == _numbers(out)
+        for first in out.rglob("*"):
+            if first.is_file() and first.name not in ("report.md", "report.html"):
+                assert (where / first.relative_to(out)).read_bytes() == first.read_bytes(), first
+        assert f"- date (UTC): {rep_now.provenance['date (UTC)']}" in (where / "report.md").read_text()
+    # the page as rendered afresh from the same report
+    assert (tmp_path / "read" / "report.html").read_text() == render.render_html(third)
 
 
 def test_a_report_without_provenance_renders_none_and_no_marker(built):

@@ -133,7 +133,7 @@ def test_harness_report_keeps_its_flights_unless_told_not_to(args, use_cache, mo
         asked.update(options)
         return built()
     monkeypatch.setattr(build, "build_report", build_stub)
-    monkeypatch.setattr(render, "write_report", lambda rep, out, units="si": None)
+    monkeypatch.setattr(render, "write_report", lambda rep, out, units="si", keep_rendered=False: None)
     assert main(["report", "--out", str(tmp_path), *args]) == 0
     assert asked["use_cache"] is use_cache
     assert "flights: 0 flown" in capsys.readouterr().out
