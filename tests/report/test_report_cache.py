@@ -17,7 +17,9 @@ from harness.runner.flightcache import FlightCache
 from harness.runner.worker import Spec
 from harness.sim.model.aircraft import JSBSIM_ROOT
 
-CASES = [Case(a, "concrete", 0.0) for a in ("c172_roll", "c172m", "c172p")]
+#: a case of each aircraft; c172_roll's on grass, not the built-in case (concrete, no wind), whose figures and
+#: analysis these tests do not read and which cost each report most of its time
+CASES = [Case("c172_roll", "grass", 0.0), *(Case(a, "concrete", 0.0) for a in ("c172m", "c172p"))]
 
 
 def _report(aircraft_root, folder):
