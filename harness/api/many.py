@@ -104,13 +104,14 @@ def whatif(grid: Mapping[str, str | Sequence[float] | Sequence[str]] | None = No
                       scheduler=scheduler, script=script)
     frame.attrs.update(axes=list(plan.axes))
     failed = failed_cases(frame, plan.label_keys)
+    cores = processes or os.cpu_count() or 1        # the figures drawn on those the flights used
     if plan.dists is None:
-        # the figures drawn on the cores the flights used, while the tables are made
-        drawing = sections.start_whatif_figures(frame, units, processes or os.cpu_count() or 1)
+        # while the tables are made
+        drawing = sections.start_whatif_figures(frame, units, cores)
         tables, errors = sections.manual_tables(frame, units), sections.method_errors(frame)
         return WhatIf(frame, tables, errors, sections.whatif_figures(drawing), failed, [], None, plan.label_keys)
     tables, notes, pngs = sections.sampled_sections(frame, plan.dists, list(plan.axes), sampler, plan.samples, seed,
-                                                    units, processes or os.cpu_count() or 1)
+                                                    units, cores)
     return WhatIf(frame, tables, pd.DataFrame(), pngs, failed, notes, dict(plan.dists), plan.label_keys)
 
 

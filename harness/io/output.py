@@ -111,9 +111,10 @@ def csv_text(df: pd.DataFrame, float_format: str = CSV_FLOAT_FORMAT, header: boo
     time where every column holds numbers or words as categories: a run's time history (30 columns, a thousand
     rows or more) and a what-if's rows (a word a row is a category) then take a fraction of the time pandas'
     formatter takes, value by value."""
-    columns = _csv_columns(df, float_format)
-    if columns is None:
+    got = _csv_columns(df, float_format)
+    if got is None:
         return df.to_csv(index=False, float_format=float_format, header=header)
+    columns, has_nan = got
     row = ",".join(piece for piece, _ in columns) + "\n"
     names = io.StringIO()
     if header:
@@ -123,15 +124,14 @@ def csv_text(df: pd.DataFrame, float_format: str = CSV_FLOAT_FORMAT, header: boo
     # pandas writes a missing number as nothing (its na_rep); % writes "nan", only ever as a whole field; a frame
     # with no missing number (most time histories) skips the search through its text, and one with words has
     # its missing numbers written as nothing beforehand (a word may read "nan")
-    has_nan = any(piece != "%s" and values and bool(np.isnan(np.asarray(values, dtype=float)).any())
-                  for piece, values in columns if piece != "%d")
     return names.getvalue() + (_NAN_FIELD.sub("", body) if has_nan else body)
 
 
-def _csv_columns(df: pd.DataFrame, float_format: str) -> list[tuple[str, list[Any]]] | None:
-    """Each column as its piece of the row's format and its values, or None where pandas must write the frame: a
-    single column (it quotes a missing value, "", so that its line is not blank), nullable, sparse or object
-    columns, categories that are not words, names that are not plain strings."""
+def _csv_columns(df: pd.DataFrame, float_format: str) -> tuple[list[tuple[str, list[Any]]], bool] | None:
+    """Each column as its piece of the row's format and its values, and whether a number is missing where % will
+    write "nan"; None where pandas must write the frame: a single column (it quotes a missing value, "", so that
+    its line is not blank), nullable, sparse or object columns, categories that are not words, names that are
+    not plain strings."""
     if len(df.columns) < 2 or isinstance(df.columns, pd.MultiIndex) or not all(isinstance(n, str) for n in df.columns):
         return None
     words = [isinstance(d, pd.CategoricalDtype) for d in df.dtypes]
@@ -139,6 +139,7 @@ def _csv_columns(df: pd.DataFrame, float_format: str) -> list[tuple[str, list[An
     if not plain:
         return None
     out: list[tuple[str, list[Any]]] = []
+    has_nan = False
     for name, word in zip(df.columns, words, strict=True):
         column = df[name]
         if word:
@@ -146,12 +147,15 @@ def _csv_columns(df: pd.DataFrame, float_format: str) -> list[tuple[str, list[An
             if cells is None:
                 return None
             out.append(("%s", [cells[k] for k in column.cat.codes.tolist()]))
-        elif column.dtype.kind == "f" and any(words) and column.isna().any():
+        elif column.dtype.kind != "f":
+            out.append(("%d", column.tolist()))
+        elif any(words) and column.isna().any():
             # written as pandas writes them here, since the search for "nan" fields would find words too
             out.append(("%s", ["" if v != v else float_format % v for v in column.tolist()]))
         else:
-            out.append((float_format if column.dtype.kind == "f" else "%d", column.tolist()))
-    return out
+            has_nan = has_nan or bool(column.isna().any())
+            out.append((float_format, column.tolist()))
+    return out, has_nan
 
 
 def _quoted_categories(cat: Any) -> dict[int, str] | None:

@@ -154,9 +154,9 @@ def rendered(rep: Report, units: str, keep: bool = False) -> dict[str, Any]:
     report written as it was built (``harness.write_report``, ``harness report``): one changed in between would
     find the files of the report as built.
     """
-    name, folder = _rendered_entry(rep, units) if keep else (None, None)
-    if name is not None and folder is not None:
-        kept = cache.load_pickle(name, folder)
+    entry = _rendered_entry(rep, units) if keep else None
+    if entry is not None:
+        kept = cache.load_pickle(*entry)
         if isinstance(kept, dict) and kept.keys() == {"files", "md", "html"}:
             return kept
     from harness.io.output_units import in_units
@@ -168,19 +168,19 @@ def rendered(rep: Report, units: str, keep: bool = False) -> dict[str, Any]:
         files[f"figures/{fig}.png"] = png
     files["cases.csv"] = output.csv_text(in_units(rep.cases, units)).encode("utf-8")
     got = {"files": files, "md": _markdown_template(rep, units), "html": _html_template(rep, units)}
-    if name is not None and folder is not None:
+    if entry is not None:
         # a cache that cannot be written (full, read-only) costs the next report its formatting, nothing more
         with contextlib.suppress(OSError):
-            cache.store_pickle(name, got, folder)
+            cache.store_pickle(entry[0], got, entry[1])
     return got
 
 
-def _rendered_entry(rep: Report, units: str) -> tuple[str | None, Path | None]:
-    """The name and folder of the report's rendered files in the cache, or (None, None) where none is kept."""
+def _rendered_entry(rep: Report, units: str) -> tuple[str, Path] | None:
+    """The name and folder of the report's rendered files in the cache, or None where none is kept."""
     from harness.reconcile import added_methods
     methods = added_methods.fingerprint()
     if rep.cache_slot is None or methods is None:
-        return None, None
+        return None
     key, folder = rep.cache_slot
     return cache.case_key({"report": key, "units": units}, methods), Path(folder) / "rendered"
 

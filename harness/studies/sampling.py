@@ -29,9 +29,10 @@ STATIC_RANGES = INPUT_RANGES
 _FORM = re.compile(r"^\s*(normal|uniform|triangular|choice)\s*\((.*)\)\s*$")
 
 
-def _stats() -> Any:
-    """``scipy.stats``, imported where a distribution is evaluated: a grid's what-if imports this module and
-    never draws, and the import cost it most of a second before its first case flew."""
+def scipy_stats() -> Any:
+    """``scipy.stats``, imported where a distribution is evaluated or a sample summarised (``spread``): a grid's
+    what-if imports these modules and never draws, and the import cost it most of a second before its first
+    case flew."""
     from scipy import stats
     return stats
 
@@ -53,13 +54,13 @@ class Dist:
     def ppf(self, u: NDArray[np.float64]) -> NDArray[Any]:
         if self.kind == "normal":
             mean, sd = self._numbers()
-            return _stats().norm.ppf(u, loc=mean, scale=sd)
+            return scipy_stats().norm.ppf(u, loc=mean, scale=sd)
         if self.kind == "uniform":
             lo, hi = self._numbers()
             return lo + u * (hi - lo)
         if self.kind == "triangular":
             lo, mode, hi = self._numbers()
-            return _stats().triang.ppf(u, (mode - lo) / (hi - lo), loc=lo, scale=hi - lo)
+            return scipy_stats().triang.ppf(u, (mode - lo) / (hi - lo), loc=lo, scale=hi - lo)
         k = np.minimum((np.asarray(u) * len(self.params)).astype(int), len(self.params) - 1)
         return np.asarray(self.params, dtype=object)[k]
 
@@ -67,13 +68,13 @@ class Dist:
         """The distribution's CDF (numeric kinds), for the tests' Kolmogorov-Smirnov check."""
         if self.kind == "normal":
             mean, sd = self._numbers()
-            return _stats().norm.cdf(x, loc=mean, scale=sd)
+            return scipy_stats().norm.cdf(x, loc=mean, scale=sd)
         if self.kind == "uniform":
             lo, hi = self._numbers()
-            return _stats().uniform.cdf(x, loc=lo, scale=hi - lo)
+            return scipy_stats().uniform.cdf(x, loc=lo, scale=hi - lo)
         if self.kind == "triangular":
             lo, mode, hi = self._numbers()
-            return _stats().triang.cdf(x, (mode - lo) / (hi - lo), loc=lo, scale=hi - lo)
+            return scipy_stats().triang.cdf(x, (mode - lo) / (hi - lo), loc=lo, scale=hi - lo)
         raise ValueError("choice has no continuous CDF")
 
 

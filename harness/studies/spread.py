@@ -12,6 +12,8 @@ import numpy as np
 import pandas as pd
 from numpy.typing import NDArray
 
+from harness.studies.sampling import scipy_stats
+
 PERCENTILES = (5, 50, 95, 99)
 BOOTSTRAP_RESAMPLES = 1000
 #: resamples drawn at once: all 1000 of 10 000 samples are 80 MB of indices and as much of values, 16 kB a
@@ -25,13 +27,6 @@ CONFIDENCE = 0.95
 CONVERGED_P95 = 0.005
 #: the distances summarised: JSBSim's, and each hand method's (a) and (b)
 JSBSIM = (("jsbsim_liftoff", "jsbsim"), ("jsbsim_screen_50ft", "jsbsim"))
-
-
-def _stats() -> Any:
-    """``scipy.stats``, imported where a sample is summarised: a grid's what-if never needs it, and its import
-    cost every ``harness whatif`` most of a second before the first case flew."""
-    from scipy import stats
-    return stats
 
 
 def quantities(frame: pd.DataFrame) -> list[tuple[str, str]]:
@@ -65,7 +60,7 @@ def percentile_table(frame: pd.DataFrame, seed: int = 0) -> pd.DataFrame:
                "sd_m": np.std(s, ddof=1) if len(s) > 1 else np.nan}
         ci = None
         if len(s) >= 10:
-            ci = _stats().bootstrap((s,), lambda x, axis: np.percentile(x, PERCENTILES, axis=axis),
+            ci = scipy_stats().bootstrap((s,), lambda x, axis: np.percentile(x, PERCENTILES, axis=axis),
                                  vectorized=True, n_resamples=BOOTSTRAP_RESAMPLES, batch=BOOTSTRAP_BATCH,
                                  confidence_level=CONFIDENCE,
                                  method="percentile", rng=rng).confidence_interval
@@ -109,7 +104,7 @@ def rank_correlations(frame: pd.DataFrame, keys: Iterable[str],
         x = per_sample.loc[s.index, key]
         if x.dtype == object:
             x = x.astype("category").cat.codes
-        rho, p = _stats().spearmanr(x.to_numpy(dtype=float), s.to_numpy()) if x.nunique() > 1 else (np.nan, np.nan)
+        rho, p = scipy_stats().spearmanr(x.to_numpy(dtype=float), s.to_numpy()) if x.nunique() > 1 else (np.nan, np.nan)
         rows.append({"key": key, "rank correlation": rho, "p-value": p})
     return pd.DataFrame(rows)
 

@@ -111,8 +111,9 @@ def test_a_second_report_on_an_unchanged_tree_flies_nothing_and_says_the_same(bu
     # as harness.write_report writes it: rendered from the report read back, every file the first report's but
     # for its provenance, and kept beside the report in the cache; then read from there (render.rendered) by the
     # next report, its own provenance filled in
-    name, folder = render._rendered_entry(again, "si")
-    assert name is not None and folder == report_cache / "rendered"
+    entry = render._rendered_entry(again, "si")
+    assert entry is not None and entry[1] == report_cache / "rendered"
+    name, folder = entry
     third = build_report(CASES, processes=2, use_cache=True, cache_folder=report_cache)
     for rep_now, where in ((again, tmp_path / "kept"), (third, tmp_path / "read")):
         if rep_now is third:        # read, not formatted: a run's files are not made again
