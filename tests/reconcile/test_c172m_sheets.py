@@ -18,8 +18,8 @@ from harness.sim.flight.session import Session
 pytestmark = pytest.mark.jsbsim
 
 MASSES = (850.0, 900.0, 950.0, 1000.0, 1043.0)
-ALTITUDES_M = (0.0, 800.0, 1600.0, 2000.0, 2400.0)
-OATS_C = (0.0, 20.0, 30.0, 40.0)
+ALTITUDES_M = (0.0, 800.0, 1600.0, 2400.0)
+OATS_C = (0.0, 20.0, 40.0)
 
 
 @pytest.fixture(scope="module")

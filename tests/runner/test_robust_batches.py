@@ -34,7 +34,8 @@ def _root(tmp_path):
 
 
 def test_a_killed_worker_costs_only_its_case():
-    cases = [({"mass_kg": 900.0 + 1.0 * i}, False) for i in range(120)]
+    # the kill lands half a second after both workers started: the cases left for after it keep both busy
+    cases = [({"mass_kg": 900.0 + 1.0 * i}, False) for i in range(48)]
     executor = LocalExecutor(load_session, ("c172m", 120.0, None, None), fly_case, describe("c172m"), processes=2)
     killed = []
 
