@@ -14,7 +14,7 @@ run-up on the brakes, ``static_rpm`` and ``static_thrust_n``, and the JSBSim ste
 from __future__ import annotations
 
 import sys
-from collections.abc import Iterable, Mapping, Sequence
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, NamedTuple
@@ -364,13 +364,14 @@ def run_cases(aircraft: str, cases: Sequence[GridCase], regulatory_wind: bool = 
               case_timeout_s: float = CASE_TIMEOUT_S, aircraft_root: str | Path | None = None,
               keep_timehistories: str | Path | None = None, use_cache: bool = False,
               cache_folder: str | Path | None = None, executor: str = "local", scheduler: str | None = None,
-              script: str | Path | None = None) -> pd.DataFrame:
+              script: str | Path | None = None, once_flying: Callable[[], object] | None = None) -> pd.DataFrame:
     """Fly a list of ``(given, run_keys)`` cases (``grid_cases``) and reconcile them: the rows.
 
     ``keep_timehistories``: a folder; each case's run is written to ``caseNNNNN/`` in it (those
     cases are flown, not taken from the cache). ``use_cache``: take the cases the cache holds
     (``harness.io.cache``) and store the others as they finish. ``frame.attrs["n_flown"]`` says
-    how many were flown.
+    how many were flown. ``once_flying()`` is called as the first flown case lands, the workers forked by
+    then (what the caller does meanwhile: ``harness.runner.ahead``).
 
     The cases are reconciled ``RECONCILE_CHUNK`` at a time as they land, in grid order, and what a
     worker sent back is let go once its chunk's rows are made: the parent holds the rows, a few kB
@@ -391,6 +392,14 @@ def run_cases(aircraft: str, cases: Sequence[GridCase], regulatory_wind: bool = 
     rows = _ChunkedRows(cases, {i for i in range(len(cases))} - set(todo), keys_of, cache_folder)
     rows.advance()                 # the chunks the cache holds whole, at once
     if todo:
+        not_yet = once_flying
+
+        def landed(i: int, flown: FlownCase) -> None:
+            nonlocal not_yet
+            if not_yet is not None:
+                call, not_yet = not_yet, None
+                call()
+            rows.land(i, flown)
         runner = executor_for(aircraft, len(todo), fly_and_reconcile, processes, aircraft_root=aircraft_root,
                               script=script, case_timeout_s=case_timeout_s, executor=executor, scheduler=scheduler)
         # a progress bar on stderr for grids that take more than a few seconds; silent off a terminal
@@ -398,7 +407,7 @@ def run_cases(aircraft: str, cases: Sequence[GridCase], regulatory_wind: bool = 
                   disable=not sys.stderr.isatty(), file=sys.stderr) as bar:
             runner.map([_payload(*cases[i], regulatory_wind, keep / f"case{i:05d}" if keep else None,
                                  keys_of[i], cache_folder) for i in todo], progress=bar.update,
-                       done=lambda outcome: rows.land(todo[outcome.index], _landed(outcome)))
+                       done=lambda outcome: landed(todo[outcome.index], _landed(outcome)))
     frame = rows.frame()
     frame.attrs.update(axes=sorted({k for given, _ in cases for k in given}), n_cases=len(cases),
                        n_flown=len(todo))

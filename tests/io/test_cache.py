@@ -1,5 +1,6 @@
 """The what-if cache: served when nothing changed, invalidated when a model file does,
 and an interrupted grid starts from what it had flown."""
+import multiprocessing
 import shutil
 
 import pandas as pd
@@ -18,9 +19,15 @@ def _rows(frame):
 
 
 def test_a_repeated_grid_is_served_from_the_cache(tmp_path):
-    first = run_grid("c172m", AXES, {}, processes=2, use_cache=True, cache_folder=tmp_path)
-    again = run_grid("c172m", AXES, {}, processes=2, use_cache=True, cache_folder=tmp_path)
+    # what the caller does while the workers fly (harness.runner.ahead) starts once, as the first case lands,
+    # both workers forked by then; and never for a grid the cache holds whole
+    flying = []
+    first = run_grid("c172m", AXES, {}, processes=2, use_cache=True, cache_folder=tmp_path,
+                     once_flying=lambda: flying.append(len(multiprocessing.active_children())))
+    again = run_grid("c172m", AXES, {}, processes=2, use_cache=True, cache_folder=tmp_path,
+                     once_flying=lambda: flying.append("from the cache"))
     assert first.attrs["n_flown"] == 4 and again.attrs["n_flown"] == 0
+    assert flying == [2]
     pd.testing.assert_frame_equal(_rows(first), _rows(again))
     # entries damaged on disk (cut short, emptied, not a case) fly again and heal the cache; the others are read
     entries = sorted(tmp_path.glob("*.json"))

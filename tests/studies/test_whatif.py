@@ -210,6 +210,24 @@ def test_the_figures_drawn_in_forked_children_are_the_figures_drawn_here(density
 
 
 @pytest.mark.jsbsim
+def test_a_whatif_imports_what_its_figures_need_while_its_worker_flies(tmp_path, monkeypatch):
+    # a module put first among those the figures import records the thread that imports it and the workers
+    # alive then: the imports-ahead thread, the worker forked before it started and still flying the other case
+    import harness
+    from harness.report import whatif as sections
+    monkeypatch.syspath_prepend(str(tmp_path))
+    (tmp_path / "ahead_probe.py").write_text("import multiprocessing, threading\n"
+                                             "THREAD = threading.current_thread().name\n"
+                                             "WORKERS = len(multiprocessing.active_children())\n")
+    monkeypatch.setattr(sections, "FIGURE_MODULES", ["ahead_probe", *sections.FIGURE_MODULES])
+    monkeypatch.delitem(sys.modules, "ahead_probe", raising=False)
+    got = harness.whatif({"mass_kg": [1000.0, 1043.0]}, "c172_roll", processes=1, use_cache=False)
+    probe = sys.modules.pop("ahead_probe")
+    assert (probe.THREAD, probe.WORKERS) == ("harness-imports-ahead", 1)
+    assert list(got.figures) == [sections.DISTANCE_LINES, sections.ERROR_MAP]
+
+
+@pytest.mark.jsbsim
 def test_keep_timehistories_writes_each_case(tmp_path):
     got = clirun.run(["whatif", "--grid", "mass_kg=950,1043", "--keep-timehistories", "--out", str(tmp_path)])
     assert got.returncode == 0, got.stderr
