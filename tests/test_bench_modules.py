@@ -51,3 +51,29 @@ def test_the_yardstick_in_a_fresh_process_gives_a_time():
                          timeout=120)
     assert got.returncode == 0, got.stderr
     assert 0.0 < float(got.stdout.strip()) < 60.0      # 6000 steps: a few hundredths of a second here
+
+
+def test_the_whatif_costs_bench_times_what_the_whatif_calls(benches):
+    # the phased command replaces harness.studies.whatif.run_cases, which harness.whatif looks up when called
+    import inspect
+
+    from harness.api import many
+    assert "from harness.studies.whatif import aircraft_limits, run_cases" in inspect.getsource(many.whatif)
+    assert "studies.run_cases = timed" in benches["bench_whatif_costs"].PHASED_CHILD
+
+
+@pytest.mark.jsbsim
+def test_the_worker_split_flies_and_times_each_part(benches):
+    costs = benches["bench_whatif_costs"]
+    grid = [item for item in benches["bench_whatif"].COMMAND_GRID if item != "--grid"]
+    got = subprocess.run([sys.executable, "-c", costs.WORKER_CHILD, "2", *grid], capture_output=True, text=True,
+                         timeout=300, cwd=BENCH)
+    assert got.returncode == 0, got.stderr
+    import json
+    parts = json.loads(got.stdout.strip().splitlines()[-1])
+    assert parts["n"] == 2 and parts["steps"] > 2 * 1000          # two take-offs, each thousands of steps
+    # every part was timed (the patched functions were called), and the parts lie within the case's own time
+    for part in ("bare", "loop", "load", "prepare", "timehistory", "answer"):
+        assert parts[part] > 0.0, part
+    assert parts["load"] < parts["prepare"]
+    assert parts["loop"] + parts["prepare"] + parts["timehistory"] + parts["answer"] < parts["case"]
