@@ -138,8 +138,8 @@ def build(aircraft: Sequence[str], processes: int | None = None, case_timeout_s:
     cases = [c for a in info for c in _cases(a, info[a])]
     results = run_matrix(cases, processes=processes, regulatory_wind=REGULATORY_WIND, case_timeout_s=case_timeout_s,
                          aircraft_root=aircraft_root, reconcile="table") if cases else []
+    # a run that is no valid take-off comes back with its status as its error (run_matrix)
     failed += [(r.case.label, r.error) for r in results if r.error is not None]
-    failed += [(r.case.label, r.flown.status) for r in results if r.ok and r.flown.status != "ok"]
-    frame = cases_frame([r for r in results if not r.ok or r.flown.status == "ok"])
+    frame = cases_frame(results)
     table = bands(frame, info) if len(frame) else pd.DataFrame()
     return table, info, failed

@@ -105,7 +105,8 @@ def sheet_of(aircraft: str) -> pd.DataFrame:
 
 
 def sheet_cases(aircraft: Iterable[str] = AIRCRAFT) -> list[Case]:
-    return [case for a in aircraft for case in validate.cell_cases(a, sheet_of(a))]
+    """Every cell of each aircraft's sheet as a case, an aircraft named twice flown once."""
+    return [case for a in dict.fromkeys(aircraft) for case in validate.cell_cases(a, sheet_of(a))]
 
 
 def rest_of_sheet_command(aircraft: str) -> str:

@@ -34,7 +34,8 @@ from harness.io.reference import poh_c172m_sea_level
 from harness.regression.suite import Band, Group, Tolerance, tolerance_for
 from harness.runner.executor import CASE_TIMEOUT_S
 from harness.studies.grid import GridCase
-from harness.studies.whatif import JSBSIM_EVENTS, run_cases
+from harness.studies.whatif import run_cases
+from harness.studies.whatif_rows import JSBSIM_EVENTS
 
 FIGURE_COLUMNS = ["group", "case", "aircraft", "given", "figure", "value"]
 

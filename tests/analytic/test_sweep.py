@@ -144,7 +144,7 @@ def test_grid_rows_equal_the_scalar_methods_case_by_case():
     from analytic import METHODS
     from harness.reconcile.cases import document_case, matched_case
     from harness.sim.flight.session import Session
-    from harness.studies.whatif import flown_case, reconcile
+    from harness.studies.whatif_rows import flown_case, reconcile
 
     session = Session("c172m")
     keys_list = [{}, {"surface": "grass", "headwind_mps": -2.0}, {"pressure_altitude_m": 1500.0, "oat_c": 30.0}]
@@ -168,7 +168,7 @@ def test_a_case_whose_inputs_do_not_build_fails_alone_in_a_grid():
     zero, refused by build_case) gets the 'compare' row with the reason, and the others the rows they
     have without it."""
     from harness.sim.flight.session import Session
-    from harness.studies.whatif import flown_case, reconcile
+    from harness.studies.whatif_rows import flown_case, reconcile
 
     session = Session("c172m")
     keys_list = [{}, {"surface": "grass"}, {"headwind_mps": 3.0}]

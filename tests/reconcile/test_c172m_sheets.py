@@ -196,6 +196,13 @@ def test_the_air_segments_candidates_as_measured(section):
     assert (long[sheets.GROUND_WITH_THRUST] < -long[sheets.THRUST_TO_CHART]).all()
 
 
+def test_an_aircraft_named_twice_has_its_sheet_flown_once():
+    # the sheet section's pages are keyed by aircraft: its cells twice did not line up with them
+    once = [c.label for c in sheets.sheet_cases(("c172_roll", "c172m"))]
+    assert [c.label for c in sheets.sheet_cases(("c172_roll", "c172m", "c172_roll"))] == once
+    assert len(once) == len(set(once)) == 5 + 39      # the sea-level row, and every cell of the 172M sheet
+
+
 def test_c172_roll_flies_the_sea_level_row_and_the_rest_is_one_whatif_away():
     # the report flies c172_roll on the 172M chart's sea-level row (5 cells, 0-40 C) only;
     # the command it prints for the rest asks for every cell the chart prints above sea level
