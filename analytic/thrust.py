@@ -329,6 +329,9 @@ class TabulatedThrusts(_PerCase):
             lo = lo - down + up
         hi = lo + 1
         x0, x1 = knots.take(lo), knots.take(hi)
-        w = np.clip((query - x0) / (x1 - x0), 0.0, 1.0)
+        # knots a subnormal apart: the fraction overflows to inf past the panel's start, which the clip makes
+        # the panel's end, as it is; no warning for it
+        with np.errstate(over="ignore"):
+            w = np.clip((query - x0) / (x1 - x0), 0.0, 1.0)
         out = (1.0 - w) * values.take(lo) + w * values.take(hi)
         return out.reshape(shape)

@@ -102,7 +102,8 @@ def test_tabulated_thrusts_take_each_rows_panel_as_a_search_of_that_row_alone(ro
         for i, t in enumerate(tables):
             lo = int(np.clip(np.searchsorted(t.airspeed_mps, q[i], side="right") - 1, 0, t.airspeed_mps.size - 2))
             x0, x1 = t.airspeed_mps[lo], t.airspeed_mps[lo + 1]
-            w = np.clip((q[i] - x0) / (x1 - x0), 0.0, 1.0)
+            with np.errstate(over="ignore"):              # knots a subnormal apart (hypothesis finds them)
+                w = np.clip((q[i] - x0) / (x1 - x0), 0.0, 1.0)
             assert got[i] == (1.0 - w) * t.thrust_n[lo] + w * t.thrust_n[lo + 1], (i, q[i])
 
 
@@ -185,3 +186,14 @@ def test_a_case_whose_inputs_do_not_build_fails_alone_in_a_grid():
     for got, want in zip((rows[0], rows[2]), alone, strict=True):
         assert [(r["method"], r["thrust_model"], r["s_m"], r["t_s"]) for r in got] == \
                [(r["method"], r["thrust_model"], r["s_m"], r["t_s"]) for r in want]
+
+
+def test_knots_a_subnormal_apart_give_the_panels_end_without_a_warning():
+    # hypothesis found it: a query past a row's one panel, 5e-324 wide, overflows the fraction; the clip takes the
+    # panel's end, the last thrust, as numpy.interp does beyond a table's end
+    import warnings
+    table = TabulatedThrust(np.array([0.0, 5e-324]), np.array([10.0, 20.0]))
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        got = TabulatedThrusts([table])(np.array([1.0]), 0.0, 1.225)
+    assert got.tolist() == [20.0] == np.interp([1.0], table.airspeed_mps, table.thrust_n).tolist()
