@@ -50,11 +50,14 @@ def test_ode23_many_takes_the_steps_of_scipy_rk23(cases, tabulated_cases):
 
 
 def test_ode_reference_many_is_the_converged_ode(cases, tabulated_cases):
+    # the sweep of every case against every fifth flown one by one (DOP853 to its tight tolerance, a tenth of a
+    # second each): 5 is prime to the grid's axes, so the cases picked vary every one of them
+    picked = list(range(0, len(cases), 5))
     for group in (cases, tabulated_cases):
         many = ode_reference_many(stack_cases(group))
-        one = [ode_reference(c) for c in group]
-        np.testing.assert_allclose(many.s_m, [r.s_m for r in one], rtol=1e-6)   # docs/accuracy.md's bound
-        np.testing.assert_allclose(many.t_s, [r.t_s for r in one], rtol=1e-6)
+        one = [ode_reference(group[i]) for i in picked]
+        np.testing.assert_allclose(many.s_m[picked], [r.s_m for r in one], rtol=1e-6)   # docs/accuracy.md's bound
+        np.testing.assert_allclose(many.t_s[picked], [r.t_s for r in one], rtol=1e-6)
 
 
 def test_a_single_case_gives_the_same_as_in_a_sweep(cases):
