@@ -7,12 +7,16 @@ show what is left to cut and what is the flights' own:
   is handed out, the flights (until the last case lands and its rows are made), and what follows them (the
   figures, the tables, the files): each a case in bare take-offs, against the yardsticks flown before and
   after it;
-- a worker's case split, in a fresh process flying ``N_WORKER_CASES`` cases of the grid in one ``Session``:
+- a worker's case split, in a fresh process flying ``N_WORKER_CASES`` cases of the grid (every fifth, so that
+  every axis varies) in one ``Session``:
   each case flown as the worker flies it, then its step loop flown again bare (``fdm.run()`` the same number
   of times, nothing read), one after the other so that the machine's drift falls on both alike. The parts: the
   bare step loop, what recording adds to it (the records, the nose wheel each step), the fresh FDM each case
-  loads (JSBSim's own load, and the harness's set-up of it), the time history made of the records, and the
-  worker's answer (``flown_case``); each a case in bare take-offs, against the yardstick flown next to it.
+  loads (``load_fdm``: JSBSim's load, and the harness's properties defined in it), the case set on it (the rest
+  of ``prepare``), the time history made of the records, and the worker's answer (``flown_case``); each a case
+  in bare take-offs, against the yardstick flown next to it. These are CPU times (the worker's one thread), the
+  yardstick and the command's phases wall times: a one-threaded loop's two agree but for what the machine
+  takes from it. Not in the split: the answer's pickling and its way to the parent.
 
 Three rounds of each; the medians printed. ``--record``: the split into ``bench/history.csv``.
 """
@@ -27,7 +31,7 @@ from bench_whatif import COMMAND_GRID, N_CASES
 from history import record
 from yardstick import ROUNDS, fresh_bare_takeoff_s, median
 
-#: the cases a worker split flies: the grid's first ones (every OAT, both surfaces and winds, the lightest masses)
+#: the cases a worker split flies: every fifth of the grid
 N_WORKER_CASES = 40
 
 #: the command, its phases timed: run_cases (the flights and their rows) and the whole, printed as JSON last
@@ -83,7 +87,7 @@ def bare(steps):
         spent["bare"] += time.process_time() - t
         raise Bare
     return fly
-cases = grid_cases(parse_grid(sys.argv[2:]), {})[:int(sys.argv[1])]
+cases = grid_cases(parse_grid(sys.argv[2:]), {})[::5][:int(sys.argv[1])]
 s = Session("c172m")
 s.run(cases[0][1])                 # the first run of a session flies its first load: not counted
 for part in spent:
@@ -133,8 +137,9 @@ def phases(say, k):
 
 #: a worker's parts, in the order printed: (JSON key or computed, what it is)
 WORKER_PARTS = ["the step loop flown bare", "recording (the records, the nose wheel each step)",
-                "the FDM loaded fresh (JSBSim)", "its set-up for the case (the harness)", "the time history",
-                "the worker's answer (flown_case)", "the rest of a case"]
+                "the FDM loaded fresh (load_fdm: JSBSim's load, the harness's properties)",
+                "the case set on it (prepare)", "the time history", "the worker's answer (flown_case)",
+                "the rest of a case"]
 
 
 def worker_split(say, k):

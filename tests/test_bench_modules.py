@@ -53,13 +53,18 @@ def test_the_yardstick_in_a_fresh_process_gives_a_time():
     assert 0.0 < float(got.stdout.strip()) < 60.0      # 6000 steps: a few hundredths of a second here
 
 
-def test_the_whatif_costs_bench_times_what_the_whatif_calls(benches):
-    # the phased command replaces harness.studies.whatif.run_cases, which harness.whatif looks up when called
-    import inspect
-
-    from harness.api import many
-    assert "from harness.studies.whatif import aircraft_limits, run_cases" in inspect.getsource(many.whatif)
-    assert "studies.run_cases = timed" in benches["bench_whatif_costs"].PHASED_CHILD
+@pytest.mark.jsbsim
+def test_the_whatif_costs_bench_times_the_phases_of_a_whatif(benches, tmp_path):
+    # the phased command on a two-case grid: the flights timed (their wrapper was called), inside the whole
+    costs = benches["bench_whatif_costs"]
+    got = subprocess.run([sys.executable, "-c", costs.PHASED_CHILD, "whatif", "--aircraft", "c172_roll", "--no-cache",
+                          "--processes", "1", "--out", str(tmp_path), "--grid", "mass_kg=1000,1043"],
+                         capture_output=True, text=True, timeout=300, cwd=BENCH)
+    assert got.returncode == 0, got.stderr
+    import json
+    phases = json.loads(got.stdout.strip().splitlines()[-1])
+    assert phases["code"] == 0 and 0.0 < phases["start"] < phases["end"] < phases["total"]
+    assert (tmp_path / "whatif.csv").is_file()
 
 
 @pytest.mark.jsbsim

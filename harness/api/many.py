@@ -99,13 +99,15 @@ def whatif(grid: Mapping[str, str | Sequence[float] | Sequence[str]] | None = No
     plan = plan_whatif(grid_axes(grid, large) if grid else {}, case,
                        lambda: aircraft_limits(aircraft, aircraft_root, script), dists=_sampled(sample),
                        samples=samples, sampler=sampler, seed=seed, large=large)
-    # what the figures (and a sample's statistics) import, imported while the workers fly
-    ahead = ImportsAhead(sections.FIGURE_MODULES + (sections.SAMPLE_MODULES if plan.dists is not None else []))
-    frame = run_cases(aircraft, plan.cases, regulatory_wind=regulatory_wind, processes=processes,
-                      case_timeout_s=case_timeout_s, aircraft_root=aircraft_root,
-                      keep_timehistories=keep_timehistories, use_cache=use_cache, executor=executor,
-                      scheduler=scheduler, script=script, once_flying=ahead.start)
-    ahead.wait()
+    # what the figures import, imported while the workers fly
+    ahead = ImportsAhead(sections.FIGURE_MODULES)
+    try:
+        frame = run_cases(aircraft, plan.cases, regulatory_wind=regulatory_wind, processes=processes,
+                          case_timeout_s=case_timeout_s, aircraft_root=aircraft_root,
+                          keep_timehistories=keep_timehistories, use_cache=use_cache, executor=executor,
+                          scheduler=scheduler, script=script, once_flying=ahead.start)
+    finally:
+        ahead.wait()          # nothing left importing: not when the figures are drawn, nor after an error
     frame.attrs.update(axes=list(plan.axes))
     failed = failed_cases(frame, plan.label_keys)
     cores = processes or os.cpu_count() or 1        # the figures drawn on those the flights used

@@ -185,10 +185,9 @@ def sensitivities(frame: pd.DataFrame) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
-#: what drawing the figures imports (matplotlib), and what a sample's statistics import besides: a what-if imports
-#: them while its workers fly (``harness.runner.ahead``), not after its last case
+#: what drawing the figures imports (matplotlib): a what-if imports it while its workers fly
+#: (``harness.runner.ahead``), not after its last case
 FIGURE_MODULES = ["harness.presentation.figures.whatif"]
-SAMPLE_MODULES = ["scipy.stats"]
 
 #: the what-if's figures by caption, in the page's order
 DISTANCE_LINES = ("distance against density altitude: a panel per series, a line per combination of the other "

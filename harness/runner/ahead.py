@@ -2,17 +2,34 @@
 case has landed (a what-if's figures: matplotlib and the figure modules, half a second), imported while it
 would otherwise only wait for the workers' answers.
 
-The thread starts only once the workers are forked (``start``, called as the first case lands): a fork in
-the middle of an import would leave the child a module lock that no thread of it can release. ``wait`` joins
-it, and is called before anything else forks (the figures' children, ``harness.runner.forked``); a worker
-forked again meanwhile, for one that was lost, imports nothing of what is imported here. An import
-that fails on the thread is left for the caller's own import to raise, where it happens without the thread.
+A fork in the middle of an import would leave the child a module lock that no thread of it can release, so no
+fork of this process starts while such a thread imports: ``os.register_at_fork`` makes every fork wait for it
+(a worker forked again for one that was lost, the figures' children of ``harness.runner.forked``). The thread
+starts once the workers are forked (``start``, called as the first case lands), so that the flights do not
+wait for it. An import that fails on the thread is left for the caller's own import to raise, where it
+happens without the thread; a thread that cannot be started imports nothing ahead.
 """
 from __future__ import annotations
 
 import importlib
+import os
 import threading
 from collections.abc import Sequence
+
+#: the threads importing now; a fork waits for them
+_IMPORTING: set[threading.Thread] = set()
+_GUARD = threading.Lock()
+
+
+def _before_fork() -> None:
+    with _GUARD:
+        busy = list(_IMPORTING)
+    for thread in busy:
+        if thread is not threading.current_thread():
+            thread.join()
+
+
+os.register_at_fork(before=_before_fork)
 
 
 class ImportsAhead:
@@ -29,18 +46,28 @@ class ImportsAhead:
 
     def start(self) -> None:
         """Begin importing, once; a second call does nothing."""
-        if self._thread is None and self.modules:
-            self._thread = threading.Thread(target=self._import, name="harness-imports-ahead", daemon=True)
+        if self._thread is not None or not self.modules:
+            return
+        self._thread = threading.Thread(target=self._import, name="harness-imports-ahead", daemon=True)
+        with _GUARD:
+            _IMPORTING.add(self._thread)
+        try:
             self._thread.start()
+        except RuntimeError:      # no thread to be had (a process or thread limit): the imports come when used
+            with _GUARD:
+                _IMPORTING.discard(self._thread)
 
     def _import(self) -> None:
-        for name in self.modules:
-            try:
+        try:
+            for name in self.modules:
                 importlib.import_module(name)
-            except Exception:    # the caller's own import raises it, with its own traceback
-                return
+        except Exception:    # the caller's own import raises it, with its own traceback
+            pass
+        finally:
+            with _GUARD:
+                _IMPORTING.discard(threading.current_thread())
 
     def wait(self) -> None:
-        """Return once the imports are done (at once where ``start`` was never called)."""
-        if self._thread is not None:
+        """Return once the imports are done (at once where ``start`` was never called, or its thread never ran)."""
+        if self._thread is not None and self._thread.ident is not None:
             self._thread.join()

@@ -3,6 +3,7 @@
 Each test imports a module of its own, written to ``tmp_path``, that records the thread importing it.
 """
 import importlib
+import os
 import sys
 import threading
 
@@ -42,17 +43,43 @@ def test_wait_without_start_returns_and_imports_nothing(modules):
     assert name not in sys.modules
 
 
-def test_start_twice_imports_once(modules):
-    name = modules("ahead_counted", "import builtins\nbuiltins.ahead_count = getattr(builtins, 'ahead_count', 0) + 1\n")
-    ahead = ImportsAhead([name])
+def test_start_twice_starts_one_thread(modules, monkeypatch):
+    started = []
+    start = threading.Thread.start
+    monkeypatch.setattr(threading.Thread, "start", lambda self: (started.append(self.name), start(self))[1])
+    ahead = ImportsAhead([modules("ahead_twice")])
     ahead.start()
     ahead.start()
     ahead.wait()
-    import builtins
-    try:
-        assert builtins.ahead_count == 1
-    finally:
-        del builtins.ahead_count
+    assert started == ["harness-imports-ahead"]
+
+
+def test_a_fork_waits_for_the_imports_to_end(modules):
+    # a child forked mid-import would hold a module lock no thread of it can release: the fork waits instead
+    name = modules("ahead_slow", "import time\ntime.sleep(0.5)\nDONE = True\n")
+    ahead = ImportsAhead([name])
+    ahead.start()
+    pid = os.fork()
+    if pid == 0:                                            # the child: the module was whole when it was forked
+        os._exit(0 if getattr(sys.modules.get(name), "DONE", False) else 1)
+    _, status = os.waitpid(pid, 0)
+    assert os.waitstatus_to_exitcode(status) == 0
+    ahead.wait()
+
+
+def test_a_thread_that_cannot_start_imports_nothing_and_holds_up_no_fork(modules, monkeypatch):
+    def refuse(self):
+        raise RuntimeError("can't start new thread")
+    monkeypatch.setattr(threading.Thread, "start", refuse)
+    name = modules("ahead_refused")
+    ahead = ImportsAhead([name])
+    ahead.start()                                       # no exception: the imports come when they are used
+    ahead.wait()
+    assert name not in sys.modules
+    pid = os.fork()                                     # would wait forever for a thread that never ran
+    if pid == 0:
+        os._exit(0)
+    assert os.waitstatus_to_exitcode(os.waitpid(pid, 0)[1]) == 0
 
 
 def test_an_import_that_fails_is_left_for_the_callers_own_import(modules):

@@ -20,12 +20,15 @@ GRID = [dict(pressure_altitude_m=pa_ft * units.FT_M, oat_c=float(oat), surface=s
              mass_kg=1043.0)
         for pa_ft, oat, surface, wind in itertools.product((0, 1600, 3200, 4800, 6400, 8000), (0, 20, 40),
                                                            ("concrete", "grass"), (-2, 5))]
-#: c172_roll's failures, one corner of each: sea level flies, and from 1600 ft up it cannot climb out cold or hot
-#: (its failed runs fly on for the 90 s a climb is given, seven times a take-off's steps: the whole grid
-#: would cost a fifth of the suite's flights to say the same)
-DRAGGY_GRID = [dict(pressure_altitude_m=pa_ft * units.FT_M, oat_c=float(oat), surface="concrete", headwind_mps=0.0,
-                    mass_kg=1043.0)
-               for pa_ft, oat in itertools.product((0, 1600, 4800, 8000), (0, 40))]
+#: c172_roll at sea level in every case of the 108-case grid (0/20/40 C x concrete/grass x wind -2/0/+5 m/s), and
+#: the corners of the hot and high where it cannot climb out (1600, 4800, 8000 ft x 0/40 C, concrete, no wind):
+#: a failed run flies on for the 90 s a climb is given, seven times a take-off's steps, so the whole grid
+#: cost a fifth of the suite's flights to say the same
+SEA_LEVEL = itertools.product((0, 20, 40), ("concrete", "grass"), (-2, 0, 5))
+DRAGGY_GRID = ([dict(pressure_altitude_m=0.0, oat_c=float(oat), surface=surface, headwind_mps=float(wind),
+                     mass_kg=1043.0) for oat, surface, wind in SEA_LEVEL]
+               + [dict(pressure_altitude_m=pa_ft * units.FT_M, oat_c=float(oat), surface="concrete", headwind_mps=0.0,
+                       mass_kg=1043.0) for pa_ft, oat in itertools.product((1600, 4800, 8000), (0, 40))])
 
 
 @pytest.mark.parametrize("aircraft", ["c172m", "c172p", "c172x"])
@@ -50,7 +53,8 @@ def test_the_documents_draggy_polar_says_why_where_it_cannot_climb():
     # both ways of not climbing out are among them: too little climb in 90 s, and settling back onto the runway
     assert any("no climb to the screen height" in o.result.status for o in failed)
     assert any("settled back" in o.result.status for o in failed)
-    assert all(o.result.status == "ok" for o in outcomes if o.keys["pressure_altitude_m"] == 0.0)
+    sea_level = [o for o in outcomes if o.keys["pressure_altitude_m"] == 0.0]
+    assert len(sea_level) == 18 and all(o.result.status == "ok" for o in sea_level)
     for o in failed:
         status = o.result.status
         assert ("settled back" in status or "no climb to the screen height" in status
