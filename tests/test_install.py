@@ -27,12 +27,19 @@ def _run(*args, env=None, **kw):
     return subprocess.run(args, capture_output=True, text=True, env=env, **kw)
 
 
+#: a module a build of long ago left in build/lib, moved or deleted since: setup.py clears build/lib first
+STALE = "harness/moved_long_ago.py"
+
+
 def _sources(tmp_path):
-    """The checkout as it stands, without what builds leave: setuptools copies modules into ``build/lib`` and
-    keeps there any it copied before, so a module moved since the last build would ship twice in the wheel."""
+    """The checkout as it stands, with what an old build left in ``build/lib`` (``STALE``)."""
     import shutil
     junk = shutil.ignore_patterns("build", ".venv", ".git", "*.egg-info", "__pycache__", ".*_cache", "site")
-    return shutil.copytree(REPO_ROOT, tmp_path / "sources", ignore=junk)
+    sources = shutil.copytree(REPO_ROOT, tmp_path / "sources", ignore=junk)
+    stale = sources / "build" / "lib" / STALE
+    stale.parent.mkdir(parents=True)
+    stale.write_text("raise ImportError('a module of an old build')\n")
+    return sources
 
 
 def test_wheel_runs_outside_the_checkout(tmp_path, small_report, report_cache):
@@ -40,6 +47,9 @@ def test_wheel_runs_outside_the_checkout(tmp_path, small_report, report_cache):
     got = _run(sys.executable, "-m", "pip", "wheel", "--no-deps", "-q", "-w", str(dist), str(_sources(tmp_path)))
     assert got.returncode == 0, got.stderr
     [wheel] = dist.glob("takeoff_harness-*.whl")
+    import zipfile
+    shipped = zipfile.ZipFile(wheel).namelist()
+    assert STALE not in shipped and "harness/studies/whatif_rows.py" in shipped     # the checkout's, no more
     venv = tmp_path / "venv"
     # a venv without its own pip (ensurepip costs seconds); this environment's pip installs into it
     assert _run(sys.executable, "-m", "venv", "--without-pip", str(venv)).returncode == 0
