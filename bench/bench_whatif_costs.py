@@ -23,6 +23,7 @@ Three rounds of each; the medians printed. ``--record``: the split into ``bench/
 import json
 import subprocess
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -33,6 +34,8 @@ from yardstick import ROUNDS, fresh_bare_takeoff_s, median
 
 #: the cases a worker split flies: every fifth of the grid
 N_WORKER_CASES = 40
+#: the grid's axes as ``parse_grid`` reads them (the command's --grid items)
+GRID_SPECS = [item for item in COMMAND_GRID if item != "--grid"]
 
 #: the command, its phases timed: run_cases (the flights and their rows) and the whole, printed as JSON last
 PHASED_CHILD = """import json, sys, time
@@ -120,7 +123,6 @@ def _child(code, *args):
 
 def phases(say, k):
     """``harness whatif`` on one process, its phases a case in bare take-offs: (start-up, flights, after)."""
-    import tempfile
     before = fresh_bare_takeoff_s()
     with tempfile.TemporaryDirectory() as out:
         got = _child(PHASED_CHILD, "whatif", "--aircraft", "c172m", "--no-cache", "--processes", "1", "--out", out,
@@ -144,9 +146,8 @@ WORKER_PARTS = ["the step loop flown bare", "recording (the records, the nose wh
 
 def worker_split(say, k):
     """A worker's case, its parts a case in bare take-offs (``WORKER_PARTS``)."""
-    grid = [item for item in COMMAND_GRID if item != "--grid"]
     before = fresh_bare_takeoff_s()
-    got = _child(WORKER_CHILD, str(N_WORKER_CASES), *grid)
+    got = _child(WORKER_CHILD, str(N_WORKER_CASES), *GRID_SPECS)
     after = fresh_bare_takeoff_s()
     bare_takeoff = 0.5 * (before + after)
     n = got["n"]

@@ -70,8 +70,8 @@ def test_the_whatif_costs_bench_times_the_phases_of_a_whatif(benches, tmp_path):
 @pytest.mark.jsbsim
 def test_the_worker_split_flies_and_times_each_part(benches):
     costs = benches["bench_whatif_costs"]
-    grid = [item for item in benches["bench_whatif"].COMMAND_GRID if item != "--grid"]
-    got = subprocess.run([sys.executable, "-c", costs.WORKER_CHILD, "2", *grid], capture_output=True, text=True,
+    got = subprocess.run([sys.executable, "-c", costs.WORKER_CHILD, "2", *costs.GRID_SPECS], capture_output=True,
+                         text=True,
                          timeout=300, cwd=BENCH)
     assert got.returncode == 0, got.stderr
     import json

@@ -11,21 +11,19 @@ happens without the thread; a thread that cannot be started imports nothing ahea
 """
 from __future__ import annotations
 
+import contextlib
 import importlib
 import os
 import threading
 from collections.abc import Sequence
 
-#: the threads importing now; a fork waits for them
-_IMPORTING: set[threading.Thread] = set()
-_GUARD = threading.Lock()
+#: the name of every thread that imports ahead: a fork waits for those alive
+THREAD_NAME = "harness-imports-ahead"
 
 
 def _before_fork() -> None:
-    with _GUARD:
-        busy = list(_IMPORTING)
-    for thread in busy:
-        if thread is not threading.current_thread():
+    for thread in threading.enumerate():
+        if thread.name == THREAD_NAME and thread is not threading.current_thread():
             thread.join()
 
 
@@ -48,24 +46,17 @@ class ImportsAhead:
         """Begin importing, once; a second call does nothing."""
         if self._thread is not None or not self.modules:
             return
-        self._thread = threading.Thread(target=self._import, name="harness-imports-ahead", daemon=True)
-        with _GUARD:
-            _IMPORTING.add(self._thread)
-        try:
+        self._thread = threading.Thread(target=self._import, name=THREAD_NAME, daemon=True)
+        # no thread to be had (a process or thread limit): the imports come when they are used
+        with contextlib.suppress(RuntimeError):
             self._thread.start()
-        except RuntimeError:      # no thread to be had (a process or thread limit): the imports come when used
-            with _GUARD:
-                _IMPORTING.discard(self._thread)
 
     def _import(self) -> None:
-        try:
-            for name in self.modules:
+        for name in self.modules:
+            try:
                 importlib.import_module(name)
-        except Exception:    # the caller's own import raises it, with its own traceback
-            pass
-        finally:
-            with _GUARD:
-                _IMPORTING.discard(threading.current_thread())
+            except Exception:    # the caller's own import raises it, with its own traceback
+                return
 
     def wait(self) -> None:
         """Return once the imports are done (at once where ``start`` was never called, or its thread never ran)."""

@@ -24,7 +24,7 @@ GRID = [dict(pressure_altitude_m=pa_ft * units.FT_M, oat_c=float(oat), surface=s
 #: the corners of the hot and high where it cannot climb out (1600, 4800, 8000 ft x 0/40 C, concrete, no wind):
 #: a failed run flies on for the 90 s a climb is given, seven times a take-off's steps, so the whole grid
 #: cost a fifth of the suite's flights to say the same
-SEA_LEVEL = itertools.product((0, 20, 40), ("concrete", "grass"), (-2, 0, 5))
+SEA_LEVEL = list(itertools.product((0, 20, 40), ("concrete", "grass"), (-2, 0, 5)))
 DRAGGY_GRID = ([dict(pressure_altitude_m=0.0, oat_c=float(oat), surface=surface, headwind_mps=float(wind),
                      mass_kg=1043.0) for oat, surface, wind in SEA_LEVEL]
                + [dict(pressure_altitude_m=pa_ft * units.FT_M, oat_c=float(oat), surface="concrete", headwind_mps=0.0,

@@ -219,11 +219,14 @@ def test_a_whatif_imports_what_its_figures_need_while_its_worker_flies(tmp_path,
     (tmp_path / "ahead_probe.py").write_text("import multiprocessing, threading\n"
                                              "THREAD = threading.current_thread().name\n"
                                              "WORKERS = len(multiprocessing.active_children())\n")
-    monkeypatch.setattr(sections, "FIGURE_MODULES", ["ahead_probe", *sections.FIGURE_MODULES])
+    named = list(sections.FIGURE_MODULES)
+    monkeypatch.setattr(sections, "FIGURE_MODULES", ["ahead_probe", *named])
     monkeypatch.delitem(sys.modules, "ahead_probe", raising=False)
     got = harness.whatif({"mass_kg": [1000.0, 1043.0]}, "c172_roll", processes=1, use_cache=False)
     probe = sys.modules.pop("ahead_probe")
     assert (probe.THREAD, probe.WORKERS) == ("harness-imports-ahead", 1)
+    # and the modules named are there (an import that fails on the thread fails in silence)
+    assert named and all(name in sys.modules for name in named)
     assert list(got.figures) == [sections.DISTANCE_LINES, sections.ERROR_MAP]
 
 
